@@ -26,3 +26,6 @@
 pub mod curve;
 pub mod geom;
 pub mod path;
+pub mod flatten;
+pub mod raster;
+pub mod image;

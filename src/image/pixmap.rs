@@ -1,0 +1,315 @@
+//! The RGBA8 premultiplied pixmap.
+
+use super::color::{div255, linear_to_srgb, srgb_to_linear, Color};
+use crate::geom::Affine;
+use crate::path::Path;
+use crate::raster::{check_size, FillRule, Mask, RasterError, Rasterizer};
+use core::fmt;
+
+/// Where source-over compositing happens.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub enum BlendSpace {
+    /// On the sRGB-encoded values (what browsers and tiny-skia do for paths).
+    #[default]
+    Srgb,
+    /// In linear light: colours are decoded, blended by coverage, and encoded again.
+    Linear,
+}
+
+/// How a fill is drawn.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Paint {
+    /// The colour. Default: opaque black.
+    pub color: Color,
+    /// The fill rule. Default: non-zero.
+    pub fill_rule: FillRule,
+    /// The compositing space. Default: [`BlendSpace::Srgb`].
+    pub blend: BlendSpace,
+    /// Flattening tolerance in pixels. Default: [`crate::flatten::DEFAULT_TOLERANCE`].
+    pub tolerance: f64,
+}
+
+impl Default for Paint {
+    fn default() -> Self {
+        Paint {
+            color: Color::BLACK,
+            fill_rule: FillRule::NonZero,
+            blend: BlendSpace::Srgb,
+            tolerance: crate::flatten::DEFAULT_TOLERANCE,
+        }
+    }
+}
+
+/// Why an image operation failed.
+#[derive(Debug)]
+pub enum ImageError {
+    /// The size is zero or too large.
+    Raster(RasterError),
+    /// Reading or writing the file failed.
+    Io(std::io::Error),
+    /// PNG encoding or decoding failed (a file that is not a PNG, or a corrupt one).
+    Codec(String),
+}
+
+impl fmt::Display for ImageError {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self {
+            ImageError::Raster(e) => e.fmt(f),
+            ImageError::Io(e) => e.fmt(f),
+            ImageError::Codec(e) => write!(f, "PNG: {e}"),
+        }
+    }
+}
+
+impl std::error::Error for ImageError {}
+
+impl From<RasterError> for ImageError {
+    fn from(e: RasterError) -> Self {
+        ImageError::Raster(e)
+    }
+}
+
+/// An RGBA8 image, premultiplied, sRGB-encoded, row-major, top row first.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct Pixmap {
+    width: u32,
+    height: u32,
+    data: Vec<u8>,
+}
+
+impl Pixmap {
+    /// A transparent pixmap. Errors for a zero size or one too large to allocate.
+    pub fn new(width: u32, height: u32) -> Result<Pixmap, RasterError> {
+        check_size(width, height)?;
+        let len = (width as usize).checked_mul(height as usize).and_then(|n| n.checked_mul(4));
+        let len = len.ok_or(RasterError::TooLarge { width: width as u64, height: height as u64 })?;
+        let mut data = Vec::new();
+        data.try_reserve_exact(len)
+            .map_err(|_| RasterError::TooLarge { width: width as u64, height: height as u64 })?;
+        data.resize(len, 0);
+        Ok(Pixmap { width, height, data })
+    }
+
+    /// A pixmap from premultiplied RGBA data.
+    pub fn from_data(width: u32, height: u32, data: Vec<u8>) -> Result<Pixmap, RasterError> {
+        check_size(width, height)?;
+        if data.len() != width as usize * height as usize * 4 {
+            return Err(RasterError::TooLarge { width: width as u64, height: height as u64 });
+        }
+        Ok(Pixmap { width, height, data })
+    }
+
+    /// Width.
+    pub fn width(&self) -> u32 {
+        self.width
+    }
+    /// Height.
+    pub fn height(&self) -> u32 {
+        self.height
+    }
+    /// The premultiplied RGBA bytes.
+    pub fn data(&self) -> &[u8] {
+        &self.data
+    }
+    /// The premultiplied RGBA of one pixel.
+    pub fn pixel(&self, x: u32, y: u32) -> Option<[u8; 4]> {
+        if x >= self.width || y >= self.height {
+            return None;
+        }
+        let o = (y as usize * self.width as usize + x as usize) * 4;
+        Some([self.data[o], self.data[o + 1], self.data[o + 2], self.data[o + 3]])
+    }
+
+    /// Fill every pixel with a colour (replacing, not blending).
+    pub fn fill(&mut self, c: Color) {
+        let p = c.premultiplied();
+        for px in self.data.chunks_exact_mut(4) {
+            px.copy_from_slice(&p);
+        }
+    }
+
+    /// Fill a path (in path units, mapped to pixels by `transform`).
+    pub fn fill_path(&mut self, path: &Path, paint: &Paint, transform: &Affine) -> Result<(), RasterError> {
+        let mut r = Rasterizer::new(self.width, self.height)?;
+        r.add_path(path, transform, paint.tolerance)?;
+        let w = self.width as usize;
+        let (color, blend) = (paint.color, paint.blend);
+        let data = &mut self.data;
+        r.rasterize(paint.fill_rule, |y, x0, cov| {
+            let o = (y as usize * w + x0 as usize) * 4;
+            composite_span(&mut data[o..o + cov.len() * 4], cov, color, blend);
+        });
+        Ok(())
+    }
+
+    /// Composite a coverage mask whose top-left pixel lands at `(left, top)` (which may be
+    /// partly or wholly outside; the outside part is skipped).
+    pub fn draw_mask(&mut self, mask: &Mask, left: i64, top: i64, color: Color, blend: BlendSpace) {
+        let (w, h) = (self.width as i64, self.height as i64);
+        let x0 = left.max(0);
+        let x1 = (left + mask.width as i64).min(w);
+        if x1 <= x0 {
+            return;
+        }
+        for my in 0..mask.height as i64 {
+            let y = top + my;
+            if y < 0 || y >= h {
+                continue;
+            }
+            let m0 = (my * mask.width as i64 + (x0 - left)) as usize;
+            let cov = &mask.data[m0..m0 + (x1 - x0) as usize];
+            let o = ((y * w + x0) * 4) as usize;
+            composite_span(&mut self.data[o..o + cov.len() * 4], cov, color, blend);
+        }
+    }
+
+    /// Straight-alpha RGBA bytes (what PNG stores).
+    pub fn to_straight_rgba(&self) -> Vec<u8> {
+        let mut out = self.data.clone();
+        for px in out.chunks_exact_mut(4) {
+            let a = px[3] as u32;
+            if a != 0 && a != 255 {
+                for c in &mut px[..3] {
+                    *c = ((*c as u32 * 255 + a / 2) / a).min(255) as u8;
+                }
+            }
+        }
+        out
+    }
+
+    /// Encode as PNG (8-bit RGBA).
+    pub fn encode_png(&self) -> Result<Vec<u8>, ImageError> {
+        let img = image::RgbaImage::from_raw(self.width, self.height, self.to_straight_rgba())
+            .ok_or_else(|| ImageError::Codec("buffer size".into()))?;
+        let mut out = std::io::Cursor::new(Vec::new());
+        img.write_to(&mut out, image::ImageFormat::Png).map_err(|e| ImageError::Codec(e.to_string()))?;
+        Ok(out.into_inner())
+    }
+
+    /// Write a PNG file.
+    pub fn save_png(&self, path: impl AsRef<std::path::Path>) -> Result<(), ImageError> {
+        std::fs::write(path, self.encode_png()?).map_err(ImageError::Io)
+    }
+
+    /// Decode a PNG (any colour type; converted to RGBA8 and premultiplied).
+    pub fn decode_png(bytes: &[u8]) -> Result<Pixmap, ImageError> {
+        let img = image::load_from_memory_with_format(bytes, image::ImageFormat::Png)
+            .map_err(|e| ImageError::Codec(e.to_string()))?
+            .to_rgba8();
+        let (w, h) = img.dimensions();
+        let mut data = img.into_raw();
+        for px in data.chunks_exact_mut(4) {
+            let a = px[3] as u32;
+            for c in &mut px[..3] {
+                *c = div255(*c as u32 * a);
+            }
+        }
+        Ok(Pixmap::from_data(w, h, data)?)
+    }
+
+    /// Read a PNG file.
+    pub fn load_png(path: impl AsRef<std::path::Path>) -> Result<Pixmap, ImageError> {
+        Pixmap::decode_png(&std::fs::read(path).map_err(ImageError::Io)?)
+    }
+}
+
+impl Mask {
+    /// Encode as an 8-bit grayscale PNG (the coverage values as they are, linear).
+    pub fn encode_png(&self) -> Result<Vec<u8>, ImageError> {
+        let img = image::GrayImage::from_raw(self.width, self.height, self.data.clone())
+            .ok_or_else(|| ImageError::Codec("buffer size".into()))?;
+        let mut out = std::io::Cursor::new(Vec::new());
+        img.write_to(&mut out, image::ImageFormat::Png).map_err(|e| ImageError::Codec(e.to_string()))?;
+        Ok(out.into_inner())
+    }
+}
+
+/// Source-over of a solid colour through coverage onto premultiplied pixels.
+fn composite_span(px: &mut [u8], cov: &[u8], color: Color, blend: BlendSpace) {
+    match blend {
+        BlendSpace::Srgb => {
+            let src = color.premultiplied();
+            for (p, &c) in px.chunks_exact_mut(4).zip(cov) {
+                if c == 0 {
+                    continue;
+                }
+                let c = c as u32;
+                let s = [div255(src[0] as u32 * c), div255(src[1] as u32 * c), div255(src[2] as u32 * c), div255(src[3] as u32 * c)];
+                let inv = 255 - s[3] as u32;
+                for k in 0..4 {
+                    p[k] = s[k].saturating_add(div255(p[k] as u32 * inv));
+                }
+            }
+        }
+        BlendSpace::Linear => {
+            let sl = [srgb_to_linear(color.r), srgb_to_linear(color.g), srgb_to_linear(color.b)];
+            let ca = color.a as f32 / 255.0;
+            for (p, &c) in px.chunks_exact_mut(4).zip(cov) {
+                if c == 0 {
+                    continue;
+                }
+                let a = ca * (c as f32 / 255.0);
+                let da = p[3] as f32 / 255.0;
+                let oa = a + da * (1.0 - a);
+                if oa <= 0.0 {
+                    continue;
+                }
+                let mut out = [0u8; 4];
+                for k in 0..3 {
+                    // Straight destination colour in linear light.
+                    let dl = if p[3] == 0 {
+                        0.0
+                    } else {
+                        srgb_to_linear(((p[k] as u32 * 255 + p[3] as u32 / 2) / p[3] as u32).min(255) as u8)
+                    };
+                    let l = (sl[k] * a + dl * da * (1.0 - a)) / oa;
+                    let enc = linear_to_srgb(l) as u32;
+                    out[k] = div255(enc * (oa * 255.0 + 0.5) as u32);
+                }
+                out[3] = (oa * 255.0 + 0.5) as u8;
+                p.copy_from_slice(&out);
+            }
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::path::PathBuilder;
+
+    #[test]
+    fn zero_and_huge_sizes_are_refused() {
+        assert_eq!(Pixmap::new(0, 10), Err(RasterError::ZeroSize));
+        assert!(matches!(Pixmap::new(100_000, 100_000), Err(RasterError::TooLarge { .. })));
+        assert!(matches!(Pixmap::new(u32::MAX, u32::MAX), Err(RasterError::TooLarge { .. })));
+    }
+
+    #[test]
+    fn half_covered_pixel_blends() {
+        let mut p = Pixmap::new(2, 1).unwrap();
+        p.fill(Color::WHITE);
+        let mut b = PathBuilder::new();
+        b.move_to(0.0, 0.0).line_to(0.5, 0.0).line_to(0.5, 1.0).line_to(0.0, 1.0).close();
+        let path = b.finish().unwrap();
+        p.fill_path(&path, &Paint::default(), &Affine::IDENTITY).unwrap();
+        assert_eq!(p.pixel(0, 0), Some([127, 127, 127, 255]));
+        assert_eq!(p.pixel(1, 0), Some([255, 255, 255, 255]));
+        let mut q = Pixmap::new(1, 1).unwrap();
+        q.fill(Color::WHITE);
+        let paint = Paint { blend: BlendSpace::Linear, ..Paint::default() };
+        q.fill_path(&path, &paint, &Affine::IDENTITY).unwrap();
+        // Coverage 128/255 of black over white leaves 1 − 128/255 = 0.49804 of the light;
+        // encoded: 1.055 · 0.49804^(1/2.4) − 0.055 = 0.73405 → 187.2 → 187.
+        assert_eq!(q.pixel(0, 0), Some([187, 187, 187, 255]));
+    }
+
+    #[test]
+    fn png_round_trip() {
+        let mut p = Pixmap::new(3, 2).unwrap();
+        p.fill(Color::rgba(10, 200, 30, 255));
+        let q = Pixmap::decode_png(&p.encode_png().unwrap()).unwrap();
+        assert_eq!(p, q);
+        assert!(Pixmap::decode_png(b"not a png").is_err());
+    }
+}

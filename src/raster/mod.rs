@@ -1,0 +1,438 @@
+//! The exact-area anti-aliased scanline rasterizer.
+//!
+//! # What it computes
+//! For each pixel `[x, x+1] × [y, y+1]` (y-down), the area of the part of the pixel inside the
+//! shape, under the non-zero or even-odd rule, as linear 8-bit coverage (`round(255 · area)`).
+//! Curves are flattened first ([`crate::flatten`]), so for paths with curves the result is exact
+//! for the polyline, which is within the tolerance of the curve.
+//!
+//! # How
+//! Signed area and cover are accumulated per cell, as in font-rs, FreeType's smooth rasterizer
+//! and stb_truetype v2 (no supersampling), one scanline at a time from a y-sorted edge list, so
+//! memory grows with the image width and the number of edges, never with width × height.
+//!
+//! Accumulation alone integrates the winding number over each pixel; mapping that integral to
+//! coverage is exact only when a pixel holds at most two adjacent winding values (as where one
+//! contour passes). Where pieces of different contours, or of crossing edges, share pixels in a
+//! row, this rasterizer splits the row into sub-strips at every end point and crossing, orders the
+//! pieces in each strip, keeps only those where the fill rule's inside/outside changes, and
+//! integrates those exactly: the coverage of self-intersecting and overlapping paths is then
+//! exact too.
+//!
+//! # Robustness
+//! Every coordinate is clipped in `f64` before it becomes a cell index: paths partly or wholly
+//! outside the image, coordinates of 1e30, slivers and zero-area paths cannot write out of bounds
+//! or loop. Output is deterministic: the same input gives the same bytes on every run and
+//! platform (no FMA contraction, no platform-dependent paths).
+
+mod accumulate;
+mod clip;
+mod exact;
+
+use crate::flatten::{self, DEFAULT_TOLERANCE};
+use crate::geom::{Affine, Point, Rect};
+use crate::path::{Path, PathEl};
+use accumulate::{accumulate, Piece};
+use core::fmt;
+
+/// How winding numbers map to inside and outside.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub enum FillRule {
+    /// Inside where the winding number is not zero.
+    #[default]
+    NonZero,
+    /// Inside where the winding number is odd.
+    EvenOdd,
+}
+
+/// Why a raster could not be made.
+#[derive(Clone, Debug, PartialEq)]
+pub enum RasterError {
+    /// Width or height is zero.
+    ZeroSize,
+    /// The size is too large to allocate (over [`MAX_DIMENSION`] on a side, or the buffer would
+    /// overflow `usize` or [`MAX_PIXELS`]).
+    TooLarge {
+        /// Requested width.
+        width: u64,
+        /// Requested height.
+        height: u64,
+    },
+    /// A transform or tolerance is not finite.
+    NonFinite,
+}
+
+impl fmt::Display for RasterError {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self {
+            RasterError::ZeroSize => write!(f, "image size must be at least 1×1"),
+            RasterError::TooLarge { width, height } => {
+                write!(f, "image size {width}×{height} is too large to allocate")
+            }
+            RasterError::NonFinite => write!(f, "transform or tolerance is not finite"),
+        }
+    }
+}
+
+impl std::error::Error for RasterError {}
+
+/// The largest width or height accepted.
+pub const MAX_DIMENSION: u32 = 1 << 16;
+/// The largest pixel count accepted for a whole image (a 1 GiB RGBA pixmap).
+pub const MAX_PIXELS: u64 = 1 << 28;
+
+/// Check a size for a whole-image buffer.
+pub fn check_size(width: u32, height: u32) -> Result<(), RasterError> {
+    if width == 0 || height == 0 {
+        return Err(RasterError::ZeroSize);
+    }
+    if width > MAX_DIMENSION || height > MAX_DIMENSION || (width as u64) * (height as u64) > MAX_PIXELS {
+        return Err(RasterError::TooLarge { width: width as u64, height: height as u64 });
+    }
+    Ok(())
+}
+
+/// An 8-bit coverage mask, row-major, `width × height`.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct Mask {
+    /// Width in pixels.
+    pub width: u32,
+    /// Height in pixels.
+    pub height: u32,
+    /// Coverage, 0 = outside, 255 = fully inside.
+    pub data: Vec<u8>,
+}
+
+impl Mask {
+    /// An empty (all-zero) mask; errors for zero or too-large sizes.
+    pub fn new(width: u32, height: u32) -> Result<Mask, RasterError> {
+        check_size(width, height)?;
+        Ok(Mask { width, height, data: vec![0; width as usize * height as usize] })
+    }
+    /// Coverage at a pixel, or 0 outside.
+    pub fn get(&self, x: u32, y: u32) -> u8 {
+        if x < self.width && y < self.height {
+            self.data[y as usize * self.width as usize + x as usize]
+        } else {
+            0
+        }
+    }
+}
+
+/// An edge after clipping, in pixel units, `y0 < y1`.
+#[derive(Clone, Copy, Debug)]
+struct Edge {
+    x0: f32,
+    y0: f32,
+    x1: f32,
+    y1: f32,
+    /// +1 when the original line ran downwards (y increasing), −1 when upwards.
+    dir: f32,
+    contour: u32,
+    index: u32,
+}
+
+/// A rasterizer for one image size. Add lines or paths, then [`Rasterizer::rasterize`].
+///
+/// Lines are in pixel space, y-down. Every contour is filled as if closed.
+#[derive(Clone, Debug)]
+pub struct Rasterizer {
+    width: u32,
+    height: u32,
+    edges: Vec<Edge>,
+    contour: u32,
+    index: u32,
+    // Per-row scratch, reused.
+    acc: Vec<f32>,
+    pieces: Vec<Piece>,
+}
+
+impl Rasterizer {
+    /// A rasterizer for a `width × height` image. Only per-row buffers are allocated.
+    pub fn new(width: u32, height: u32) -> Result<Self, RasterError> {
+        if width == 0 || height == 0 {
+            return Err(RasterError::ZeroSize);
+        }
+        if width > MAX_DIMENSION || height > MAX_DIMENSION {
+            return Err(RasterError::TooLarge { width: width as u64, height: height as u64 });
+        }
+        Ok(Rasterizer {
+            width,
+            height,
+            edges: Vec::new(),
+            contour: 0,
+            index: 0,
+            acc: vec![0.0; width as usize + 3],
+            pieces: Vec::new(),
+        })
+    }
+
+    /// Width in pixels.
+    pub fn width(&self) -> u32 {
+        self.width
+    }
+    /// Height in pixels.
+    pub fn height(&self) -> u32 {
+        self.height
+    }
+
+    /// Forget every edge, keeping the buffers.
+    pub fn reset(&mut self) {
+        self.edges.clear();
+        self.contour = 0;
+        self.index = 0;
+    }
+
+    /// Start a new contour: the next line is not joined to the previous one.
+    pub fn begin_contour(&mut self) {
+        self.contour = self.contour.wrapping_add(1);
+        self.index = self.index.wrapping_add(2);
+    }
+
+    /// The image rectangle, grown a little so that clipping never cuts at a pixel edge.
+    fn clip_rect(&self) -> Rect {
+        Rect::new(0.0, 0.0, self.width as f64, self.height as f64).inflate(1.0)
+    }
+
+    /// Add a line in pixel space; it joins the previous line of the same contour. Non-finite
+    /// lines are skipped.
+    pub fn add_line(&mut self, p0: Point, p1: Point) {
+        let index = self.index;
+        let horizontal = p0.y == p1.y;
+        let inside_rows = p0.y >= 0.0 && p0.y <= self.height as f64;
+        // A horizontal line inside the image joins its neighbours within one row, so it keeps
+        // their chain unbroken; any other dropped line breaks it.
+        if !(horizontal && inside_rows) {
+            self.index = self.index.wrapping_add(1);
+        }
+        let (w, h) = (self.width as f64, self.height as f64);
+        let contour = self.contour;
+        let edges = &mut self.edges;
+        clip::clip_line(p0, p1, w, h, |a, b| {
+            let (dir, a, b) = if a.y < b.y { (1.0, a, b) } else { (-1.0, b, a) };
+            edges.push(Edge {
+                x0: a.x as f32,
+                y0: a.y as f32,
+                x1: b.x as f32,
+                y1: b.y as f32,
+                dir,
+                contour,
+                index,
+            });
+        });
+    }
+
+    /// Add a path under a transform (path units to pixels), flattened to `tolerance` pixels.
+    /// Open contours are closed.
+    pub fn add_path(&mut self, path: &Path, transform: &Affine, tolerance: f64) -> Result<(), RasterError> {
+        if !transform.is_finite() || !tolerance.is_finite() {
+            return Err(RasterError::NonFinite);
+        }
+        let clip = self.clip_rect();
+        let t = *transform;
+        let mut start = Point::ZERO;
+        let mut cur = Point::ZERO;
+        let mut open = false;
+        for el in path.elements() {
+            match *el {
+                PathEl::MoveTo(p) => {
+                    if open {
+                        self.add_line(cur, start);
+                    }
+                    self.begin_contour();
+                    start = t * p;
+                    cur = start;
+                    open = false;
+                }
+                PathEl::LineTo(p) => {
+                    let p = t * p;
+                    self.add_line(cur, p);
+                    cur = p;
+                    open = true;
+                }
+                PathEl::QuadTo(p1, p) => {
+                    let q = crate::curve::QuadBez::new(cur, t * p1, t * p);
+                    let segs = core::iter::once(crate::path::Segment::Quad(q));
+                    flatten::flatten_clipped(segs, tolerance, Some(clip), |a, b| self.add_line(a, b));
+                    cur = q.p2;
+                    open = true;
+                }
+                PathEl::CubicTo(p1, p2, p) => {
+                    let c = crate::curve::CubicBez::new(cur, t * p1, t * p2, t * p);
+                    let segs = core::iter::once(crate::path::Segment::Cubic(c));
+                    flatten::flatten_clipped(segs, tolerance, Some(clip), |a, b| self.add_line(a, b));
+                    cur = c.p3;
+                    open = true;
+                }
+                PathEl::Close => {
+                    if open {
+                        self.add_line(cur, start);
+                    }
+                    cur = start;
+                    open = false;
+                }
+            }
+        }
+        if open {
+            self.add_line(cur, start);
+        }
+        Ok(())
+    }
+
+    /// Rasterize every edge added so far. `row(y, x0, coverage)` is called once per row that
+    /// has any coverage, in increasing `y`, with the coverage of pixels `x0 .. x0 + len`; pixels
+    /// of the row outside that span are 0.
+    pub fn rasterize(&mut self, rule: FillRule, mut row: impl FnMut(u32, u32, &[u8])) {
+        if self.edges.is_empty() {
+            return;
+        }
+        self.edges.sort_by(|a, b| a.y0.total_cmp(&b.y0));
+        let w = self.width as usize;
+        let mut out: Vec<u8> = vec![0; w];
+        let mut exact_vals: Vec<f32> = Vec::new();
+        let mut overrides: Vec<(usize, usize, usize)> = Vec::new();
+        let mut active: Vec<usize> = Vec::new();
+        let mut next = 0usize;
+        let first_row = self.edges[0].y0.floor().max(0.0) as u32;
+        let mut y = first_row;
+        while y < self.height {
+            let (top, bottom) = (y as f32, y as f32 + 1.0);
+            while next < self.edges.len() && self.edges[next].y0 < bottom {
+                active.push(next);
+                next += 1;
+            }
+            active.retain(|&i| self.edges[i].y1 > top);
+            if active.is_empty() {
+                if next >= self.edges.len() {
+                    break;
+                }
+                // Jump to the next edge's first row.
+                y = (self.edges[next].y0.floor() as u32).max(y + 1);
+                continue;
+            }
+            // Pieces of the active edges inside this row.
+            self.pieces.clear();
+            for &i in &active {
+                let e = &self.edges[i];
+                if let Some(p) = Piece::of_edge(e.x0, e.y0, e.x1, e.y1, e.dir, top, w as f32) {
+                    self.pieces.push(Piece { contour: e.contour, index: e.index, ..p });
+                }
+            }
+            if self.pieces.is_empty() {
+                y += 1;
+                continue;
+            }
+            self.pieces.sort_by(|a, b| a.cmin.cmp(&b.cmin).then(a.index.cmp(&b.index)));
+            // Cluster pieces that share columns; accumulate every piece raw, and compute exact
+            // coverage for clusters where raw accumulation could be wrong.
+            exact_vals.clear();
+            overrides.clear();
+            let mut winding_left = 0.0f32;
+            let mut i = 0;
+            let (mut span0, mut span1) = (usize::MAX, 0usize);
+            while i < self.pieces.len() {
+                let mut j = i + 1;
+                let mut cmax = self.pieces[i].cmax;
+                while j < self.pieces.len() && self.pieces[j].cmin <= cmax {
+                    cmax = cmax.max(self.pieces[j].cmax);
+                    j += 1;
+                }
+                let cluster = &self.pieces[i..j];
+                let c0 = cluster[0].cmin as usize;
+                span0 = span0.min(c0);
+                span1 = span1.max(cmax as usize + 1);
+                let mut net = 0.0f32;
+                for p in cluster {
+                    accumulate(&mut self.acc, p);
+                    net += p.dir * (p.yb - p.ya);
+                }
+                if !exact::is_simple_chain(cluster) {
+                    let start = exact_vals.len();
+                    exact::cluster_coverage(cluster, winding_left.round() as i32, rule, c0, cmax as usize, &mut exact_vals);
+                    overrides.push((c0, cmax as usize + 1, start));
+                }
+                winding_left += net;
+                i = j;
+            }
+            // Sweep: prefix sums over the touched span, constant after it.
+            let span1 = span1.min(w);
+            let mut sum = 0.0f32;
+            for x in span0..span1 {
+                sum += self.acc[x];
+                self.acc[x] = 0.0;
+                out[x] = to_u8(coverage(sum, rule));
+            }
+            for &(a, b, off) in &overrides {
+                for x in a..b.min(w) {
+                    out[x] = to_u8(exact_vals[off + x - a]);
+                }
+            }
+            for v in self.acc[span1..].iter_mut() {
+                sum += *v;
+                *v = 0.0;
+            }
+            let tail = to_u8(coverage(sum, rule));
+            let end = if tail == 0 { span1 } else { w };
+            if end > span1 {
+                out[span1..end].fill(tail);
+            }
+            if span0 < end {
+                row(y, span0 as u32, &out[span0..end]);
+            }
+            y += 1;
+        }
+        self.reset();
+    }
+
+    /// Rasterize into a new mask of the rasterizer's size.
+    pub fn to_mask(&mut self, rule: FillRule) -> Result<Mask, RasterError> {
+        let mut m = Mask::new(self.width, self.height)?;
+        let w = self.width as usize;
+        self.rasterize(rule, |y, x0, cov| {
+            let o = y as usize * w + x0 as usize;
+            m.data[o..o + cov.len()].copy_from_slice(cov);
+        });
+        Ok(m)
+    }
+}
+
+/// Coverage of an accumulated winding integral under a fill rule.
+#[inline]
+fn coverage(sum: f32, rule: FillRule) -> f32 {
+    match rule {
+        FillRule::NonZero => sum.abs().min(1.0),
+        FillRule::EvenOdd => {
+            let v = sum.abs() % 2.0;
+            if v > 1.0 {
+                2.0 - v
+            } else {
+                v
+            }
+        }
+    }
+}
+
+#[inline]
+fn to_u8(c: f32) -> u8 {
+    (c.clamp(0.0, 1.0) * 255.0 + 0.5) as u8
+}
+
+/// Fill a path into a new coverage mask of the given size, at [`DEFAULT_TOLERANCE`].
+pub fn fill_mask(path: &Path, transform: &Affine, rule: FillRule, width: u32, height: u32) -> Result<Mask, RasterError> {
+    fill_mask_with_tolerance(path, transform, rule, width, height, DEFAULT_TOLERANCE)
+}
+
+/// Fill a path into a new coverage mask, flattening to `tolerance` pixels.
+pub fn fill_mask_with_tolerance(
+    path: &Path,
+    transform: &Affine,
+    rule: FillRule,
+    width: u32,
+    height: u32,
+    tolerance: f64,
+) -> Result<Mask, RasterError> {
+    check_size(width, height)?;
+    let mut r = Rasterizer::new(width, height)?;
+    r.add_path(path, transform, tolerance)?;
+    r.to_mask(rule)
+}
