@@ -4,7 +4,7 @@ use casteljau::curve::{
     bernstein_basis, classify_joint, make_c1, matrix, Bezier, CatmullRom, Continuity, CubicBez,
     EndCondition, HermiteSegment,
 };
-use casteljau::geom::{Affine, Point, Point3, Vec2};
+use casteljau::geom::{Affine, AffineSpace, Point, Point3, Vec2};
 use proptest::prelude::*;
 
 fn coord() -> impl Strategy<Value = f64> {

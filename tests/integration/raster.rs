@@ -1,0 +1,193 @@
+//! Exactness of the rasterizer against an independent computation, and robustness.
+
+use casteljau::geom::{Affine, Point};
+use casteljau::path::{Path, PathBuilder};
+use casteljau::raster::{fill_mask, FillRule, Rasterizer};
+use proptest::prelude::*;
+
+/// Reference coverage of a polygon (closed, any self-intersections) in every pixel of a
+/// `w × h` image, computed independently of the rasterizer: the area inside, under the rule,
+/// is integrated over `N` sub-scanlines per pixel row, each one solved exactly in x by sorting
+/// its crossings. Between events the inside length is linear in y, so the midpoint rule is
+/// exact there; the few sub-scanlines holding a vertex or crossing err by at most 1/N each.
+fn reference(poly: &[Point], rule: FillRule, w: usize, h: usize) -> Vec<f64> {
+    const N: usize = 1024;
+    let mut cov = vec![0.0; w * h];
+    let mut xs: Vec<(f64, i32)> = Vec::new();
+    for row in 0..h {
+        for s in 0..N {
+            let y = row as f64 + (s as f64 + 0.5) / N as f64;
+            xs.clear();
+            for i in 0..poly.len() {
+                let (a, b) = (poly[i], poly[(i + 1) % poly.len()]);
+                if (a.y <= y && b.y > y) || (b.y <= y && a.y > y) {
+                    let x = a.x + (y - a.y) * (b.x - a.x) / (b.y - a.y);
+                    xs.push((x, if b.y > a.y { 1 } else { -1 }));
+                }
+            }
+            xs.sort_by(|p, q| p.0.total_cmp(&q.0));
+            let mut wn = 0;
+            for k in 0..xs.len() {
+                wn += xs[k].1;
+                let inside = match rule {
+                    FillRule::NonZero => wn != 0,
+                    FillRule::EvenOdd => wn % 2 != 0,
+                };
+                if !inside || k + 1 == xs.len() {
+                    continue;
+                }
+                let (x0, x1) = (xs[k].0.max(0.0), xs[k + 1].0.min(w as f64));
+                if x1 <= x0 {
+                    continue;
+                }
+                let (c0, c1) = (x0.floor() as usize, (x1.ceil() as usize).min(w));
+                for c in c0..c1 {
+                    let l = (x1.min(c as f64 + 1.0) - x0.max(c as f64)).max(0.0);
+                    cov[row * w + c] += l / N as f64;
+                }
+            }
+        }
+    }
+    cov
+}
+
+fn polygon_path(poly: &[Point]) -> Path {
+    let mut b = PathBuilder::new();
+    b.move_to(poly[0].x, poly[0].y);
+    for p in &poly[1..] {
+        b.line_to(p.x, p.y);
+    }
+    b.close();
+    b.finish().unwrap()
+}
+
+fn check_exact(poly: &[Point], rule: FillRule, w: u32, h: u32) -> Result<(), String> {
+    let mask = fill_mask(&polygon_path(poly), &Affine::IDENTITY, rule, w, h).unwrap();
+    let r = reference(poly, rule, w as usize, h as usize);
+    for (i, (&got, &want)) in mask.data.iter().zip(&r).enumerate() {
+        let err = (got as f64 - 255.0 * want).abs();
+        if err > 1.0 {
+            return Err(format!(
+                "pixel ({}, {}): got {got}, exact {:.3} ({rule:?}, {poly:?})",
+                i % w as usize,
+                i / w as usize,
+                255.0 * want
+            ));
+        }
+    }
+    Ok(())
+}
+
+fn pt(range: f64) -> impl Strategy<Value = Point> {
+    (-range * 0.2..range * 1.2, -range * 0.2..range * 1.2).prop_map(|(x, y)| Point::new(x, y))
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig::with_cases(160))]
+
+    #[test]
+    fn random_polygons_are_exact(poly in prop::collection::vec(pt(24.0), 3..10), evenodd in any::<bool>()) {
+        let rule = if evenodd { FillRule::EvenOdd } else { FillRule::NonZero };
+        if let Err(e) = check_exact(&poly, rule, 24, 24) {
+            return Err(TestCaseError::fail(e));
+        }
+    }
+
+    #[test]
+    fn small_dense_polygons_are_exact(poly in prop::collection::vec(pt(4.0), 3..14), evenodd in any::<bool>()) {
+        // Many edges per pixel: crossings and overlaps inside single pixels.
+        let rule = if evenodd { FillRule::EvenOdd } else { FillRule::NonZero };
+        if let Err(e) = check_exact(&poly, rule, 4, 4) {
+            return Err(TestCaseError::fail(e));
+        }
+    }
+}
+
+#[test]
+fn overlapping_squares_are_exact_under_both_rules() {
+    // Two overlapping squares, same orientation: winding 2 in the overlap, which must be
+    // inside for non-zero and outside for even-odd, with exact edges at fractional positions.
+    for rule in [FillRule::NonZero, FillRule::EvenOdd] {
+        let mut b = PathBuilder::new();
+        b.move_to(1.3, 1.3).line_to(6.7, 1.3).line_to(6.7, 6.7).line_to(1.3, 6.7).close();
+        b.move_to(3.5, 3.5).line_to(9.2, 3.5).line_to(9.2, 9.2).line_to(3.5, 9.2).close();
+        let path = b.finish().unwrap();
+        let m = fill_mask(&path, &Affine::IDENTITY, rule, 10, 10).unwrap();
+        let inside_overlap = m.get(5, 5);
+        assert_eq!(inside_overlap, if rule == FillRule::NonZero { 255 } else { 0 });
+        assert_eq!(m.get(1, 1), (0.7f64 * 0.7 * 255.0).round() as u8);
+    }
+}
+
+#[test]
+fn crossing_in_one_pixel_regression() {
+    // A bow-tie whose crossing lies inside pixel (1, 1): accumulation alone gives the average
+    // winding there, not the area.
+    let poly = [Point::new(0.0, 0.0), Point::new(3.0, 3.0), Point::new(3.0, 0.0), Point::new(0.0, 3.0)];
+    for rule in [FillRule::NonZero, FillRule::EvenOdd] {
+        check_exact(&poly, rule, 3, 3).unwrap();
+    }
+}
+
+#[test]
+fn paths_far_outside_and_huge_do_not_panic_or_leak() {
+    let cases = [
+        "M -1e30 -1e30 L 1e30 -1e30 L 1e30 1e30 L -1e30 1e30 Z",
+        "M -1e9 -1e9 L 1e9 -1e9 L 1e9 1e9 L -1e9 1e9 Z",
+        "M 1e9 1e9 C 1e10 1e10 -1e10 1e10 1e9 -1e9 Z",
+        "M -1e30 0 C 1e30 1e30 -1e30 1e30 1e30 0 Z",
+        "M 500 500 L 600 500 L 600 600 Z",
+        "M -50 -50 L -40 -50 L -40 -40 Z",
+        "M 5 5 L 5 5 L 5 5 Z",
+        "M 2 2 L 8 2.0000001 L 2 2.0000002 Z",
+        "M 0 0 L 10 10 L 0 0 Z",
+    ];
+    for d in cases {
+        let p = Path::from_svg(d).unwrap();
+        let m = fill_mask(&p, &Affine::IDENTITY, FillRule::NonZero, 16, 16).unwrap();
+        assert_eq!(m.data.len(), 256, "{d}");
+    }
+    // The huge square covers everything.
+    let p = Path::from_svg(cases[0]).unwrap();
+    let m = fill_mask(&p, &Affine::IDENTITY, FillRule::NonZero, 16, 16).unwrap();
+    assert!(m.data.iter().all(|&v| v == 255));
+    // Zero-area paths cover nothing.
+    for d in &cases[6..] {
+        let m = fill_mask(&Path::from_svg(d).unwrap(), &Affine::IDENTITY, FillRule::NonZero, 16, 16).unwrap();
+        assert!(m.data.iter().all(|&v| v <= 1), "{d}");
+    }
+}
+
+#[test]
+fn a_huge_image_of_a_small_shape_needs_only_row_buffers() {
+    // 20000 × 20000 would be 1.6 GB of f32 cells for a dense accumulator; the rasterizer only
+    // holds one row, and the callback sees only the rows that are covered.
+    let mut r = Rasterizer::new(20000, 20000).unwrap();
+    let p = Path::from_svg("M 10000 10000 L 10010 10000 L 10010 10010 Z").unwrap();
+    r.add_path(&p, &Affine::IDENTITY, 0.1).unwrap();
+    let mut rows = 0;
+    let mut area = 0u64;
+    r.rasterize(FillRule::NonZero, |_, _, cov| {
+        rows += 1;
+        area += cov.iter().map(|&c| c as u64).sum::<u64>();
+    });
+    assert_eq!(rows, 10);
+    assert!((area as f64 / 255.0 - 50.0).abs() < 0.5, "{area}");
+}
+
+#[test]
+fn output_is_identical_between_runs() {
+    let p = Path::from_svg("M 3 3 C 30 -10 40 50 10 40 Q -5 30 3 3 Z M 10 10 L 20 12 L 12 20 Z").unwrap();
+    let a = fill_mask(&p, &Affine::rotate(0.3), FillRule::EvenOdd, 48, 48).unwrap();
+    for _ in 0..3 {
+        assert_eq!(fill_mask(&p, &Affine::rotate(0.3), FillRule::EvenOdd, 48, 48).unwrap(), a);
+    }
+}
+
+#[test]
+fn zero_size_is_an_error() {
+    let p = Path::from_svg("M 0 0 L 1 1 L 0 1 Z").unwrap();
+    assert!(fill_mask(&p, &Affine::IDENTITY, FillRule::NonZero, 0, 5).is_err());
+    assert!(fill_mask(&p, &Affine::IDENTITY, FillRule::NonZero, 70000, 5).is_err());
+    assert!(fill_mask(&p, &Affine([f64::NAN, 0.0, 0.0, 1.0, 0.0, 0.0]), FillRule::NonZero, 5, 5).is_err());
+}

@@ -1,0 +1,120 @@
+//! Cross-check against tiny-skia: same paths, both rasterizers, close agreement.
+//!
+//! tiny-skia's anti-aliasing supersamples (4× vertically with 1/256 horizontal precision), so it
+//! is the less exact of the two; this catches gross errors (winding, offsets, missed edges).
+
+use casteljau::geom::{Affine, Point};
+use casteljau::path::{Path, PathEl};
+use casteljau::raster::{fill_mask, FillRule};
+use proptest::prelude::*;
+
+/// Mean |difference| per pixel, in 1/255, over the pixels either rasterizer covers. Measured on
+/// this corpus (2026-12-13): worst path 5.75, average 2.38; tiny-skia's 4× vertical supersampling
+/// accounts for most of it (it errs by up to ~1/8 px along every edge).
+const MAX_MEAN_DIFF: f64 = 6.0;
+
+/// Paths of at least this many px² of coverage must match tiny-skia's total within 1 %
+/// (measured worst: 0.66 %); smaller slivers are judged in the corpus total.
+const MIN_AREA_FOR_RATIO: u64 = 1000;
+
+pub fn tiny_skia_mask(path: &Path, rule: FillRule, w: u32, h: u32) -> Option<Vec<u8>> {
+    let mut pb = tiny_skia::PathBuilder::new();
+    for el in path.elements() {
+        match *el {
+            PathEl::MoveTo(p) => pb.move_to(p.x as f32, p.y as f32),
+            PathEl::LineTo(p) => pb.line_to(p.x as f32, p.y as f32),
+            PathEl::QuadTo(a, p) => pb.quad_to(a.x as f32, a.y as f32, p.x as f32, p.y as f32),
+            PathEl::CubicTo(a, b, p) => pb.cubic_to(a.x as f32, a.y as f32, b.x as f32, b.y as f32, p.x as f32, p.y as f32),
+            PathEl::Close => pb.close(),
+        }
+    }
+    let tp = pb.finish()?;
+    let mut m = tiny_skia::Mask::new(w, h)?;
+    let fr = match rule {
+        FillRule::NonZero => tiny_skia::FillRule::Winding,
+        FillRule::EvenOdd => tiny_skia::FillRule::EvenOdd,
+    };
+    m.fill_path(&tp, fr, true, tiny_skia::Transform::identity());
+    Some(m.data().to_vec())
+}
+
+/// (total coverage ratio, mean |diff| over pixels either covers, in 1/255)
+pub fn compare(path: &Path, rule: FillRule, w: u32, h: u32) -> Option<(f64, f64)> {
+    let ours = fill_mask(path, &Affine::IDENTITY, rule, w, h).unwrap();
+    let theirs = tiny_skia_mask(path, rule, w, h)?;
+    let (mut so, mut st, mut diff, mut n) = (0u64, 0u64, 0u64, 0u64);
+    for (&a, &b) in ours.data.iter().zip(&theirs) {
+        so += a as u64;
+        st += b as u64;
+        if a != 0 || b != 0 {
+            diff += (a as i64 - b as i64).unsigned_abs();
+            n += 1;
+        }
+    }
+    if st == 0 && so == 0 {
+        return Some((1.0, 0.0));
+    }
+    Some((so as f64 / st.max(1) as f64, diff as f64 / n.max(1) as f64))
+}
+
+fn random_path(pts: &[Point], kinds: &[u8]) -> Path {
+    let mut els = vec![PathEl::MoveTo(pts[0])];
+    let mut i = 1;
+    for k in kinds {
+        if i + 3 > pts.len() {
+            break;
+        }
+        els.push(match k % 3 {
+            0 => PathEl::LineTo(pts[i]),
+            1 => PathEl::QuadTo(pts[i], pts[i + 1]),
+            _ => PathEl::CubicTo(pts[i], pts[i + 1], pts[i + 2]),
+        });
+        i += 1 + (k % 3) as usize;
+    }
+    els.push(PathEl::Close);
+    Path::from_elements(els).unwrap()
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig::with_cases(200))]
+
+    #[test]
+    fn random_curved_paths_agree(
+        pts in prop::collection::vec((4.0..124.0f64, 4.0..124.0f64).prop_map(|(x, y)| Point::new(x, y)), 12..30),
+        kinds in prop::collection::vec(any::<u8>(), 4..10),
+        evenodd in any::<bool>(),
+    ) {
+        let rule = if evenodd { FillRule::EvenOdd } else { FillRule::NonZero };
+        let path = random_path(&pts, &kinds);
+        if let Some((ratio, mean)) = compare(&path, rule, 128, 128) {
+            // Thin slivers make the ratio noisy; judge it when there is real area.
+            let area = fill_mask(&path, &Affine::IDENTITY, rule, 128, 128).unwrap().data.iter().map(|&v| v as u64).sum::<u64>();
+            if area > 255 * MIN_AREA_FOR_RATIO {
+                prop_assert!((ratio - 1.0).abs() <= 0.01, "coverage ratio {ratio}");
+            }
+            prop_assert!(mean <= MAX_MEAN_DIFF, "mean diff {mean}");
+        }
+    }
+}
+
+#[test]
+fn corpus_total_coverage_agrees_within_one_percent() {
+    use proptest::strategy::ValueTree;
+    use proptest::test_runner::TestRunner;
+    let mut runner = TestRunner::deterministic();
+    let strat = (
+        prop::collection::vec((4.0..124.0f64, 4.0..124.0f64).prop_map(|(x, y)| Point::new(x, y)), 12..30),
+        prop::collection::vec(any::<u8>(), 4..10),
+    );
+    let (mut ours, mut theirs) = (0u64, 0u64);
+    for i in 0..150 {
+        let (pts, kinds) = strat.new_tree(&mut runner).unwrap().current();
+        let rule = if i % 2 == 0 { FillRule::NonZero } else { FillRule::EvenOdd };
+        let path = random_path(&pts, &kinds);
+        let Some(t) = tiny_skia_mask(&path, rule, 128, 128) else { continue };
+        theirs += t.iter().map(|&v| v as u64).sum::<u64>();
+        ours += fill_mask(&path, &Affine::IDENTITY, rule, 128, 128).unwrap().data.iter().map(|&v| v as u64).sum::<u64>();
+    }
+    let ratio = ours as f64 / theirs as f64;
+    assert!(theirs > 0 && (ratio - 1.0).abs() <= 0.01, "corpus coverage ratio {ratio}");
+}
