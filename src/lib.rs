@@ -29,3 +29,4 @@ pub mod path;
 pub mod flatten;
 pub mod raster;
 pub mod image;
+pub mod font;

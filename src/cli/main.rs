@@ -1,1 +1,48 @@
-fn main() {}
+//! The `casteljau` command line: text and glyphs to PNG, font information, SVG paths, curve
+//! plots and image comparison.
+
+mod common;
+mod glyph;
+mod info;
+mod path;
+mod text;
+
+use clap::{Parser, Subcommand};
+use common::CliError;
+
+/// Turns vector outlines into anti-aliased pixels.
+#[derive(Parser)]
+#[command(name = "casteljau", version, about)]
+struct Cli {
+    #[command(subcommand)]
+    command: Command,
+}
+
+#[derive(Subcommand)]
+enum Command {
+    /// Render text to a PNG.
+    Text(text::Args),
+    /// Render one glyph's coverage bitmap at the pen origin.
+    Glyph(glyph::Args),
+    /// List the faces of a font file and what they hold.
+    Info(info::Args),
+    /// Fill SVG path data into a PNG.
+    Path(path::Args),
+}
+
+fn main() {
+    let cli = Cli::parse();
+    let result = match cli.command {
+        Command::Text(a) => text::run(a),
+        Command::Glyph(a) => glyph::run(a),
+        Command::Info(a) => info::run(a),
+        Command::Path(a) => path::run(a),
+    };
+    if let Err(e) = result {
+        eprintln!("casteljau: error: {}", e.message);
+        std::process::exit(e.code);
+    }
+}
+
+#[allow(dead_code)]
+fn _assert_error_type(_: CliError) {}

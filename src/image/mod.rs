@@ -7,6 +7,7 @@
 //! light, instead of looking too dark).
 
 mod color;
+pub mod draw;
 mod pixmap;
 
 pub use color::{linear_to_srgb, srgb_to_linear, Color, ColorError};

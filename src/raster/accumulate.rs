@@ -11,7 +11,7 @@ pub(super) struct Piece {
     pub xb: f32,
     /// Bottom of the piece, row-local.
     pub yb: f32,
-    /// +1 downwards, −1 upwards.
+    /// +1 downwards, −1 upwards, 0 for a horizontal edge (no area, but it separates windings).
     pub dir: f32,
     /// First column touched.
     pub cmin: u32,
@@ -28,6 +28,10 @@ impl Piece {
     /// `[top, top + 1]`, or `None` when it has no height there.
     #[inline]
     pub fn of_edge(x0: f32, y0: f32, x1: f32, y1: f32, dir: f32, top: f32, w: f32) -> Option<Piece> {
+        if dir == 0.0 {
+            // A horizontal edge: a zero-height piece inside the row, or nothing.
+            return (y0 > top && y0 < top + 1.0).then(|| Piece::local(x0, y0 - top, x1, y0 - top, 0.0, w));
+        }
         let ya = y0.max(top);
         let yb = y1.min(top + 1.0);
         if yb <= ya {

@@ -13,8 +13,13 @@ pub(super) fn is_simple_chain(cluster: &[Piece]) -> bool {
         [a, b] => a.contour == b.contour && a.index.abs_diff(b.index) <= 1,
         _ => {
             let c = cluster[0].contour;
-            let d = cluster[0].dir;
-            if cluster.iter().any(|p| p.contour != c || p.dir != d) {
+            if cluster.iter().any(|p| p.contour != c) {
+                return false;
+            }
+            // Non-horizontal pieces all in one direction: the chain is monotone in y.
+            let mut dirs = cluster.iter().map(|p| p.dir).filter(|d| *d != 0.0);
+            let d = dirs.next().unwrap_or(0.0);
+            if dirs.any(|e| e != d) {
                 return false;
             }
             let mut idx: Vec<u32> = cluster.iter().map(|p| p.index).collect();
@@ -32,11 +37,12 @@ fn inside(w: i32, rule: FillRule) -> bool {
     }
 }
 
-/// Exact coverage of columns `c0 ..= c1` for a cluster whose left neighbourhood has winding
-/// `winding_left`: the row is cut into sub-strips at every end point and crossing, the pieces
-/// of each strip are ordered, and only the pieces where the rule's inside changes are
-/// integrated. Appends `c1 − c0 + 1` values in `[0, 1]` to `out`.
-pub(super) fn cluster_coverage(cluster: &[Piece], winding_left: i32, rule: FillRule, c0: usize, c1: usize, out: &mut Vec<f32>) {
+/// Exact coverage of columns `c0 ..= c1` for a cluster, given the pieces `left` of the row that
+/// lie wholly left of it: the row is cut into sub-strips at every end point and crossing, the
+/// winding entering each strip from the left is summed from `left`, the pieces of the strip are
+/// ordered, and only the pieces where the rule's inside changes are integrated. Appends
+/// `c1 − c0 + 1` values in `[0, 1]` to `out`.
+pub(super) fn cluster_coverage(cluster: &[Piece], left: &[Piece], rule: FillRule, c0: usize, c1: usize, out: &mut Vec<f32>) {
     // Piece geometry in f64: x(y) = xa + (y − ya)·k.
     struct L {
         xa: f64,
@@ -100,8 +106,17 @@ pub(super) fn cluster_coverage(cluster: &[Piece], winding_left: i32, rule: FillR
             o.2 = o.0 + o.1;
         }
         order.sort_by(|a, b| a.2.total_cmp(&b.2));
-        let mut wn = winding_left;
+        let mid = 0.5 * (s0 + s1);
+        let mut wn: i32 = left
+            .iter()
+            .filter(|p| p.dir != 0.0 && (p.ya as f64) <= mid && (p.yb as f64) > mid)
+            .map(|p| p.dir as i32)
+            .sum();
         let mut was = inside(wn, rule);
+        if was {
+            // Inside from the cluster's left boundary on.
+            accumulate(&mut acc, &Piece::local(0.0, s0 as f32, 0.0, s1 as f32, 1.0, w));
+        }
         for &(xs0, xs1, _, dw) in &order {
             wn += dw;
             let now = inside(wn, rule);
@@ -120,7 +135,7 @@ pub(super) fn cluster_coverage(cluster: &[Piece], winding_left: i32, rule: FillR
             }
         }
     }
-    let mut sum = if inside(winding_left, rule) { 1.0f32 } else { 0.0 };
+    let mut sum = 0.0f32;
     for v in acc.iter().take(n) {
         sum += v;
         out.push(sum.clamp(0.0, 1.0));
@@ -138,12 +153,12 @@ mod tests {
         let a = Piece { contour: 0, index: 0, ..Piece::local(0.0, 0.0, 1.0, 1.0, 1.0, 4.0) };
         let b = Piece { contour: 1, index: 5, ..Piece::local(1.0, 0.0, 0.0, 1.0, 1.0, 4.0) };
         let mut out = Vec::new();
-        cluster_coverage(&[a, b], 0, FillRule::NonZero, 0, 1, &mut out);
+        cluster_coverage(&[a, b], &[], FillRule::NonZero, 0, 1, &mut out);
         // Right of both lines is winding 2 (inside), between them winding 1 (inside), left 0.
         // Inside area of pixel 0 = everything right of the leftmost line = 1 − 1/4 = 0.75.
         assert!((out[0] - 0.75).abs() < 1e-6, "{out:?}");
         let mut out = Vec::new();
-        cluster_coverage(&[a, b], 0, FillRule::EvenOdd, 0, 1, &mut out);
+        cluster_coverage(&[a, b], &[], FillRule::EvenOdd, 0, 1, &mut out);
         // Odd only between the lines: top and bottom triangles, 0.5 in all.
         assert!((out[0] - 0.5).abs() < 1e-6, "{out:?}");
     }

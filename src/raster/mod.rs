@@ -198,15 +198,21 @@ impl Rasterizer {
     /// lines are skipped.
     pub fn add_line(&mut self, p0: Point, p1: Point) {
         let index = self.index;
-        let horizontal = p0.y == p1.y;
-        let inside_rows = p0.y >= 0.0 && p0.y <= self.height as f64;
-        // A horizontal line inside the image joins its neighbours within one row, so it keeps
-        // their chain unbroken; any other dropped line breaks it.
-        if !(horizontal && inside_rows) {
-            self.index = self.index.wrapping_add(1);
-        }
+        self.index = self.index.wrapping_add(1);
         let (w, h) = (self.width as f64, self.height as f64);
         let contour = self.contour;
+        if p0.y == p1.y {
+            // Horizontal lines add no area, but they take part in clustering (they split the
+            // winding within a row), so the ones inside the image are kept with no direction.
+            if p0.y > 0.0 && p0.y < h && p0.is_finite() && p1.is_finite() {
+                let (x0, x1) = (p0.x.clamp(0.0, w), p1.x.clamp(0.0, w));
+                if x0 != x1 {
+                    let (x0, y0) = (x0 as f32, p0.y as f32);
+                    self.edges.push(Edge { x0, y0, x1: x1 as f32, y1: y0, dir: 0.0, contour, index });
+                }
+            }
+            return;
+        }
         let edges = &mut self.edges;
         clip::clip_line(p0, p1, w, h, |a, b| {
             let (dir, a, b) = if a.y < b.y { (1.0, a, b) } else { (-1.0, b, a) };
@@ -301,7 +307,7 @@ impl Rasterizer {
                 active.push(next);
                 next += 1;
             }
-            active.retain(|&i| self.edges[i].y1 > top);
+            active.retain(|&i| self.edges[i].y1 > top || (self.edges[i].dir == 0.0 && self.edges[i].y0 > top));
             if active.is_empty() {
                 if next >= self.edges.len() {
                     break;
@@ -327,7 +333,6 @@ impl Rasterizer {
             // coverage for clusters where raw accumulation could be wrong.
             exact_vals.clear();
             overrides.clear();
-            let mut winding_left = 0.0f32;
             let mut i = 0;
             let (mut span0, mut span1) = (usize::MAX, 0usize);
             while i < self.pieces.len() {
@@ -337,21 +342,21 @@ impl Rasterizer {
                     cmax = cmax.max(self.pieces[j].cmax);
                     j += 1;
                 }
-                let cluster = &self.pieces[i..j];
+                let (left, rest) = self.pieces.split_at(i);
+                let cluster = &rest[..j - i];
                 let c0 = cluster[0].cmin as usize;
                 span0 = span0.min(c0);
                 span1 = span1.max(cmax as usize + 1);
-                let mut net = 0.0f32;
                 for p in cluster {
-                    accumulate(&mut self.acc, p);
-                    net += p.dir * (p.yb - p.ya);
+                    if p.dir != 0.0 {
+                        accumulate(&mut self.acc, p);
+                    }
                 }
                 if !exact::is_simple_chain(cluster) {
                     let start = exact_vals.len();
-                    exact::cluster_coverage(cluster, winding_left.round() as i32, rule, c0, cmax as usize, &mut exact_vals);
+                    exact::cluster_coverage(cluster, left, rule, c0, cmax as usize, &mut exact_vals);
                     overrides.push((c0, cmax as usize + 1, start));
                 }
-                winding_left += net;
                 i = j;
             }
             // Sweep: prefix sums over the touched span, constant after it.

@@ -94,6 +94,16 @@ proptest! {
     }
 
     #[test]
+    fn grid_snapped_polygons_are_exact(poly in prop::collection::vec((-2i32..34, -2i32..34), 3..12), evenodd in any::<bool>()) {
+        // Quarter-pixel grid: horizontal edges, shared rows, coincident vertices.
+        let poly: Vec<Point> = poly.iter().map(|&(x, y)| Point::new(x as f64 * 0.25 + 1.0, y as f64 * 0.25 + 1.0)).collect();
+        let rule = if evenodd { FillRule::EvenOdd } else { FillRule::NonZero };
+        if let Err(e) = check_exact(&poly, rule, 12, 12) {
+            return Err(TestCaseError::fail(e));
+        }
+    }
+
+    #[test]
     fn small_dense_polygons_are_exact(poly in prop::collection::vec(pt(4.0), 3..14), evenodd in any::<bool>()) {
         // Many edges per pixel: crossings and overlaps inside single pixels.
         let rule = if evenodd { FillRule::EvenOdd } else { FillRule::NonZero };
@@ -117,6 +127,23 @@ fn overlapping_squares_are_exact_under_both_rules() {
         assert_eq!(inside_overlap, if rule == FillRule::NonZero { 255 } else { 0 });
         assert_eq!(m.get(1, 1), (0.7f64 * 0.7 * 255.0).round() as u8);
     }
+}
+
+#[test]
+fn horizontal_edge_between_clusters_regression() {
+    // Found as DejaVu Sans '#' at 8 px: a horizontal bar edge lies between two column clusters
+    // of a row, so the winding left of the second cluster changes part-way down the row.
+    // Two overlapping bars with their horizontal edges inside one pixel row.
+    let mut b = PathBuilder::new();
+    b.move_to(0.5, 2.3).line_to(7.5, 2.3).line_to(7.5, 2.9).line_to(0.5, 2.9).close();
+    b.move_to(2.2, 0.5).line_to(2.6, 0.5).line_to(2.6, 5.5).line_to(2.2, 5.5).close();
+    b.move_to(5.2, 0.5).line_to(5.6, 0.5).line_to(5.6, 5.5).line_to(5.2, 5.5).close();
+    let path = b.finish().unwrap();
+    let m = fill_mask(&path, &Affine::IDENTITY, FillRule::NonZero, 8, 6).unwrap();
+    // Pixel (3, 2): only the bar, 0.6 px tall: 153.
+    assert_eq!(m.get(3, 2), 153);
+    // Pixel (2, 2): the stem's 0.4 px wide column plus the bar's 0.6 × 0.6 beside it: 193.8.
+    assert_eq!(m.get(2, 2), 194);
 }
 
 #[test]

@@ -1,0 +1,66 @@
+//! What the subcommands share: errors with exit codes, font loading, colours, sizes.
+
+use casteljau::font::{Font, FontError};
+use casteljau::image::{Color, Pixmap};
+use std::fmt::Display;
+
+/// A message and an exit status: 2 for bad input, 1 for a failure to write output.
+pub struct CliError {
+    pub code: i32,
+    pub message: String,
+}
+
+impl CliError {
+    /// Bad input: exit status 2.
+    pub fn input(m: impl Display) -> Self {
+        CliError { code: 2, message: m.to_string() }
+    }
+    /// Output or runtime failure: exit status 1.
+    pub fn output(m: impl Display) -> Self {
+        CliError { code: 1, message: m.to_string() }
+    }
+}
+
+pub type CliResult = Result<(), CliError>;
+
+/// Read a file into memory, or say which one could not be read.
+pub fn read_file(path: &str) -> Result<Vec<u8>, CliError> {
+    std::fs::read(path).map_err(|e| CliError::input(format!("cannot read '{path}': {e}")))
+}
+
+/// Open face `face` of font data, apply `--var` settings (axis values, or a named instance).
+pub fn open_font<'a>(data: &'a [u8], name: &str, face: u32, var: Option<&str>) -> Result<Font<'a>, CliError> {
+    let mut f = Font::from_bytes(data, face).map_err(|e| CliError::input(format!("{name}: {e}")))?;
+    if let Some(v) = var {
+        let r = if v.contains('=') { f.set_variations_str(v) } else { f.set_named_instance(v) };
+        r.map_err(|e: FontError| CliError::input(format!("{name}: {e}")))?;
+    }
+    Ok(f)
+}
+
+/// Parse a colour option.
+pub fn color(s: &str) -> Result<Color, CliError> {
+    Color::parse(s).map_err(CliError::input)
+}
+
+/// Parse `WxH`.
+pub fn size(s: &str) -> Result<(u32, u32), CliError> {
+    let bad = || CliError::input(format!("invalid size '{s}': expected WxH, e.g. 640x480"));
+    let (w, h) = s.split_once(['x', 'X']).ok_or_else(bad)?;
+    let w: u32 = w.trim().parse().map_err(|_| bad())?;
+    let h: u32 = h.trim().parse().map_err(|_| bad())?;
+    Ok((w, h))
+}
+
+/// A pixmap filled with a background, or the reason it cannot be made.
+pub fn canvas(w: u32, h: u32, background: Color) -> Result<Pixmap, CliError> {
+    let mut p = Pixmap::new(w, h).map_err(CliError::input)?;
+    p.fill(background);
+    Ok(p)
+}
+
+/// Write a PNG, or say why not.
+pub fn write_png(bytes: Result<Vec<u8>, casteljau::image::ImageError>, out: &str) -> CliResult {
+    let bytes = bytes.map_err(CliError::output)?;
+    std::fs::write(out, bytes).map_err(|e| CliError::output(format!("cannot write '{out}': {e}")))
+}

@@ -1,0 +1,146 @@
+//! `casteljau glyph`: one glyph's coverage bitmap, its metrics as JSON, or an outline view.
+
+use super::common::{canvas, open_font, read_file, write_png, CliError, CliResult};
+use casteljau::flatten::{flatten, DEFAULT_TOLERANCE};
+use casteljau::font::glyph_path;
+use casteljau::geom::{Affine, Point};
+use casteljau::image::Color;
+use casteljau::path::PathEl;
+use casteljau::raster::Mask;
+
+#[derive(clap::Args)]
+pub struct Args {
+    /// Font file (TrueType, OpenType CFF/CFF2, or a collection).
+    font: String,
+    /// The character to render.
+    char: String,
+    /// Pixels per em.
+    #[arg(long, default_value_t = 48.0)]
+    size: f64,
+    /// Face index in a collection.
+    #[arg(long, default_value_t = 0)]
+    face: u32,
+    /// Variation axis values (wght=700,wdth=90) or a named instance (Bold).
+    #[arg(long)]
+    var: Option<String>,
+    /// Output PNG.
+    #[arg(short, long)]
+    output: String,
+    /// Print the bitmap's placement as one JSON line.
+    #[arg(long)]
+    json: bool,
+    /// Draw an enlarged view of the outline instead: on-curve points, control points and the
+    /// flattened polyline over the coverage.
+    #[arg(long)]
+    outline: bool,
+}
+
+pub fn run(a: Args) -> CliResult {
+    let data = read_file(&a.font)?;
+    let font = open_font(&data, &a.font, a.face, a.var.as_deref())?;
+    let mut chars = a.char.chars();
+    let (Some(c), None) = (chars.next(), chars.next()) else {
+        return Err(CliError::input(format!("CHAR must be exactly one character, got '{}'", a.char)));
+    };
+    let gid = font
+        .glyph_id(c)
+        .ok_or_else(|| CliError::input(format!("{}: the font has no glyph for '{c}' (U+{:04X})", a.font, c as u32)))?;
+    let bm = font.rasterize(gid, a.size).map_err(CliError::input)?;
+    if a.json {
+        println!(
+            "{{\"glyph_id\":{},\"left\":{},\"top\":{},\"width\":{},\"height\":{},\"advance\":{}}}",
+            gid.0,
+            bm.left,
+            bm.top,
+            bm.width,
+            bm.height,
+            font.advance_px(gid, a.size)
+        );
+    }
+    if a.outline {
+        return outline_view(&font, gid, a.size, &bm, &a.output);
+    }
+    let mask = if bm.width == 0 {
+        Mask::new(1, 1).map_err(CliError::input)?
+    } else {
+        Mask { width: bm.width, height: bm.height, data: bm.data }
+    };
+    write_png(mask.encode_png(), &a.output)
+}
+
+/// The enlarged outline view.
+fn outline_view(font: &casteljau::font::Font<'_>, gid: casteljau::font::GlyphId, px: f64, bm: &casteljau::font::GlyphBitmap, out: &str) -> CliResult {
+    let zoom = (640.0 / (bm.width.max(bm.height).max(1) as f64)).clamp(2.0, 64.0).floor();
+    let (w, h) = (bm.width.max(1) * zoom as u32 + 40, bm.height.max(1) * zoom as u32 + 40);
+    let mut img = canvas(w, h, Color::WHITE)?;
+    let err = |e: casteljau::raster::RasterError| CliError::output(e);
+    // Coverage as enlarged grey pixels.
+    for y in 0..bm.height {
+        for x in 0..bm.width {
+            let v = bm.data[(y * bm.width + x) as usize];
+            if v == 0 {
+                continue;
+            }
+            let g = 255 - (v as u32 * 160 / 255) as u8;
+            let (x0, y0) = (20.0 + x as f64 * zoom, 20.0 + y as f64 * zoom);
+            let sq = casteljau::image::draw::polygon_path(&[Point::new(x0, y0), Point::new(x0 + zoom, y0), Point::new(x0 + zoom, y0 + zoom), Point::new(x0, y0 + zoom)]);
+            if let Some(sq) = sq {
+                img.fill_simple(&sq, Color::rgba(g, g, g, 255)).map_err(err)?;
+            }
+        }
+    }
+    let Some(path) = glyph_path(font, gid).map_err(CliError::input)? else {
+        return write_png(img.encode_png(), out);
+    };
+    // Font units → enlarged pixels.
+    let t = Affine::translate(20.0 - bm.left as f64 * zoom, 20.0 - bm.top as f64 * zoom) * Affine::scale(zoom, zoom) * font.pixel_transform(px, 0.0, 0.0);
+    let path = path.transform(&t).map_err(CliError::input)?;
+    // The flattened polyline, at the default tolerance in glyph pixels.
+    let mut poly: Vec<Point> = Vec::new();
+    let mut polys: Vec<Vec<Point>> = Vec::new();
+    flatten(&path, DEFAULT_TOLERANCE * zoom, |el| match el {
+        PathEl::MoveTo(p) => {
+            if poly.len() > 1 {
+                polys.push(std::mem::take(&mut poly));
+            }
+            poly = vec![p];
+        }
+        PathEl::LineTo(p) => poly.push(p),
+        PathEl::Close => {
+            if let Some(&f) = poly.first() {
+                poly.push(f);
+            }
+        }
+        _ => {}
+    });
+    polys.push(poly);
+    let green = Color::rgba(0, 150, 60, 255);
+    for p in &polys {
+        img.stroke_polyline(p, 1.5, green).map_err(err)?;
+    }
+    // Control polygons and points.
+    let (mut cur, red, blue) = (Point::ZERO, Color::rgba(220, 40, 40, 255), Color::rgba(30, 80, 220, 255));
+    for el in path.elements() {
+        match *el {
+            PathEl::MoveTo(p) | PathEl::LineTo(p) => {
+                img.dot(p, 3.0, blue).map_err(err)?;
+                cur = p;
+            }
+            PathEl::QuadTo(c1, p) => {
+                img.stroke_polyline(&[cur, c1, p], 0.75, Color::rgba(220, 40, 40, 140)).map_err(err)?;
+                img.dot(c1, 2.5, red).map_err(err)?;
+                img.dot(p, 3.0, blue).map_err(err)?;
+                cur = p;
+            }
+            PathEl::CubicTo(c1, c2, p) => {
+                img.stroke_polyline(&[cur, c1, c2, p], 0.75, Color::rgba(220, 40, 40, 140)).map_err(err)?;
+                img.dot(c1, 2.5, red).map_err(err)?;
+                img.dot(c2, 2.5, red).map_err(err)?;
+                img.dot(p, 3.0, blue).map_err(err)?;
+                cur = p;
+            }
+            PathEl::Close => {}
+        }
+    }
+    write_png(img.encode_png(), out)
+}
