@@ -30,3 +30,4 @@ pub mod flatten;
 pub mod raster;
 pub mod image;
 pub mod font;
+pub mod text;

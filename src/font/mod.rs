@@ -129,7 +129,6 @@ pub struct NamedInstance {
 pub struct Font<'a> {
     face: rustybuzz::Face<'a>,
     format: OutlineFormat,
-    variations: Vec<(Tag, f32)>,
 }
 
 impl fmt::Debug for Font<'_> {
@@ -156,7 +155,7 @@ impl<'a> Font<'a> {
         } else {
             return Err(FontError::NoOutlines);
         };
-        Ok(Font { face: rustybuzz::Face::from_face(face), format, variations: Vec::new() })
+        Ok(Font { face: rustybuzz::Face::from_face(face), format })
     }
 
     /// The embedded default font, DejaVu Sans.
@@ -181,11 +180,6 @@ impl<'a> Font<'a> {
     /// The shaping face.
     pub(crate) fn shaping_face(&self) -> &rustybuzz::Face<'a> {
         &self.face
-    }
-
-    /// The variations set so far, as (tag, value).
-    pub(crate) fn variations(&self) -> &[(Tag, f32)] {
-        &self.variations
     }
 
     /// The outline format.
@@ -270,10 +264,7 @@ impl<'a> Font<'a> {
         if !value.is_finite() {
             return Err(FontError::UnknownAxis(format!("{tag}={value}")));
         }
-        self.face.set_variation(t, value).ok_or_else(|| FontError::UnknownAxis(tag.to_string()))?;
-        self.variations.retain(|(x, _)| *x != t);
-        self.variations.push((t, value));
-        Ok(())
+        self.face.set_variation(t, value).ok_or_else(|| FontError::UnknownAxis(tag.to_string()))
     }
 
     /// Set several axes from text such as `wght=700,wdth=90`.

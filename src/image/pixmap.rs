@@ -145,19 +145,26 @@ impl Pixmap {
     /// Composite a coverage mask whose top-left pixel lands at `(left, top)` (which may be
     /// partly or wholly outside; the outside part is skipped).
     pub fn draw_mask(&mut self, mask: &Mask, left: i64, top: i64, color: Color, blend: BlendSpace) {
+        self.draw_coverage(&mask.data, mask.width, mask.height, left, top, color, blend);
+    }
+
+    /// Composite `mw × mh` coverage values (row-major) whose top-left pixel lands at
+    /// `(left, top)`; the part outside the pixmap is skipped.
+    #[allow(clippy::too_many_arguments)]
+    pub fn draw_coverage(&mut self, data: &[u8], mw: u32, mh: u32, left: i64, top: i64, color: Color, blend: BlendSpace) {
         let (w, h) = (self.width as i64, self.height as i64);
         let x0 = left.max(0);
-        let x1 = (left + mask.width as i64).min(w);
-        if x1 <= x0 {
+        let x1 = (left + mw as i64).min(w);
+        if x1 <= x0 || data.len() < mw as usize * mh as usize {
             return;
         }
-        for my in 0..mask.height as i64 {
+        for my in 0..mh as i64 {
             let y = top + my;
             if y < 0 || y >= h {
                 continue;
             }
-            let m0 = (my * mask.width as i64 + (x0 - left)) as usize;
-            let cov = &mask.data[m0..m0 + (x1 - x0) as usize];
+            let m0 = (my * mw as i64 + (x0 - left)) as usize;
+            let cov = &data[m0..m0 + (x1 - x0) as usize];
             let o = ((y * w + x0) * 4) as usize;
             composite_span(&mut self.data[o..o + cov.len() * 4], cov, color, blend);
         }

@@ -5,50 +5,8 @@ use casteljau::path::{Path, PathBuilder};
 use casteljau::raster::{fill_mask, FillRule, Rasterizer};
 use proptest::prelude::*;
 
-/// Reference coverage of a polygon (closed, any self-intersections) in every pixel of a
-/// `w × h` image, computed independently of the rasterizer: the area inside, under the rule,
-/// is integrated over `N` sub-scanlines per pixel row, each one solved exactly in x by sorting
-/// its crossings. Between events the inside length is linear in y, so the midpoint rule is
-/// exact there; the few sub-scanlines holding a vertex or crossing err by at most 1/N each.
 fn reference(poly: &[Point], rule: FillRule, w: usize, h: usize) -> Vec<f64> {
-    const N: usize = 1024;
-    let mut cov = vec![0.0; w * h];
-    let mut xs: Vec<(f64, i32)> = Vec::new();
-    for row in 0..h {
-        for s in 0..N {
-            let y = row as f64 + (s as f64 + 0.5) / N as f64;
-            xs.clear();
-            for i in 0..poly.len() {
-                let (a, b) = (poly[i], poly[(i + 1) % poly.len()]);
-                if (a.y <= y && b.y > y) || (b.y <= y && a.y > y) {
-                    let x = a.x + (y - a.y) * (b.x - a.x) / (b.y - a.y);
-                    xs.push((x, if b.y > a.y { 1 } else { -1 }));
-                }
-            }
-            xs.sort_by(|p, q| p.0.total_cmp(&q.0));
-            let mut wn = 0;
-            for k in 0..xs.len() {
-                wn += xs[k].1;
-                let inside = match rule {
-                    FillRule::NonZero => wn != 0,
-                    FillRule::EvenOdd => wn % 2 != 0,
-                };
-                if !inside || k + 1 == xs.len() {
-                    continue;
-                }
-                let (x0, x1) = (xs[k].0.max(0.0), xs[k + 1].0.min(w as f64));
-                if x1 <= x0 {
-                    continue;
-                }
-                let (c0, c1) = (x0.floor() as usize, (x1.ceil() as usize).min(w));
-                for c in c0..c1 {
-                    let l = (x1.min(c as f64 + 1.0) - x0.max(c as f64)).max(0.0);
-                    cov[row * w + c] += l / N as f64;
-                }
-            }
-        }
-    }
-    cov
+    crate::exact::coverage(&[poly.to_vec()], rule, w, h, 1024)
 }
 
 fn polygon_path(poly: &[Point]) -> Path {

@@ -1,0 +1,44 @@
+//! The glyph cache.
+
+use super::SUBPIXEL_STEPS;
+use crate::font::{Font, FontError, GlyphBitmap, GlyphId};
+use std::collections::HashMap;
+
+/// Cache of rasterized glyphs keyed by font, glyph, size and sub-pixel phase: a glyph repeated
+/// at the same size and phase is rasterized once.
+#[derive(Debug, Default)]
+pub struct GlyphCache {
+    map: HashMap<(usize, u16, u64, u8, u8), GlyphBitmap>,
+    misses: usize,
+    hits: usize,
+}
+
+impl GlyphCache {
+    /// An empty cache.
+    pub fn new() -> Self {
+        Self::default()
+    }
+    /// How many glyphs were rasterized.
+    pub fn misses(&self) -> usize {
+        self.misses
+    }
+    /// How many lookups were served from the cache.
+    pub fn hits(&self) -> usize {
+        self.hits
+    }
+
+    /// The bitmap of `glyph` of `font` (index `font_index` in the caller's list) at `size`
+    /// px/em, pen at phase `(px, py)` in `1/SUBPIXEL_STEPS` px.
+    pub fn get(&mut self, font: &Font<'_>, font_index: usize, glyph: GlyphId, size: f64, px: u8, py: u8) -> Result<&GlyphBitmap, FontError> {
+        let key = (font_index, glyph.0, size.to_bits(), px, py);
+        if self.map.contains_key(&key) {
+            self.hits += 1;
+        } else {
+            self.misses += 1;
+            let s = SUBPIXEL_STEPS as f64;
+            let bm = font.rasterize_subpixel(glyph, size, px as f64 / s, py as f64 / s)?;
+            self.map.insert(key, bm);
+        }
+        Ok(&self.map[&key])
+    }
+}

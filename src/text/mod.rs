@@ -1,0 +1,304 @@
+//! Text: shaping with rustybuzz, font fallback, line breaking, alignment, and drawing through a
+//! glyph cache.
+//!
+//! # Units
+//! Layout is in pixels, y-down, with the top of the first line at `y = 0` and the first line's
+//! baseline at its ascent. Glyph positions are fractional (not snapped to pixels); when drawn,
+//! each is rasterized at its sub-pixel phase, quantized to [`SUBPIXEL_STEPS`] steps per pixel.
+//!
+//! # Colour
+//! Glyph coverage is linear. [`draw`] composes in linear light by default
+//! ([`BlendSpace::Linear`]): a pixel half covered by black on white emits half the light of
+//! white, which keeps stems the same visual weight at every size. [`BlendSpace::Srgb`] blends
+//! the encoded values instead, as browsers do for text, which looks bolder and darker.
+
+mod cache;
+
+pub use cache::GlyphCache;
+
+use crate::font::{Font, GlyphId};
+use crate::image::{BlendSpace, Color, Pixmap};
+use core::fmt;
+
+/// Sub-pixel phases per pixel, in x and in y, for positioning and caching glyphs.
+pub const SUBPIXEL_STEPS: u32 = 4;
+
+/// Horizontal alignment of lines.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub enum Align {
+    /// Flush left.
+    #[default]
+    Left,
+    /// Centred.
+    Center,
+    /// Flush right.
+    Right,
+}
+
+/// How text is laid out.
+#[derive(Clone, Debug, PartialEq)]
+pub struct TextOptions {
+    /// Pixels per em. Default: 48.
+    pub size: f64,
+    /// Wrap lines at this width in pixels, on word boundaries. Default: no wrapping.
+    pub wrap_width: Option<f64>,
+    /// Alignment. Default: left.
+    pub align: Align,
+    /// Multiplier of the first font's line height (ascender − descender + line gap).
+    /// Default: 1.0.
+    pub line_height: f64,
+    /// OpenType features switched on or off, e.g. `-kern`, `+liga`. Default: none (the
+    /// shaper's defaults, kerning and standard ligatures on).
+    pub features: Vec<rustybuzz::Feature>,
+}
+
+impl Default for TextOptions {
+    fn default() -> Self {
+        TextOptions { size: 48.0, wrap_width: None, align: Align::Left, line_height: 1.0, features: Vec::new() }
+    }
+}
+
+/// Why text could not be laid out.
+#[derive(Clone, Debug, PartialEq)]
+pub enum TextError {
+    /// No font was given.
+    NoFont,
+    /// The text has nothing to draw (empty, or only white space).
+    NothingToRender,
+    /// A size, width or line height that is not finite and positive.
+    InvalidOption(&'static str),
+    /// A feature string that does not parse.
+    BadFeature(String),
+}
+
+impl fmt::Display for TextError {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self {
+            TextError::NoFont => write!(f, "no font given"),
+            TextError::NothingToRender => write!(f, "the text has nothing to render"),
+            TextError::InvalidOption(o) => write!(f, "invalid {o}: must be finite and positive"),
+            TextError::BadFeature(s) => write!(f, "invalid feature '{s}': use e.g. -kern,+liga"),
+        }
+    }
+}
+
+impl std::error::Error for TextError {}
+
+/// Parse a feature list such as `-kern,+liga,ss01`.
+pub fn parse_features(s: &str) -> Result<Vec<rustybuzz::Feature>, TextError> {
+    s.split(',')
+        .map(str::trim)
+        .filter(|p| !p.is_empty())
+        .map(|p| p.parse::<rustybuzz::Feature>().map_err(|_| TextError::BadFeature(p.to_string())))
+        .collect()
+}
+
+/// One glyph placed on the page.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct PlacedGlyph {
+    /// Index of the font in the list given to [`layout`].
+    pub font: usize,
+    /// The glyph.
+    pub glyph: GlyphId,
+    /// Pen position x, pixels.
+    pub x: f64,
+    /// Baseline y, pixels (y-down).
+    pub y: f64,
+}
+
+/// The result of laying out text.
+#[derive(Clone, Debug, Default, PartialEq)]
+pub struct Layout {
+    /// Every glyph, in visual order per line.
+    pub glyphs: Vec<PlacedGlyph>,
+    /// The width lines are aligned in: the wrap width, or the widest line.
+    pub width: f64,
+    /// From the top of the first line to the bottom of the last (its descent).
+    pub height: f64,
+    /// Number of lines.
+    pub lines: usize,
+    /// Characters no font has, each once, in order of appearance; drawn as the first font's
+    /// `.notdef`.
+    pub missing: Vec<char>,
+}
+
+/// A shaped glyph before line breaking.
+struct Item {
+    font: usize,
+    glyph: GlyphId,
+    advance: f64,
+    dx: f64,
+    dy: f64,
+    space: bool,
+}
+
+fn prefers_previous_font(c: char) -> bool {
+    c.is_whitespace()
+        || matches!(c as u32, 0x0300..=0x036F | 0x1AB0..=0x1AFF | 0x1DC0..=0x1DFF | 0x20D0..=0x20FF | 0xFE20..=0xFE2F | 0x200C | 0x200D)
+}
+
+/// Lay out text in the fonts given, first to last for fallback.
+pub fn layout(fonts: &[Font<'_>], text: &str, opts: &TextOptions) -> Result<Layout, TextError> {
+    let first = fonts.first().ok_or(TextError::NoFont)?;
+    if !(opts.size.is_finite() && opts.size > 0.0 && opts.size <= crate::font::MAX_PX_PER_EM) {
+        return Err(TextError::InvalidOption("size"));
+    }
+    if !(opts.line_height.is_finite() && opts.line_height > 0.0) {
+        return Err(TextError::InvalidOption("line height"));
+    }
+    if let Some(w) = opts.wrap_width {
+        if !(w.is_finite() && w > 0.0) {
+            return Err(TextError::InvalidOption("width"));
+        }
+    }
+    if text.chars().all(|c| c.is_whitespace() || c.is_control()) {
+        return Err(TextError::NothingToRender);
+    }
+    let scale = |f: &Font<'_>| opts.size / f.units_per_em().max(1) as f64;
+    let s0 = scale(first);
+    let ascent = first.ascender() as f64 * s0;
+    let descent = -(first.descender() as f64) * s0;
+    let line_h = (first.ascender() as f64 - first.descender() as f64 + first.line_gap() as f64) * s0 * opts.line_height;
+
+    let mut missing: Vec<char> = Vec::new();
+    let mut lines: Vec<(Vec<Item>, f64)> = Vec::new();
+    for para in text.split('\n') {
+        let para = para.strip_suffix('\r').unwrap_or(para);
+        let items = shape_paragraph(fonts, para, opts, &mut missing, &scale);
+        break_lines(items, opts.wrap_width, &mut lines);
+    }
+    let widest = lines.iter().map(|l| l.1).fold(0.0, f64::max);
+    let width = opts.wrap_width.unwrap_or(widest);
+    let mut glyphs = Vec::new();
+    for (k, (items, w)) in lines.iter().enumerate() {
+        let baseline = ascent + k as f64 * line_h;
+        let mut x = match opts.align {
+            Align::Left => 0.0,
+            Align::Center => 0.5 * (width - w),
+            Align::Right => width - w,
+        };
+        for it in items {
+            glyphs.push(PlacedGlyph { font: it.font, glyph: it.glyph, x: x + it.dx, y: baseline - it.dy });
+            x += it.advance;
+        }
+    }
+    let n = lines.len();
+    Ok(Layout { glyphs, width, height: ascent + (n.saturating_sub(1)) as f64 * line_h + descent, lines: n, missing })
+}
+
+fn shape_paragraph(
+    fonts: &[Font<'_>],
+    para: &str,
+    opts: &TextOptions,
+    missing: &mut Vec<char>,
+    scale: &dyn Fn(&Font<'_>) -> f64,
+) -> Vec<Item> {
+    // Runs of characters drawn from the same font.
+    let mut runs: Vec<(usize, usize, usize)> = Vec::new(); // (font, start, end) byte offsets
+    let mut prev: Option<usize> = None;
+    for (i, c) in para.char_indices() {
+        let has = |f: usize| fonts[f].glyph_id(c).is_some();
+        let f = match prev {
+            Some(p) if prefers_previous_font(c) && has(p) => p,
+            _ => match (0..fonts.len()).find(|&f| has(f)) {
+                Some(f) => f,
+                None => {
+                    if !c.is_control() && !c.is_whitespace() && !missing.contains(&c) {
+                        missing.push(c);
+                    }
+                    prev.unwrap_or(0)
+                }
+            },
+        };
+        let end = i + c.len_utf8();
+        match runs.last_mut() {
+            Some(r) if r.0 == f => r.2 = end,
+            _ => runs.push((f, i, end)),
+        }
+        prev = Some(f);
+    }
+    let mut items = Vec::new();
+    for (f, a, b) in runs {
+        let font = &fonts[f];
+        let mut buf = rustybuzz::UnicodeBuffer::new();
+        buf.push_str(&para[a..b]);
+        buf.guess_segment_properties();
+        let out = rustybuzz::shape(font.shaping_face(), &opts.features, buf);
+        let s = scale(font);
+        let run = &para[a..b];
+        for (info, pos) in out.glyph_infos().iter().zip(out.glyph_positions()) {
+            let space = run[info.cluster as usize..].chars().next().is_some_and(|c| c == ' ' || c == '\u{3000}');
+            items.push(Item {
+                font: f,
+                glyph: GlyphId(info.glyph_id as u16),
+                advance: pos.x_advance as f64 * s,
+                dx: pos.x_offset as f64 * s,
+                dy: pos.y_offset as f64 * s,
+                space,
+            });
+        }
+    }
+    items
+}
+
+/// Greedy line breaking at spaces. A word is its glyphs plus the spaces after it; trailing
+/// spaces do not count toward a line's width, and a word wider than the limit gets a line of
+/// its own.
+fn break_lines(items: Vec<Item>, wrap: Option<f64>, lines: &mut Vec<(Vec<Item>, f64)>) {
+    let width_of = |line: &[Item]| -> f64 {
+        let end = line.iter().rposition(|i| !i.space).map_or(0, |p| p + 1);
+        line[..end].iter().map(|i| i.advance).sum()
+    };
+    let limit = wrap.unwrap_or(f64::INFINITY);
+    let mut line: Vec<Item> = Vec::new();
+    let mut line_w = 0.0;
+    let mut rest = items.into_iter().peekable();
+    while rest.peek().is_some() {
+        let mut word = Vec::new();
+        while let Some(it) = rest.next_if(|i| !i.space) {
+            word.push(it);
+        }
+        while let Some(it) = rest.next_if(|i| i.space) {
+            word.push(it);
+        }
+        let ink: f64 = word.iter().filter(|i| !i.space).map(|i| i.advance).sum();
+        if !line.is_empty() && line_w + ink > limit + 1e-9 {
+            let done = core::mem::take(&mut line);
+            let w = width_of(&done);
+            lines.push((done, w));
+            line_w = 0.0;
+        }
+        line_w += word.iter().map(|i| i.advance).sum::<f64>();
+        line.extend(word);
+    }
+    let w = width_of(&line);
+    lines.push((line, w));
+}
+
+/// Draw a layout into a pixmap with its top-left at `(ox, oy)`.
+pub fn draw(
+    target: &mut Pixmap,
+    fonts: &[Font<'_>],
+    layout: &Layout,
+    size: f64,
+    (ox, oy): (f64, f64),
+    color: Color,
+    blend: BlendSpace,
+    cache: &mut GlyphCache,
+) -> Result<(), crate::font::FontError> {
+    for g in &layout.glyphs {
+        let (px, py) = (ox + g.x, oy + g.y);
+        let steps = SUBPIXEL_STEPS as f64;
+        let (ix, iy) = (px.floor(), py.floor());
+        let (fx, fy) = (((px - ix) * steps).round(), ((py - iy) * steps).round());
+        // A phase that rounds up to a whole pixel moves to the next pixel's phase 0.
+        let (ix, fx) = if fx >= steps { (ix + 1.0, 0.0) } else { (ix, fx) };
+        let (iy, fy) = if fy >= steps { (iy + 1.0, 0.0) } else { (iy, fy) };
+        let bm = cache.get(&fonts[g.font], g.font, g.glyph, size, fx as u8, fy as u8)?;
+        if bm.width == 0 {
+            continue;
+        }
+        target.draw_coverage(&bm.data, bm.width, bm.height, ix as i64 + bm.left as i64, iy as i64 + bm.top as i64, color, blend);
+    }
+    Ok(())
+}

@@ -1,0 +1,51 @@
+//! Glyph coverage against the exact area of the outline, without FreeType: each glyph's
+//! outline is flattened 100× finer than the default tolerance and integrated exactly
+//! (see `exact.rs`). The target is 3/255 in every pixel at the default tolerance.
+
+use casteljau::flatten::flatten;
+use casteljau::font::{glyph_path, Font};
+use casteljau::geom::{Affine, Point};
+use casteljau::path::PathEl;
+use casteljau::raster::FillRule;
+
+fn font_bytes(name: &str) -> Vec<u8> {
+    std::fs::read(format!("{}/fonts/{name}", env!("CARGO_MANIFEST_DIR"))).unwrap()
+}
+
+/// Largest |ours − exact| over the glyph's pixels, in 1/255.
+fn max_error(font: &Font<'_>, c: char, px: f64) -> f64 {
+    let g = font.glyph_id(c).unwrap();
+    let bm = font.rasterize(g, px).unwrap();
+    let t = Affine::translate(-bm.left as f64, -bm.top as f64) * font.pixel_transform(px, 0.0, 0.0);
+    let path = glyph_path(font, g).unwrap().unwrap().transform(&t).unwrap();
+    let mut polys: Vec<Vec<Point>> = Vec::new();
+    flatten(&path, 1e-4, |el| match el {
+        PathEl::MoveTo(p) => polys.push(vec![p]),
+        PathEl::LineTo(p) => polys.last_mut().unwrap().push(p),
+        _ => {}
+    });
+    let exact = crate::exact::coverage(&polys, FillRule::NonZero, bm.width as usize, bm.height as usize, 512);
+    bm.data.iter().zip(&exact).map(|(&a, &e)| (a as f64 - 255.0 * e).abs()).fold(0.0, f64::max)
+}
+
+#[test]
+fn glyphs_are_within_3_of_255_of_the_exact_area() {
+    let cases: [(&str, &str, &[f64]); 4] = [
+        ("DejaVuSans.ttf", "g&#$", &[8.0, 12.0, 24.0, 48.0]),
+        ("Cantarell-Regular.otf", "&%Q", &[8.0, 24.0, 48.0]),
+        // Overlapping contours: '{' and '}' share edges between contours, where FreeType's
+        // accumulate-and-clamp over-covers by up to 7/255 even at 16× (accuracy.py's reference).
+        ("Inter-roman.var.ttf", "{}&", &[8.0, 12.0, 48.0, 100.0]),
+        ("SourceSans3VF-Italic.otf", "&g", &[12.0, 48.0]),
+    ];
+    for (file, chars, sizes) in cases {
+        let data = font_bytes(file);
+        let font = Font::from_bytes(&data, 0).unwrap();
+        for c in chars.chars() {
+            for &px in sizes {
+                let e = max_error(&font, c, px);
+                assert!(e <= 3.0, "{file} '{c}' at {px} px: max error {e:.2}/255");
+            }
+        }
+    }
+}
