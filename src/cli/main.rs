@@ -2,13 +2,13 @@
 //! plots and image comparison.
 
 mod common;
+mod curve;
 mod glyph;
 mod info;
 mod path;
 mod text;
 
 use clap::{Parser, Subcommand};
-use common::CliError;
 
 /// Turns vector outlines into anti-aliased pixels.
 #[derive(Parser)]
@@ -28,6 +28,8 @@ enum Command {
     Info(info::Args),
     /// Fill SVG path data into a PNG.
     Path(path::Args),
+    /// Plot a Bézier curve or spline with its control polygon, and print joint continuity.
+    Curve(curve::Args),
 }
 
 fn main() {
@@ -37,12 +39,10 @@ fn main() {
         Command::Glyph(a) => glyph::run(a),
         Command::Info(a) => info::run(a),
         Command::Path(a) => path::run(a),
+        Command::Curve(a) => curve::run(a),
     };
     if let Err(e) = result {
         eprintln!("casteljau: error: {}", e.message);
         std::process::exit(e.code);
     }
 }
-
-#[allow(dead_code)]
-fn _assert_error_type(_: CliError) {}

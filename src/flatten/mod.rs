@@ -33,7 +33,7 @@ use crate::path::{Path, PathEl, Segment};
 
 /// The default tolerance for filling, in pixels: chosen so that glyph coverage stays within
 /// 3/255 of the exact area in every pixel (see the README's accuracy table).
-pub const DEFAULT_TOLERANCE: f64 = 0.01;
+pub const DEFAULT_TOLERANCE: f64 = 0.005;
 
 /// The most chords one curve is cut into.
 pub const MAX_SEGMENTS_PER_CURVE: usize = 1 << 16;

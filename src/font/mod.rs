@@ -264,6 +264,10 @@ impl<'a> Font<'a> {
         if !value.is_finite() {
             return Err(FontError::UnknownAxis(format!("{tag}={value}")));
         }
+        // ttf-parser accepts tags the font lacks, so check against the axes first.
+        if !self.face.variation_axes().into_iter().any(|a| a.tag == t) {
+            return Err(FontError::UnknownAxis(tag.to_string()));
+        }
         self.face.set_variation(t, value).ok_or_else(|| FontError::UnknownAxis(tag.to_string()))
     }
 

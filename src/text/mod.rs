@@ -89,7 +89,13 @@ pub fn parse_features(s: &str) -> Result<Vec<rustybuzz::Feature>, TextError> {
     s.split(',')
         .map(str::trim)
         .filter(|p| !p.is_empty())
-        .map(|p| p.parse::<rustybuzz::Feature>().map_err(|_| TextError::BadFeature(p.to_string())))
+        .map(|p| {
+            // rustybuzz accepts a bare sign, so check the tag: 1 to 4 letters or digits.
+            let tag: String = p.trim_start_matches(['+', '-']).chars().take_while(|c| !matches!(c, '[' | '=')).collect();
+            let ok = (1..=4).contains(&tag.len()) && tag.chars().all(|c| c.is_ascii_alphanumeric());
+            let f = p.parse::<rustybuzz::Feature>().ok().filter(|_| ok);
+            f.ok_or_else(|| TextError::BadFeature(p.to_string()))
+        })
         .collect()
 }
 

@@ -41,9 +41,30 @@ fn glyphs_are_within_3_of_255_of_the_exact_area() {
     for (file, chars, sizes) in cases {
         let data = font_bytes(file);
         let font = Font::from_bytes(&data, 0).unwrap();
+        check_font(&font, file, chars, sizes);
+    }
+}
+
+#[test]
+fn overlapping_strokes_in_collections_and_instances_are_exact() {
+    // Noto Mono 'W' (face 0 of the collection) and bold Inter '4' overlap their strokes; these
+    // are the glyphs where accuracy.py's FreeType reference reports 4 to 12.
+    let ttc = font_bytes("NotoMono+Cantarell.ttc");
+    let noto = Font::from_bytes(&ttc, 0).unwrap();
+    check_font(&noto, "NotoMono face 0", "Ww", &[24.0, 48.0]);
+    let cantarell = Font::from_bytes(&ttc, 1).unwrap();
+    check_font(&cantarell, "Cantarell face 1", "&", &[24.0]);
+    let inter = font_bytes("Inter-roman.var.ttf");
+    let mut bold = Font::from_bytes(&inter, 0).unwrap();
+    bold.set_variation("wght", 700.0).unwrap();
+    check_font(&bold, "Inter wght=700", "4{}", &[8.0, 48.0, 100.0]);
+}
+
+fn check_font(font: &Font<'_>, file: &str, chars: &str, sizes: &[f64]) {
+    {
         for c in chars.chars() {
             for &px in sizes {
-                let e = max_error(&font, c, px);
+                let e = max_error(font, c, px);
                 assert!(e <= 3.0, "{file} '{c}' at {px} px: max error {e:.2}/255");
             }
         }

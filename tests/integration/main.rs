@@ -2,7 +2,9 @@
 
 mod curves;
 mod exact;
+mod cli;
 mod flatten;
+mod fonts;
 mod glyphs;
 mod raster;
 mod tiny_skia_check;

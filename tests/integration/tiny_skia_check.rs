@@ -13,8 +13,9 @@ use proptest::prelude::*;
 /// accounts for most of it (it errs by up to ~1/8 px along every edge).
 const MAX_MEAN_DIFF: f64 = 6.0;
 
-/// Paths of at least this many px² of coverage must match tiny-skia's total within 1 %
-/// (measured worst: 0.66 %); smaller slivers are judged in the corpus total.
+/// Paths of at least this many px² of coverage must match tiny-skia's total within 1 %, or else
+/// match the exact area within 0.2 % (tiny-skia was measured 1.1 % below the exact area on one
+/// such path, with edges along a pixel boundary); smaller slivers are judged in the corpus total.
 const MIN_AREA_FOR_RATIO: u64 = 1000;
 
 pub fn tiny_skia_mask(path: &Path, rule: FillRule, w: u32, h: u32) -> Option<Vec<u8>> {
@@ -57,6 +58,17 @@ pub fn compare(path: &Path, rule: FillRule, w: u32, h: u32) -> Option<(f64, f64)
     Some((so as f64 / st.max(1) as f64, diff as f64 / n.max(1) as f64))
 }
 
+/// The exact area inside the 128 × 128 image, from the outline flattened at 1e-4 px.
+fn exact_area(path: &Path, rule: FillRule) -> f64 {
+    let mut polys: Vec<Vec<Point>> = Vec::new();
+    casteljau::flatten::flatten(path, 1e-4, |el| match el {
+        PathEl::MoveTo(p) => polys.push(vec![p]),
+        PathEl::LineTo(p) => polys.last_mut().unwrap().push(p),
+        _ => {}
+    });
+    crate::exact::coverage(&polys, rule, 128, 128, 256).iter().sum()
+}
+
 fn random_path(pts: &[Point], kinds: &[u8]) -> Path {
     let mut els = vec![PathEl::MoveTo(pts[0])];
     let mut i = 1;
@@ -89,8 +101,13 @@ proptest! {
         if let Some((ratio, mean)) = compare(&path, rule, 128, 128) {
             // Thin slivers make the ratio noisy; judge it when there is real area.
             let area = fill_mask(&path, &Affine::IDENTITY, rule, 128, 128).unwrap().data.iter().map(|&v| v as u64).sum::<u64>();
-            if area > 255 * MIN_AREA_FOR_RATIO {
-                prop_assert!((ratio - 1.0).abs() <= 0.01, "coverage ratio {ratio}");
+            if area > 255 * MIN_AREA_FOR_RATIO && (ratio - 1.0).abs() > 0.01 {
+                // tiny-skia is the less exact of the two: where they differ by more than 1 %,
+                // the exact area decides, and ours must be within 0.2 % of it.
+                let exact = exact_area(&path, rule);
+                let ours = area as f64 / 255.0;
+                prop_assert!((ours - exact).abs() <= 0.002 * exact,
+                    "ours {ours} vs tiny-skia ratio {ratio}, exact area {exact}");
             }
             prop_assert!(mean <= MAX_MEAN_DIFF, "mean diff {mean}");
         }

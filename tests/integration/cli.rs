@@ -1,0 +1,137 @@
+//! The command line: the main job, and one-line errors with exit status 2 for bad input.
+
+use std::process::Command;
+
+fn bin() -> Command {
+    Command::new(env!("CARGO_BIN_EXE_casteljau"))
+}
+
+fn font(name: &str) -> String {
+    format!("{}/fonts/{name}", env!("CARGO_MANIFEST_DIR"))
+}
+
+fn tmp(name: &str) -> std::path::PathBuf {
+    let d = std::path::Path::new(env!("CARGO_TARGET_TMPDIR")).join("cli");
+    std::fs::create_dir_all(&d).unwrap();
+    d.join(name)
+}
+
+/// Run, expect failure with `code`, a single-line message, and no panic.
+fn fails(args: &[&str], code: i32) -> String {
+    let out = bin().args(args).output().unwrap();
+    let err = String::from_utf8_lossy(&out.stderr).to_string();
+    assert_eq!(out.status.code(), Some(code), "{args:?}: {err}");
+    assert!(!err.contains("panicked"), "{args:?} panicked: {err}");
+    assert_eq!(err.trim().lines().count(), 1, "{args:?}: not one line: {err}");
+    err
+}
+
+#[test]
+fn text_with_the_embedded_font_makes_a_png() {
+    let out = tmp("hello.png");
+    let st = bin().args(["text", "Hello", "-o"]).arg(&out).status().unwrap();
+    assert!(st.success());
+    let img = casteljau::image::Pixmap::load_png(&out).unwrap();
+    assert!(img.width() > 100 && img.height() > 40);
+    // Black text on white: some dark pixels, corners white.
+    assert_eq!(img.pixel(0, 0), Some([255, 255, 255, 255]));
+    assert!(img.data().chunks(4).any(|p| p[0] < 30));
+}
+
+#[test]
+fn glyph_json_and_png_agree() {
+    let out = tmp("g.png");
+    let o = bin().args(["glyph", &font("DejaVuSans.ttf"), "g", "--size", "24", "--json", "-o"]).arg(&out).output().unwrap();
+    assert!(o.status.success());
+    let line = String::from_utf8(o.stdout).unwrap();
+    let field = |k: &str| -> i64 {
+        let i = line.find(&format!("\"{k}\":")).unwrap() + k.len() + 3;
+        line[i..].split([',', '}']).next().unwrap().parse::<f64>().unwrap() as i64
+    };
+    let img = image::open(&out).unwrap();
+    assert_eq!(img.width() as i64, field("width"));
+    assert_eq!(img.height() as i64, field("height"));
+    assert!(field("top") < 0 && field("top") + field("height") > 0, "{line}");
+    // A space is empty: a 1×1 image, width 0 in the JSON.
+    let o = bin().args(["glyph", &font("DejaVuSans.ttf"), " ", "--json", "-o"]).arg(tmp("space.png")).output().unwrap();
+    assert!(String::from_utf8(o.stdout).unwrap().contains("\"width\":0"));
+    assert_eq!(image::open(tmp("space.png")).unwrap().width(), 1);
+}
+
+#[test]
+fn bad_input_is_a_one_line_error_with_status_2() {
+    let dir = tmp("");
+    let out = dir.join("x.png");
+    let out = out.to_str().unwrap();
+    // Unreadable file.
+    fails(&["text", "Hi", "-f", "/nonexistent/font.ttf", "-o", out], 2);
+    // Not a font.
+    let junk = dir.join("junk.ttf");
+    std::fs::write(&junk, b"this is not a font at all").unwrap();
+    fails(&["text", "Hi", "-f", junk.to_str().unwrap(), "-o", out], 2);
+    // Truncated font.
+    let data = std::fs::read(font("DejaVuSans.ttf")).unwrap();
+    let cut = dir.join("cut.ttf");
+    std::fs::write(&cut, &data[..200]).unwrap();
+    fails(&["text", "Hi", "-f", cut.to_str().unwrap(), "-o", out], 2);
+    // Bitmap-only font: the outline tables renamed away.
+    let bm = dir.join("bitmap-only.ttf");
+    std::fs::write(&bm, crate::fonts::without_outlines(&data)).unwrap();
+    let e = fails(&["text", "Hi", "-f", bm.to_str().unwrap(), "-o", out], 2);
+    assert!(e.contains("outlines"), "{e}");
+    // Face index out of range.
+    fails(&["text", "Hi", "-f", &font("NotoMono+Cantarell.ttc"), "--face", "2", "-o", out], 2);
+    // Unknown axis; variations on a static font.
+    fails(&["text", "Hi", "-f", &font("Inter-roman.var.ttf"), "--var", "wdth=80", "-o", out], 2);
+    fails(&["text", "Hi", "--var", "wght=700", "-o", out], 2);
+    // Nothing renderable.
+    fails(&["text", "  \n ", "-o", out], 2);
+    // Too large to allocate.
+    fails(&["text", "Hi", "--size", "9000", "--padding", "40000", "-o", out], 2);
+    fails(&["text", "Hi", "--width", "100000", "-o", out], 2);
+    // Bad sizes and options.
+    fails(&["text", "Hi", "--size", "NaN", "-o", out], 2);
+    fails(&["text", "Hi", "--color", "nocolour", "-o", out], 2);
+    fails(&["text", "Hi", "--features", "+", "-o", out], 2);
+    fails(&["glyph", &font("DejaVuSans.ttf"), "ab", "-o", out], 2);
+    fails(&["glyph", &font("DejaVuSans.ttf"), "\u{10FFFD}", "-o", out], 2);
+    // Paths.
+    let e = fails(&["path", "M 10 10 L 20 x", "-o", out], 2);
+    assert!(e.contains("byte 13"), "{e}");
+    fails(&["path", "M 0 0 L 10 10 Z", "--size", "0x10", "-o", out], 2);
+    fails(&["path", "M 0 0 L 1e30 1e30 L 0 1e30 Z", "-o", out], 2);
+    fails(&["path", "M 0 0 L 10 10 Z", "--fill-rule", "odd", "-o", out], 2);
+    // Curves.
+    fails(&["curve", "--kind", "bezier", "--points", "1,2", "-o", out], 2);
+    fails(&["curve", "--kind", "hermite", "--points", "1,2 3,4", "-o", out], 2);
+    fails(&["curve", "--kind", "centripetal", "--points", "1,2 3,x", "-o", out], 2);
+    fails(&["curve", "--kind", "spiral", "--points", "1,2 3,4", "-o", out], 2);
+}
+
+#[test]
+fn missing_characters_are_reported_once() {
+    let o = bin().args(["text", "a\u{10FFFD}b\u{10FFFD}", "-o"]).arg(tmp("missing.png")).output().unwrap();
+    assert!(o.status.success());
+    let err = String::from_utf8_lossy(&o.stderr);
+    assert_eq!(err.matches("U+10FFFD").count(), 1, "{err}");
+}
+
+#[test]
+fn info_lists_collection_faces_and_instances() {
+    let o = bin().args(["info", &font("NotoMono+Cantarell.ttc")]).output().unwrap();
+    let s = String::from_utf8(o.stdout).unwrap();
+    assert!(s.contains("2 face(s)") && s.contains("Noto Mono") && s.contains("CFF"), "{s}");
+    let o = bin().args(["info", &font("Inter-roman.var.ttf")]).output().unwrap();
+    let s = String::from_utf8(o.stdout).unwrap();
+    assert!(s.contains("wght 100 to 900") && s.contains("Bold (wght=700)"), "{s}");
+}
+
+#[test]
+fn curve_prints_joint_continuity() {
+    let o = bin().args(["curve", "--kind", "centripetal", "--points", "10,10 50,80 90,20 130,70", "-o"]).arg(tmp("c.png")).output().unwrap();
+    assert!(o.status.success());
+    let s = String::from_utf8(o.stdout).unwrap();
+    assert_eq!(s.matches(": C1").count(), 2, "{s}");
+    let o = bin().args(["curve", "--kind", "kochanek-bartels", "--tcb", "0,0.7,0", "--points", "10,10 50,80 90,20", "-o"]).arg(tmp("kb.png")).output().unwrap();
+    assert!(String::from_utf8(o.stdout).unwrap().contains("joint 1 at (50, 80): C0"));
+}
