@@ -3,6 +3,7 @@
 
 mod common;
 mod curve;
+mod diff;
 mod glyph;
 mod info;
 mod path;
@@ -30,6 +31,8 @@ enum Command {
     Path(path::Args),
     /// Plot a Bézier curve or spline with its control polygon, and print joint continuity.
     Curve(curve::Args),
+    /// Compare two PNGs as pixels: exit 0 when they match, 1 when they differ, 2 for bad input.
+    Diff(diff::Args),
 }
 
 fn main() {
@@ -40,6 +43,10 @@ fn main() {
         Command::Info(a) => info::run(a),
         Command::Path(a) => path::run(a),
         Command::Curve(a) => curve::run(a),
+        Command::Diff(a) => match diff::run(a) {
+            Ok(code) => std::process::exit(code),
+            Err(e) => Err(e),
+        },
     };
     if let Err(e) = result {
         eprintln!("casteljau: error: {}", e.message);

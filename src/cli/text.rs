@@ -1,9 +1,9 @@
 //! `casteljau text`: text to PNG.
 
-use super::common::{canvas, color, open_font, read_file, write_png, CliError, CliResult};
+use super::common::{color, open_font, read_file, write_png, CliError, CliResult};
 use casteljau::font::{Font, DEFAULT_FONT};
-use casteljau::image::{BlendSpace, Color};
-use casteljau::text::{draw, layout, parse_features, Align, GlyphCache, TextOptions};
+use casteljau::image::BlendSpace;
+use casteljau::text::{parse_features, render, Align, RenderStyle, TextOptions};
 use std::io::Read;
 
 #[derive(clap::Args)]
@@ -81,26 +81,11 @@ pub fn run(a: Args) -> CliResult {
         "srgb" => BlendSpace::Srgb,
         o => return Err(CliError::input(format!("unknown blend '{o}': use linear or srgb"))),
     };
-    let pad = a.padding as f64;
-    let wrap = match a.width {
-        Some(w) if (w as f64) <= 2.0 * pad => return Err(CliError::input(format!("--width {w} leaves no room inside the padding of {}", a.padding))),
-        Some(w) => Some(w as f64 - 2.0 * pad),
-        None => None,
-    };
-    let opts = TextOptions { size: a.size, wrap_width: wrap, align, line_height: a.line_height, features: parse_features(&a.features).map_err(CliError::input)? };
-    let lay = layout(&fonts, &text, &opts).map_err(CliError::input)?;
+    let opts = TextOptions { size: a.size, wrap_width: None, align, line_height: a.line_height, features: parse_features(&a.features).map_err(CliError::input)? };
+    let style = RenderStyle { color: color(&a.color)?, background: color(&a.background)?, padding: a.padding, width: a.width, blend };
+    let (img, lay) = render(&fonts, &text, &opts, &style).map_err(CliError::input)?;
     for c in &lay.missing {
         eprintln!("casteljau: warning: no font has '{c}' (U+{:04X}); drawing .notdef", *c as u32);
     }
-    let w = a.width.map_or((lay.width + 2.0 * pad).ceil(), |w| w as f64);
-    let h = (lay.height + 2.0 * pad).ceil();
-    if !(w >= 1.0 && h >= 1.0 && w <= u32::MAX as f64 && h <= u32::MAX as f64) {
-        return Err(CliError::input(format!("image size {w}x{h} is too large to allocate")));
-    }
-    let bg = color(&a.background)?;
-    let mut img = canvas(w as u32, h as u32, bg)?;
-    let fg: Color = color(&a.color)?;
-    let mut cache = GlyphCache::new();
-    draw(&mut img, &fonts, &lay, a.size, (pad, pad), fg, blend, &mut cache).map_err(CliError::input)?;
     write_png(img.encode_png(), &a.output)
 }

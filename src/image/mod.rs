@@ -7,6 +7,7 @@
 //! light, instead of looking too dark).
 
 mod color;
+pub mod compare;
 pub mod draw;
 mod pixmap;
 

@@ -308,3 +308,73 @@ pub fn draw(
     }
     Ok(())
 }
+
+/// How [`render`] draws: colours, padding and image width.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct RenderStyle {
+    /// Text colour. Default: black.
+    pub color: Color,
+    /// Background. Default: white.
+    pub background: Color,
+    /// Space around the text, pixels. Default: 16.
+    pub padding: u32,
+    /// Image width; the text wraps at the width less the padding. Default: fit the text.
+    pub width: Option<u32>,
+    /// Compositing space. Default: linear light.
+    pub blend: BlendSpace,
+}
+
+impl Default for RenderStyle {
+    fn default() -> Self {
+        RenderStyle { color: Color::BLACK, background: Color::WHITE, padding: 16, width: None, blend: BlendSpace::Linear }
+    }
+}
+
+/// Why text could not be rendered.
+#[derive(Clone, Debug, PartialEq)]
+pub enum RenderError {
+    /// Layout failed.
+    Text(TextError),
+    /// A glyph failed.
+    Font(crate::font::FontError),
+    /// The image would be empty or too large.
+    Raster(crate::raster::RasterError),
+}
+
+impl fmt::Display for RenderError {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self {
+            RenderError::Text(e) => e.fmt(f),
+            RenderError::Font(e) => e.fmt(f),
+            RenderError::Raster(e) => e.fmt(f),
+        }
+    }
+}
+
+impl std::error::Error for RenderError {}
+
+/// Lay out and draw text into a new pixmap sized to it (plus padding) or to `style.width`.
+/// `options.wrap_width` is replaced by the width less the padding when `style.width` is set.
+/// Returns the image and the layout (whose `missing` lists characters no font has).
+pub fn render(fonts: &[Font<'_>], text: &str, options: &TextOptions, style: &RenderStyle) -> Result<(Pixmap, Layout), RenderError> {
+    let pad = style.padding as f64;
+    let mut opts = options.clone();
+    if let Some(w) = style.width {
+        if w as f64 <= 2.0 * pad {
+            return Err(RenderError::Text(TextError::InvalidOption("width (it leaves no room inside the padding)")));
+        }
+        opts.wrap_width = Some(w as f64 - 2.0 * pad);
+    }
+    let lay = layout(fonts, text, &opts).map_err(RenderError::Text)?;
+    let w = style.width.map_or((lay.width + 2.0 * pad).ceil(), |w| w as f64);
+    let h = (lay.height + 2.0 * pad).ceil();
+    let too_large = crate::raster::RasterError::TooLarge { width: w as u64, height: h as u64 };
+    if !(w >= 1.0 && h >= 1.0 && w <= u32::MAX as f64 && h <= u32::MAX as f64) {
+        return Err(RenderError::Raster(too_large));
+    }
+    let mut img = Pixmap::new(w as u32, h as u32).map_err(RenderError::Raster)?;
+    img.fill(style.background);
+    let mut cache = GlyphCache::new();
+    draw(&mut img, fonts, &lay, opts.size, (pad, pad), style.color, style.blend, &mut cache).map_err(RenderError::Font)?;
+    Ok((img, lay))
+}

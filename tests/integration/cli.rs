@@ -135,3 +135,27 @@ fn curve_prints_joint_continuity() {
     let o = bin().args(["curve", "--kind", "kochanek-bartels", "--tcb", "0,0.7,0", "--points", "10,10 50,80 90,20", "-o"]).arg(tmp("kb.png")).output().unwrap();
     assert!(String::from_utf8(o.stdout).unwrap().contains("joint 1 at (50, 80): C0"));
 }
+
+#[test]
+fn diff_exit_status_says_match_differ_or_bad_input() {
+    let golden = format!("{}/tests/golden/paths/star-nonzero.png", env!("CARGO_MANIFEST_DIR"));
+    let other = format!("{}/tests/golden/paths/star-evenodd.png", env!("CARGO_MANIFEST_DIR"));
+    let run = |args: &[&str]| bin().arg("diff").args(args).output().unwrap();
+    let o = run(&[&golden, &golden]);
+    assert_eq!(o.status.code(), Some(0));
+    let pic = tmp("diff.png");
+    let o = run(&[&golden, &other, "-o", pic.to_str().unwrap()]);
+    assert_eq!(o.status.code(), Some(1));
+    let s = String::from_utf8(o.stdout).unwrap();
+    assert!(s.contains("pixel(s) differ") && s.contains("largest difference"), "{s}");
+    assert_eq!(image::open(&pic).unwrap().width(), 120 * 3 + 8);
+    // Within a generous tolerance and budget they match.
+    assert_eq!(run(&[&golden, &other, "--tolerance", "255"]).status.code(), Some(0));
+    // Bad input: missing file, not a PNG, different sizes.
+    fails(&["diff", &golden, "/nonexistent.png"], 2);
+    let junk = tmp("junk.png");
+    std::fs::write(&junk, b"GIF89a").unwrap();
+    fails(&["diff", &golden, junk.to_str().unwrap()], 2);
+    let curve = format!("{}/tests/golden/curves/bezier.png", env!("CARGO_MANIFEST_DIR"));
+    fails(&["diff", &golden, &curve], 2);
+}

@@ -6,5 +6,6 @@ mod cli;
 mod flatten;
 mod fonts;
 mod glyphs;
+mod golden;
 mod raster;
 mod tiny_skia_check;
