@@ -54,8 +54,9 @@ impl Piece {
     /// A piece from row-local coordinates.
     #[inline]
     pub fn local(xa: f32, ya: f32, xb: f32, yb: f32, dir: f32, w: f32) -> Piece {
-        let cmin = xa.min(xb).clamp(0.0, w).floor() as u32;
-        let cmax = xa.max(xb).clamp(0.0, w).floor() as u32;
+        // Non-negative after the clamp, so truncation is floor (and needs no libm call).
+        let cmin = xa.min(xb).clamp(0.0, w) as u32;
+        let cmax = xa.max(xb).clamp(0.0, w) as u32;
         Piece { xa, ya, xb, yb, dir, cmin, cmax, contour: 0, index: 0 }
     }
 }

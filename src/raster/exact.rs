@@ -29,6 +29,32 @@ pub(super) fn is_simple_chain(cluster: &[Piece]) -> bool {
     }
 }
 
+/// Buffers reused across clusters and rows.
+#[derive(Clone, Debug, Default)]
+pub(super) struct Scratch {
+    lines: Vec<L>,
+    ys: Vec<f64>,
+    acc: Vec<f32>,
+    order: Vec<(f64, f64, f64, i32)>,
+}
+
+/// A piece in f64: `x(y) = xa + (y − ya)·k`.
+#[derive(Clone, Copy, Debug)]
+struct L {
+    xa: f64,
+    ya: f64,
+    xb: f64,
+    yb: f64,
+    k: f64,
+    w: i32,
+}
+
+impl L {
+    fn x(&self, y: f64) -> f64 {
+        (self.xa + (y - self.ya) * self.k).clamp(self.xa.min(self.xb), self.xa.max(self.xb))
+    }
+}
+
 #[inline]
 fn inside(w: i32, rule: FillRule) -> bool {
     match rule {
@@ -42,32 +68,26 @@ fn inside(w: i32, rule: FillRule) -> bool {
 /// winding entering each strip from the left is summed from `left`, the pieces of the strip are
 /// ordered, and only the pieces where the rule's inside changes are integrated. Appends
 /// `c1 − c0 + 1` values in `[0, 1]` to `out`.
-pub(super) fn cluster_coverage(cluster: &[Piece], left: &[Piece], rule: FillRule, c0: usize, c1: usize, out: &mut Vec<f32>) {
-    // Piece geometry in f64: x(y) = xa + (y − ya)·k.
-    struct L {
-        xa: f64,
-        ya: f64,
-        xb: f64,
-        yb: f64,
-        k: f64,
-        w: i32,
-    }
-    impl L {
-        fn x(&self, y: f64) -> f64 {
-            (self.xa + (y - self.ya) * self.k).clamp(self.xa.min(self.xb), self.xa.max(self.xb))
-        }
-    }
-    let lines: Vec<L> = cluster
-        .iter()
-        .map(|p| {
-            let (xa, ya, xb, yb) = (p.xa as f64, p.ya as f64, p.xb as f64, p.yb as f64);
-            L { xa, ya, xb, yb, k: (xb - xa) / (yb - ya), w: p.dir as i32 }
-        })
-        .collect();
-    let mut ys: Vec<f64> = Vec::with_capacity(2 * lines.len() + 2);
+#[allow(clippy::too_many_arguments)]
+pub(super) fn cluster_coverage(
+    cluster: &[Piece],
+    left: &[Piece],
+    rule: FillRule,
+    c0: usize,
+    c1: usize,
+    out: &mut Vec<f32>,
+    scratch: &mut Scratch,
+) {
+    let Scratch { lines, ys, acc, order } = scratch;
+    lines.clear();
+    lines.extend(cluster.iter().map(|p| {
+        let (xa, ya, xb, yb) = (p.xa as f64, p.ya as f64, p.xb as f64, p.yb as f64);
+        L { xa, ya, xb, yb, k: (xb - xa) / (yb - ya), w: p.dir as i32 }
+    }));
+    ys.clear();
     ys.push(0.0);
     ys.push(1.0);
-    for l in &lines {
+    for l in lines.iter() {
         ys.push(l.ya);
         ys.push(l.yb);
     }
@@ -84,20 +104,20 @@ pub(super) fn cluster_coverage(cluster: &[Piece], left: &[Piece], rule: FillRule
             }
         }
     }
-    ys.sort_by(f64::total_cmp);
+    ys.sort_unstable_by(f64::total_cmp);
     ys.dedup();
 
     let n = c1 - c0 + 1;
-    let mut acc = vec![0.0f32; n + 2];
+    acc.clear();
+    acc.resize(n + 2, 0.0);
     let w = (n + 1) as f32;
-    let mut order: Vec<(f64, f64, f64, i32)> = Vec::with_capacity(lines.len());
     for s in ys.windows(2) {
         let (s0, s1) = (s[0], s[1]);
         if s1 - s0 <= 1e-12 {
             continue;
         }
         order.clear();
-        for l in &lines {
+        for l in lines.iter() {
             if l.ya <= s0 && l.yb >= s1 {
                 order.push((l.x(s0), l.x(s1), 0.0, l.w));
             }
@@ -105,7 +125,7 @@ pub(super) fn cluster_coverage(cluster: &[Piece], left: &[Piece], rule: FillRule
         for o in order.iter_mut() {
             o.2 = o.0 + o.1;
         }
-        order.sort_by(|a, b| a.2.total_cmp(&b.2));
+        order.sort_unstable_by(|a, b| a.2.total_cmp(&b.2).then(a.3.cmp(&b.3)));
         let mid = 0.5 * (s0 + s1);
         let mut wn: i32 = left
             .iter()
@@ -115,9 +135,9 @@ pub(super) fn cluster_coverage(cluster: &[Piece], left: &[Piece], rule: FillRule
         let mut was = inside(wn, rule);
         if was {
             // Inside from the cluster's left boundary on.
-            accumulate(&mut acc, &Piece::local(0.0, s0 as f32, 0.0, s1 as f32, 1.0, w));
+            accumulate(acc, &Piece::local(0.0, s0 as f32, 0.0, s1 as f32, 1.0, w));
         }
-        for &(xs0, xs1, _, dw) in &order {
+        for &(xs0, xs1, _, dw) in order.iter() {
             wn += dw;
             let now = inside(wn, rule);
             if now != was {
@@ -130,7 +150,7 @@ pub(super) fn cluster_coverage(cluster: &[Piece], left: &[Piece], rule: FillRule
                     sign,
                     w,
                 );
-                accumulate(&mut acc, &p);
+                accumulate(acc, &p);
                 was = now;
             }
         }
@@ -153,12 +173,12 @@ mod tests {
         let a = Piece { contour: 0, index: 0, ..Piece::local(0.0, 0.0, 1.0, 1.0, 1.0, 4.0) };
         let b = Piece { contour: 1, index: 5, ..Piece::local(1.0, 0.0, 0.0, 1.0, 1.0, 4.0) };
         let mut out = Vec::new();
-        cluster_coverage(&[a, b], &[], FillRule::NonZero, 0, 1, &mut out);
+        cluster_coverage(&[a, b], &[], FillRule::NonZero, 0, 1, &mut out, &mut Scratch::default());
         // Right of both lines is winding 2 (inside), between them winding 1 (inside), left 0.
         // Inside area of pixel 0 = everything right of the leftmost line = 1 − 1/4 = 0.75.
         assert!((out[0] - 0.75).abs() < 1e-6, "{out:?}");
         let mut out = Vec::new();
-        cluster_coverage(&[a, b], &[], FillRule::EvenOdd, 0, 1, &mut out);
+        cluster_coverage(&[a, b], &[], FillRule::EvenOdd, 0, 1, &mut out, &mut Scratch::default());
         // Odd only between the lines: top and bottom triangles, 0.5 in all.
         assert!((out[0] - 0.5).abs() < 1e-6, "{out:?}");
     }

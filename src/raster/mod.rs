@@ -145,6 +145,7 @@ pub struct Rasterizer {
     // Per-row scratch, reused.
     acc: Vec<f32>,
     pieces: Vec<Piece>,
+    exact: exact::Scratch,
 }
 
 impl Rasterizer {
@@ -164,6 +165,7 @@ impl Rasterizer {
             index: 0,
             acc: vec![0.0; width as usize + 3],
             pieces: Vec::new(),
+            exact: exact::Scratch::default(),
         })
     }
 
@@ -292,7 +294,7 @@ impl Rasterizer {
         if self.edges.is_empty() {
             return;
         }
-        self.edges.sort_by(|a, b| a.y0.total_cmp(&b.y0));
+        self.edges.sort_unstable_by(|a, b| a.y0.total_cmp(&b.y0).then(a.index.cmp(&b.index)));
         let w = self.width as usize;
         let mut out: Vec<u8> = vec![0; w];
         let mut exact_vals: Vec<f32> = Vec::new();
@@ -328,7 +330,7 @@ impl Rasterizer {
                 y += 1;
                 continue;
             }
-            self.pieces.sort_by(|a, b| a.cmin.cmp(&b.cmin).then(a.index.cmp(&b.index)));
+            self.pieces.sort_unstable_by(|a, b| a.cmin.cmp(&b.cmin).then(a.index.cmp(&b.index)).then(a.ya.total_cmp(&b.ya)));
             // Cluster pieces that share columns; accumulate every piece raw, and compute exact
             // coverage for clusters where raw accumulation could be wrong.
             exact_vals.clear();
@@ -354,7 +356,7 @@ impl Rasterizer {
                 }
                 if !exact::is_simple_chain(cluster) {
                     let start = exact_vals.len();
-                    exact::cluster_coverage(cluster, left, rule, c0, cmax as usize, &mut exact_vals);
+                    exact::cluster_coverage(cluster, left, rule, c0, cmax as usize, &mut exact_vals, &mut self.exact);
                     overrides.push((c0, cmax as usize + 1, start));
                 }
                 i = j;

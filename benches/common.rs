@@ -1,0 +1,47 @@
+//! Shared inputs and the ratio summary.
+#![allow(dead_code)]
+
+use std::time::{Duration, Instant};
+
+pub fn font_bytes(name: &str) -> Vec<u8> {
+    std::fs::read(format!("{}/../fonts/{name}", env!("CARGO_MANIFEST_DIR"))).unwrap()
+}
+
+pub const ASCII: std::ops::RangeInclusive<char> = '!'..='~';
+
+/// Median time of `f` over `runs` batches of `iters` calls, per call.
+pub fn time_per_call(mut f: impl FnMut(), iters: u32, runs: usize) -> Duration {
+    let mut v: Vec<Duration> = (0..runs)
+        .map(|_| {
+            let t = Instant::now();
+            for _ in 0..iters {
+                f();
+            }
+            t.elapsed() / iters
+        })
+        .collect();
+    v.sort();
+    v[runs / 2]
+}
+
+pub fn fmt(d: Duration) -> String {
+    let ns = d.as_nanos() as f64;
+    if ns < 1e3 {
+        format!("{ns:.0} ns")
+    } else if ns < 1e6 {
+        format!("{:.2} µs", ns / 1e3)
+    } else {
+        format!("{:.2} ms", ns / 1e6)
+    }
+}
+
+/// A small deterministic generator (xorshift), so every run flattens the same curves.
+pub struct Rng(pub u64);
+impl Rng {
+    pub fn next(&mut self) -> f64 {
+        self.0 ^= self.0 << 13;
+        self.0 ^= self.0 >> 7;
+        self.0 ^= self.0 << 17;
+        (self.0 >> 11) as f64 / (1u64 << 53) as f64
+    }
+}

@@ -1,0 +1,141 @@
+//! Flattening: segment counts and time against lyon_geom on the same curves, at tolerance 0.25
+//! and 0.05 px. Curves: every quadratic and cubic of the printable ASCII glyphs of DejaVu Sans
+//! and Cantarell at 48 px, plus 2,000 random cubics in a 256 px square.
+
+mod common;
+use casteljau::curve::{CubicBez, QuadBez};
+use casteljau::flatten::{distance_to_polyline, flatten_cubic, flatten_quad};
+use casteljau::font::{glyph_path, Font};
+use casteljau::geom::Point;
+use casteljau::path::Segment;
+use common::*;
+use criterion::{criterion_group, Criterion};
+use lyon_geom::{point, CubicBezierSegment, QuadraticBezierSegment};
+
+struct Corpus {
+    quads: Vec<QuadBez>,
+    cubics: Vec<CubicBez>,
+}
+
+fn corpus() -> Corpus {
+    let (mut quads, mut cubics) = (Vec::new(), Vec::new());
+    for name in ["DejaVuSans.ttf", "Cantarell-Regular.otf"] {
+        let data = font_bytes(name);
+        let f = Font::from_bytes(&data, 0).unwrap();
+        let t = f.pixel_transform(48.0, 0.0, 0.0);
+        for c in ASCII {
+            let Some(g) = f.glyph_id(c) else { continue };
+            let Ok(Some(p)) = glyph_path(&f, g) else { continue };
+            for s in p.transform(&t).unwrap().segments(true) {
+                match s {
+                    Segment::Quad(q) => quads.push(q),
+                    Segment::Cubic(c) => cubics.push(c),
+                    Segment::Line(_) => {}
+                }
+            }
+        }
+    }
+    let mut r = Rng(0x9E37_79B9_7F4A_7C15);
+    let mut p = || Point::new(256.0 * r.next(), 256.0 * r.next());
+    for _ in 0..2000 {
+        cubics.push(CubicBez::new(p(), p(), p(), p()));
+    }
+    Corpus { quads, cubics }
+}
+
+fn lq(q: &QuadBez) -> QuadraticBezierSegment<f64> {
+    QuadraticBezierSegment { from: point(q.p0.x, q.p0.y), ctrl: point(q.p1.x, q.p1.y), to: point(q.p2.x, q.p2.y) }
+}
+fn lc(c: &CubicBez) -> CubicBezierSegment<f64> {
+    CubicBezierSegment { from: point(c.p0.x, c.p0.y), ctrl1: point(c.p1.x, c.p1.y), ctrl2: point(c.p2.x, c.p2.y), to: point(c.p3.x, c.p3.y) }
+}
+
+// Both callbacks consume every point, so neither flattener can be reduced to a count.
+fn ours(c: &Corpus, tol: f64) -> usize {
+    let mut n = 0;
+    let mut sink = |p: Point| {
+        std::hint::black_box(p);
+        n += 1;
+    };
+    for q in &c.quads {
+        flatten_quad(q, tol, &mut sink);
+    }
+    for k in &c.cubics {
+        flatten_cubic(k, tol, &mut sink);
+    }
+    n
+}
+
+fn lyon(c: &Corpus, tol: f64) -> usize {
+    let mut n = 0;
+    let mut sink = |s: &lyon_geom::LineSegment<f64>| {
+        std::hint::black_box(s.to);
+        n += 1;
+    };
+    for q in &c.quads {
+        lq(q).for_each_flattened(tol, &mut sink);
+    }
+    for k in &c.cubics {
+        lc(k).for_each_flattened(tol, &mut sink);
+    }
+    n
+}
+
+/// Largest distance from densely sampled curve points to each polyline (curve → polyline).
+fn max_errors(c: &Corpus, tol: f64) -> (f64, f64) {
+    let (mut eo, mut el) = (0.0f64, 0.0f64);
+    let sample = |eval: &dyn Fn(f64) -> Point, poly: &[Point]| -> f64 {
+        (0..=400).map(|i| distance_to_polyline(eval(i as f64 / 400.0), poly)).fold(0.0, f64::max)
+    };
+    for k in c.cubics.iter().step_by(7) {
+        let mut po = vec![k.p0];
+        flatten_cubic(k, tol, |p| po.push(p));
+        let mut pl = vec![k.p0];
+        lc(k).for_each_flattened(tol, &mut |s| pl.push(Point::new(s.to.x, s.to.y)));
+        eo = eo.max(sample(&|t| k.eval(t), &po));
+        el = el.max(sample(&|t| k.eval(t), &pl));
+    }
+    for q in c.quads.iter().step_by(3) {
+        let mut po = vec![q.p0];
+        flatten_quad(q, tol, |p| po.push(p));
+        let mut pl = vec![q.p0];
+        lq(q).for_each_flattened(tol, &mut |s| pl.push(Point::new(s.to.x, s.to.y)));
+        eo = eo.max(sample(&|t| q.eval(t), &po));
+        el = el.max(sample(&|t| q.eval(t), &pl));
+    }
+    (eo, el)
+}
+
+fn bench(cr: &mut Criterion) {
+    let c = corpus();
+    for tol in [0.25, 0.05] {
+        let mut g = cr.benchmark_group(format!("flatten/tol{tol}"));
+        g.bench_function("casteljau", |b| b.iter(|| ours(&c, tol)));
+        g.bench_function("lyon", |b| b.iter(|| lyon(&c, tol)));
+        g.finish();
+    }
+}
+
+fn summary() {
+    let c = corpus();
+    println!("\nflattening summary: {} quadratics, {} cubics", c.quads.len(), c.cubics.len());
+    println!("{:>6} | {:>9} {:>9} {:>6} | {:>10} {:>10} {:>6} | {:>9} {:>9}", "tol", "segs ours", "segs lyon", "ratio", "time ours", "time lyon", "ratio", "max err o", "max err l");
+    for tol in [0.25, 0.05] {
+        let (so, sl) = (ours(&c, tol), lyon(&c, tol));
+        let to = time_per_call(|| { std::hint::black_box(ours(&c, tol)); }, 5, 11);
+        let tl = time_per_call(|| { std::hint::black_box(lyon(&c, tol)); }, 5, 11);
+        let (eo, el) = max_errors(&c, tol);
+        println!(
+            "{tol:>6} | {so:>9} {sl:>9} {:>6.3} | {:>10} {:>10} {:>6.2} | {eo:>9.4} {el:>9.4}",
+            so as f64 / sl as f64, fmt(to), fmt(tl), to.as_secs_f64() / tl.as_secs_f64()
+        );
+    }
+}
+
+criterion_group!(benches, bench);
+
+fn main() {
+    benches();
+    criterion::Criterion::default().configure_from_args().final_summary();
+    summary();
+}

@@ -1,0 +1,181 @@
+//! Glyph rasterization against fontdue, ab_glyph, zeno and tiny-skia, in the same run on the
+//! same glyphs: the printable ASCII glyphs of DejaVu Sans and Cantarell at 8, 12, 24, 48, 100
+//! and 200 px.
+//!
+//! - warm: fontdue's `Font::rasterize` (its outlines are flattened once at load); casteljau's
+//!   `Font::rasterize` (decodes the outline each time: casteljau keeps no per-font cache, so its
+//!   warm and cold paths are the same); zeno and tiny-skia fill pre-built paths.
+//! - cold: casteljau, ab_glyph (`outline_glyph` + `draw`) and zeno with the outline decoded from
+//!   the font each time.
+
+mod common;
+use casteljau::font::{glyph_path, Font};
+use casteljau::path::PathEl;
+use common::*;
+use criterion::{criterion_group, BenchmarkId, Criterion};
+use std::time::Duration;
+
+const SIZES: [f32; 6] = [8.0, 12.0, 24.0, 48.0, 100.0, 200.0];
+const FONTS: [&str; 2] = ["DejaVuSans.ttf", "Cantarell-Regular.otf"];
+
+struct Peers {
+    data: Vec<u8>,
+    fontdue: fontdue::Font,
+    chars: Vec<char>,
+}
+
+fn peers(name: &str) -> Peers {
+    let data = font_bytes(name);
+    let fontdue = fontdue::Font::from_bytes(data.as_slice(), fontdue::FontSettings::default()).unwrap();
+    Peers { data, fontdue, chars: ASCII.collect() }
+}
+
+fn ours(f: &Font<'_>, chars: &[char], px: f32) -> usize {
+    let mut n = 0;
+    for &c in chars {
+        let g = f.glyph_id(c).unwrap();
+        let b = f.rasterize(g, px as f64).unwrap();
+        n += std::hint::black_box(b.data).len();
+    }
+    n
+}
+
+fn fontdue_run(f: &fontdue::Font, chars: &[char], px: f32) -> usize {
+    chars.iter().map(|&c| std::hint::black_box(f.rasterize(c, px).1).len()).sum()
+}
+
+fn ab_glyph_run(f: &ab_glyph::FontRef<'_>, chars: &[char], px: f32) -> usize {
+    use ab_glyph::Font as _;
+    let mut n = 0;
+    for &c in chars {
+        let g = f.glyph_id(c).with_scale(px);
+        if let Some(o) = f.outline_glyph(g) {
+            let b = o.px_bounds();
+            let (w, h) = (b.width() as usize, b.height() as usize);
+            let mut buf = vec![0u8; w * h];
+            o.draw(|x, y, v| {
+                let i = y as usize * w + x as usize;
+                if i < buf.len() {
+                    buf[i] = (v * 255.0) as u8;
+                }
+            });
+            n += std::hint::black_box(buf).len();
+        }
+    }
+    n
+}
+
+/// Our outline in pixels (y-down) as zeno commands and a tiny-skia path.
+fn outlines(f: &Font<'_>, chars: &[char], px: f32) -> (Vec<Vec<zeno::Command>>, Vec<tiny_skia::Path>) {
+    let (mut z, mut t) = (Vec::new(), Vec::new());
+    for &c in chars {
+        let g = f.glyph_id(c).unwrap();
+        let Ok(Some(p)) = glyph_path(f, g) else { continue };
+        let p = p.transform(&f.pixel_transform(px as f64, 0.0, 0.0)).unwrap();
+        z.push(zeno_commands(&p));
+        if let Some(tp) = skia_path(&p) {
+            t.push(tp);
+        }
+    }
+    (z, t)
+}
+
+fn zeno_commands(p: &casteljau::path::Path) -> Vec<zeno::Command> {
+    let v = |q: casteljau::geom::Point| zeno::Vector::new(q.x as f32, q.y as f32);
+    p.elements()
+        .iter()
+        .map(|e| match *e {
+            PathEl::MoveTo(a) => zeno::Command::MoveTo(v(a)),
+            PathEl::LineTo(a) => zeno::Command::LineTo(v(a)),
+            PathEl::QuadTo(a, b) => zeno::Command::QuadTo(v(a), v(b)),
+            PathEl::CubicTo(a, b, c) => zeno::Command::CurveTo(v(a), v(b), v(c)),
+            PathEl::Close => zeno::Command::Close,
+        })
+        .collect()
+}
+
+fn skia_path(p: &casteljau::path::Path) -> Option<tiny_skia::Path> {
+    let mut pb = tiny_skia::PathBuilder::new();
+    for e in p.elements() {
+        match *e {
+            PathEl::MoveTo(a) => pb.move_to(a.x as f32, a.y as f32),
+            PathEl::LineTo(a) => pb.line_to(a.x as f32, a.y as f32),
+            PathEl::QuadTo(a, b) => pb.quad_to(a.x as f32, a.y as f32, b.x as f32, b.y as f32),
+            PathEl::CubicTo(a, b, c) => pb.cubic_to(a.x as f32, a.y as f32, b.x as f32, b.y as f32, c.x as f32, c.y as f32),
+            PathEl::Close => pb.close(),
+        }
+    }
+    pb.finish()
+}
+
+fn zeno_run(paths: &[Vec<zeno::Command>]) -> usize {
+    paths.iter().map(|p| std::hint::black_box(zeno::Mask::new(p).render().0).len()).sum()
+}
+
+fn skia_run(paths: &[tiny_skia::Path]) -> usize {
+    let mut n = 0;
+    for p in paths {
+        let b = p.bounds();
+        let (x0, y0) = (b.left().floor(), b.top().floor());
+        let (w, h) = ((b.right().ceil() - x0) as u32, (b.bottom().ceil() - y0) as u32);
+        let Some(mut m) = tiny_skia::Mask::new(w.max(1), h.max(1)) else { continue };
+        m.fill_path(p, tiny_skia::FillRule::Winding, true, tiny_skia::Transform::from_translate(-x0, -y0));
+        n += std::hint::black_box(m.data()).len();
+    }
+    n
+}
+
+fn bench(c: &mut Criterion) {
+    for name in FONTS {
+        let p = peers(name);
+        let font = Font::from_bytes(&p.data, 0).unwrap();
+        let ab = ab_glyph::FontRef::try_from_slice(&p.data).unwrap();
+        let mut g = c.benchmark_group(format!("glyphs-warm/{name}"));
+        for px in SIZES {
+            let (z, t) = outlines(&font, &p.chars, px);
+            g.bench_with_input(BenchmarkId::new("casteljau", px), &px, |b, &px| b.iter(|| ours(&font, &p.chars, px)));
+            g.bench_with_input(BenchmarkId::new("fontdue", px), &px, |b, &px| b.iter(|| fontdue_run(&p.fontdue, &p.chars, px)));
+            g.bench_with_input(BenchmarkId::new("ab_glyph", px), &px, |b, &px| b.iter(|| ab_glyph_run(&ab, &p.chars, px)));
+            g.bench_with_input(BenchmarkId::new("zeno", px), &px, |b, _| b.iter(|| zeno_run(&z)));
+            g.bench_with_input(BenchmarkId::new("tiny-skia", px), &px, |b, _| b.iter(|| skia_run(&t)));
+        }
+        g.finish();
+    }
+}
+
+fn summary() {
+    println!("\nglyph summary: time per glyph (printable ASCII), and fontdue's time ÷ ours (>1: ours is faster)");
+    println!("{:<22} {:>5} | {:>9} {:>9} {:>9} {:>9} {:>9} | {:>8}", "font", "px", "ours", "fontdue", "ab_glyph", "zeno", "tiny-skia", "fd/ours");
+    for name in FONTS {
+        let p = peers(name);
+        let font = Font::from_bytes(&p.data, 0).unwrap();
+        let ab = ab_glyph::FontRef::try_from_slice(&p.data).unwrap();
+        let n = p.chars.len() as u32;
+        for px in SIZES {
+            let (z, t) = outlines(&font, &p.chars, px);
+            let iters = if px > 60.0 { 3 } else { 20 };
+            let per = |d: Duration| d / n;
+            let o = per(time_per_call(|| { ours(&font, &p.chars, px); }, iters, 9));
+            let fd = per(time_per_call(|| { fontdue_run(&p.fontdue, &p.chars, px); }, iters, 9));
+            let ab_t = per(time_per_call(|| { ab_glyph_run(&ab, &p.chars, px); }, iters, 9));
+            let ze = per(time_per_call(|| { zeno_run(&z); }, iters, 9));
+            let sk = per(time_per_call(|| { skia_run(&t); }, iters, 9));
+            println!(
+                "{name:<22} {px:>5} | {:>9} {:>9} {:>9} {:>9} {:>9} | {:>8.2}",
+                fmt(o), fmt(fd), fmt(ab_t), fmt(ze), fmt(sk), fd.as_secs_f64() / o.as_secs_f64()
+            );
+        }
+    }
+}
+
+criterion_group!(benches, bench);
+
+fn main() {
+    if std::env::args().any(|a| a == "--summary-only") {
+        summary();
+        return;
+    }
+    benches();
+    criterion::Criterion::default().configure_from_args().final_summary();
+    summary();
+}
