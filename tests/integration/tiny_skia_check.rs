@@ -9,9 +9,11 @@ use casteljau::raster::{fill_mask, FillRule};
 use proptest::prelude::*;
 
 /// Mean |difference| per pixel, in 1/255, over the pixels either rasterizer covers. Measured on
-/// this corpus (2026-12-13): worst path 5.75, average 2.38; tiny-skia's 4× vertical supersampling
-/// accounts for most of it (it errs by up to ~1/8 px along every edge).
-const MAX_MEAN_DIFF: f64 = 6.0;
+/// this corpus (2026-12-13) at the default tolerance 0.005 px: worst path 7.06, average 1.99
+/// (at 0.01 px it was 5.75 and 2.38). tiny-skia's 4× vertical supersampling accounts for it:
+/// every path is also checked against the exact area below, where ours must stay within
+/// 0.5/255 on average (and 8/255 in every pixel).
+const MAX_MEAN_DIFF: f64 = 7.5;
 
 /// Paths of at least this many px² of coverage must match tiny-skia's total within 1 %, or else
 /// match the exact area within 0.2 % (tiny-skia was measured 1.1 % below the exact area on one
@@ -58,15 +60,35 @@ pub fn compare(path: &Path, rule: FillRule, w: u32, h: u32) -> Option<(f64, f64)
     Some((so as f64 / st.max(1) as f64, diff as f64 / n.max(1) as f64))
 }
 
-/// The exact area inside the 128 × 128 image, from the outline flattened at 1e-4 px.
-fn exact_area(path: &Path, rule: FillRule) -> f64 {
+/// Exact coverage in the 128 × 128 image, from the outline flattened at 1e-4 px.
+fn exact_coverage(path: &Path, rule: FillRule) -> Vec<f64> {
     let mut polys: Vec<Vec<Point>> = Vec::new();
     casteljau::flatten::flatten(path, 1e-4, |el| match el {
         PathEl::MoveTo(p) => polys.push(vec![p]),
         PathEl::LineTo(p) => polys.last_mut().unwrap().push(p),
         _ => {}
     });
-    crate::exact::coverage(&polys, rule, 128, 128, 256).iter().sum()
+    crate::exact::coverage(&polys, rule, 128, 128, 256)
+}
+
+fn exact_area(path: &Path, rule: FillRule) -> f64 {
+    exact_coverage(path, rule).iter().sum()
+}
+
+/// Our (mean, max) |coverage − exact| in 1/255 over the pixels either covers.
+fn error_against_exact(path: &Path, rule: FillRule) -> (f64, f64) {
+    let ours = fill_mask(path, &Affine::IDENTITY, rule, 128, 128).unwrap();
+    let exact = exact_coverage(path, rule);
+    let (mut sum, mut max, mut n) = (0.0, 0.0f64, 0usize);
+    for (&o, &e) in ours.data.iter().zip(&exact) {
+        if o != 0 || e > 0.0 {
+            let d = (o as f64 - 255.0 * e).abs();
+            sum += d;
+            max = max.max(d);
+            n += 1;
+        }
+    }
+    (sum / n.max(1) as f64, max)
 }
 
 fn random_path(pts: &[Point], kinds: &[u8]) -> Path {
@@ -110,6 +132,11 @@ proptest! {
                     "ours {ours} vs tiny-skia ratio {ratio}, exact area {exact}");
             }
             prop_assert!(mean <= MAX_MEAN_DIFF, "mean diff {mean}");
+            let (exact_mean, exact_max) = error_against_exact(&path, rule);
+            // Glyphs are held to 3/255 per pixel (glyphs.rs); here several chords of crossing
+            // curves can share a pixel, each within the tolerance, so the per-pixel check only
+            // catches gross errors (a winding or clipping bug costs tens to hundreds).
+            prop_assert!(exact_mean <= 0.5 && exact_max <= 8.0, "against the exact area: mean {exact_mean}, max {exact_max}");
         }
     }
 }
