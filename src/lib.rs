@@ -30,4 +30,5 @@ pub mod flatten;
 pub mod raster;
 pub mod image;
 pub mod font;
+pub mod surface;
 pub mod text;

@@ -7,6 +7,7 @@ mod diff;
 mod glyph;
 mod info;
 mod path;
+mod surface;
 mod text;
 
 use clap::{Parser, Subcommand};
@@ -33,6 +34,8 @@ enum Command {
     Curve(curve::Args),
     /// Compare two PNGs as pixels: exit 0 when they match, 1 when they differ, 2 for bad input.
     Diff(diff::Args),
+    /// Render Bézier patches from a .bpt file: shaded, wireframe, control net, OBJ export.
+    Surface(surface::Args),
 }
 
 fn main() {
@@ -43,6 +46,7 @@ fn main() {
         Command::Info(a) => info::run(a),
         Command::Path(a) => path::run(a),
         Command::Curve(a) => curve::run(a),
+        Command::Surface(a) => surface::run(a),
         Command::Diff(a) => match diff::run(a) {
             Ok(code) => std::process::exit(code),
             Err(e) => Err(e),

@@ -12,7 +12,7 @@
 //! `β_CR` (Catmull-Rom) acting on `[1 u u² u³]`.
 
 mod bernstein;
-mod bezier;
+pub(crate) mod bezier;
 mod catmull_rom;
 mod continuity;
 mod cubic;

@@ -12,4 +12,5 @@ pub mod draw;
 mod pixmap;
 
 pub use color::{linear_to_srgb, srgb_to_linear, Color, ColorError};
+pub(crate) use color::div255;
 pub use pixmap::{BlendSpace, ImageError, Paint, Pixmap};

@@ -159,3 +159,21 @@ fn diff_exit_status_says_match_differ_or_bad_input() {
     let curve = format!("{}/tests/golden/curves/bezier.png", env!("CARGO_MANIFEST_DIR"));
     fails(&["diff", &golden, &curve], 2);
 }
+
+#[test]
+fn surface_renders_and_rejects_malformed_files() {
+    let teapot = format!("{}/data/teapot.bpt", env!("CARGO_MANIFEST_DIR"));
+    let (png, obj) = (tmp("teapot.png"), tmp("teapot.obj"));
+    let o = bin().args(["surface", &teapot, "--size", "160x120", "--obj", obj.to_str().unwrap(), "-o", png.to_str().unwrap()]).output().unwrap();
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    assert_eq!(image::open(&png).unwrap().width(), 160);
+    let text = std::fs::read_to_string(&obj).unwrap();
+    assert!(text.lines().any(|l| l.starts_with("vn ")) && text.lines().any(|l| l.starts_with("f ")));
+    let bad = tmp("bad.bpt");
+    std::fs::write(&bad, "1\n3 3\n0 0 0\n1 2\n").unwrap();
+    let e = fails(&["surface", bad.to_str().unwrap(), "-o", png.to_str().unwrap()], 2);
+    assert!(e.contains("line 4"), "{e}");
+    fails(&["surface", &teapot, "--view", "sideways", "-o", png.to_str().unwrap()], 2);
+    fails(&["surface", &teapot, "--size", "0x10", "-o", png.to_str().unwrap()], 2);
+    fails(&["surface", "/nonexistent.bpt", "-o", png.to_str().unwrap()], 2);
+}

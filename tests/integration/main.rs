@@ -8,4 +8,5 @@ mod fonts;
 mod glyphs;
 mod golden;
 mod raster;
+mod surfaces;
 mod tiny_skia_check;

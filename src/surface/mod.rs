@@ -1,0 +1,17 @@
+//! Bézier surfaces: tensor-product patches of any degree over 3-D points, their evaluation
+//! (four ways), tangents and normals, subdivision, continuity across boundaries, adaptive
+//! tessellation, and a renderer that draws them through the crate's rasterizer.
+//!
+//! # Conventions
+//! A patch of degree `m × n` has control points `b_ij`, `i = 0..=m` along `u` (rows) and
+//! `j = 0..=n` along `v` (columns), and `x(u, v) = Σ_i Σ_j b_ij B_i^m(u) B_j^n(v)` over
+//! `(u, v) ∈ [0, 1]²`. World space is right-handed and z-up (as the Utah teapot's data).
+
+mod bpt;
+mod patch;
+pub mod render;
+mod tessellate;
+
+pub use bpt::{parse_bpt, BptError};
+pub use patch::{BezierPatch, SurfaceError};
+pub use tessellate::{tessellate, Mesh};

@@ -1,0 +1,292 @@
+//! Drawing patches: a perspective camera, adaptive tessellation, depth order, Lambert shading,
+//! and anti-aliasing through the crate's exact-area rasterizer.
+//!
+//! # Seams
+//! Filling adjacent triangles one after another with analytic anti-aliasing blends each shared
+//! edge twice (coverage α over α leaves `(1 − α)²` of the background showing): the conflation
+//! seam. This renderer never blends one triangle over another. Colour comes from the triangles
+//! in back-to-front order, each overwriting every pixel it touches, so a pixel takes the colour
+//! of the front-most triangle that touches it. Coverage comes once, from the union of all
+//! triangles (each oriented the same way, filled non-zero) through the exact-area rasterizer,
+//! and blends that colour over the background. Inside the surface the union covers every pixel
+//! fully, so no seam can show; along the silhouette the coverage is exact.
+
+use super::{tessellate, BezierPatch, Mesh};
+use crate::geom::{AffineSpace, Point, Point3, Vec3, VectorSpace};
+use crate::image::{linear_to_srgb, srgb_to_linear, Color, Pixmap};
+use crate::path::PathBuilder;
+use crate::raster::{FillRule, RasterError, Rasterizer};
+
+/// A perspective camera looking at a target, z-up world.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Camera {
+    eye: Point3,
+    right: Vec3,
+    up: Vec3,
+    forward: Vec3,
+    focal: f64,
+    center: Point,
+}
+
+impl Camera {
+    /// A camera at `eye` looking at `target`, with a vertical field of view in radians, for an
+    /// image of `width × height` pixels.
+    pub fn look_at(eye: Point3, target: Point3, fov_y: f64, width: u32, height: u32) -> Camera {
+        let forward = (target - eye).normalize().unwrap_or(Vec3::new(0.0, 1.0, 0.0));
+        let world_up = Vec3::new(0.0, 0.0, 1.0);
+        let right = forward.cross(world_up).normalize().unwrap_or(Vec3::new(1.0, 0.0, 0.0));
+        let up = right.cross(forward);
+        let focal = 0.5 * height as f64 / (0.5 * fov_y).tan();
+        Camera { eye, right, up, forward, focal, center: Point::new(0.5 * width as f64, 0.5 * height as f64) }
+    }
+
+    /// Orbit a bounding box: `yaw` around z and `pitch` above the horizon, in degrees, at a
+    /// distance that fits the box's bounding sphere.
+    pub fn orbit(lo: Point3, hi: Point3, yaw_deg: f64, pitch_deg: f64, width: u32, height: u32) -> Camera {
+        let c = lo.lerp(hi, 0.5);
+        let r = (hi - lo).length() * 0.5;
+        let fov = 35f64.to_radians();
+        let aspect = (width as f64 / height as f64).min(1.0);
+        // The control points' sphere is larger than the surface's: 0.8 of its fitting distance.
+        let d = r.max(1e-9) / (0.5 * fov).sin() / aspect * 0.8;
+        let (y, p) = (yaw_deg.to_radians(), pitch_deg.to_radians());
+        let dir = Vec3::new(p.cos() * y.cos(), p.cos() * y.sin(), p.sin());
+        Camera::look_at(c + dir * d, c, fov, width, height)
+    }
+
+    /// Screen position (pixels, y down) and depth along the view direction.
+    pub fn project(&self, p: Point3) -> (Point, f64) {
+        let d = p - self.eye;
+        let z = d.dot(self.forward).max(1e-9);
+        let (x, y) = (d.dot(self.right), d.dot(self.up));
+        (Point::new(self.center.x + self.focal * x / z, self.center.y - self.focal * y / z), z)
+    }
+
+    /// The eye position.
+    pub fn eye(&self) -> Point3 {
+        self.eye
+    }
+}
+
+/// How to draw.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct RenderOptions {
+    /// Image width. Default: 512.
+    pub width: u32,
+    /// Image height. Default: 512.
+    pub height: u32,
+    /// Camera yaw around z, degrees (0 looks from +x). Default: 80.
+    pub yaw: f64,
+    /// Camera pitch above the horizon, degrees. Default: 20.
+    pub pitch: f64,
+    /// Tessellation flatness, pixels. Default: 0.25.
+    pub tolerance: f64,
+    /// Draw the isoparametric curves (u, v = 0, ¼, ½, ¾, 1) instead of shading. Default: off.
+    pub wireframe: bool,
+    /// Draw each patch's control polygons over the picture. Default: off.
+    pub control_net: bool,
+    /// Surface colour. Default: a warm grey.
+    pub color: Color,
+    /// Background. Default: white.
+    pub background: Color,
+}
+
+impl Default for RenderOptions {
+    fn default() -> Self {
+        RenderOptions {
+            width: 512,
+            height: 512,
+            yaw: 80.0,
+            pitch: 20.0,
+            tolerance: 0.25,
+            wireframe: false,
+            control_net: false,
+            color: Color::rgba(205, 180, 140, 255),
+            background: Color::WHITE,
+        }
+    }
+}
+
+/// Bounding box of the control points.
+fn bounds(patches: &[BezierPatch]) -> (Point3, Point3) {
+    let mut lo = Point3::new(f64::INFINITY, f64::INFINITY, f64::INFINITY);
+    let mut hi = Point3::new(f64::NEG_INFINITY, f64::NEG_INFINITY, f64::NEG_INFINITY);
+    for p in patches.iter().flat_map(|p| p.controls()) {
+        lo = Point3::new(lo.x.min(p.x), lo.y.min(p.y), lo.z.min(p.z));
+        hi = Point3::new(hi.x.max(p.x), hi.y.max(p.y), hi.z.max(p.z));
+    }
+    (lo, hi)
+}
+
+/// Render patches; also returns the mesh that was drawn (empty in wireframe mode).
+pub fn render(patches: &[BezierPatch], o: &RenderOptions) -> Result<(Pixmap, Mesh), RasterError> {
+    if !(o.tolerance.is_finite() && o.tolerance > 0.0 && o.yaw.is_finite() && o.pitch.is_finite()) {
+        return Err(RasterError::NonFinite);
+    }
+    let mut img = Pixmap::new(o.width, o.height)?;
+    img.fill(o.background);
+    if patches.is_empty() {
+        return Ok((img, Mesh::default()));
+    }
+    let (lo, hi) = bounds(patches);
+    let cam = Camera::orbit(lo, hi, o.yaw, o.pitch, o.width, o.height);
+    let mut mesh = Mesh::default();
+    if o.wireframe {
+        draw_isocurves(&mut img, patches, &cam)?;
+    } else {
+        mesh = tessellate(patches, &cam, o.tolerance);
+        shade(&mut img, &mesh, &cam, o)?;
+    }
+    if o.control_net {
+        draw_control_net(&mut img, patches, &cam)?;
+    }
+    Ok((img, mesh))
+}
+
+fn shade(img: &mut Pixmap, mesh: &Mesh, cam: &Camera, o: &RenderOptions) -> Result<(), RasterError> {
+    let (w, h) = (o.width as usize, o.height as usize);
+    // Light from over the viewer's left shoulder.
+    let light = (cam.up * 0.8 - cam.right * 0.45 - cam.forward * 0.6).normalize().unwrap_or(cam.up);
+    let base = [srgb_to_linear(o.color.r), srgb_to_linear(o.color.g), srgb_to_linear(o.color.b)];
+    struct Tri {
+        pts: [Point; 3],
+        inv_z: [f64; 3],
+        depth: f64,
+        /// Linear-light colour at each vertex (Gouraud).
+        color: [[f32; 3]; 3],
+    }
+    let mut tris: Vec<Tri> = Vec::with_capacity(mesh.triangles.len());
+    for t in &mesh.triangles {
+        let [a, b, c] = t.map(|i| mesh.positions[i as usize]);
+        let (pa, za) = cam.project(a);
+        let (pb, zb) = cam.project(b);
+        let (pc, zc) = cam.project(c);
+        let area2 = (pb - pa).cross(pc - pa);
+        if area2.abs() < 1e-12 {
+            continue;
+        }
+        // Two-sided Lambert per vertex: each normal is turned towards the viewer.
+        let lit = |i: u32, p: Point3| -> [f32; 3] {
+            let mut n = mesh.normals[i as usize];
+            if n.dot(cam.eye() - p) < 0.0 {
+                n = -n;
+            }
+            let k = (0.12 + 0.88 * n.dot(light).max(0.0)) as f32;
+            base.map(|c| (c * k).min(1.0))
+        };
+        let (ca, cb, cc) = (lit(t[0], a), lit(t[1], b), lit(t[2], c));
+        let (pts, inv_z, color) = if area2 > 0.0 {
+            ([pa, pb, pc], [1.0 / za, 1.0 / zb, 1.0 / zc], [ca, cb, cc])
+        } else {
+            ([pa, pc, pb], [1.0 / za, 1.0 / zc, 1.0 / zb], [ca, cc, cb])
+        };
+        tris.push(Tri { pts, inv_z, depth: (za + zb + zc) / 3.0, color });
+    }
+    tris.sort_by(|a, b| b.depth.total_cmp(&a.depth));
+    // Colour: back to front, each triangle overwriting the pixels it touches where it is
+    // nearer than what is there (1/z is linear in screen space; it is evaluated at the pixel
+    // centre and clamped to the triangle's own range, so a grazing triangle cannot extrapolate
+    // itself in front of its neighbours). Surfaces that pass through each other, as the spout
+    // through the body, are resolved per pixel.
+    let mut colors = vec![[o.background.r, o.background.g, o.background.b]; w * h];
+    let mut nearest = vec![0.0f64; w * h];
+    let mut r = Rasterizer::new(o.width, o.height)?;
+    let mut union = Rasterizer::new(o.width, o.height)?;
+    for t in &tris {
+        r.reset();
+        union.begin_contour();
+        r.begin_contour();
+        for k in 0..3 {
+            let (p, q) = (t.pts[k], t.pts[(k + 1) % 3]);
+            r.add_line(p, q);
+            union.add_line(p, q);
+        }
+        let [p0, p1, p2] = t.pts;
+        let det = (p1 - p0).cross(p2 - p0);
+        let (lo, hi) = (t.inv_z.iter().copied().fold(f64::INFINITY, f64::min), t.inv_z.iter().copied().fold(0.0, f64::max));
+        r.rasterize(FillRule::NonZero, |y, x0, cov| {
+            let row = y as usize * w + x0 as usize;
+            for (k, &c) in cov.iter().enumerate() {
+                if c == 0 {
+                    continue;
+                }
+                let q = Point::new(x0 as f64 + k as f64 + 0.5, y as f64 + 0.5);
+                let b1 = (q - p0).cross(p2 - p0) / det;
+                let b2 = (p1 - p0).cross(q - p0) / det;
+                let iz = (t.inv_z[0] * (1.0 - b1 - b2) + t.inv_z[1] * b1 + t.inv_z[2] * b2).clamp(lo, hi);
+                if iz >= nearest[row + k] {
+                    nearest[row + k] = iz;
+                    let (w1, w2) = (b1.clamp(0.0, 1.0) as f32, b2.clamp(0.0, 1.0) as f32);
+                    let w0 = (1.0 - w1 - w2).max(0.0);
+                    let sum = w0 + w1 + w2;
+                    colors[row + k] = [0, 1, 2].map(|ch| linear_to_srgb((t.color[0][ch] * w0 + t.color[1][ch] * w1 + t.color[2][ch] * w2) / sum));
+                }
+            }
+        });
+    }
+    // Coverage: the union, once, blended over the background.
+    let bg = o.background.premultiplied();
+    let mut data = img.data().to_vec();
+    union.rasterize(FillRule::NonZero, |y, x0, cov| {
+        for (k, &c) in cov.iter().enumerate() {
+            let i = y as usize * w + x0 as usize + k;
+            let col = colors[i];
+            let a = c as u32;
+            for ch in 0..3 {
+                data[i * 4 + ch] = crate::image::div255(col[ch] as u32 * a + bg[ch] as u32 * (255 - a));
+            }
+            data[i * 4 + 3] = crate::image::div255(255 * a + bg[3] as u32 * (255 - a));
+        }
+    });
+    *img = Pixmap::from_data(o.width, o.height, data)?;
+    Ok(())
+}
+
+/// Project a 3-D curve densely enough for a smooth stroke.
+fn project_curve(cam: &Camera, f: impl Fn(f64) -> Point3) -> Vec<Point> {
+    (0..=64).map(|i| cam.project(f(i as f64 / 64.0)).0).collect()
+}
+
+fn draw_isocurves(img: &mut Pixmap, patches: &[BezierPatch], cam: &Camera) -> Result<(), RasterError> {
+    let ink = Color::rgba(40, 40, 60, 255);
+    let mut b = PathBuilder::new();
+    let mut any = false;
+    for p in patches {
+        for k in 0..=4 {
+            let s = k as f64 / 4.0;
+            for line in [project_curve(cam, |t| p.eval_unchecked(s, t)), project_curve(cam, |t| p.eval_unchecked(t, s))] {
+                if let Some(path) = crate::image::draw::polyline_path(&line, if k == 0 || k == 4 { 1.1 } else { 0.7 }) {
+                    for el in path.elements() {
+                        b.push(*el);
+                    }
+                    any = true;
+                }
+            }
+        }
+    }
+    if any {
+        if let Ok(path) = b.finish() {
+            img.fill_simple(&path, ink)?;
+        }
+    }
+    Ok(())
+}
+
+fn draw_control_net(img: &mut Pixmap, patches: &[BezierPatch], cam: &Camera) -> Result<(), RasterError> {
+    let red = Color::rgba(200, 30, 30, 200);
+    for p in patches {
+        let (m, n) = p.degrees();
+        for i in 0..=m {
+            let line: Vec<Point> = p.row(i).iter().map(|q| cam.project(*q).0).collect();
+            img.stroke_polyline(&line, 0.8, red)?;
+        }
+        for j in 0..=n {
+            let line: Vec<Point> = p.column(j).iter().map(|q| cam.project(*q).0).collect();
+            img.stroke_polyline(&line, 0.8, red)?;
+        }
+        for q in p.controls() {
+            img.dot(cam.project(*q).0, 1.6, red)?;
+        }
+    }
+    Ok(())
+}
