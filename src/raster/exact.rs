@@ -3,30 +3,127 @@
 use super::accumulate::{accumulate, Piece};
 use super::FillRule;
 
-/// True when raw accumulation is exact for this cluster: one piece, two pieces joined at a
-/// vertex, or a y-monotone run of consecutive edges of one contour. Each of these is one simple
-/// chain, which separates exactly two adjacent winding numbers, and for two adjacent winding
-/// numbers the integrated winding maps exactly to coverage under either rule.
-pub(super) fn is_simple_chain(cluster: &[Piece]) -> bool {
+/// True when raw accumulation is exact for this cluster: when every pixel it touches holds at
+/// most two adjacent winding numbers, or only non-zero ones of one sign (non-zero rule), the
+/// integrated winding maps exactly to coverage.
+///
+/// Proved without the exact sweep, from bounds: the cluster's pieces are merged into runs of
+/// consecutive edges of one contour going one way (each a y-monotone chain, crossing any
+/// horizontal line at most once); at a point `x`, a rising run can only lower the winding if it
+/// starts left of `x`, and can only be counted as crossed for certain if it spans the whole row
+/// and ends left of `x`, and the same for falling runs. The winding entering from the left is
+/// summed exactly over the row's sub-strips from the pieces of the clusters to the left. When
+/// the bounds leave room for a bad pixel, the caller computes the cluster exactly.
+pub(super) fn raw_is_exact(cluster: &[Piece], left: &[Piece], rule: FillRule, sc: &mut SafeScratch) -> bool {
     match cluster {
-        [_] => true,
-        [a, b] => a.contour == b.contour && a.index.abs_diff(b.index) <= 1,
-        _ => {
-            let c = cluster[0].contour;
-            if cluster.iter().any(|p| p.contour != c) {
-                return false;
+        [_] => return true,
+        [a, b] if a.contour == b.contour && a.index.abs_diff(b.index) <= 1 => return true,
+        _ => {}
+    }
+    // Runs of consecutive same-direction pieces (horizontal pieces join any run).
+    let SafeScratch { runs, order, ys, ev } = sc;
+    runs.clear();
+    order.clear();
+    order.extend(0..cluster.len());
+    order.sort_unstable_by(|&a, &b| {
+        let (a, b) = (&cluster[a], &cluster[b]);
+        (a.contour, a.index).cmp(&(b.contour, b.index)).then(a.ya.total_cmp(&b.ya))
+    });
+    for p in order.iter().map(|&i| &cluster[i]) {
+        let (lo, hi) = (p.xa.min(p.xb), p.xa.max(p.xb));
+        if let Some(r) = runs.last_mut() {
+            let joined = r.contour == p.contour && p.index.wrapping_sub(r.last) <= 1;
+            if joined && (p.dir == 0.0 || r.dir == 0.0 || p.dir == r.dir) {
+                if r.dir == 0.0 {
+                    r.dir = p.dir;
+                }
+                r.last = p.index;
+                r.xmin = r.xmin.min(lo);
+                r.xmax = r.xmax.max(hi);
+                r.ya = r.ya.min(p.ya);
+                r.yb = r.yb.max(p.yb);
+                continue;
             }
-            // Non-horizontal pieces all in one direction: the chain is monotone in y.
-            let mut dirs = cluster.iter().map(|p| p.dir).filter(|d| *d != 0.0);
-            let d = dirs.next().unwrap_or(0.0);
-            if dirs.any(|e| e != d) {
-                return false;
+        }
+        runs.push(Run { contour: p.contour, last: p.index, dir: p.dir, xmin: lo, xmax: hi, ya: p.ya, yb: p.yb });
+    }
+    runs.retain(|r| r.dir != 0.0);
+    let moving = &*runs;
+    if moving.len() <= 1 {
+        return true;
+    }
+    // Horizontal slabs cut at every run end and every end of a partial piece to the left:
+    // inside a slab each run spans it fully or not at all, and the winding entering from the
+    // left is one number. The windings of all slabs together must pass the rule's test, as a
+    // pixel spans the whole row.
+    ys.clear();
+    ys.extend([0.0, 1.0]);
+    for r in moving {
+        ys.extend([r.ya, r.yb]);
+    }
+    for p in left.iter().filter(|p| p.dir != 0.0 && !(p.ya <= 0.0 && p.yb >= 1.0)) {
+        ys.extend([p.ya, p.yb]);
+    }
+    ys.sort_unstable_by(f32::total_cmp);
+    ys.dedup();
+    let (mut lo, mut hi) = (i32::MAX, i32::MIN);
+    for w in ys.windows(2) {
+        if w[1] <= w[0] {
+            continue;
+        }
+        let mid = 0.5 * (w[0] + w[1]);
+        let wl: i32 = left.iter().filter(|p| p.dir != 0.0 && p.ya <= mid && p.yb > mid).map(|p| p.dir as i32).sum();
+        ev.clear();
+        for r in moving.iter().filter(|r| r.ya <= mid && r.yb > mid) {
+            ev.push((r.xmin, true, r.dir));
+            ev.push((r.xmax, false, r.dir));
+        }
+        ev.sort_unstable_by(|a, b| a.0.total_cmp(&b.0));
+        // Between events: a run that has opened may be crossed; one that has closed has been.
+        let (mut up_open, mut down_open, mut up_done, mut down_done) = (0i32, 0i32, 0i32, 0i32);
+        lo = lo.min(wl);
+        hi = hi.max(wl);
+        let mut k = 0;
+        while k < ev.len() {
+            let x = ev[k].0;
+            while k < ev.len() && ev[k].0 == x {
+                match (ev[k].1, ev[k].2 > 0.0) {
+                    (true, true) => up_open += 1,
+                    (true, false) => down_open += 1,
+                    (false, true) => up_done += 1,
+                    (false, false) => down_done += 1,
+                }
+                k += 1;
             }
-            let mut idx: Vec<u32> = cluster.iter().map(|p| p.index).collect();
-            idx.sort_unstable();
-            idx.windows(2).all(|w| w[1] == w[0] + 1)
+            hi = hi.max(wl + up_open - down_done);
+            lo = lo.min(wl - down_open + up_done);
         }
     }
+    match rule {
+        FillRule::NonZero => (lo >= 0 && hi <= 1) || (lo >= -1 && hi <= 0) || lo >= 1 || hi <= -1,
+        FillRule::EvenOdd => hi - lo <= 1,
+    }
+}
+
+/// Buffers for [`raw_is_exact`], reused across clusters and rows.
+#[derive(Clone, Debug, Default)]
+pub(super) struct SafeScratch {
+    runs: Vec<Run>,
+    order: Vec<usize>,
+    ys: Vec<f32>,
+    ev: Vec<(f32, bool, f32)>,
+}
+
+/// A run of consecutive pieces of one contour going one way.
+#[derive(Clone, Copy, Debug)]
+pub(super) struct Run {
+    contour: u32,
+    last: u32,
+    dir: f32,
+    xmin: f32,
+    xmax: f32,
+    ya: f32,
+    yb: f32,
 }
 
 /// Buffers reused across clusters and rows.

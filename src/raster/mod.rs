@@ -146,6 +146,7 @@ pub struct Rasterizer {
     acc: Vec<f32>,
     pieces: Vec<Piece>,
     exact: exact::Scratch,
+    safe: exact::SafeScratch,
 }
 
 impl Rasterizer {
@@ -166,6 +167,7 @@ impl Rasterizer {
             acc: vec![0.0; width as usize + 3],
             pieces: Vec::new(),
             exact: exact::Scratch::default(),
+            safe: exact::SafeScratch::default(),
         })
     }
 
@@ -354,7 +356,7 @@ impl Rasterizer {
                         accumulate(&mut self.acc, p);
                     }
                 }
-                if !exact::is_simple_chain(cluster) {
+                if !exact::raw_is_exact(cluster, left, rule, &mut self.safe) {
                     let start = exact_vals.len();
                     exact::cluster_coverage(cluster, left, rule, c0, cmax as usize, &mut exact_vals, &mut self.exact);
                     overrides.push((c0, cmax as usize + 1, start));

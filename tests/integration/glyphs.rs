@@ -58,6 +58,13 @@ fn overlapping_strokes_in_collections_and_instances_are_exact() {
     let mut bold = Font::from_bytes(&inter, 0).unwrap();
     bold.set_variation("wght", 700.0).unwrap();
     check_font(&bold, "Inter wght=700", "4{}", &[8.0, 48.0, 100.0]);
+    // A CFF2 instance away from the default: FreeType gives whole font units for blended
+    // coordinates here ('F' x = 38 where the blend is 38.60), so accuracy.py's reference
+    // differs by up to 82/255 at 200 px; against the exact area of ttf-parser's outline:
+    let ss = font_bytes("SourceSans3VF-Italic.otf");
+    let mut light = Font::from_bytes(&ss, 0).unwrap();
+    light.set_variation("wght", 300.0).unwrap();
+    check_font(&light, "Source Sans 3 wght=300", "F8@", &[12.0, 48.0]);
 }
 
 fn check_font(font: &Font<'_>, file: &str, chars: &str, sizes: &[f64]) {
