@@ -25,7 +25,9 @@ fn corpus() -> Corpus {
         let t = f.pixel_transform(48.0, 0.0, 0.0);
         for c in ASCII {
             let Some(g) = f.glyph_id(c) else { continue };
-            let Ok(Some(p)) = glyph_path(&f, g) else { continue };
+            let Ok(Some(p)) = glyph_path(&f, g) else {
+                continue;
+            };
             for s in p.transform(&t).unwrap().segments(true) {
                 match s {
                     Segment::Quad(q) => quads.push(q),
@@ -44,10 +46,19 @@ fn corpus() -> Corpus {
 }
 
 fn lq(q: &QuadBez) -> QuadraticBezierSegment<f64> {
-    QuadraticBezierSegment { from: point(q.p0.x, q.p0.y), ctrl: point(q.p1.x, q.p1.y), to: point(q.p2.x, q.p2.y) }
+    QuadraticBezierSegment {
+        from: point(q.p0.x, q.p0.y),
+        ctrl: point(q.p1.x, q.p1.y),
+        to: point(q.p2.x, q.p2.y),
+    }
 }
 fn lc(c: &CubicBez) -> CubicBezierSegment<f64> {
-    CubicBezierSegment { from: point(c.p0.x, c.p0.y), ctrl1: point(c.p1.x, c.p1.y), ctrl2: point(c.p2.x, c.p2.y), to: point(c.p3.x, c.p3.y) }
+    CubicBezierSegment {
+        from: point(c.p0.x, c.p0.y),
+        ctrl1: point(c.p1.x, c.p1.y),
+        ctrl2: point(c.p2.x, c.p2.y),
+        to: point(c.p3.x, c.p3.y),
+    }
 }
 
 // Both callbacks consume every point, so neither flattener can be reduced to a count.
@@ -85,7 +96,9 @@ fn lyon(c: &Corpus, tol: f64) -> usize {
 fn max_errors(c: &Corpus, tol: f64) -> (f64, f64) {
     let (mut eo, mut el) = (0.0f64, 0.0f64);
     let sample = |eval: &dyn Fn(f64) -> Point, poly: &[Point]| -> f64 {
-        (0..=400).map(|i| distance_to_polyline(eval(i as f64 / 400.0), poly)).fold(0.0, f64::max)
+        (0..=400)
+            .map(|i| distance_to_polyline(eval(i as f64 / 400.0), poly))
+            .fold(0.0, f64::max)
     };
     for k in c.cubics.iter().step_by(7) {
         let mut po = vec![k.p0];
@@ -118,16 +131,46 @@ fn bench(cr: &mut Criterion) {
 
 fn summary() {
     let c = corpus();
-    println!("\nflattening summary: {} quadratics, {} cubics", c.quads.len(), c.cubics.len());
-    println!("{:>6} | {:>9} {:>9} {:>6} | {:>10} {:>10} {:>6} | {:>9} {:>9}", "tol", "segs ours", "segs lyon", "ratio", "time ours", "time lyon", "ratio", "max err o", "max err l");
+    println!(
+        "\nflattening summary: {} quadratics, {} cubics",
+        c.quads.len(),
+        c.cubics.len()
+    );
+    println!(
+        "{:>6} | {:>9} {:>9} {:>6} | {:>10} {:>10} {:>6} | {:>9} {:>9}",
+        "tol",
+        "segs ours",
+        "segs lyon",
+        "ratio",
+        "time ours",
+        "time lyon",
+        "ratio",
+        "max err o",
+        "max err l"
+    );
     for tol in [0.25, 0.05] {
         let (so, sl) = (ours(&c, tol), lyon(&c, tol));
-        let to = time_per_call(|| { std::hint::black_box(ours(&c, tol)); }, 5, 11);
-        let tl = time_per_call(|| { std::hint::black_box(lyon(&c, tol)); }, 5, 11);
+        let to = time_per_call(
+            || {
+                std::hint::black_box(ours(&c, tol));
+            },
+            5,
+            11,
+        );
+        let tl = time_per_call(
+            || {
+                std::hint::black_box(lyon(&c, tol));
+            },
+            5,
+            11,
+        );
         let (eo, el) = max_errors(&c, tol);
         println!(
             "{tol:>6} | {so:>9} {sl:>9} {:>6.3} | {:>10} {:>10} {:>6.2} | {eo:>9.4} {el:>9.4}",
-            so as f64 / sl as f64, fmt(to), fmt(tl), to.as_secs_f64() / tl.as_secs_f64()
+            so as f64 / sl as f64,
+            fmt(to),
+            fmt(tl),
+            to.as_secs_f64() / tl.as_secs_f64()
         );
     }
 }
@@ -136,6 +179,8 @@ criterion_group!(benches, bench);
 
 fn main() {
     benches();
-    criterion::Criterion::default().configure_from_args().final_summary();
+    criterion::Criterion::default()
+        .configure_from_args()
+        .final_summary();
     summary();
 }

@@ -26,8 +26,13 @@ struct Peers {
 
 fn peers(name: &str) -> Peers {
     let data = font_bytes(name);
-    let fontdue = fontdue::Font::from_bytes(data.as_slice(), fontdue::FontSettings::default()).unwrap();
-    Peers { data, fontdue, chars: ASCII.collect() }
+    let fontdue =
+        fontdue::Font::from_bytes(data.as_slice(), fontdue::FontSettings::default()).unwrap();
+    Peers {
+        data,
+        fontdue,
+        chars: ASCII.collect(),
+    }
 }
 
 fn ours(f: &Font<'_>, chars: &[char], px: f32) -> usize {
@@ -41,7 +46,10 @@ fn ours(f: &Font<'_>, chars: &[char], px: f32) -> usize {
 }
 
 fn fontdue_run(f: &fontdue::Font, chars: &[char], px: f32) -> usize {
-    chars.iter().map(|&c| std::hint::black_box(f.rasterize(c, px).1).len()).sum()
+    chars
+        .iter()
+        .map(|&c| std::hint::black_box(f.rasterize(c, px).1).len())
+        .sum()
 }
 
 fn ab_glyph_run(f: &ab_glyph::FontRef<'_>, chars: &[char], px: f32) -> usize {
@@ -66,12 +74,20 @@ fn ab_glyph_run(f: &ab_glyph::FontRef<'_>, chars: &[char], px: f32) -> usize {
 }
 
 /// Our outline in pixels (y-down) as zeno commands and a tiny-skia path.
-fn outlines(f: &Font<'_>, chars: &[char], px: f32) -> (Vec<Vec<zeno::Command>>, Vec<tiny_skia::Path>) {
+fn outlines(
+    f: &Font<'_>,
+    chars: &[char],
+    px: f32,
+) -> (Vec<Vec<zeno::Command>>, Vec<tiny_skia::Path>) {
     let (mut z, mut t) = (Vec::new(), Vec::new());
     for &c in chars {
         let g = f.glyph_id(c).unwrap();
-        let Ok(Some(p)) = glyph_path(f, g) else { continue };
-        let p = p.transform(&f.pixel_transform(px as f64, 0.0, 0.0)).unwrap();
+        let Ok(Some(p)) = glyph_path(f, g) else {
+            continue;
+        };
+        let p = p
+            .transform(&f.pixel_transform(px as f64, 0.0, 0.0))
+            .unwrap();
         z.push(zeno_commands(&p));
         if let Some(tp) = skia_path(&p) {
             t.push(tp);
@@ -101,7 +117,9 @@ fn skia_path(p: &casteljau::path::Path) -> Option<tiny_skia::Path> {
             PathEl::MoveTo(a) => pb.move_to(a.x as f32, a.y as f32),
             PathEl::LineTo(a) => pb.line_to(a.x as f32, a.y as f32),
             PathEl::QuadTo(a, b) => pb.quad_to(a.x as f32, a.y as f32, b.x as f32, b.y as f32),
-            PathEl::CubicTo(a, b, c) => pb.cubic_to(a.x as f32, a.y as f32, b.x as f32, b.y as f32, c.x as f32, c.y as f32),
+            PathEl::CubicTo(a, b, c) => pb.cubic_to(
+                a.x as f32, a.y as f32, b.x as f32, b.y as f32, c.x as f32, c.y as f32,
+            ),
             PathEl::Close => pb.close(),
         }
     }
@@ -109,7 +127,10 @@ fn skia_path(p: &casteljau::path::Path) -> Option<tiny_skia::Path> {
 }
 
 fn zeno_run(paths: &[Vec<zeno::Command>]) -> usize {
-    paths.iter().map(|p| std::hint::black_box(zeno::Mask::new(p).render().0).len()).sum()
+    paths
+        .iter()
+        .map(|p| std::hint::black_box(zeno::Mask::new(p).render().0).len())
+        .sum()
 }
 
 fn skia_run(paths: &[tiny_skia::Path]) -> usize {
@@ -117,9 +138,19 @@ fn skia_run(paths: &[tiny_skia::Path]) -> usize {
     for p in paths {
         let b = p.bounds();
         let (x0, y0) = (b.left().floor(), b.top().floor());
-        let (w, h) = ((b.right().ceil() - x0) as u32, (b.bottom().ceil() - y0) as u32);
-        let Some(mut m) = tiny_skia::Mask::new(w.max(1), h.max(1)) else { continue };
-        m.fill_path(p, tiny_skia::FillRule::Winding, true, tiny_skia::Transform::from_translate(-x0, -y0));
+        let (w, h) = (
+            (b.right().ceil() - x0) as u32,
+            (b.bottom().ceil() - y0) as u32,
+        );
+        let Some(mut m) = tiny_skia::Mask::new(w.max(1), h.max(1)) else {
+            continue;
+        };
+        m.fill_path(
+            p,
+            tiny_skia::FillRule::Winding,
+            true,
+            tiny_skia::Transform::from_translate(-x0, -y0),
+        );
         n += std::hint::black_box(m.data()).len();
     }
     n
@@ -133,11 +164,21 @@ fn bench(c: &mut Criterion) {
         let mut g = c.benchmark_group(format!("glyphs-warm/{name}"));
         for px in SIZES {
             let (z, t) = outlines(&font, &p.chars, px);
-            g.bench_with_input(BenchmarkId::new("casteljau", px), &px, |b, &px| b.iter(|| ours(&font, &p.chars, px)));
-            g.bench_with_input(BenchmarkId::new("fontdue", px), &px, |b, &px| b.iter(|| fontdue_run(&p.fontdue, &p.chars, px)));
-            g.bench_with_input(BenchmarkId::new("ab_glyph", px), &px, |b, &px| b.iter(|| ab_glyph_run(&ab, &p.chars, px)));
-            g.bench_with_input(BenchmarkId::new("zeno", px), &px, |b, _| b.iter(|| zeno_run(&z)));
-            g.bench_with_input(BenchmarkId::new("tiny-skia", px), &px, |b, _| b.iter(|| skia_run(&t)));
+            g.bench_with_input(BenchmarkId::new("casteljau", px), &px, |b, &px| {
+                b.iter(|| ours(&font, &p.chars, px))
+            });
+            g.bench_with_input(BenchmarkId::new("fontdue", px), &px, |b, &px| {
+                b.iter(|| fontdue_run(&p.fontdue, &p.chars, px))
+            });
+            g.bench_with_input(BenchmarkId::new("ab_glyph", px), &px, |b, &px| {
+                b.iter(|| ab_glyph_run(&ab, &p.chars, px))
+            });
+            g.bench_with_input(BenchmarkId::new("zeno", px), &px, |b, _| {
+                b.iter(|| zeno_run(&z))
+            });
+            g.bench_with_input(BenchmarkId::new("tiny-skia", px), &px, |b, _| {
+                b.iter(|| skia_run(&t))
+            });
         }
         g.finish();
     }
@@ -145,7 +186,10 @@ fn bench(c: &mut Criterion) {
 
 fn summary() {
     println!("\nglyph summary: time per glyph (printable ASCII), and fontdue's time ÷ ours (>1: ours is faster)");
-    println!("{:<22} {:>5} | {:>9} {:>9} {:>9} {:>9} {:>9} | {:>8}", "font", "px", "ours", "fontdue", "ab_glyph", "zeno", "tiny-skia", "fd/ours");
+    println!(
+        "{:<22} {:>5} | {:>9} {:>9} {:>9} {:>9} {:>9} | {:>8}",
+        "font", "px", "ours", "fontdue", "ab_glyph", "zeno", "tiny-skia", "fd/ours"
+    );
     for name in FONTS {
         let p = peers(name);
         let font = Font::from_bytes(&p.data, 0).unwrap();
@@ -155,14 +199,49 @@ fn summary() {
             let (z, t) = outlines(&font, &p.chars, px);
             let iters = if px > 60.0 { 3 } else { 20 };
             let per = |d: Duration| d / n;
-            let o = per(time_per_call(|| { ours(&font, &p.chars, px); }, iters, 9));
-            let fd = per(time_per_call(|| { fontdue_run(&p.fontdue, &p.chars, px); }, iters, 9));
-            let ab_t = per(time_per_call(|| { ab_glyph_run(&ab, &p.chars, px); }, iters, 9));
-            let ze = per(time_per_call(|| { zeno_run(&z); }, iters, 9));
-            let sk = per(time_per_call(|| { skia_run(&t); }, iters, 9));
+            let o = per(time_per_call(
+                || {
+                    ours(&font, &p.chars, px);
+                },
+                iters,
+                9,
+            ));
+            let fd = per(time_per_call(
+                || {
+                    fontdue_run(&p.fontdue, &p.chars, px);
+                },
+                iters,
+                9,
+            ));
+            let ab_t = per(time_per_call(
+                || {
+                    ab_glyph_run(&ab, &p.chars, px);
+                },
+                iters,
+                9,
+            ));
+            let ze = per(time_per_call(
+                || {
+                    zeno_run(&z);
+                },
+                iters,
+                9,
+            ));
+            let sk = per(time_per_call(
+                || {
+                    skia_run(&t);
+                },
+                iters,
+                9,
+            ));
             println!(
                 "{name:<22} {px:>5} | {:>9} {:>9} {:>9} {:>9} {:>9} | {:>8.2}",
-                fmt(o), fmt(fd), fmt(ab_t), fmt(ze), fmt(sk), fd.as_secs_f64() / o.as_secs_f64()
+                fmt(o),
+                fmt(fd),
+                fmt(ab_t),
+                fmt(ze),
+                fmt(sk),
+                fd.as_secs_f64() / o.as_secs_f64()
             );
         }
     }
@@ -176,6 +255,8 @@ fn main() {
         return;
     }
     benches();
-    criterion::Criterion::default().configure_from_args().final_summary();
+    criterion::Criterion::default()
+        .configure_from_args()
+        .final_summary();
     summary();
 }

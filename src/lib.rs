@@ -24,11 +24,11 @@
 #![forbid(unsafe_code)]
 
 pub mod curve;
-pub mod geom;
-pub mod path;
 pub mod flatten;
-pub mod raster;
-pub mod image;
 pub mod font;
+pub mod geom;
+pub mod image;
+pub mod path;
+pub mod raster;
 pub mod surface;
 pub mod text;

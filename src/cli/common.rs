@@ -13,11 +13,17 @@ pub struct CliError {
 impl CliError {
     /// Bad input: exit status 2.
     pub fn input(m: impl Display) -> Self {
-        CliError { code: 2, message: m.to_string() }
+        CliError {
+            code: 2,
+            message: m.to_string(),
+        }
     }
     /// Output or runtime failure: exit status 1.
     pub fn output(m: impl Display) -> Self {
-        CliError { code: 1, message: m.to_string() }
+        CliError {
+            code: 1,
+            message: m.to_string(),
+        }
     }
 }
 
@@ -29,10 +35,20 @@ pub fn read_file(path: &str) -> Result<Vec<u8>, CliError> {
 }
 
 /// Open face `face` of font data, apply `--var` settings (axis values, or a named instance).
-pub fn open_font<'a>(data: &'a [u8], name: &str, face: u32, var: Option<&str>) -> Result<Font<'a>, CliError> {
-    let mut f = Font::from_bytes(data, face).map_err(|e| CliError::input(format!("{name}: {e}")))?;
+pub fn open_font<'a>(
+    data: &'a [u8],
+    name: &str,
+    face: u32,
+    var: Option<&str>,
+) -> Result<Font<'a>, CliError> {
+    let mut f =
+        Font::from_bytes(data, face).map_err(|e| CliError::input(format!("{name}: {e}")))?;
     if let Some(v) = var {
-        let r = if v.contains('=') { f.set_variations_str(v) } else { f.set_named_instance(v) };
+        let r = if v.contains('=') {
+            f.set_variations_str(v)
+        } else {
+            f.set_named_instance(v)
+        };
         r.map_err(|e: FontError| CliError::input(format!("{name}: {e}")))?;
     }
     Ok(f)

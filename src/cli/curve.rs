@@ -37,7 +37,10 @@ fn parse_points(s: &str, what: &str) -> Result<Vec<Point>, CliError> {
         .map(|p| {
             let bad = || CliError::input(format!("malformed {what} '{p}': expected x,y"));
             let (x, y) = p.split_once(',').ok_or_else(bad)?;
-            let (x, y) = (x.parse::<f64>().map_err(|_| bad())?, y.parse::<f64>().map_err(|_| bad())?);
+            let (x, y) = (
+                x.parse::<f64>().map_err(|_| bad())?,
+                y.parse::<f64>().map_err(|_| bad())?,
+            );
             if !(x.is_finite() && y.is_finite()) {
                 return Err(bad());
             }
@@ -49,7 +52,10 @@ fn parse_points(s: &str, what: &str) -> Result<Vec<Point>, CliError> {
 pub fn run(a: Args) -> CliResult {
     let pts = parse_points(&a.points, "point")?;
     let tangents: Vec<Vec2> = match &a.tangents {
-        Some(t) => parse_points(t, "tangent")?.into_iter().map(|p| p.to_vec2()).collect(),
+        Some(t) => parse_points(t, "tangent")?
+            .into_iter()
+            .map(|p| p.to_vec2())
+            .collect(),
         None => Vec::new(),
     };
     let input = |e: casteljau::curve::CurveError| CliError::input(format!("{}: {e}", a.kind));
@@ -57,7 +63,10 @@ pub fn run(a: Args) -> CliResult {
         match tangents.len() {
             0 => Ok(EndCondition::Duplicate),
             2 => Ok(EndCondition::Tangents(tangents[0], tangents[1])),
-            k => Err(CliError::input(format!("--tangents for {} takes 2 (first and last point), got {k} for {n} points", a.kind))),
+            k => Err(CliError::input(format!(
+                "--tangents for {} takes 2 (first and last point), got {k} for {n} points",
+                a.kind
+            ))),
         }
     };
     // The plotted curve as cubic segments (Bézier of any degree is plotted from its points).
@@ -84,28 +93,42 @@ pub fn run(a: Args) -> CliResult {
     let (w, h) = match &a.size {
         Some(s) => size(s)?,
         None => {
-            let r = casteljau::geom::Rect::from_points(all.iter().copied()).ok_or_else(|| CliError::input("no points"))?;
+            let r = casteljau::geom::Rect::from_points(all.iter().copied())
+                .ok_or_else(|| CliError::input("no points"))?;
             let (w, h) = ((r.x1.max(0.0) + 20.0).ceil(), (r.y1.max(0.0) + 20.0).ceil());
             if w > 16384.0 || h > 16384.0 {
-                return Err(CliError::input(format!("the points reach {w}x{h}: give --size")));
+                return Err(CliError::input(format!(
+                    "the points reach {w}x{h}: give --size"
+                )));
             }
             (w as u32, h as u32)
         }
     };
     let mut img = canvas(w, h, Color::WHITE)?;
     let err = CliError::output;
-    let (curve_c, poly_c, ctrl_c, knot_c) = (Color::rgba(20, 20, 20, 255), Color::rgba(150, 150, 150, 255), Color::rgba(220, 40, 40, 255), Color::rgba(30, 80, 220, 255));
+    let (curve_c, poly_c, ctrl_c, knot_c) = (
+        Color::rgba(20, 20, 20, 255),
+        Color::rgba(150, 150, 150, 255),
+        Color::rgba(220, 40, 40, 255),
+        Color::rgba(30, 80, 220, 255),
+    );
     if let Some(b) = &bezier {
         if let Some(hull) = polygon_path(&b.convex_hull()) {
-            img.fill_simple(&hull, Color::rgba(120, 170, 255, 70)).map_err(err)?;
+            img.fill_simple(&hull, Color::rgba(120, 170, 255, 70))
+                .map_err(err)?;
         }
         img.stroke_polyline(b.points(), 1.0, poly_c).map_err(err)?;
-        let line: Vec<Point> = (0..=512).map(|i| b.eval(i as f64 / 512.0).unwrap_or(Point::ZERO)).collect();
+        let line: Vec<Point> = (0..=512)
+            .map(|i| b.eval(i as f64 / 512.0).unwrap_or(Point::ZERO))
+            .collect();
         img.stroke_polyline(&line, 2.5, curve_c).map_err(err)?;
         for p in b.points() {
             img.dot(*p, 3.5, ctrl_c).map_err(err)?;
         }
-        println!("Bézier curve of degree {}: one segment, no joints", b.degree());
+        println!(
+            "Bézier curve of degree {}: one segment, no joints",
+            b.degree()
+        );
     }
     if let Some(s) = &spline {
         for seg in &s.segments {

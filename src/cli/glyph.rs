@@ -40,11 +40,17 @@ pub fn run(a: Args) -> CliResult {
     let font = open_font(&data, &a.font, a.face, a.var.as_deref())?;
     let mut chars = a.char.chars();
     let (Some(c), None) = (chars.next(), chars.next()) else {
-        return Err(CliError::input(format!("CHAR must be exactly one character, got '{}'", a.char)));
+        return Err(CliError::input(format!(
+            "CHAR must be exactly one character, got '{}'",
+            a.char
+        )));
     };
-    let gid = font
-        .glyph_id(c)
-        .ok_or_else(|| CliError::input(format!("{}: the font has no glyph for '{c}' (U+{:04X})", a.font, c as u32)))?;
+    let gid = font.glyph_id(c).ok_or_else(|| {
+        CliError::input(format!(
+            "{}: the font has no glyph for '{c}' (U+{:04X})",
+            a.font, c as u32
+        ))
+    })?;
     let bm = font.rasterize(gid, a.size).map_err(CliError::input)?;
     if a.json {
         println!(
@@ -63,15 +69,30 @@ pub fn run(a: Args) -> CliResult {
     let mask = if bm.width == 0 {
         Mask::new(1, 1).map_err(CliError::input)?
     } else {
-        Mask { width: bm.width, height: bm.height, data: bm.data }
+        Mask {
+            width: bm.width,
+            height: bm.height,
+            data: bm.data,
+        }
     };
     write_png(mask.encode_png(), &a.output)
 }
 
 /// The enlarged outline view.
-fn outline_view(font: &casteljau::font::Font<'_>, gid: casteljau::font::GlyphId, px: f64, bm: &casteljau::font::GlyphBitmap, out: &str) -> CliResult {
-    let zoom = (640.0 / (bm.width.max(bm.height).max(1) as f64)).clamp(2.0, 64.0).floor();
-    let (w, h) = (bm.width.max(1) * zoom as u32 + 40, bm.height.max(1) * zoom as u32 + 40);
+fn outline_view(
+    font: &casteljau::font::Font<'_>,
+    gid: casteljau::font::GlyphId,
+    px: f64,
+    bm: &casteljau::font::GlyphBitmap,
+    out: &str,
+) -> CliResult {
+    let zoom = (640.0 / (bm.width.max(bm.height).max(1) as f64))
+        .clamp(2.0, 64.0)
+        .floor();
+    let (w, h) = (
+        bm.width.max(1) * zoom as u32 + 40,
+        bm.height.max(1) * zoom as u32 + 40,
+    );
     let mut img = canvas(w, h, Color::WHITE)?;
     let err = |e: casteljau::raster::RasterError| CliError::output(e);
     // Coverage as enlarged grey pixels.
@@ -83,9 +104,15 @@ fn outline_view(font: &casteljau::font::Font<'_>, gid: casteljau::font::GlyphId,
             }
             let g = 255 - (v as u32 * 160 / 255) as u8;
             let (x0, y0) = (20.0 + x as f64 * zoom, 20.0 + y as f64 * zoom);
-            let sq = casteljau::image::draw::polygon_path(&[Point::new(x0, y0), Point::new(x0 + zoom, y0), Point::new(x0 + zoom, y0 + zoom), Point::new(x0, y0 + zoom)]);
+            let sq = casteljau::image::draw::polygon_path(&[
+                Point::new(x0, y0),
+                Point::new(x0 + zoom, y0),
+                Point::new(x0 + zoom, y0 + zoom),
+                Point::new(x0, y0 + zoom),
+            ]);
             if let Some(sq) = sq {
-                img.fill_simple(&sq, Color::rgba(g, g, g, 255)).map_err(err)?;
+                img.fill_simple(&sq, Color::rgba(g, g, g, 255))
+                    .map_err(err)?;
             }
         }
     }
@@ -93,7 +120,9 @@ fn outline_view(font: &casteljau::font::Font<'_>, gid: casteljau::font::GlyphId,
         return write_png(img.encode_png(), out);
     };
     // Font units → enlarged pixels.
-    let t = Affine::translate(20.0 - bm.left as f64 * zoom, 20.0 - bm.top as f64 * zoom) * Affine::scale(zoom, zoom) * font.pixel_transform(px, 0.0, 0.0);
+    let t = Affine::translate(20.0 - bm.left as f64 * zoom, 20.0 - bm.top as f64 * zoom)
+        * Affine::scale(zoom, zoom)
+        * font.pixel_transform(px, 0.0, 0.0);
     let path = path.transform(&t).map_err(CliError::input)?;
     // The flattened polyline, at the default tolerance in glyph pixels.
     let mut poly: Vec<Point> = Vec::new();
@@ -119,7 +148,11 @@ fn outline_view(font: &casteljau::font::Font<'_>, gid: casteljau::font::GlyphId,
         img.stroke_polyline(p, 1.5, green).map_err(err)?;
     }
     // Control polygons and points.
-    let (mut cur, red, blue) = (Point::ZERO, Color::rgba(220, 40, 40, 255), Color::rgba(30, 80, 220, 255));
+    let (mut cur, red, blue) = (
+        Point::ZERO,
+        Color::rgba(220, 40, 40, 255),
+        Color::rgba(30, 80, 220, 255),
+    );
     for el in path.elements() {
         match *el {
             PathEl::MoveTo(p) | PathEl::LineTo(p) => {
@@ -127,13 +160,15 @@ fn outline_view(font: &casteljau::font::Font<'_>, gid: casteljau::font::GlyphId,
                 cur = p;
             }
             PathEl::QuadTo(c1, p) => {
-                img.stroke_polyline(&[cur, c1, p], 0.75, Color::rgba(220, 40, 40, 140)).map_err(err)?;
+                img.stroke_polyline(&[cur, c1, p], 0.75, Color::rgba(220, 40, 40, 140))
+                    .map_err(err)?;
                 img.dot(c1, 2.5, red).map_err(err)?;
                 img.dot(p, 3.0, blue).map_err(err)?;
                 cur = p;
             }
             PathEl::CubicTo(c1, c2, p) => {
-                img.stroke_polyline(&[cur, c1, c2, p], 0.75, Color::rgba(220, 40, 40, 140)).map_err(err)?;
+                img.stroke_polyline(&[cur, c1, c2, p], 0.75, Color::rgba(220, 40, 40, 140))
+                    .map_err(err)?;
                 img.dot(c1, 2.5, red).map_err(err)?;
                 img.dot(c2, 2.5, red).map_err(err)?;
                 img.dot(p, 3.0, blue).map_err(err)?;

@@ -14,14 +14,20 @@ pub fn run(a: Args) -> CliResult {
     let count = Font::face_count(&data).map_err(|e| CliError::input(format!("{}: {e}", a.font)))?;
     println!("{}: {count} face(s)", a.font);
     for i in 0..count {
-        let f = Font::from_bytes(&data, i).map_err(|e| CliError::input(format!("{} face {i}: {e}", a.font)))?;
+        let f = Font::from_bytes(&data, i)
+            .map_err(|e| CliError::input(format!("{} face {i}: {e}", a.font)))?;
         println!("face {i}:");
         println!("  family:       {}", f.family_name().unwrap_or_default());
         println!("  style:        {}", f.style_name().unwrap_or_default());
         println!("  outlines:     {}", f.outline_format());
         println!("  glyphs:       {}", f.glyph_count());
         println!("  units per em: {}", f.units_per_em());
-        println!("  ascender:     {}  descender: {}  line gap: {}", f.ascender(), f.descender(), f.line_gap());
+        println!(
+            "  ascender:     {}  descender: {}  line gap: {}",
+            f.ascender(),
+            f.descender(),
+            f.line_gap()
+        );
         let axes = f.axes();
         if axes.is_empty() {
             println!("  variable:     no");
@@ -29,13 +35,24 @@ pub fn run(a: Args) -> CliResult {
         }
         println!("  axes:");
         for ax in &axes {
-            println!("    {} {} to {}, default {} ({})", ax.tag, ax.min, ax.max, ax.default, ax.name.clone().unwrap_or_default());
+            println!(
+                "    {} {} to {}, default {} ({})",
+                ax.tag,
+                ax.min,
+                ax.max,
+                ax.default,
+                ax.name.clone().unwrap_or_default()
+            );
         }
         let inst = f.named_instances();
         if !inst.is_empty() {
             println!("  named instances:");
             for n in inst {
-                let coords: Vec<String> = axes.iter().zip(&n.coords).map(|(a, v)| format!("{}={v}", a.tag)).collect();
+                let coords: Vec<String> = axes
+                    .iter()
+                    .zip(&n.coords)
+                    .map(|(a, v)| format!("{}={v}", a.tag))
+                    .collect();
                 println!("    {} ({})", n.name, coords.join(","));
             }
         }

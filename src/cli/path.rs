@@ -38,13 +38,24 @@ pub fn run(a: Args) -> CliResult {
     let rule = match a.fill_rule.as_str() {
         "nonzero" => FillRule::NonZero,
         "evenodd" => FillRule::EvenOdd,
-        r => return Err(CliError::input(format!("unknown fill rule '{r}': use nonzero or evenodd"))),
+        r => {
+            return Err(CliError::input(format!(
+                "unknown fill rule '{r}': use nonzero or evenodd"
+            )))
+        }
     };
     let t = match &a.transform {
         None => Affine::IDENTITY,
         Some(s) => {
-            let v: Vec<f64> = s.split([' ', ',']).filter(|p| !p.is_empty()).map(|p| p.parse::<f64>()).collect::<Result<_, _>>().map_err(|_| CliError::input(format!("invalid transform '{s}'")))?;
-            let m: [f64; 6] = v.try_into().map_err(|_| CliError::input(format!("transform needs 6 numbers: '{s}'")))?;
+            let v: Vec<f64> = s
+                .split([' ', ','])
+                .filter(|p| !p.is_empty())
+                .map(|p| p.parse::<f64>())
+                .collect::<Result<_, _>>()
+                .map_err(|_| CliError::input(format!("invalid transform '{s}'")))?;
+            let m: [f64; 6] = v
+                .try_into()
+                .map_err(|_| CliError::input(format!("transform needs 6 numbers: '{s}'")))?;
             let t = Affine(m);
             if !t.is_finite() {
                 return Err(CliError::input(format!("transform is not finite: '{s}'")));
@@ -53,24 +64,40 @@ pub fn run(a: Args) -> CliResult {
         }
     };
     if !(a.tolerance.is_finite() && a.tolerance > 0.0) {
-        return Err(CliError::input(format!("tolerance must be positive, got {}", a.tolerance)));
+        return Err(CliError::input(format!(
+            "tolerance must be positive, got {}",
+            a.tolerance
+        )));
     }
     let (w, h) = match &a.size {
         Some(s) => size(s)?,
         None => {
-            let b = path.transform(&t).map_err(CliError::input)?.bounds().ok_or_else(|| CliError::input("the path is empty"))?;
+            let b = path
+                .transform(&t)
+                .map_err(CliError::input)?
+                .bounds()
+                .ok_or_else(|| CliError::input("the path is empty"))?;
             let (w, h) = (b.x1.ceil(), b.y1.ceil());
             if !(w >= 1.0 && h >= 1.0) {
-                return Err(CliError::input("the path lies above or left of the origin: give --size"));
+                return Err(CliError::input(
+                    "the path lies above or left of the origin: give --size",
+                ));
             }
             if w > u32::MAX as f64 || h > u32::MAX as f64 {
-                return Err(CliError::input(format!("image size {w}x{h} is too large to allocate")));
+                return Err(CliError::input(format!(
+                    "image size {w}x{h} is too large to allocate"
+                )));
             }
             (w as u32, h as u32)
         }
     };
     let mut img = canvas(w, h, color(&a.background)?)?;
-    let paint = Paint { color: color(&a.color)?, fill_rule: rule, tolerance: a.tolerance, ..Paint::default() };
+    let paint = Paint {
+        color: color(&a.color)?,
+        fill_rule: rule,
+        tolerance: a.tolerance,
+        ..Paint::default()
+    };
     img.fill_path(&path, &paint, &t).map_err(CliError::input)?;
     write_png(img.encode_png(), &a.output)
 }

@@ -33,27 +33,61 @@ pub struct Args {
 
 pub fn run(a: Args) -> CliResult {
     let data = read_file(&a.file)?;
-    let text = String::from_utf8(data).map_err(|_| CliError::input(format!("{}: not a text file", a.file)))?;
+    let text = String::from_utf8(data)
+        .map_err(|_| CliError::input(format!("{}: not a text file", a.file)))?;
     let patches = parse_bpt(&text).map_err(|e| CliError::input(format!("{}: {e}", a.file)))?;
     let (width, height) = size(&a.size)?;
-    let bad_view = || CliError::input(format!("invalid --view '{}': expected yaw,pitch in degrees", a.view));
+    let bad_view = || {
+        CliError::input(format!(
+            "invalid --view '{}': expected yaw,pitch in degrees",
+            a.view
+        ))
+    };
     let (yaw, pitch) = a.view.split_once(',').ok_or_else(bad_view)?;
-    let (yaw, pitch): (f64, f64) = (yaw.trim().parse().map_err(|_| bad_view())?, pitch.trim().parse().map_err(|_| bad_view())?);
+    let (yaw, pitch): (f64, f64) = (
+        yaw.trim().parse().map_err(|_| bad_view())?,
+        pitch.trim().parse().map_err(|_| bad_view())?,
+    );
     if !(a.tolerance.is_finite() && a.tolerance > 0.0) {
-        return Err(CliError::input(format!("tolerance must be positive, got {}", a.tolerance)));
+        return Err(CliError::input(format!(
+            "tolerance must be positive, got {}",
+            a.tolerance
+        )));
     }
-    let o = RenderOptions { width, height, yaw, pitch, tolerance: a.tolerance, wireframe: a.wireframe, control_net: a.control_net, ..RenderOptions::default() };
+    let o = RenderOptions {
+        width,
+        height,
+        yaw,
+        pitch,
+        tolerance: a.tolerance,
+        wireframe: a.wireframe,
+        control_net: a.control_net,
+        ..RenderOptions::default()
+    };
     let (img, mesh) = render(&patches, &o).map_err(CliError::input)?;
     if let Some(obj) = &a.obj {
         let mesh = if a.wireframe {
             // The mesh is made for shading; build it for the OBJ when only lines were drawn.
-            let (_, m) = render(&patches, &RenderOptions { wireframe: false, control_net: false, ..o }).map_err(CliError::input)?;
+            let (_, m) = render(
+                &patches,
+                &RenderOptions {
+                    wireframe: false,
+                    control_net: false,
+                    ..o
+                },
+            )
+            .map_err(CliError::input)?;
             m
         } else {
             mesh
         };
-        std::fs::write(obj, mesh.to_obj()).map_err(|e| CliError::output(format!("cannot write '{obj}': {e}")))?;
-        println!("{} triangles, {} vertices", mesh.triangles.len(), mesh.positions.len());
+        std::fs::write(obj, mesh.to_obj())
+            .map_err(|e| CliError::output(format!("cannot write '{obj}': {e}")))?;
+        println!(
+            "{} triangles, {} vertices",
+            mesh.triangles.len(),
+            mesh.positions.len()
+        );
     }
     write_png(img.encode_png(), &a.output)
 }

@@ -56,36 +56,74 @@ pub struct Args {
 pub fn run(a: Args) -> CliResult {
     let text = if a.text == "-" {
         let mut s = String::new();
-        std::io::stdin().read_to_string(&mut s).map_err(|e| CliError::input(format!("cannot read standard input: {e}")))?;
+        std::io::stdin()
+            .read_to_string(&mut s)
+            .map_err(|e| CliError::input(format!("cannot read standard input: {e}")))?;
         s
     } else {
         a.text.clone()
     };
-    let files: Vec<(String, Vec<u8>)> = a.fonts.iter().map(|f| read_file(f).map(|d| (f.clone(), d))).collect::<Result<_, _>>()?;
+    let files: Vec<(String, Vec<u8>)> = a
+        .fonts
+        .iter()
+        .map(|f| read_file(f).map(|d| (f.clone(), d)))
+        .collect::<Result<_, _>>()?;
     let mut fonts: Vec<Font<'_>> = Vec::new();
     if files.is_empty() {
-        fonts.push(open_font(DEFAULT_FONT, "embedded DejaVu Sans", 0, a.var.as_deref())?);
+        fonts.push(open_font(
+            DEFAULT_FONT,
+            "embedded DejaVu Sans",
+            0,
+            a.var.as_deref(),
+        )?);
     }
     for (i, (name, data)) in files.iter().enumerate() {
-        let (face, var) = if i == 0 { (a.face, a.var.as_deref()) } else { (0, None) };
+        let (face, var) = if i == 0 {
+            (a.face, a.var.as_deref())
+        } else {
+            (0, None)
+        };
         fonts.push(open_font(data, name, face, var)?);
     }
     let align = match a.align.as_str() {
         "left" => Align::Left,
         "center" | "centre" => Align::Center,
         "right" => Align::Right,
-        o => return Err(CliError::input(format!("unknown alignment '{o}': use left, center or right"))),
+        o => {
+            return Err(CliError::input(format!(
+                "unknown alignment '{o}': use left, center or right"
+            )))
+        }
     };
     let blend = match a.blend.as_str() {
         "linear" => BlendSpace::Linear,
         "srgb" => BlendSpace::Srgb,
-        o => return Err(CliError::input(format!("unknown blend '{o}': use linear or srgb"))),
+        o => {
+            return Err(CliError::input(format!(
+                "unknown blend '{o}': use linear or srgb"
+            )))
+        }
     };
-    let opts = TextOptions { size: a.size, wrap_width: None, align, line_height: a.line_height, features: parse_features(&a.features).map_err(CliError::input)? };
-    let style = RenderStyle { color: color(&a.color)?, background: color(&a.background)?, padding: a.padding, width: a.width, blend };
+    let opts = TextOptions {
+        size: a.size,
+        wrap_width: None,
+        align,
+        line_height: a.line_height,
+        features: parse_features(&a.features).map_err(CliError::input)?,
+    };
+    let style = RenderStyle {
+        color: color(&a.color)?,
+        background: color(&a.background)?,
+        padding: a.padding,
+        width: a.width,
+        blend,
+    };
     let (img, lay) = render(&fonts, &text, &opts, &style).map_err(CliError::input)?;
     for c in &lay.missing {
-        eprintln!("casteljau: warning: no font has '{c}' (U+{:04X}); drawing .notdef", *c as u32);
+        eprintln!(
+            "casteljau: warning: no font has '{c}' (U+{:04X}); drawing .notdef",
+            *c as u32
+        );
     }
     write_png(img.encode_png(), &a.output)
 }

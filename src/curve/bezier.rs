@@ -64,11 +64,14 @@ impl<P: AffineSpace> Bezier<P> {
     /// Errors: [`CurveError::WrongDegree`] unless the degree is 3.
     pub fn eval_matrix(&self, t: f64) -> Result<P, CurveError> {
         check_param(t)?;
-        let g: &[P; 4] = self
-            .points
-            .as_slice()
-            .try_into()
-            .map_err(|_| CurveError::WrongDegree { needed: 3, got: self.degree() })?;
+        let g: &[P; 4] =
+            self.points
+                .as_slice()
+                .try_into()
+                .map_err(|_| CurveError::WrongDegree {
+                    needed: 3,
+                    got: self.degree(),
+                })?;
         Ok(matrix::eval_points(&matrix::BEZIER, g, t))
     }
 
@@ -77,9 +80,15 @@ impl<P: AffineSpace> Bezier<P> {
     pub fn derivative(&self) -> Bezier<P::Vector> {
         let n = self.points.len() - 1;
         if n == 0 {
-            return Bezier { points: vec![<P::Vector as VectorSpace>::ZERO] };
+            return Bezier {
+                points: vec![<P::Vector as VectorSpace>::ZERO],
+            };
         }
-        let points = self.points.windows(2).map(|w| w[1].diff(w[0]) * n as f64).collect();
+        let points = self
+            .points
+            .windows(2)
+            .map(|w| w[1].diff(w[0]) * n as f64)
+            .collect();
         Bezier { points }
     }
 
@@ -88,7 +97,10 @@ impl<P: AffineSpace> Bezier<P> {
     /// Errors: [`CurveError::ParameterOutOfDomain`] for `k = 0`.
     pub fn nth_derivative(&self, k: usize) -> Result<Bezier<P::Vector>, CurveError> {
         if k == 0 {
-            return Err(CurveError::ParameterOutOfDomain { name: "k", value: 0.0 });
+            return Err(CurveError::ParameterOutOfDomain {
+                name: "k",
+                value: 0.0,
+            });
         }
         let mut d = self.derivative();
         for _ in 1..k {
@@ -101,7 +113,10 @@ impl<P: AffineSpace> Bezier<P> {
     pub fn end_derivatives(&self) -> (P::Vector, P::Vector) {
         let n = self.points.len() - 1;
         let k = n as f64;
-        (self.points[1].diff(self.points[0]) * k, self.points[n].diff(self.points[n - 1]) * k)
+        (
+            self.points[1].diff(self.points[0]) * k,
+            self.points[n].diff(self.points[n - 1]) * k,
+        )
     }
 
     /// The unit tangent at `t`. Where `b'(t)` vanishes (a cusp, or coincident control points at
@@ -136,8 +151,12 @@ impl<P: AffineSpace> Bezier<P> {
     pub fn subdivide_matrix(&self) -> (Bezier<P>, Bezier<P>) {
         let (l, r) = matrix::subdivision_matrices(self.degree(), 0.5);
         (
-            Bezier { points: matrix::apply(&l, &self.points) },
-            Bezier { points: matrix::apply(&r, &self.points) },
+            Bezier {
+                points: matrix::apply(&l, &self.points),
+            },
+            Bezier {
+                points: matrix::apply(&r, &self.points),
+            },
         )
     }
 
@@ -146,11 +165,16 @@ impl<P: AffineSpace> Bezier<P> {
         check_unit("t0", t0)?;
         check_unit("t1", t1)?;
         if t1 < t0 {
-            return Err(CurveError::ParameterOutOfDomain { name: "t1", value: t1 });
+            return Err(CurveError::ParameterOutOfDomain {
+                name: "t1",
+                value: t1,
+            });
         }
         let (_, right) = split_points(&self.points, t0);
         if t0 >= 1.0 {
-            return Ok(Bezier { points: vec![self.points[self.degree()]; self.points.len()] });
+            return Ok(Bezier {
+                points: vec![self.points[self.degree()]; self.points.len()],
+            });
         }
         let s = (t1 - t0) / (1.0 - t0);
         let (left, _) = split_points(&right, s.clamp(0.0, 1.0));
@@ -175,7 +199,10 @@ impl<P: AffineSpace> Bezier<P> {
     /// Largest distance of any control point from `b_0`: a size for relative tolerances.
     fn control_extent(&self) -> f64 {
         let o = self.points[0];
-        self.points.iter().map(|p| p.diff(o).length()).fold(0.0, f64::max)
+        self.points
+            .iter()
+            .map(|p| p.diff(o).length())
+            .fold(0.0, f64::max)
     }
 }
 
@@ -239,7 +266,10 @@ fn check_param(t: f64) -> Result<(), CurveError> {
     if t.is_finite() {
         Ok(())
     } else {
-        Err(CurveError::ParameterOutOfDomain { name: "t", value: t })
+        Err(CurveError::ParameterOutOfDomain {
+            name: "t",
+            value: t,
+        })
     }
 }
 
@@ -330,7 +360,10 @@ mod tests {
         assert!(cubic().eval(f64::NAN).is_err());
         assert!(cubic().split(1.5).is_err());
         let quad = Bezier::new(vec![0.0, 1.0, 0.0]).unwrap();
-        assert_eq!(quad.eval_matrix(0.5), Err(CurveError::WrongDegree { needed: 3, got: 2 }));
+        assert_eq!(
+            quad.eval_matrix(0.5),
+            Err(CurveError::WrongDegree { needed: 3, got: 2 })
+        );
     }
 
     #[test]

@@ -75,15 +75,24 @@ impl<V: VectorSpace> CatmullRom<V> {
     }
     /// Centripetal Catmull-Rom (`α = ½`).
     pub fn centripetal() -> Self {
-        CatmullRom { parameterization: Parameterization::Centripetal, ..Self::default() }
+        CatmullRom {
+            parameterization: Parameterization::Centripetal,
+            ..Self::default()
+        }
     }
     /// Chordal Catmull-Rom (`α = 1`).
     pub fn chordal() -> Self {
-        CatmullRom { parameterization: Parameterization::Chordal, ..Self::default() }
+        CatmullRom {
+            parameterization: Parameterization::Chordal,
+            ..Self::default()
+        }
     }
     /// Kochanek-Bartels with tension, continuity and bias.
     pub fn kochanek_bartels(tension: f64, continuity: f64, bias: f64) -> Self {
-        CatmullRom { tcb: (tension, continuity, bias), ..Self::default() }
+        CatmullRom {
+            tcb: (tension, continuity, bias),
+            ..Self::default()
+        }
     }
     /// The same builder with other end conditions.
     pub fn with_ends(self, ends: EndCondition<V>) -> Self {
@@ -91,7 +100,10 @@ impl<V: VectorSpace> CatmullRom<V> {
     }
 
     /// Build the spline through `points` (at least 2).
-    pub fn build<P: AffineSpace<Vector = V>>(&self, points: &[P]) -> Result<PiecewiseCubic<P>, CurveError> {
+    pub fn build<P: AffineSpace<Vector = V>>(
+        &self,
+        points: &[P],
+    ) -> Result<PiecewiseCubic<P>, CurveError> {
         let n = points.len();
         if n < 2 {
             return Err(CurveError::TooFewPoints { needed: 2, got: n });
@@ -99,7 +111,10 @@ impl<V: VectorSpace> CatmullRom<V> {
         check_finite(points)?;
         let alpha = self.parameterization.alpha();
         if !(0.0..=1.0).contains(&alpha) {
-            return Err(CurveError::ParameterOutOfDomain { name: "alpha", value: alpha });
+            return Err(CurveError::ParameterOutOfDomain {
+                name: "alpha",
+                value: alpha,
+            });
         }
         let (t, c, b) = self.tcb;
         for (name, v) in [("tension", t), ("continuity", c), ("bias", b)] {
@@ -109,7 +124,10 @@ impl<V: VectorSpace> CatmullRom<V> {
         }
         let kb = self.tcb != (0.0, 0.0, 0.0);
         if kb && alpha != 0.0 {
-            return Err(CurveError::ParameterOutOfDomain { name: "alpha (with tension/continuity/bias)", value: alpha });
+            return Err(CurveError::ParameterOutOfDomain {
+                name: "alpha (with tension/continuity/bias)",
+                value: alpha,
+            });
         }
         if let EndCondition::Tangents(a, b) = self.ends {
             if !a.is_finite() {
@@ -196,7 +214,12 @@ impl<V: VectorSpace> CatmullRom<V> {
                     m1 = de;
                 }
             }
-            segments.push([p0, p0.translate(m0 * (1.0 / 3.0)), p1.translate(m1 * (-1.0 / 3.0)), p1]);
+            segments.push([
+                p0,
+                p0.translate(m0 * (1.0 / 3.0)),
+                p1.translate(m1 * (-1.0 / 3.0)),
+                p1,
+            ]);
             knots.push(knots[i - 1] + if usable(h) { h } else { 0.0 });
         }
         Ok(PiecewiseCubic::new(segments, knots))

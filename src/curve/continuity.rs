@@ -71,7 +71,10 @@ pub fn classify_joint<P: AffineSpace>(a: &[P], b: &[P], ha: f64, hb: f64, tol: f
 
 /// Classify every joint of a chain of Bézier segments (unit parameter length each).
 pub fn classify_joints<P: AffineSpace>(segments: &[Bezier<P>], tol: f64) -> Vec<Continuity> {
-    segments.windows(2).map(|w| classify_joint(w[0].points(), w[1].points(), 1.0, 1.0, tol)).collect()
+    segments
+        .windows(2)
+        .map(|w| classify_joint(w[0].points(), w[1].points(), 1.0, 1.0, tol))
+        .collect()
 }
 
 impl<P: AffineSpace> PiecewiseCubic<P> {
@@ -87,7 +90,15 @@ impl<P: AffineSpace> PiecewiseCubic<P> {
             }
         };
         (0..self.segments.len().saturating_sub(1))
-            .map(|i| classify_joint(&self.segments[i], &self.segments[i + 1], h(i), h(i + 1), tol))
+            .map(|i| {
+                classify_joint(
+                    &self.segments[i],
+                    &self.segments[i + 1],
+                    h(i),
+                    h(i + 1),
+                    tol,
+                )
+            })
             .collect()
     }
 }

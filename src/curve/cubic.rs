@@ -55,7 +55,10 @@ impl CubicBez {
         let d = a.lerp(b, t);
         let e = b.lerp(c, t);
         let m = d.lerp(e, t);
-        (CubicBez::new(self.p0, a, d, m), CubicBez::new(m, e, c, self.p3))
+        (
+            CubicBez::new(self.p0, a, d, m),
+            CubicBez::new(m, e, c, self.p3),
+        )
     }
     /// The part over `[t0, t1]`, reparameterized to `[0, 1]` (end points and scaled tangents).
     pub fn subsegment(&self, t0: f64, t1: f64) -> CubicBez {

@@ -41,7 +41,8 @@ impl<P: AffineSpace> HermiteSegment<P> {
     pub fn eval(&self, u: f64) -> P {
         let [_, h1, h2, h3] = hermite_basis(u);
         // H0 + H1 = 1, so H0 p0 + H1 p1 = p0 + H1 (p1 − p0).
-        self.p0.translate(self.p1.diff(self.p0) * h1 + self.d0 * h2 + self.d1 * h3)
+        self.p0
+            .translate(self.p1.diff(self.p0) * h1 + self.d0 * h2 + self.d1 * h3)
     }
 
     /// The derivative at `u`.
@@ -78,7 +79,10 @@ impl<P: AffineSpace> HermiteSpline<P> {
     /// Errors: fewer than two points, a length mismatch, or a non-finite value.
     pub fn new(points: &[P], derivatives: &[P::Vector]) -> Result<Self, CurveError> {
         if points.len() < 2 {
-            return Err(CurveError::TooFewPoints { needed: 2, got: points.len() });
+            return Err(CurveError::TooFewPoints {
+                needed: 2,
+                got: points.len(),
+            });
         }
         if derivatives.len() != points.len() {
             return Err(CurveError::LengthMismatch {
@@ -111,7 +115,10 @@ impl<P: AffineSpace> HermiteSpline<P> {
     pub fn eval(&self, s: f64) -> Result<P, CurveError> {
         let n = self.segments.len() as f64;
         if !(0.0..=n).contains(&s) {
-            return Err(CurveError::ParameterOutOfDomain { name: "s", value: s });
+            return Err(CurveError::ParameterOutOfDomain {
+                name: "s",
+                value: s,
+            });
         }
         let i = (s.floor() as usize).min(self.segments.len() - 1);
         Ok(self.segments[i].eval(s - i as f64))

@@ -33,7 +33,11 @@ impl Line {
     pub fn distance_to(&self, p: Point) -> f64 {
         let d = self.p1 - self.p0;
         let l2 = d.length_squared();
-        let t = if l2 > 0.0 { ((p - self.p0).dot(d) / l2).clamp(0.0, 1.0) } else { 0.0 };
+        let t = if l2 > 0.0 {
+            ((p - self.p0).dot(d) / l2).clamp(0.0, 1.0)
+        } else {
+            0.0
+        };
         p.distance(self.eval(t))
     }
     /// The segment transformed.
@@ -51,6 +55,9 @@ mod tests {
         let l = Line::new(Point::ZERO, Point::new(10.0, 0.0));
         assert_eq!(l.distance_to(Point::new(5.0, 3.0)), 3.0);
         assert_eq!(l.distance_to(Point::new(13.0, 4.0)), 5.0);
-        assert_eq!(Line::new(Point::ZERO, Point::ZERO).distance_to(Point::new(3.0, 4.0)), 5.0);
+        assert_eq!(
+            Line::new(Point::ZERO, Point::ZERO).distance_to(Point::new(3.0, 4.0)),
+            5.0
+        );
     }
 }

@@ -88,19 +88,32 @@ impl fmt::Display for CurveError {
             }
             CurveError::NonFinite { index } => write!(f, "non-finite value at index {index}"),
             CurveError::DegreeZero => {
-                write!(f, "a Bézier curve needs at least 2 control points (degree ≥ 1)")
+                write!(
+                    f,
+                    "a Bézier curve needs at least 2 control points (degree ≥ 1)"
+                )
             }
             CurveError::ParameterOutOfDomain { name, value } => {
                 write!(f, "parameter {name} = {value} is outside its domain")
             }
-            CurveError::LengthMismatch { what, expected, got } => {
+            CurveError::LengthMismatch {
+                what,
+                expected,
+                got,
+            } => {
                 write!(f, "{what}: expected {expected} values, got {got}")
             }
             CurveError::Degenerate => {
-                write!(f, "degenerate curve: all control points coincide, no tangent exists")
+                write!(
+                    f,
+                    "degenerate curve: all control points coincide, no tangent exists"
+                )
             }
             CurveError::WrongDegree { needed, got } => {
-                write!(f, "this operation needs degree {needed}, the curve has degree {got}")
+                write!(
+                    f,
+                    "this operation needs degree {needed}, the curve has degree {got}"
+                )
             }
         }
     }

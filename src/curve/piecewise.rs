@@ -24,10 +24,13 @@ impl<P: AffineSpace> PiecewiseCubic<P> {
 
     /// The point at local parameter `u ∈ [0, 1]` of segment `i`.
     pub fn eval_segment(&self, i: usize, u: f64) -> Result<P, CurveError> {
-        let seg = self.segments.get(i).ok_or(CurveError::ParameterOutOfDomain {
-            name: "segment",
-            value: i as f64,
-        })?;
+        let seg = self
+            .segments
+            .get(i)
+            .ok_or(CurveError::ParameterOutOfDomain {
+                name: "segment",
+                value: i as f64,
+            })?;
         super::check_unit("u", u)?;
         Ok(de_casteljau(seg, u))
     }
@@ -36,11 +39,22 @@ impl<P: AffineSpace> PiecewiseCubic<P> {
     pub fn eval(&self, s: f64) -> Result<P, CurveError> {
         let (first, last) = (self.knots[0], self.knots[self.knots.len() - 1]);
         if !(first..=last).contains(&s) {
-            return Err(CurveError::ParameterOutOfDomain { name: "s", value: s });
+            return Err(CurveError::ParameterOutOfDomain {
+                name: "s",
+                value: s,
+            });
         }
-        let i = self.knots.partition_point(|k| *k <= s).saturating_sub(1).min(self.segments.len() - 1);
+        let i = self
+            .knots
+            .partition_point(|k| *k <= s)
+            .saturating_sub(1)
+            .min(self.segments.len() - 1);
         let (k0, k1) = (self.knots[i], self.knots[i + 1]);
-        let u = if k1 > k0 { ((s - k0) / (k1 - k0)).clamp(0.0, 1.0) } else { 0.0 };
+        let u = if k1 > k0 {
+            ((s - k0) / (k1 - k0)).clamp(0.0, 1.0)
+        } else {
+            0.0
+        };
         Ok(de_casteljau(&self.segments[i], u))
     }
 }

@@ -89,7 +89,11 @@ mod tests {
 
     #[test]
     fn subsegment_and_split_agree() {
-        let q = QuadBez::new(Point::new(0.0, 0.0), Point::new(5.0, 10.0), Point::new(10.0, 0.0));
+        let q = QuadBez::new(
+            Point::new(0.0, 0.0),
+            Point::new(5.0, 10.0),
+            Point::new(10.0, 0.0),
+        );
         let (l, r) = q.split(0.3);
         let s = q.subsegment(0.0, 0.3);
         assert!((s.p1 - l.p1).length() < 1e-12);
@@ -99,7 +103,11 @@ mod tests {
 
     #[test]
     fn elevation_is_exact() {
-        let q = QuadBez::new(Point::new(0.0, 0.0), Point::new(5.0, 10.0), Point::new(10.0, 3.0));
+        let q = QuadBez::new(
+            Point::new(0.0, 0.0),
+            Point::new(5.0, 10.0),
+            Point::new(10.0, 3.0),
+        );
         let c = q.to_cubic();
         for i in 0..=8 {
             let t = i as f64 / 8.0;

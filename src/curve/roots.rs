@@ -23,7 +23,11 @@ pub fn solve_quadratic(a: f64, b: f64, c: f64) -> Vec<f64> {
     }
     // Numerically stable form: avoid cancellation in -b ± sqrt(disc).
     let q = -0.5 * (b + b.signum() * disc.sqrt());
-    let (r1, r2) = if q == 0.0 { (0.0, -b / c) } else { (q / c, a / q) };
+    let (r1, r2) = if q == 0.0 {
+        (0.0, -b / c)
+    } else {
+        (q / c, a / q)
+    };
     if r1 <= r2 {
         vec![r1, r2]
     } else {

@@ -57,11 +57,15 @@ pub fn flatten(path: &Path, tolerance: f64, mut callback: impl FnMut(PathEl)) {
                 callback(PathEl::LineTo(p));
             }
             PathEl::QuadTo(p1, p) => {
-                flatten_quad(&QuadBez::new(cur, p1, p), tol, |q| callback(PathEl::LineTo(q)));
+                flatten_quad(&QuadBez::new(cur, p1, p), tol, |q| {
+                    callback(PathEl::LineTo(q))
+                });
                 cur = p;
             }
             PathEl::CubicTo(p1, p2, p) => {
-                flatten_cubic(&CubicBez::new(cur, p1, p2, p), tol, |q| callback(PathEl::LineTo(q)));
+                flatten_cubic(&CubicBez::new(cur, p1, p2, p), tol, |q| {
+                    callback(PathEl::LineTo(q))
+                });
                 cur = p;
             }
             PathEl::Close => callback(PathEl::Close),
@@ -142,7 +146,9 @@ impl Flattenable for QuadBez {
         0.25 * (self.p0.to_vec2() - self.p1.to_vec2() * 2.0 + self.p2.to_vec2()).length()
     }
     fn control_box(&self) -> Rect {
-        Rect::from_point(self.p0).union_point(self.p1).union_point(self.p2)
+        Rect::from_point(self.p0)
+            .union_point(self.p1)
+            .union_point(self.p2)
     }
 }
 
@@ -172,7 +178,10 @@ impl Flattenable for CubicBez {
         0.75 * a.length().max(b.length())
     }
     fn control_box(&self) -> Rect {
-        Rect::from_point(self.p0).union_point(self.p1).union_point(self.p2).union_point(self.p3)
+        Rect::from_point(self.p0)
+            .union_point(self.p1)
+            .union_point(self.p2)
+            .union_point(self.p3)
     }
 }
 
@@ -234,7 +243,11 @@ fn adaptive<C: Flattenable>(curve: C, tol: f64, clip: Option<Rect>, mut emit: im
                 t0 += s * remaining;
                 rest = after;
                 // Grow the next step from this one's slack, at most doubling.
-                let grow = if e > 0.0 { (0.95 * (tol / e).sqrt()).min(2.0) } else { 2.0 };
+                let grow = if e > 0.0 {
+                    (0.95 * (tol / e).sqrt()).min(2.0)
+                } else {
+                    2.0
+                };
                 step = (s * remaining * grow).max(f64::EPSILON);
                 break;
             }
@@ -249,7 +262,9 @@ pub fn distance_to_polyline(p: Point, pts: &[Point]) -> f64 {
     if pts.len() == 1 {
         return p.distance(pts[0]);
     }
-    pts.windows(2).map(|w| Line::new(w[0], w[1]).distance_to(p)).fold(f64::INFINITY, f64::min)
+    pts.windows(2)
+        .map(|w| Line::new(w[0], w[1]).distance_to(p))
+        .fold(f64::INFINITY, f64::min)
 }
 
 #[cfg(test)]
@@ -264,14 +279,22 @@ mod tests {
 
     #[test]
     fn straight_curve_is_one_segment() {
-        let q = QuadBez::new(Point::new(0.0, 0.0), Point::new(5.0, 0.0), Point::new(10.0, 0.0));
+        let q = QuadBez::new(
+            Point::new(0.0, 0.0),
+            Point::new(5.0, 0.0),
+            Point::new(10.0, 0.0),
+        );
         assert_eq!(poly_quad(&q, 0.1).len(), 2);
     }
 
     #[test]
     fn overshooting_collinear_quad_is_followed() {
         // The curve runs out to x = 13.33 and back to 10: the chord alone is 3.33 off.
-        let q = QuadBez::new(Point::new(0.0, 0.0), Point::new(20.0, 0.0), Point::new(10.0, 0.0));
+        let q = QuadBez::new(
+            Point::new(0.0, 0.0),
+            Point::new(20.0, 0.0),
+            Point::new(10.0, 0.0),
+        );
         let v = poly_quad(&q, 0.1);
         let maxx = v.iter().map(|p| p.x).fold(0.0, f64::max);
         assert!(maxx > 13.2, "{v:?}");

@@ -37,7 +37,13 @@ impl<'a> Font<'a> {
 
     /// Rasterize a glyph with the pen origin moved by a sub-pixel offset `(dx, dy)` (pixels,
     /// y-down, usually in `[0, 1)`), for text positioned between pixels.
-    pub fn rasterize_subpixel(&self, glyph: GlyphId, px_per_em: f64, dx: f64, dy: f64) -> Result<GlyphBitmap, FontError> {
+    pub fn rasterize_subpixel(
+        &self,
+        glyph: GlyphId,
+        px_per_em: f64,
+        dx: f64,
+        dy: f64,
+    ) -> Result<GlyphBitmap, FontError> {
         let mut r = None;
         self.rasterize_with(glyph, px_per_em, dx, dy, DEFAULT_TOLERANCE, &mut r)
     }
@@ -61,7 +67,13 @@ impl<'a> Font<'a> {
         let Some(path) = glyph_path(self, glyph)? else {
             return Ok(GlyphBitmap::default());
         };
-        rasterize_path(&path, &self.pixel_transform(px_per_em, dx, dy), tolerance, scratch, glyph.0)
+        rasterize_path(
+            &path,
+            &self.pixel_transform(px_per_em, dx, dy),
+            tolerance,
+            scratch,
+            glyph.0,
+        )
     }
 }
 
@@ -77,7 +89,8 @@ pub(crate) fn rasterize_path(
         return Ok(GlyphBitmap::default());
     };
     // Pixel bounds of the transformed control box (the outline lies inside it).
-    let corners = [(b.x0, b.y0), (b.x1, b.y0), (b.x0, b.y1), (b.x1, b.y1)].map(|(x, y)| *t * crate::geom::Point::new(x, y));
+    let corners = [(b.x0, b.y0), (b.x1, b.y0), (b.x0, b.y1), (b.x1, b.y1)]
+        .map(|(x, y)| *t * crate::geom::Point::new(x, y));
     let r = crate::geom::Rect::from_points(corners).ok_or(FontError::MalformedGlyph(gid))?;
     let (x0, y0, x1, y1) = (r.x0.floor(), r.y0.floor(), r.x1.ceil(), r.y1.ceil());
     if !(x0.is_finite() && y0.is_finite() && x1.is_finite() && y1.is_finite()) {
@@ -87,7 +100,10 @@ pub(crate) fn rasterize_path(
     if w <= 0.0 || h <= 0.0 {
         return Ok(GlyphBitmap::default());
     }
-    if w > crate::raster::MAX_DIMENSION as f64 || h > crate::raster::MAX_DIMENSION as f64 || w * h > crate::raster::MAX_PIXELS as f64 {
+    if w > crate::raster::MAX_DIMENSION as f64
+        || h > crate::raster::MAX_DIMENSION as f64
+        || w * h > crate::raster::MAX_PIXELS as f64
+    {
         return Err(FontError::TooLarge);
     }
     let (w, h) = (w as u32, h as u32);
@@ -97,11 +113,18 @@ pub(crate) fn rasterize_path(
         _ => scratch.insert(Rasterizer::new(w, h).map_err(|_| FontError::TooLarge)?),
     };
     ras.reset();
-    ras.add_path(path, &shift, tolerance).map_err(|_| FontError::MalformedGlyph(gid))?;
+    ras.add_path(path, &shift, tolerance)
+        .map_err(|_| FontError::MalformedGlyph(gid))?;
     let mut data = vec![0u8; w as usize * h as usize];
     ras.rasterize(FillRule::NonZero, |y, xs, cov| {
         let o = y as usize * w as usize + xs as usize;
         data[o..o + cov.len()].copy_from_slice(cov);
     });
-    Ok(GlyphBitmap { left: x0 as i32, top: y0 as i32, width: w, height: h, data })
+    Ok(GlyphBitmap {
+        left: x0 as i32,
+        top: y0 as i32,
+        width: w,
+        height: h,
+        data,
+    })
 }

@@ -59,10 +59,16 @@ impl fmt::Display for FontError {
         match self {
             FontError::Parse(e) => write!(f, "not a usable font: {e}"),
             FontError::FaceIndexOutOfRange { index, count } => {
-                write!(f, "face index {index} is out of range: the file has {count} face(s)")
+                write!(
+                    f,
+                    "face index {index} is out of range: the file has {count} face(s)"
+                )
             }
             FontError::NoOutlines => {
-                write!(f, "the font has no outlines (bitmap-only fonts are not supported)")
+                write!(
+                    f,
+                    "the font has no outlines (bitmap-only fonts are not supported)"
+                )
             }
             FontError::UnknownAxis(t) => write!(f, "the font has no variation axis '{t}'"),
             FontError::UnknownInstance(n) => write!(f, "the font has no named instance '{n}'"),
@@ -133,7 +139,10 @@ pub struct Font<'a> {
 
 impl fmt::Debug for Font<'_> {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        f.debug_struct("Font").field("family", &self.family_name()).field("format", &self.format).finish()
+        f.debug_struct("Font")
+            .field("family", &self.family_name())
+            .field("format", &self.format)
+            .finish()
     }
 }
 
@@ -142,9 +151,13 @@ impl<'a> Font<'a> {
     pub fn from_bytes(data: &'a [u8], face_index: u32) -> Result<Font<'a>, FontError> {
         let count = ttf_parser::fonts_in_collection(data).unwrap_or(1);
         if face_index >= count {
-            return Err(FontError::FaceIndexOutOfRange { index: face_index, count });
+            return Err(FontError::FaceIndexOutOfRange {
+                index: face_index,
+                count,
+            });
         }
-        let face = ttf_parser::Face::parse(data, face_index).map_err(|e| FontError::Parse(e.to_string()))?;
+        let face = ttf_parser::Face::parse(data, face_index)
+            .map_err(|e| FontError::Parse(e.to_string()))?;
         let t = face.tables();
         let format = if t.glyf.is_some() {
             OutlineFormat::TrueType
@@ -155,7 +168,10 @@ impl<'a> Font<'a> {
         } else {
             return Err(FontError::NoOutlines);
         };
-        Ok(Font { face: rustybuzz::Face::from_face(face), format })
+        Ok(Font {
+            face: rustybuzz::Face::from_face(face),
+            format,
+        })
     }
 
     /// The embedded default font, DejaVu Sans.
@@ -168,7 +184,9 @@ impl<'a> Font<'a> {
     pub fn face_count(data: &[u8]) -> Result<u32, FontError> {
         match ttf_parser::fonts_in_collection(data) {
             Some(n) => Ok(n),
-            None => ttf_parser::Face::parse(data, 0).map(|_| 1).map_err(|e| FontError::Parse(e.to_string())),
+            None => ttf_parser::Face::parse(data, 0)
+                .map(|_| 1)
+                .map_err(|e| FontError::Parse(e.to_string())),
         }
     }
 
@@ -222,21 +240,29 @@ impl<'a> Font<'a> {
     }
     /// Bounding box of a glyph's outline, font units, y-up: `(x_min, y_min, x_max, y_max)`.
     pub fn glyph_bounds(&self, glyph: GlyphId) -> Option<(i16, i16, i16, i16)> {
-        self.face.glyph_bounding_box(glyph).map(|r| (r.x_min, r.y_min, r.x_max, r.y_max))
+        self.face
+            .glyph_bounding_box(glyph)
+            .map(|r| (r.x_min, r.y_min, r.x_max, r.y_max))
     }
 
     /// The family name, when the `name` table has one.
     pub fn family_name(&self) -> Option<String> {
-        self.name(ttf_parser::name_id::TYPOGRAPHIC_FAMILY).or_else(|| self.name(ttf_parser::name_id::FAMILY))
+        self.name(ttf_parser::name_id::TYPOGRAPHIC_FAMILY)
+            .or_else(|| self.name(ttf_parser::name_id::FAMILY))
     }
     /// The style (subfamily) name.
     pub fn style_name(&self) -> Option<String> {
-        self.name(ttf_parser::name_id::TYPOGRAPHIC_SUBFAMILY).or_else(|| self.name(ttf_parser::name_id::SUBFAMILY))
+        self.name(ttf_parser::name_id::TYPOGRAPHIC_SUBFAMILY)
+            .or_else(|| self.name(ttf_parser::name_id::SUBFAMILY))
     }
 
     /// A name-table entry as text (the first Unicode one).
     pub fn name(&self, id: u16) -> Option<String> {
-        self.face.names().into_iter().filter(|n| n.name_id == id && n.is_unicode()).find_map(|n| n.to_string())
+        self.face
+            .names()
+            .into_iter()
+            .filter(|n| n.name_id == id && n.is_unicode())
+            .find_map(|n| n.to_string())
     }
 
     /// The variation axes.
@@ -268,14 +294,21 @@ impl<'a> Font<'a> {
         if !self.face.variation_axes().into_iter().any(|a| a.tag == t) {
             return Err(FontError::UnknownAxis(tag.to_string()));
         }
-        self.face.set_variation(t, value).ok_or_else(|| FontError::UnknownAxis(tag.to_string()))
+        self.face
+            .set_variation(t, value)
+            .ok_or_else(|| FontError::UnknownAxis(tag.to_string()))
     }
 
     /// Set several axes from text such as `wght=700,wdth=90`.
     pub fn set_variations_str(&mut self, spec: &str) -> Result<(), FontError> {
         for part in spec.split(',').map(str::trim).filter(|s| !s.is_empty()) {
-            let (tag, value) = part.split_once('=').ok_or_else(|| FontError::UnknownAxis(part.to_string()))?;
-            let v: f32 = value.trim().parse().map_err(|_| FontError::UnknownAxis(part.to_string()))?;
+            let (tag, value) = part
+                .split_once('=')
+                .ok_or_else(|| FontError::UnknownAxis(part.to_string()))?;
+            let v: f32 = value
+                .trim()
+                .parse()
+                .map_err(|_| FontError::UnknownAxis(part.to_string()))?;
             self.set_variation(tag.trim(), v)?;
         }
         Ok(())
@@ -286,7 +319,9 @@ impl<'a> Font<'a> {
         let Some(data) = self.face.raw_face().table(Tag::from_bytes(b"fvar")) else {
             return Vec::new();
         };
-        let rd = |o: usize| -> Option<u16> { Some(u16::from_be_bytes([*data.get(o)?, *data.get(o + 1)?])) };
+        let rd = |o: usize| -> Option<u16> {
+            Some(u16::from_be_bytes([*data.get(o)?, *data.get(o + 1)?]))
+        };
         let parse = || -> Option<Vec<NamedInstance>> {
             let axes_off = rd(4)? as usize;
             let (axis_count, axis_size) = (rd(8)? as usize, rd(10)? as usize);
@@ -302,10 +337,17 @@ impl<'a> Font<'a> {
                 let mut coords = Vec::with_capacity(axis_count);
                 for k in 0..axis_count {
                     let c = o + 4 + 4 * k;
-                    let v = i32::from_be_bytes([*data.get(c)?, *data.get(c + 1)?, *data.get(c + 2)?, *data.get(c + 3)?]);
+                    let v = i32::from_be_bytes([
+                        *data.get(c)?,
+                        *data.get(c + 1)?,
+                        *data.get(c + 2)?,
+                        *data.get(c + 3)?,
+                    ]);
                     coords.push(v as f32 / 65536.0);
                 }
-                let name = self.name(name_id).unwrap_or_else(|| format!("instance {i}"));
+                let name = self
+                    .name(name_id)
+                    .unwrap_or_else(|| format!("instance {i}"));
                 out.push(NamedInstance { name, coords });
             }
             Some(out)
@@ -338,5 +380,10 @@ fn parse_tag(s: &str) -> Option<Tag> {
 }
 
 fn tag_string(t: Tag) -> String {
-    t.to_bytes().iter().map(|&c| c as char).collect::<String>().trim_end().to_string()
+    t.to_bytes()
+        .iter()
+        .map(|&c| c as char)
+        .collect::<String>()
+        .trim_end()
+        .to_string()
 }

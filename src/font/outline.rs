@@ -30,7 +30,9 @@ impl ttf_parser::OutlineBuilder for Collector {
     }
     fn curve_to(&mut self, x1: f32, y1: f32, x2: f32, y2: f32, x: f32, y: f32) {
         self.bad |= !self.open;
-        self.b.cubic_to(x1 as f64, y1 as f64, x2 as f64, y2 as f64, x as f64, y as f64);
+        self.b.cubic_to(
+            x1 as f64, y1 as f64, x2 as f64, y2 as f64, x as f64, y as f64,
+        );
     }
     fn close(&mut self) {
         if self.open {
@@ -43,12 +45,18 @@ impl ttf_parser::OutlineBuilder for Collector {
 /// The outline of a glyph in font units, y-up, as the font stores it. `Ok(None)` for a glyph
 /// with no outline (a space); an error for one whose outline is malformed.
 pub fn glyph_path(font: &Font<'_>, glyph: GlyphId) -> Result<Option<Path>, FontError> {
-    let mut c = Collector { b: PathBuilder::new(), open: false, bad: false };
+    let mut c = Collector {
+        b: PathBuilder::new(),
+        open: false,
+        bad: false,
+    };
     let result = font.face().outline_glyph(glyph, &mut c);
     if c.open {
         c.b.close();
     }
-    let path = c.b.finish().map_err(|_| FontError::MalformedGlyph(glyph.0))?;
+    let path =
+        c.b.finish()
+            .map_err(|_| FontError::MalformedGlyph(glyph.0))?;
     if c.bad {
         return Err(FontError::MalformedGlyph(glyph.0));
     }

@@ -48,7 +48,14 @@ impl Affine {
             return None;
         }
         let i = 1.0 / det;
-        let inv = Affine([d * i, -b * i, -c * i, a * i, (c * f - d * e) * i, (b * e - a * f) * i]);
+        let inv = Affine([
+            d * i,
+            -b * i,
+            -c * i,
+            a * i,
+            (c * f - d * e) * i,
+            (b * e - a * f) * i,
+        ]);
         inv.is_finite().then_some(inv)
     }
     /// True when every coefficient is finite.

@@ -37,7 +37,10 @@ impl Point {
     /// Linear interpolation between two points.
     #[inline]
     pub fn lerp(self, other: Point, t: f64) -> Point {
-        Point::new(self.x + (other.x - self.x) * t, self.y + (other.y - self.y) * t)
+        Point::new(
+            self.x + (other.x - self.x) * t,
+            self.y + (other.y - self.y) * t,
+        )
     }
     /// The midpoint of two points.
     #[inline]

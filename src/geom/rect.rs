@@ -35,12 +35,22 @@ impl Rect {
     /// Grow to include a point.
     #[inline]
     pub fn union_point(self, p: Point) -> Rect {
-        Rect::new(self.x0.min(p.x), self.y0.min(p.y), self.x1.max(p.x), self.y1.max(p.y))
+        Rect::new(
+            self.x0.min(p.x),
+            self.y0.min(p.y),
+            self.x1.max(p.x),
+            self.y1.max(p.y),
+        )
     }
     /// The smallest rectangle holding both.
     #[inline]
     pub fn union(self, o: Rect) -> Rect {
-        Rect::new(self.x0.min(o.x0), self.y0.min(o.y0), self.x1.max(o.x1), self.y1.max(o.y1))
+        Rect::new(
+            self.x0.min(o.x0),
+            self.y0.min(o.y0),
+            self.x1.max(o.x1),
+            self.y1.max(o.y1),
+        )
     }
     /// Width.
     #[inline]
@@ -75,8 +85,12 @@ mod tests {
 
     #[test]
     fn from_points_bounds_all() {
-        let r = Rect::from_points([Point::new(1.0, 5.0), Point::new(-2.0, 3.0), Point::new(0.0, 9.0)])
-            .unwrap();
+        let r = Rect::from_points([
+            Point::new(1.0, 5.0),
+            Point::new(-2.0, 3.0),
+            Point::new(0.0, 9.0),
+        ])
+        .unwrap();
         assert_eq!(r, Rect::new(-2.0, 3.0, 1.0, 9.0));
         assert!(Rect::from_points([]).is_none());
     }

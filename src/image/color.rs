@@ -22,7 +22,11 @@ pub struct ColorError(pub String);
 
 impl fmt::Display for ColorError {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        write!(f, "invalid colour '{}': use #rgb, #rrggbb, #rrggbbaa or a CSS colour name", self.0)
+        write!(
+            f,
+            "invalid colour '{}': use #rgb, #rrggbb, #rrggbbaa or a CSS colour name",
+            self.0
+        )
     }
 }
 
@@ -57,7 +61,12 @@ impl Color {
     /// Premultiplied channels.
     pub fn premultiplied(&self) -> [u8; 4] {
         let a = self.a as u32;
-        [div255(self.r as u32 * a), div255(self.g as u32 * a), div255(self.b as u32 * a), self.a]
+        [
+            div255(self.r as u32 * a),
+            div255(self.g as u32 * a),
+            div255(self.b as u32 * a),
+            self.a,
+        ]
     }
 }
 
@@ -108,7 +117,10 @@ fn tables() -> &'static Tables {
         for (k, v) in thresholds.iter_mut().enumerate() {
             *v = decode((k as f64 + 0.5) / 255.0) as f32;
         }
-        Tables { to_linear, thresholds }
+        Tables {
+            to_linear,
+            thresholds,
+        }
     })
 }
 
@@ -131,8 +143,14 @@ mod tests {
     #[test]
     fn parses_css_forms() {
         assert_eq!(Color::parse("#f00").unwrap(), Color::rgba(255, 0, 0, 255));
-        assert_eq!(Color::parse("#11223344").unwrap(), Color::rgba(0x11, 0x22, 0x33, 0x44));
-        assert_eq!(Color::parse("purple").unwrap(), Color::rgba(128, 0, 128, 255));
+        assert_eq!(
+            Color::parse("#11223344").unwrap(),
+            Color::rgba(0x11, 0x22, 0x33, 0x44)
+        );
+        assert_eq!(
+            Color::parse("purple").unwrap(),
+            Color::rgba(128, 0, 128, 255)
+        );
         assert_eq!(Color::parse("transparent").unwrap().a, 0);
         assert!(Color::parse("#12").is_err());
         assert!(Color::parse("notacolour").is_err());

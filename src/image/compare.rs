@@ -40,32 +40,57 @@ pub struct SizeMismatch {
 
 impl fmt::Display for SizeMismatch {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        write!(f, "image sizes differ: expected {}x{}, actual {}x{}", self.expected.0, self.expected.1, self.actual.0, self.actual.1)
+        write!(
+            f,
+            "image sizes differ: expected {}x{}, actual {}x{}",
+            self.expected.0, self.expected.1, self.actual.0, self.actual.1
+        )
     }
 }
 
 impl std::error::Error for SizeMismatch {}
 
 /// Compare two images channel by channel (premultiplied RGBA as decoded).
-pub fn compare(expected: &Pixmap, actual: &Pixmap, tolerance: u8, max_pixels: usize) -> Result<Comparison, SizeMismatch> {
+pub fn compare(
+    expected: &Pixmap,
+    actual: &Pixmap,
+    tolerance: u8,
+    max_pixels: usize,
+) -> Result<Comparison, SizeMismatch> {
     check_sizes(expected, actual)?;
     let (mut differing, mut max_difference, mut max_at) = (0usize, 0u8, (0u32, 0u32));
-    for (i, (a, b)) in expected.data().chunks_exact(4).zip(actual.data().chunks_exact(4)).enumerate() {
+    for (i, (a, b)) in expected
+        .data()
+        .chunks_exact(4)
+        .zip(actual.data().chunks_exact(4))
+        .enumerate()
+    {
         let d = (0..4).map(|k| a[k].abs_diff(b[k])).max().unwrap_or(0);
         if d > tolerance {
             differing += 1;
         }
         if d > max_difference {
             max_difference = d;
-            max_at = ((i % expected.width() as usize) as u32, (i / expected.width() as usize) as u32);
+            max_at = (
+                (i % expected.width() as usize) as u32,
+                (i / expected.width() as usize) as u32,
+            );
         }
     }
-    Ok(Comparison { differing, max_difference, max_at, matches: differing <= max_pixels })
+    Ok(Comparison {
+        differing,
+        max_difference,
+        max_at,
+        matches: differing <= max_pixels,
+    })
 }
 
 fn check_sizes(e: &Pixmap, a: &Pixmap) -> Result<(), SizeMismatch> {
     if (e.width(), e.height()) != (a.width(), a.height()) {
-        return Err(SizeMismatch { expected: (e.width(), e.height()), actual: (a.width(), a.height()) });
+        return Err(SizeMismatch {
+            expected: (e.width(), e.height()),
+            actual: (a.width(), a.height()),
+        });
     }
     Ok(())
 }
@@ -73,12 +98,19 @@ fn check_sizes(e: &Pixmap, a: &Pixmap) -> Result<(), SizeMismatch> {
 /// A diff picture: expected, a heat map of the differences, and actual, side by side with
 /// 4-pixel gaps. In the heat map, identical pixels are black, differences within the tolerance
 /// dark blue, and larger ones run from red to yellow with their size.
-pub fn diff_picture(expected: &Pixmap, actual: &Pixmap, tolerance: u8) -> Result<Pixmap, SizeMismatch> {
+pub fn diff_picture(
+    expected: &Pixmap,
+    actual: &Pixmap,
+    tolerance: u8,
+) -> Result<Pixmap, SizeMismatch> {
     check_sizes(expected, actual)?;
     let (w, h) = (expected.width(), expected.height());
     let gap = 4;
     let total_w = w.saturating_mul(3).saturating_add(2 * gap);
-    let mut out = Pixmap::new(total_w, h).map_err(|_| SizeMismatch { expected: (w, h), actual: (w, h) })?;
+    let mut out = Pixmap::new(total_w, h).map_err(|_| SizeMismatch {
+        expected: (w, h),
+        actual: (w, h),
+    })?;
     out.fill(Color::rgba(128, 128, 128, 255));
     let mut data = out.data().to_vec();
     let ow = total_w as usize;
@@ -108,7 +140,12 @@ pub fn diff_picture(expected: &Pixmap, actual: &Pixmap, tolerance: u8) -> Result
 /// A premultiplied pixel composited over white, so transparent images stay readable.
 fn over_white(p: &[u8]) -> [u8; 4] {
     let inv = 255 - p[3] as u32;
-    [p[0].saturating_add(inv as u8), p[1].saturating_add(inv as u8), p[2].saturating_add(inv as u8), 255]
+    [
+        p[0].saturating_add(inv as u8),
+        p[1].saturating_add(inv as u8),
+        p[2].saturating_add(inv as u8),
+        255,
+    ]
 }
 
 #[cfg(test)]
@@ -124,7 +161,15 @@ mod tests {
         data[(4 + 1) * 4 + 1] = 254; // pixel (1, 1), green, differs by 1
         let b = Pixmap::from_data(4, 3, data).unwrap();
         let c = compare(&a, &b, 1, 0).unwrap();
-        assert_eq!(c, Comparison { differing: 1, max_difference: 55, max_at: (3, 2), matches: false });
+        assert_eq!(
+            c,
+            Comparison {
+                differing: 1,
+                max_difference: 55,
+                max_at: (3, 2),
+                matches: false
+            }
+        );
         assert!(compare(&a, &b, 1, 1).unwrap().matches);
         assert!(compare(&a, &b, 55, 0).unwrap().matches);
         assert_eq!(compare(&a, &a, 0, 0).unwrap().differing, 0);

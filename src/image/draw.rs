@@ -19,7 +19,11 @@ pub fn polyline_path(pts: &[Point], width: f64) -> Option<Path> {
         let e = u * h;
         let (a, c) = (w[0] - e, w[1] + e);
         // Consistent orientation so the union fills under non-zero.
-        b.move_to((a + n).x, (a + n).y).line_to((c + n).x, (c + n).y).line_to((c - n).x, (c - n).y).line_to((a - n).x, (a - n).y).close();
+        b.move_to((a + n).x, (a + n).y)
+            .line_to((c + n).x, (c + n).y)
+            .line_to((c - n).x, (c - n).y)
+            .line_to((a - n).x, (a - n).y)
+            .close();
         any = true;
     }
     if !any {
@@ -59,10 +63,22 @@ pub fn polygon_path(pts: &[Point]) -> Option<Path> {
 impl Pixmap {
     /// Fill a path in a colour with default paint settings.
     pub fn fill_simple(&mut self, path: &Path, color: Color) -> Result<(), RasterError> {
-        self.fill_path(path, &Paint { color, ..Paint::default() }, &Affine::IDENTITY)
+        self.fill_path(
+            path,
+            &Paint {
+                color,
+                ..Paint::default()
+            },
+            &Affine::IDENTITY,
+        )
     }
     /// Stroke a polyline thinly.
-    pub fn stroke_polyline(&mut self, pts: &[Point], width: f64, color: Color) -> Result<(), RasterError> {
+    pub fn stroke_polyline(
+        &mut self,
+        pts: &[Point],
+        width: f64,
+        color: Color,
+    ) -> Result<(), RasterError> {
         match polyline_path(pts, width) {
             Some(p) => self.fill_simple(&p, color),
             None => Ok(()),

@@ -11,6 +11,6 @@ pub mod compare;
 pub mod draw;
 mod pixmap;
 
-pub use color::{linear_to_srgb, srgb_to_linear, Color, ColorError};
 pub(crate) use color::div255;
+pub use color::{linear_to_srgb, srgb_to_linear, Color, ColorError};
 pub use pixmap::{BlendSpace, ImageError, Paint, Pixmap};

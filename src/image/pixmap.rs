@@ -81,22 +81,41 @@ impl Pixmap {
     /// A transparent pixmap. Errors for a zero size or one too large to allocate.
     pub fn new(width: u32, height: u32) -> Result<Pixmap, RasterError> {
         check_size(width, height)?;
-        let len = (width as usize).checked_mul(height as usize).and_then(|n| n.checked_mul(4));
-        let len = len.ok_or(RasterError::TooLarge { width: width as u64, height: height as u64 })?;
+        let len = (width as usize)
+            .checked_mul(height as usize)
+            .and_then(|n| n.checked_mul(4));
+        let len = len.ok_or(RasterError::TooLarge {
+            width: width as u64,
+            height: height as u64,
+        })?;
         let mut data = Vec::new();
         data.try_reserve_exact(len)
-            .map_err(|_| RasterError::TooLarge { width: width as u64, height: height as u64 })?;
+            .map_err(|_| RasterError::TooLarge {
+                width: width as u64,
+                height: height as u64,
+            })?;
         data.resize(len, 0);
-        Ok(Pixmap { width, height, data })
+        Ok(Pixmap {
+            width,
+            height,
+            data,
+        })
     }
 
     /// A pixmap from premultiplied RGBA data.
     pub fn from_data(width: u32, height: u32, data: Vec<u8>) -> Result<Pixmap, RasterError> {
         check_size(width, height)?;
         if data.len() != width as usize * height as usize * 4 {
-            return Err(RasterError::TooLarge { width: width as u64, height: height as u64 });
+            return Err(RasterError::TooLarge {
+                width: width as u64,
+                height: height as u64,
+            });
         }
-        Ok(Pixmap { width, height, data })
+        Ok(Pixmap {
+            width,
+            height,
+            data,
+        })
     }
 
     /// Width.
@@ -117,7 +136,12 @@ impl Pixmap {
             return None;
         }
         let o = (y as usize * self.width as usize + x as usize) * 4;
-        Some([self.data[o], self.data[o + 1], self.data[o + 2], self.data[o + 3]])
+        Some([
+            self.data[o],
+            self.data[o + 1],
+            self.data[o + 2],
+            self.data[o + 3],
+        ])
     }
 
     /// Fill every pixel with a colour (replacing, not blending).
@@ -129,7 +153,12 @@ impl Pixmap {
     }
 
     /// Fill a path (in path units, mapped to pixels by `transform`).
-    pub fn fill_path(&mut self, path: &Path, paint: &Paint, transform: &Affine) -> Result<(), RasterError> {
+    pub fn fill_path(
+        &mut self,
+        path: &Path,
+        paint: &Paint,
+        transform: &Affine,
+    ) -> Result<(), RasterError> {
         let mut r = Rasterizer::new(self.width, self.height)?;
         r.add_path(path, transform, paint.tolerance)?;
         let w = self.width as usize;
@@ -151,7 +180,16 @@ impl Pixmap {
     /// Composite `mw × mh` coverage values (row-major) whose top-left pixel lands at
     /// `(left, top)`; the part outside the pixmap is skipped.
     #[allow(clippy::too_many_arguments)]
-    pub fn draw_coverage(&mut self, data: &[u8], mw: u32, mh: u32, left: i64, top: i64, color: Color, blend: BlendSpace) {
+    pub fn draw_coverage(
+        &mut self,
+        data: &[u8],
+        mw: u32,
+        mh: u32,
+        left: i64,
+        top: i64,
+        color: Color,
+        blend: BlendSpace,
+    ) {
         let (w, h) = (self.width as i64, self.height as i64);
         let x0 = left.max(0);
         let x1 = (left + mw as i64).min(w);
@@ -189,7 +227,8 @@ impl Pixmap {
         let img = image::RgbaImage::from_raw(self.width, self.height, self.to_straight_rgba())
             .ok_or_else(|| ImageError::Codec("buffer size".into()))?;
         let mut out = std::io::Cursor::new(Vec::new());
-        img.write_to(&mut out, image::ImageFormat::Png).map_err(|e| ImageError::Codec(e.to_string()))?;
+        img.write_to(&mut out, image::ImageFormat::Png)
+            .map_err(|e| ImageError::Codec(e.to_string()))?;
         Ok(out.into_inner())
     }
 
@@ -226,7 +265,8 @@ impl Mask {
         let img = image::GrayImage::from_raw(self.width, self.height, self.data.clone())
             .ok_or_else(|| ImageError::Codec("buffer size".into()))?;
         let mut out = std::io::Cursor::new(Vec::new());
-        img.write_to(&mut out, image::ImageFormat::Png).map_err(|e| ImageError::Codec(e.to_string()))?;
+        img.write_to(&mut out, image::ImageFormat::Png)
+            .map_err(|e| ImageError::Codec(e.to_string()))?;
         Ok(out.into_inner())
     }
 }
@@ -241,7 +281,12 @@ fn composite_span(px: &mut [u8], cov: &[u8], color: Color, blend: BlendSpace) {
                     continue;
                 }
                 let c = c as u32;
-                let s = [div255(src[0] as u32 * c), div255(src[1] as u32 * c), div255(src[2] as u32 * c), div255(src[3] as u32 * c)];
+                let s = [
+                    div255(src[0] as u32 * c),
+                    div255(src[1] as u32 * c),
+                    div255(src[2] as u32 * c),
+                    div255(src[3] as u32 * c),
+                ];
                 let inv = 255 - s[3] as u32;
                 for k in 0..4 {
                     p[k] = s[k].saturating_add(div255(p[k] as u32 * inv));
@@ -249,7 +294,11 @@ fn composite_span(px: &mut [u8], cov: &[u8], color: Color, blend: BlendSpace) {
             }
         }
         BlendSpace::Linear => {
-            let sl = [srgb_to_linear(color.r), srgb_to_linear(color.g), srgb_to_linear(color.b)];
+            let sl = [
+                srgb_to_linear(color.r),
+                srgb_to_linear(color.g),
+                srgb_to_linear(color.b),
+            ];
             let ca = color.a as f32 / 255.0;
             for (p, &c) in px.chunks_exact_mut(4).zip(cov) {
                 if c == 0 {
@@ -267,7 +316,9 @@ fn composite_span(px: &mut [u8], cov: &[u8], color: Color, blend: BlendSpace) {
                     let dl = if p[3] == 0 {
                         0.0
                     } else {
-                        srgb_to_linear(((p[k] as u32 * 255 + p[3] as u32 / 2) / p[3] as u32).min(255) as u8)
+                        srgb_to_linear(
+                            ((p[k] as u32 * 255 + p[3] as u32 / 2) / p[3] as u32).min(255) as u8,
+                        )
                     };
                     let l = (sl[k] * a + dl * da * (1.0 - a)) / oa;
                     let enc = linear_to_srgb(l) as u32;
@@ -288,8 +339,14 @@ mod tests {
     #[test]
     fn zero_and_huge_sizes_are_refused() {
         assert_eq!(Pixmap::new(0, 10), Err(RasterError::ZeroSize));
-        assert!(matches!(Pixmap::new(100_000, 100_000), Err(RasterError::TooLarge { .. })));
-        assert!(matches!(Pixmap::new(u32::MAX, u32::MAX), Err(RasterError::TooLarge { .. })));
+        assert!(matches!(
+            Pixmap::new(100_000, 100_000),
+            Err(RasterError::TooLarge { .. })
+        ));
+        assert!(matches!(
+            Pixmap::new(u32::MAX, u32::MAX),
+            Err(RasterError::TooLarge { .. })
+        ));
     }
 
     #[test]
@@ -297,14 +354,22 @@ mod tests {
         let mut p = Pixmap::new(2, 1).unwrap();
         p.fill(Color::WHITE);
         let mut b = PathBuilder::new();
-        b.move_to(0.0, 0.0).line_to(0.5, 0.0).line_to(0.5, 1.0).line_to(0.0, 1.0).close();
+        b.move_to(0.0, 0.0)
+            .line_to(0.5, 0.0)
+            .line_to(0.5, 1.0)
+            .line_to(0.0, 1.0)
+            .close();
         let path = b.finish().unwrap();
-        p.fill_path(&path, &Paint::default(), &Affine::IDENTITY).unwrap();
+        p.fill_path(&path, &Paint::default(), &Affine::IDENTITY)
+            .unwrap();
         assert_eq!(p.pixel(0, 0), Some([127, 127, 127, 255]));
         assert_eq!(p.pixel(1, 0), Some([255, 255, 255, 255]));
         let mut q = Pixmap::new(1, 1).unwrap();
         q.fill(Color::WHITE);
-        let paint = Paint { blend: BlendSpace::Linear, ..Paint::default() };
+        let paint = Paint {
+            blend: BlendSpace::Linear,
+            ..Paint::default()
+        };
         q.fill_path(&path, &paint, &Affine::IDENTITY).unwrap();
         // Coverage 128/255 of black over white leaves 1 − 128/255 = 0.49804 of the light;
         // encoded: 1.055 · 0.49804^(1/2.4) − 0.055 = 0.73405 → 187.2 → 187.

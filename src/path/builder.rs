@@ -56,7 +56,11 @@ impl PathBuilder {
     }
     /// A cubic Bézier.
     pub fn cubic_to(&mut self, x1: f64, y1: f64, x2: f64, y2: f64, x: f64, y: f64) -> &mut Self {
-        self.push(PathEl::CubicTo(Point::new(x1, y1), Point::new(x2, y2), Point::new(x, y)))
+        self.push(PathEl::CubicTo(
+            Point::new(x1, y1),
+            Point::new(x2, y2),
+            Point::new(x, y),
+        ))
     }
     /// Close the contour.
     pub fn close(&mut self) -> &mut Self {
@@ -71,7 +75,9 @@ impl PathBuilder {
             return Err(e);
         }
         self.has_move = false;
-        Ok(Path { els: core::mem::take(&mut self.els) })
+        Ok(Path {
+            els: core::mem::take(&mut self.els),
+        })
     }
 }
 
@@ -88,7 +94,8 @@ mod tests {
         b.line_to(1.0, 1.0);
         assert_eq!(b.finish(), Err(PathError::NoMoveTo { element: 0 }));
         let mut b = PathBuilder::new();
-        b.move_to(0.0, 0.0).cubic_to(0.0, f64::INFINITY, 1.0, 1.0, 2.0, 2.0);
+        b.move_to(0.0, 0.0)
+            .cubic_to(0.0, f64::INFINITY, 1.0, 1.0, 2.0, 2.0);
         assert_eq!(b.finish(), Err(PathError::NonFinite { element: 1 }));
     }
 }

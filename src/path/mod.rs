@@ -139,7 +139,14 @@ impl Path {
     /// when its last point is elsewhere (filling closes contours; pass `close_open = false` to
     /// close only contours that end with [`PathEl::Close`]).
     pub fn segments(&self, close_open: bool) -> Segments<'_> {
-        Segments { els: self.els.iter(), start: Point::ZERO, cur: Point::ZERO, pending: None, close_open, open: false }
+        Segments {
+            els: self.els.iter(),
+            start: Point::ZERO,
+            cur: Point::ZERO,
+            pending: None,
+            close_open,
+            open: false,
+        }
     }
 
     /// The tight bounding box of the curves (not of the control points), or `None` when empty.
@@ -253,12 +260,18 @@ mod tests {
     fn open_contours_close_when_asked() {
         let mut b = PathBuilder::new();
         b.move_to(0.0, 0.0).line_to(10.0, 0.0).line_to(10.0, 10.0);
-        b.move_to(20.0, 0.0).line_to(30.0, 0.0).line_to(30.0, 10.0).close();
+        b.move_to(20.0, 0.0)
+            .line_to(30.0, 0.0)
+            .line_to(30.0, 10.0)
+            .close();
         let p = b.finish().unwrap();
         assert_eq!(p.segments(false).count(), 5);
         let closed: Vec<Segment> = p.segments(true).collect();
         assert_eq!(closed.len(), 6);
-        assert_eq!(closed[2], Segment::Line(Line::new(Point::new(10.0, 10.0), Point::ZERO)));
+        assert_eq!(
+            closed[2],
+            Segment::Line(Line::new(Point::new(10.0, 10.0), Point::ZERO))
+        );
     }
 
     #[test]

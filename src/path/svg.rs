@@ -16,7 +16,11 @@ pub struct SvgError {
 
 impl fmt::Display for SvgError {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        write!(f, "invalid path data at byte {}: {}", self.position, self.message)
+        write!(
+            f,
+            "invalid path data at byte {}: {}",
+            self.position, self.message
+        )
     }
 }
 
@@ -24,7 +28,9 @@ impl std::error::Error for SvgError {}
 
 /// Byte offset of the 1-based character position svgtypes reports.
 fn byte_offset(d: &str, char_pos: usize) -> usize {
-    d.char_indices().nth(char_pos.saturating_sub(1)).map_or(d.len(), |(i, _)| i)
+    d.char_indices()
+        .nth(char_pos.saturating_sub(1))
+        .map_or(d.len(), |(i, _)| i)
 }
 
 fn convert_error(d: &str, e: svgtypes::Error) -> SvgError {
@@ -33,7 +39,9 @@ fn convert_error(d: &str, e: svgtypes::Error) -> SvgError {
         E::UnexpectedEndOfStream => (d.len(), "unexpected end of data".to_string()),
         E::UnexpectedData(p) => (byte_offset(d, *p), "unexpected data".to_string()),
         E::InvalidChar(chars, p) => {
-            let got = chars.first().map_or(String::from("?"), |c| (*c as char).escape_default().to_string());
+            let got = chars.first().map_or(String::from("?"), |c| {
+                (*c as char).escape_default().to_string()
+            });
             (byte_offset(d, *p), format!("unexpected character '{got}'"))
         }
         E::InvalidNumber(p) => (byte_offset(d, *p), "invalid number".to_string()),
@@ -51,7 +59,14 @@ pub(super) fn parse(d: &str) -> Result<Path, PathError> {
             S::MoveTo { x, y } => b.move_to(x, y),
             S::LineTo { x, y } => b.line_to(x, y),
             S::Quadratic { x1, y1, x, y } => b.quad_to(x1, y1, x, y),
-            S::CurveTo { x1, y1, x2, y2, x, y } => b.cubic_to(x1, y1, x2, y2, x, y),
+            S::CurveTo {
+                x1,
+                y1,
+                x2,
+                y2,
+                x,
+                y,
+            } => b.cubic_to(x1, y1, x2, y2, x, y),
             S::ClosePath => b.close(),
         };
     }
@@ -69,7 +84,9 @@ pub(super) fn write(p: &Path) -> String {
             PathEl::MoveTo(p) => write!(s, "M{} {}", p.x, p.y),
             PathEl::LineTo(p) => write!(s, "L{} {}", p.x, p.y),
             PathEl::QuadTo(a, p) => write!(s, "Q{} {} {} {}", a.x, a.y, p.x, p.y),
-            PathEl::CubicTo(a, b, p) => write!(s, "C{} {} {} {} {} {}", a.x, a.y, b.x, b.y, p.x, p.y),
+            PathEl::CubicTo(a, b, p) => {
+                write!(s, "C{} {} {} {} {} {}", a.x, a.y, b.x, b.y, p.x, p.y)
+            }
             PathEl::Close => write!(s, "Z"),
         };
     }
@@ -93,7 +110,10 @@ mod tests {
     #[test]
     fn arcs_become_cubics() {
         let p = Path::from_svg("M0 0 A10 10 0 0 1 20 0").unwrap();
-        assert!(p.elements().iter().any(|e| matches!(e, PathEl::CubicTo(..))));
+        assert!(p
+            .elements()
+            .iter()
+            .any(|e| matches!(e, PathEl::CubicTo(..))));
         let b = p.bounds().unwrap();
         assert!((b.y0 + 10.0).abs() < 0.2, "{b:?}");
     }
@@ -107,7 +127,9 @@ mod tests {
     #[test]
     fn errors_name_the_byte_position() {
         let e = Path::from_svg("M 10 10 L 20 x").unwrap_err();
-        let PathError::Svg(e) = e else { panic!("{e:?}") };
+        let PathError::Svg(e) = e else {
+            panic!("{e:?}")
+        };
         assert_eq!(e.position, 13, "{e}");
         let e = Path::from_svg("M 10 10 L 20").unwrap_err();
         assert!(matches!(e, PathError::Svg(_)), "{e:?}");

@@ -27,10 +27,19 @@ impl Piece {
     /// The part of edge `(x0, y0) → (x1, y1)` (with `y0 < y1`, x within `[0, w]`) inside the row
     /// `[top, top + 1]`, or `None` when it has no height there.
     #[inline]
-    pub fn of_edge(x0: f32, y0: f32, x1: f32, y1: f32, dir: f32, top: f32, w: f32) -> Option<Piece> {
+    pub fn of_edge(
+        x0: f32,
+        y0: f32,
+        x1: f32,
+        y1: f32,
+        dir: f32,
+        top: f32,
+        w: f32,
+    ) -> Option<Piece> {
         if dir == 0.0 {
             // A horizontal edge: a zero-height piece inside the row, or nothing.
-            return (y0 > top && y0 < top + 1.0).then(|| Piece::local(x0, y0 - top, x1, y0 - top, 0.0, w));
+            return (y0 > top && y0 < top + 1.0)
+                .then(|| Piece::local(x0, y0 - top, x1, y0 - top, 0.0, w));
         }
         let ya = y0.max(top);
         let yb = y1.min(top + 1.0);
@@ -57,7 +66,17 @@ impl Piece {
         // Non-negative after the clamp, so truncation is floor (and needs no libm call).
         let cmin = xa.min(xb).clamp(0.0, w) as u32;
         let cmax = xa.max(xb).clamp(0.0, w) as u32;
-        Piece { xa, ya, xb, yb, dir, cmin, cmax, contour: 0, index: 0 }
+        Piece {
+            xa,
+            ya,
+            xb,
+            yb,
+            dir,
+            cmin,
+            cmax,
+            contour: 0,
+            index: 0,
+        }
     }
 }
 
@@ -67,7 +86,11 @@ impl Piece {
 #[inline]
 pub(super) fn accumulate(acc: &mut [f32], p: &Piece) {
     let dy = (p.yb - p.ya) * p.dir;
-    let (xl, xr) = if p.xa <= p.xb { (p.xa, p.xb) } else { (p.xb, p.xa) };
+    let (xl, xr) = if p.xa <= p.xb {
+        (p.xa, p.xb)
+    } else {
+        (p.xb, p.xa)
+    };
     let (c0, c1) = (p.cmin as usize, p.cmax as usize);
     if c0 == c1 {
         let xm = 0.5 * (xl + xr) - c0 as f32;
@@ -93,11 +116,12 @@ mod tests {
 
     fn prefix(acc: &[f32]) -> Vec<f32> {
         let mut s = 0.0;
-        acc.iter().map(|v| {
-            s += v;
-            s
-        })
-        .collect()
+        acc.iter()
+            .map(|v| {
+                s += v;
+                s
+            })
+            .collect()
     }
 
     #[test]

@@ -28,7 +28,11 @@ pub(super) fn clip_line(p0: Point, p1: Point, w: f64, h: f64, mut emit: impl FnM
             return p1.x;
         }
         let slope = d.x / d.y;
-        let x = if slope.is_finite() { p0.x + (y - p0.y) * slope } else { p0.x + d.x * ((y - p0.y) / d.y) };
+        let x = if slope.is_finite() {
+            p0.x + (y - p0.y) * slope
+        } else {
+            p0.x + d.x * ((y - p0.y) / d.y)
+        };
         x.clamp(p0.x.min(p1.x), p0.x.max(p1.x))
     };
     let (ya, yb) = (p0.y.clamp(0.0, h), p1.y.clamp(0.0, h));
@@ -49,7 +53,11 @@ pub(super) fn clip_line(p0: Point, p1: Point, w: f64, h: f64, mut emit: impl FnM
     let e = b - a;
     let y_at = |x: f64| -> f64 {
         let inv = e.y / e.x;
-        let y = if inv.is_finite() { a.y + (x - a.x) * inv } else { a.y + e.y * ((x - a.x) / e.x) };
+        let y = if inv.is_finite() {
+            a.y + (x - a.x) * inv
+        } else {
+            a.y + e.y * ((x - a.x) / e.x)
+        };
         y.clamp(a.y.min(b.y), a.y.max(b.y))
     };
     let mut cuts = [a, b, b, b];
@@ -63,7 +71,13 @@ pub(super) fn clip_line(p0: Point, p1: Point, w: f64, h: f64, mut emit: impl FnM
     cuts[n] = b;
     // Order the cuts along the piece (by y, which is monotone along it).
     let up = b.y < a.y;
-    cuts[1..n].sort_by(|p, q| if up { q.y.total_cmp(&p.y) } else { p.y.total_cmp(&q.y) });
+    cuts[1..n].sort_by(|p, q| {
+        if up {
+            q.y.total_cmp(&p.y)
+        } else {
+            p.y.total_cmp(&q.y)
+        }
+    });
     for k in 0..n {
         let (q0, q1) = (cuts[k], cuts[k + 1]);
         if q0.y == q1.y {
@@ -73,7 +87,10 @@ pub(super) fn clip_line(p0: Point, p1: Point, w: f64, h: f64, mut emit: impl FnM
         if xm < 0.0 {
             emit(Point::new(0.0, q0.y), Point::new(0.0, q1.y));
         } else if xm <= w {
-            emit(Point::new(q0.x.clamp(0.0, w), q0.y), Point::new(q1.x.clamp(0.0, w), q1.y));
+            emit(
+                Point::new(q0.x.clamp(0.0, w), q0.y),
+                Point::new(q1.x.clamp(0.0, w), q1.y),
+            );
         }
     }
 }
@@ -84,7 +101,13 @@ mod tests {
 
     fn clip(p0: (f64, f64), p1: (f64, f64)) -> Vec<(Point, Point)> {
         let mut v = Vec::new();
-        clip_line(Point::new(p0.0, p0.1), Point::new(p1.0, p1.1), 10.0, 10.0, |a, b| v.push((a, b)));
+        clip_line(
+            Point::new(p0.0, p0.1),
+            Point::new(p1.0, p1.1),
+            10.0,
+            10.0,
+            |a, b| v.push((a, b)),
+        );
         v
     }
 
@@ -107,8 +130,14 @@ mod tests {
     #[test]
     fn huge_coordinates_clip_to_the_image() {
         // Far left: projected onto x = 0 over the whole height.
-        assert_eq!(clip((-1e30, -1e30), (-1e30, 1e30)), vec![(Point::new(0.0, 0.0), Point::new(0.0, 10.0))]);
-        assert_eq!(clip((5.0, 1e30), (5.0, -1e30)), vec![(Point::new(5.0, 10.0), Point::new(5.0, 0.0))]);
+        assert_eq!(
+            clip((-1e30, -1e30), (-1e30, 1e30)),
+            vec![(Point::new(0.0, 0.0), Point::new(0.0, 10.0))]
+        );
+        assert_eq!(
+            clip((5.0, 1e30), (5.0, -1e30)),
+            vec![(Point::new(5.0, 10.0), Point::new(5.0, 0.0))]
+        );
         // Far right: dropped.
         assert!(clip((1e30, -1e30), (1e30, 1e30)).is_empty());
         for (a, b) in clip((-1e9, -3e9), (1e9, 3e9)) {

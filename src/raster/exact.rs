@@ -14,20 +14,32 @@ use super::FillRule;
 /// and ends left of `x`, and the same for falling runs. The winding entering from the left is
 /// summed exactly over the row's sub-strips from the pieces of the clusters to the left. When
 /// the bounds leave room for a bad pixel, the caller computes the cluster exactly.
-pub(super) fn raw_is_exact(cluster: &[Piece], left: &[Piece], rule: FillRule, sc: &mut SafeScratch) -> bool {
+pub(super) fn raw_is_exact(
+    cluster: &[Piece],
+    left: &[Piece],
+    rule: FillRule,
+    sc: &mut SafeScratch,
+) -> bool {
     match cluster {
         [_] => return true,
         [a, b] if a.contour == b.contour && a.index.abs_diff(b.index) <= 1 => return true,
         _ => {}
     }
     // Runs of consecutive same-direction pieces (horizontal pieces join any run).
-    let SafeScratch { runs, order, ys, ev } = sc;
+    let SafeScratch {
+        runs,
+        order,
+        ys,
+        ev,
+    } = sc;
     runs.clear();
     order.clear();
     order.extend(0..cluster.len());
     order.sort_unstable_by(|&a, &b| {
         let (a, b) = (&cluster[a], &cluster[b]);
-        (a.contour, a.index).cmp(&(b.contour, b.index)).then(a.ya.total_cmp(&b.ya))
+        (a.contour, a.index)
+            .cmp(&(b.contour, b.index))
+            .then(a.ya.total_cmp(&b.ya))
     });
     for p in order.iter().map(|&i| &cluster[i]) {
         let (lo, hi) = (p.xa.min(p.xb), p.xa.max(p.xb));
@@ -45,7 +57,15 @@ pub(super) fn raw_is_exact(cluster: &[Piece], left: &[Piece], rule: FillRule, sc
                 continue;
             }
         }
-        runs.push(Run { contour: p.contour, last: p.index, dir: p.dir, xmin: lo, xmax: hi, ya: p.ya, yb: p.yb });
+        runs.push(Run {
+            contour: p.contour,
+            last: p.index,
+            dir: p.dir,
+            xmin: lo,
+            xmax: hi,
+            ya: p.ya,
+            yb: p.yb,
+        });
     }
     runs.retain(|r| r.dir != 0.0);
     let moving = &*runs;
@@ -61,7 +81,10 @@ pub(super) fn raw_is_exact(cluster: &[Piece], left: &[Piece], rule: FillRule, sc
     for r in moving {
         ys.extend([r.ya, r.yb]);
     }
-    for p in left.iter().filter(|p| p.dir != 0.0 && !(p.ya <= 0.0 && p.yb >= 1.0)) {
+    for p in left
+        .iter()
+        .filter(|p| p.dir != 0.0 && !(p.ya <= 0.0 && p.yb >= 1.0))
+    {
         ys.extend([p.ya, p.yb]);
     }
     ys.sort_unstable_by(f32::total_cmp);
@@ -72,7 +95,11 @@ pub(super) fn raw_is_exact(cluster: &[Piece], left: &[Piece], rule: FillRule, sc
             continue;
         }
         let mid = 0.5 * (w[0] + w[1]);
-        let wl: i32 = left.iter().filter(|p| p.dir != 0.0 && p.ya <= mid && p.yb > mid).map(|p| p.dir as i32).sum();
+        let wl: i32 = left
+            .iter()
+            .filter(|p| p.dir != 0.0 && p.ya <= mid && p.yb > mid)
+            .map(|p| p.dir as i32)
+            .sum();
         ev.clear();
         for r in moving.iter().filter(|r| r.ya <= mid && r.yb > mid) {
             ev.push((r.xmin, true, r.dir));
@@ -175,11 +202,23 @@ pub(super) fn cluster_coverage(
     out: &mut Vec<f32>,
     scratch: &mut Scratch,
 ) {
-    let Scratch { lines, ys, acc, order } = scratch;
+    let Scratch {
+        lines,
+        ys,
+        acc,
+        order,
+    } = scratch;
     lines.clear();
     lines.extend(cluster.iter().map(|p| {
         let (xa, ya, xb, yb) = (p.xa as f64, p.ya as f64, p.xb as f64, p.yb as f64);
-        L { xa, ya, xb, yb, k: (xb - xa) / (yb - ya), w: p.dir as i32 }
+        L {
+            xa,
+            ya,
+            xb,
+            yb,
+            k: (xb - xa) / (yb - ya),
+            w: p.dir as i32,
+        }
     }));
     ys.clear();
     ys.push(0.0);
@@ -267,15 +306,39 @@ mod tests {
     fn crossing_pieces_in_one_pixel() {
         // An X inside pixel 0: "\" going down (+1) and "/" going down (+1). Windings left to
         // right: 0, 1, 2 in the middle band... under even-odd the region between is odd.
-        let a = Piece { contour: 0, index: 0, ..Piece::local(0.0, 0.0, 1.0, 1.0, 1.0, 4.0) };
-        let b = Piece { contour: 1, index: 5, ..Piece::local(1.0, 0.0, 0.0, 1.0, 1.0, 4.0) };
+        let a = Piece {
+            contour: 0,
+            index: 0,
+            ..Piece::local(0.0, 0.0, 1.0, 1.0, 1.0, 4.0)
+        };
+        let b = Piece {
+            contour: 1,
+            index: 5,
+            ..Piece::local(1.0, 0.0, 0.0, 1.0, 1.0, 4.0)
+        };
         let mut out = Vec::new();
-        cluster_coverage(&[a, b], &[], FillRule::NonZero, 0, 1, &mut out, &mut Scratch::default());
+        cluster_coverage(
+            &[a, b],
+            &[],
+            FillRule::NonZero,
+            0,
+            1,
+            &mut out,
+            &mut Scratch::default(),
+        );
         // Right of both lines is winding 2 (inside), between them winding 1 (inside), left 0.
         // Inside area of pixel 0 = everything right of the leftmost line = 1 − 1/4 = 0.75.
         assert!((out[0] - 0.75).abs() < 1e-6, "{out:?}");
         let mut out = Vec::new();
-        cluster_coverage(&[a, b], &[], FillRule::EvenOdd, 0, 1, &mut out, &mut Scratch::default());
+        cluster_coverage(
+            &[a, b],
+            &[],
+            FillRule::EvenOdd,
+            0,
+            1,
+            &mut out,
+            &mut Scratch::default(),
+        );
         // Odd only between the lines: top and bottom triangles, 0.5 in all.
         assert!((out[0] - 0.5).abs() < 1e-6, "{out:?}");
     }

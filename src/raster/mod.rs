@@ -86,8 +86,14 @@ pub fn check_size(width: u32, height: u32) -> Result<(), RasterError> {
     if width == 0 || height == 0 {
         return Err(RasterError::ZeroSize);
     }
-    if width > MAX_DIMENSION || height > MAX_DIMENSION || (width as u64) * (height as u64) > MAX_PIXELS {
-        return Err(RasterError::TooLarge { width: width as u64, height: height as u64 });
+    if width > MAX_DIMENSION
+        || height > MAX_DIMENSION
+        || (width as u64) * (height as u64) > MAX_PIXELS
+    {
+        return Err(RasterError::TooLarge {
+            width: width as u64,
+            height: height as u64,
+        });
     }
     Ok(())
 }
@@ -107,7 +113,11 @@ impl Mask {
     /// An empty (all-zero) mask; errors for zero or too-large sizes.
     pub fn new(width: u32, height: u32) -> Result<Mask, RasterError> {
         check_size(width, height)?;
-        Ok(Mask { width, height, data: vec![0; width as usize * height as usize] })
+        Ok(Mask {
+            width,
+            height,
+            data: vec![0; width as usize * height as usize],
+        })
     }
     /// Coverage at a pixel, or 0 outside.
     pub fn get(&self, x: u32, y: u32) -> u8 {
@@ -156,7 +166,10 @@ impl Rasterizer {
             return Err(RasterError::ZeroSize);
         }
         if width > MAX_DIMENSION || height > MAX_DIMENSION {
-            return Err(RasterError::TooLarge { width: width as u64, height: height as u64 });
+            return Err(RasterError::TooLarge {
+                width: width as u64,
+                height: height as u64,
+            });
         }
         Ok(Rasterizer {
             width,
@@ -212,7 +225,15 @@ impl Rasterizer {
                 let (x0, x1) = (p0.x.clamp(0.0, w), p1.x.clamp(0.0, w));
                 if x0 != x1 {
                     let (x0, y0) = (x0 as f32, p0.y as f32);
-                    self.edges.push(Edge { x0, y0, x1: x1 as f32, y1: y0, dir: 0.0, contour, index });
+                    self.edges.push(Edge {
+                        x0,
+                        y0,
+                        x1: x1 as f32,
+                        y1: y0,
+                        dir: 0.0,
+                        contour,
+                        index,
+                    });
                 }
             }
             return;
@@ -234,7 +255,12 @@ impl Rasterizer {
 
     /// Add a path under a transform (path units to pixels), flattened to `tolerance` pixels.
     /// Open contours are closed.
-    pub fn add_path(&mut self, path: &Path, transform: &Affine, tolerance: f64) -> Result<(), RasterError> {
+    pub fn add_path(
+        &mut self,
+        path: &Path,
+        transform: &Affine,
+        tolerance: f64,
+    ) -> Result<(), RasterError> {
         if !transform.is_finite() || !tolerance.is_finite() {
             return Err(RasterError::NonFinite);
         }
@@ -263,14 +289,18 @@ impl Rasterizer {
                 PathEl::QuadTo(p1, p) => {
                     let q = crate::curve::QuadBez::new(cur, t * p1, t * p);
                     let segs = core::iter::once(crate::path::Segment::Quad(q));
-                    flatten::flatten_clipped(segs, tolerance, Some(clip), |a, b| self.add_line(a, b));
+                    flatten::flatten_clipped(segs, tolerance, Some(clip), |a, b| {
+                        self.add_line(a, b)
+                    });
                     cur = q.p2;
                     open = true;
                 }
                 PathEl::CubicTo(p1, p2, p) => {
                     let c = crate::curve::CubicBez::new(cur, t * p1, t * p2, t * p);
                     let segs = core::iter::once(crate::path::Segment::Cubic(c));
-                    flatten::flatten_clipped(segs, tolerance, Some(clip), |a, b| self.add_line(a, b));
+                    flatten::flatten_clipped(segs, tolerance, Some(clip), |a, b| {
+                        self.add_line(a, b)
+                    });
                     cur = c.p3;
                     open = true;
                 }
@@ -296,7 +326,8 @@ impl Rasterizer {
         if self.edges.is_empty() {
             return;
         }
-        self.edges.sort_unstable_by(|a, b| a.y0.total_cmp(&b.y0).then(a.index.cmp(&b.index)));
+        self.edges
+            .sort_unstable_by(|a, b| a.y0.total_cmp(&b.y0).then(a.index.cmp(&b.index)));
         let w = self.width as usize;
         let mut out: Vec<u8> = vec![0; w];
         let mut exact_vals: Vec<f32> = Vec::new();
@@ -311,7 +342,9 @@ impl Rasterizer {
                 active.push(next);
                 next += 1;
             }
-            active.retain(|&i| self.edges[i].y1 > top || (self.edges[i].dir == 0.0 && self.edges[i].y0 > top));
+            active.retain(|&i| {
+                self.edges[i].y1 > top || (self.edges[i].dir == 0.0 && self.edges[i].y0 > top)
+            });
             if active.is_empty() {
                 if next >= self.edges.len() {
                     break;
@@ -325,14 +358,23 @@ impl Rasterizer {
             for &i in &active {
                 let e = &self.edges[i];
                 if let Some(p) = Piece::of_edge(e.x0, e.y0, e.x1, e.y1, e.dir, top, w as f32) {
-                    self.pieces.push(Piece { contour: e.contour, index: e.index, ..p });
+                    self.pieces.push(Piece {
+                        contour: e.contour,
+                        index: e.index,
+                        ..p
+                    });
                 }
             }
             if self.pieces.is_empty() {
                 y += 1;
                 continue;
             }
-            self.pieces.sort_unstable_by(|a, b| a.cmin.cmp(&b.cmin).then(a.index.cmp(&b.index)).then(a.ya.total_cmp(&b.ya)));
+            self.pieces.sort_unstable_by(|a, b| {
+                a.cmin
+                    .cmp(&b.cmin)
+                    .then(a.index.cmp(&b.index))
+                    .then(a.ya.total_cmp(&b.ya))
+            });
             // Cluster pieces that share columns; accumulate every piece raw, and compute exact
             // coverage for clusters where raw accumulation could be wrong.
             exact_vals.clear();
@@ -358,7 +400,15 @@ impl Rasterizer {
                 }
                 if !exact::raw_is_exact(cluster, left, rule, &mut self.safe) {
                     let start = exact_vals.len();
-                    exact::cluster_coverage(cluster, left, rule, c0, cmax as usize, &mut exact_vals, &mut self.exact);
+                    exact::cluster_coverage(
+                        cluster,
+                        left,
+                        rule,
+                        c0,
+                        cmax as usize,
+                        &mut exact_vals,
+                        &mut self.exact,
+                    );
                     overrides.push((c0, cmax as usize + 1, start));
                 }
                 i = j;
@@ -366,10 +416,13 @@ impl Rasterizer {
             // Sweep: prefix sums over the touched span, constant after it.
             let span1 = span1.min(w);
             let mut sum = 0.0f32;
-            for x in span0..span1 {
-                sum += self.acc[x];
-                self.acc[x] = 0.0;
-                out[x] = to_u8(coverage(sum, rule));
+            for (a, o) in self.acc[span0..span1]
+                .iter_mut()
+                .zip(&mut out[span0..span1])
+            {
+                sum += *a;
+                *a = 0.0;
+                *o = to_u8(coverage(sum, rule));
             }
             for &(a, b, off) in &overrides {
                 for x in a..b.min(w) {
@@ -427,7 +480,13 @@ fn to_u8(c: f32) -> u8 {
 }
 
 /// Fill a path into a new coverage mask of the given size, at [`DEFAULT_TOLERANCE`].
-pub fn fill_mask(path: &Path, transform: &Affine, rule: FillRule, width: u32, height: u32) -> Result<Mask, RasterError> {
+pub fn fill_mask(
+    path: &Path,
+    transform: &Affine,
+    rule: FillRule,
+    width: u32,
+    height: u32,
+) -> Result<Mask, RasterError> {
     fill_mask_with_tolerance(path, transform, rule, width, height, DEFAULT_TOLERANCE)
 }
 

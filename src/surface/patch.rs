@@ -32,7 +32,11 @@ impl fmt::Display for SurfaceError {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         match self {
             SurfaceError::BadShape { m, n, points } => {
-                write!(f, "a {m}×{n} patch needs {} control points and degrees ≥ 1, got {points}", (m + 1) * (n + 1))
+                write!(
+                    f,
+                    "a {m}×{n} patch needs {} control points and degrees ≥ 1, got {points}",
+                    (m + 1) * (n + 1)
+                )
             }
             SurfaceError::NonFinite { index } => write!(f, "control point {index} is not finite"),
             SurfaceError::ParameterOutOfDomain(t) => write!(f, "parameter {t} is outside [0, 1]"),
@@ -59,7 +63,11 @@ impl<P: AffineSpace> BezierPatch<P> {
     /// A patch from `(m+1)(n+1)` control points, row-major (`pts[i * (n + 1) + j] = b_ij`).
     pub fn new(m: usize, n: usize, pts: Vec<P>) -> Result<Self, SurfaceError> {
         if m == 0 || n == 0 || pts.len() != (m + 1) * (n + 1) {
-            return Err(SurfaceError::BadShape { m, n, points: pts.len() });
+            return Err(SurfaceError::BadShape {
+                m,
+                n,
+                points: pts.len(),
+            });
         }
         if let Some(index) = pts.iter().position(|p| !p.is_finite_point()) {
             return Err(SurfaceError::NonFinite { index });
@@ -105,7 +113,9 @@ impl<P: AffineSpace> BezierPatch<P> {
     }
 
     pub(crate) fn eval_unchecked(&self, u: f64, v: f64) -> P {
-        let moving: Vec<P> = (0..=self.n).map(|j| de_casteljau(&self.column(j), u)).collect();
+        let moving: Vec<P> = (0..=self.n)
+            .map(|j| de_casteljau(&self.column(j), u))
+            .collect();
         de_casteljau(&moving, v)
     }
 
@@ -115,9 +125,9 @@ impl<P: AffineSpace> BezierPatch<P> {
         let (bu, bv) = (bernstein_basis(self.m, u), bernstein_basis(self.n, v));
         let o = self.pts[0];
         let mut acc = <P::Vector as VectorSpace>::ZERO;
-        for i in 0..=self.m {
-            for j in 0..=self.n {
-                acc = acc + self.control(i, j).diff(o) * (bu[i] * bv[j]);
+        for (i, wi) in bu.iter().enumerate() {
+            for (j, wj) in bv.iter().enumerate() {
+                acc = acc + self.control(i, j).diff(o) * (wi * wj);
             }
         }
         Ok(o.translate(acc))
@@ -133,9 +143,9 @@ impl<P: AffineSpace> BezierPatch<P> {
         let wv = matrix::weights(&matrix::BEZIER, v);
         let o = self.pts[0];
         let mut acc = <P::Vector as VectorSpace>::ZERO;
-        for i in 0..4 {
-            for j in 0..4 {
-                acc = acc + self.control(i, j).diff(o) * (wu[i] * wv[j]);
+        for (i, wi) in wu.iter().enumerate() {
+            for (j, wj) in wv.iter().enumerate() {
+                acc = acc + self.control(i, j).diff(o) * (wi * wj);
             }
         }
         Ok(o.translate(acc))
@@ -177,19 +187,44 @@ impl<P: AffineSpace> BezierPatch<P> {
                 b[i * (self.n + 1) + j] = r[i];
             }
         }
-        Ok((BezierPatch { m: self.m, n: self.n, pts: a }, BezierPatch { m: self.m, n: self.n, pts: b }))
+        Ok((
+            BezierPatch {
+                m: self.m,
+                n: self.n,
+                pts: a,
+            },
+            BezierPatch {
+                m: self.m,
+                n: self.n,
+                pts: b,
+            },
+        ))
     }
 
     /// Split at `v = t`.
     pub fn split_v(&self, t: f64) -> Result<(Self, Self), SurfaceError> {
         Self::check(0.0, t)?;
-        let (mut a, mut b) = (Vec::with_capacity(self.pts.len()), Vec::with_capacity(self.pts.len()));
+        let (mut a, mut b) = (
+            Vec::with_capacity(self.pts.len()),
+            Vec::with_capacity(self.pts.len()),
+        );
         for i in 0..=self.m {
             let (l, r) = split_points(&self.row(i), t);
             a.extend(l);
             b.extend(r);
         }
-        Ok((BezierPatch { m: self.m, n: self.n, pts: a }, BezierPatch { m: self.m, n: self.n, pts: b }))
+        Ok((
+            BezierPatch {
+                m: self.m,
+                n: self.n,
+                pts: a,
+            },
+            BezierPatch {
+                m: self.m,
+                n: self.n,
+                pts: b,
+            },
+        ))
     }
 
     /// The four quarters at `u = v = ½`: `[P_11, P_12, P_21, P_22]` with the first index the
@@ -212,24 +247,44 @@ impl<P: AffineSpace> BezierPatch<P> {
         let apply_cols = |pts: &[P], h: &[Vec<f64>]| -> Vec<P> {
             let mut out = Vec::with_capacity(pts.len());
             for i in 0..=self.m {
-                out.extend(matrix::apply(h, &pts[i * (self.n + 1)..(i + 1) * (self.n + 1)]));
+                out.extend(matrix::apply(
+                    h,
+                    &pts[i * (self.n + 1)..(i + 1) * (self.n + 1)],
+                ));
             }
             out
         };
         let (top, bottom) = (apply_rows(&l_u), apply_rows(&r_u));
-        let mk = |pts: Vec<P>| BezierPatch { m: self.m, n: self.n, pts };
-        [mk(apply_cols(&top, &l_v)), mk(apply_cols(&top, &r_v)), mk(apply_cols(&bottom, &l_v)), mk(apply_cols(&bottom, &r_v))]
+        let mk = |pts: Vec<P>| BezierPatch {
+            m: self.m,
+            n: self.n,
+            pts,
+        };
+        [
+            mk(apply_cols(&top, &l_v)),
+            mk(apply_cols(&top, &r_v)),
+            mk(apply_cols(&bottom, &l_v)),
+            mk(apply_cols(&bottom, &r_v)),
+        ]
     }
 
     /// The part over `[u0, u1] × [v0, v1]`, reparameterized to `[0, 1]²`.
     pub fn subpatch(&self, u0: f64, u1: f64, v0: f64, v1: f64) -> Result<Self, SurfaceError> {
         let cut = |p: &Self, a: f64, b: f64, along_u: bool| -> Result<Self, SurfaceError> {
             let split = |p: &Self, t: f64| if along_u { p.split_u(t) } else { p.split_v(t) };
-            let (_, right) = if a > 0.0 { split(p, a)? } else { (p.clone(), p.clone()) };
+            let (_, right) = if a > 0.0 {
+                split(p, a)?
+            } else {
+                (p.clone(), p.clone())
+            };
             if b >= 1.0 {
                 return Ok(right);
             }
-            let s = if a < 1.0 { ((b - a) / (1.0 - a)).clamp(0.0, 1.0) } else { 0.0 };
+            let s = if a < 1.0 {
+                ((b - a) / (1.0 - a)).clamp(0.0, 1.0)
+            } else {
+                0.0
+            };
             Ok(split(&right, s)?.0)
         };
         Self::check(u0, v0)?;
@@ -250,9 +305,17 @@ impl<P: AffineSpace> BezierPatch<P> {
         BezierPatch { m: m - 1, n, pts }
     }
 
-    /// The patch of `∂x/∂v`: `n (b_{i,j+1} − b_ij)`, degree `m × (n − 1)`.
+    /// The patch of `∂x/∂v`: `n (b_{i,j+1} − b_ij)`, degree `m × (n − 1)` (zero for a patch of
+    /// degree 0 in v, as derivative patches can be).
     pub fn derivative_v(&self) -> BezierPatch<P::Vector> {
         let (m, n) = (self.m, self.n);
+        if n == 0 {
+            return BezierPatch {
+                m,
+                n: 0,
+                pts: vec![<P::Vector as VectorSpace>::ZERO; m + 1],
+            };
+        }
         let mut pts = Vec::with_capacity((m + 1) * n);
         for i in 0..=m {
             for j in 0..n {
@@ -264,7 +327,11 @@ impl<P: AffineSpace> BezierPatch<P> {
 
     /// Apply a map to every control point (an affine map gives the transformed surface).
     pub fn map<Q: AffineSpace>(&self, f: impl Fn(P) -> Q) -> BezierPatch<Q> {
-        BezierPatch { m: self.m, n: self.n, pts: self.pts.iter().map(|p| f(*p)).collect() }
+        BezierPatch {
+            m: self.m,
+            n: self.n,
+            pts: self.pts.iter().map(|p| f(*p)).collect(),
+        }
     }
 }
 
@@ -299,7 +366,7 @@ impl BezierPatch<Point3> {
         if n.length() > eps {
             return n * (1.0 / n.length());
         }
-        let duv = eval_vec(&self.derivative_u().derivative_v_vec(), u, v);
+        let duv = eval_vec(&self.derivative_u().derivative_v(), u, v);
         for c in [tu.cross(duv), duv.cross(tv)] {
             // The sign follows t_u × t_v just inside the patch.
             if c.length() > eps {
@@ -311,18 +378,25 @@ impl BezierPatch<Point3> {
                 };
             }
         }
-        self.normal_nearby(u, v, 1e-4).or_else(|| self.normal_nearby(u, v, 1e-2)).unwrap_or(Vec3::new(0.0, 0.0, 1.0))
+        self.normal_nearby(u, v, 1e-4)
+            .or_else(|| self.normal_nearby(u, v, 1e-2))
+            .unwrap_or(Vec3::new(0.0, 0.0, 1.0))
     }
 
     /// `t_u × t_v`, normalized, a step `h` from `(u, v)` towards the patch centre.
     fn normal_nearby(&self, u: f64, v: f64, h: f64) -> Option<Vec3> {
         let (u2, v2) = (u + (0.5 - u).signum() * h, v + (0.5 - v).signum() * h);
-        self.tangent_u(u2, v2).cross(self.tangent_v(u2, v2)).normalize()
+        self.tangent_u(u2, v2)
+            .cross(self.tangent_v(u2, v2))
+            .normalize()
     }
 
     fn extent(&self) -> f64 {
         let o = self.pts[0];
-        self.pts.iter().map(|p| (*p - o).length()).fold(0.0, f64::max)
+        self.pts
+            .iter()
+            .map(|p| (*p - o).length())
+            .fold(0.0, f64::max)
     }
 
     /// Continuity across the boundary where this patch's `u = 1` edge meets `next`'s `u = 0`
@@ -333,7 +407,10 @@ impl BezierPatch<Point3> {
         if self.n != next.n {
             return Continuity::Discontinuous;
         }
-        (0..=self.n).map(|j| classify_joint(&self.column(j), &next.column(j), 1.0, 1.0, tol)).min().unwrap_or(Continuity::Discontinuous)
+        (0..=self.n)
+            .map(|j| classify_joint(&self.column(j), &next.column(j), 1.0, 1.0, tol))
+            .min()
+            .unwrap_or(Continuity::Discontinuous)
     }
 
     /// Continuity across this patch's `v = 1` edge and `next`'s `v = 0` edge.
@@ -341,24 +418,10 @@ impl BezierPatch<Point3> {
         if self.m != next.m {
             return Continuity::Discontinuous;
         }
-        (0..=self.m).map(|i| classify_joint(&self.row(i), &next.row(i), 1.0, 1.0, tol)).min().unwrap_or(Continuity::Discontinuous)
-    }
-}
-
-impl BezierPatch<Vec3> {
-    /// `∂/∂v` of a vector patch (degree `n` may reach 0).
-    fn derivative_v_vec(&self) -> BezierPatch<Vec3> {
-        if self.n == 0 {
-            return BezierPatch { m: self.m, n: 0, pts: vec![Vec3::ZERO; self.m + 1] };
-        }
-        let (m, n) = (self.m, self.n);
-        let mut pts = Vec::with_capacity((m + 1) * n);
-        for i in 0..=m {
-            for j in 0..n {
-                pts.push((self.control(i, j + 1) - self.control(i, j)) * n as f64);
-            }
-        }
-        BezierPatch { m, n: n - 1, pts }
+        (0..=self.m)
+            .map(|i| classify_joint(&self.row(i), &next.row(i), 1.0, 1.0, tol))
+            .min()
+            .unwrap_or(Continuity::Discontinuous)
     }
 }
 
@@ -370,7 +433,11 @@ mod tests {
         let mut pts = Vec::new();
         for i in 0..4 {
             for j in 0..4 {
-                pts.push(Point3::new(i as f64, j as f64, ((i * 7 + j * 3) % 5) as f64 * 0.3));
+                pts.push(Point3::new(
+                    i as f64,
+                    j as f64,
+                    ((i * 7 + j * 3) % 5) as f64 * 0.3,
+                ));
             }
         }
         BezierPatch::new(3, 3, pts).unwrap()
@@ -382,7 +449,10 @@ mod tests {
         assert!(BezierPatch::new(0, 3, vec![Point3::ZERO; 4]).is_err());
         let mut pts = vec![Point3::ZERO; 16];
         pts[5].y = f64::NAN;
-        assert_eq!(BezierPatch::new(3, 3, pts), Err(SurfaceError::NonFinite { index: 5 }));
+        assert_eq!(
+            BezierPatch::new(3, 3, pts),
+            Err(SurfaceError::NonFinite { index: 5 })
+        );
         assert!(wavy().eval(1.5, 0.0).is_err());
         let quad = BezierPatch::new(2, 2, vec![Point3::ZERO; 9]).unwrap();
         assert_eq!(quad.eval_matrix(0.5, 0.5), Err(SurfaceError::NotBicubic));

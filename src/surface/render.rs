@@ -32,17 +32,36 @@ impl Camera {
     /// A camera at `eye` looking at `target`, with a vertical field of view in radians, for an
     /// image of `width × height` pixels.
     pub fn look_at(eye: Point3, target: Point3, fov_y: f64, width: u32, height: u32) -> Camera {
-        let forward = (target - eye).normalize().unwrap_or(Vec3::new(0.0, 1.0, 0.0));
+        let forward = (target - eye)
+            .normalize()
+            .unwrap_or(Vec3::new(0.0, 1.0, 0.0));
         let world_up = Vec3::new(0.0, 0.0, 1.0);
-        let right = forward.cross(world_up).normalize().unwrap_or(Vec3::new(1.0, 0.0, 0.0));
+        let right = forward
+            .cross(world_up)
+            .normalize()
+            .unwrap_or(Vec3::new(1.0, 0.0, 0.0));
         let up = right.cross(forward);
         let focal = 0.5 * height as f64 / (0.5 * fov_y).tan();
-        Camera { eye, right, up, forward, focal, center: Point::new(0.5 * width as f64, 0.5 * height as f64) }
+        Camera {
+            eye,
+            right,
+            up,
+            forward,
+            focal,
+            center: Point::new(0.5 * width as f64, 0.5 * height as f64),
+        }
     }
 
     /// Orbit a bounding box: `yaw` around z and `pitch` above the horizon, in degrees, at a
     /// distance that fits the box's bounding sphere.
-    pub fn orbit(lo: Point3, hi: Point3, yaw_deg: f64, pitch_deg: f64, width: u32, height: u32) -> Camera {
+    pub fn orbit(
+        lo: Point3,
+        hi: Point3,
+        yaw_deg: f64,
+        pitch_deg: f64,
+        width: u32,
+        height: u32,
+    ) -> Camera {
         let c = lo.lerp(hi, 0.5);
         let r = (hi - lo).length() * 0.5;
         let fov = 35f64.to_radians();
@@ -59,7 +78,13 @@ impl Camera {
         let d = p - self.eye;
         let z = d.dot(self.forward).max(1e-9);
         let (x, y) = (d.dot(self.right), d.dot(self.up));
-        (Point::new(self.center.x + self.focal * x / z, self.center.y - self.focal * y / z), z)
+        (
+            Point::new(
+                self.center.x + self.focal * x / z,
+                self.center.y - self.focal * y / z,
+            ),
+            z,
+        )
     }
 
     /// The eye position.
@@ -143,11 +168,22 @@ pub fn render(patches: &[BezierPatch], o: &RenderOptions) -> Result<(Pixmap, Mes
     Ok((img, mesh))
 }
 
-fn shade(img: &mut Pixmap, mesh: &Mesh, cam: &Camera, o: &RenderOptions) -> Result<(), RasterError> {
+fn shade(
+    img: &mut Pixmap,
+    mesh: &Mesh,
+    cam: &Camera,
+    o: &RenderOptions,
+) -> Result<(), RasterError> {
     let (w, h) = (o.width as usize, o.height as usize);
     // Light from over the viewer's left shoulder.
-    let light = (cam.up * 0.8 - cam.right * 0.45 - cam.forward * 0.6).normalize().unwrap_or(cam.up);
-    let base = [srgb_to_linear(o.color.r), srgb_to_linear(o.color.g), srgb_to_linear(o.color.b)];
+    let light = (cam.up * 0.8 - cam.right * 0.45 - cam.forward * 0.6)
+        .normalize()
+        .unwrap_or(cam.up);
+    let base = [
+        srgb_to_linear(o.color.r),
+        srgb_to_linear(o.color.g),
+        srgb_to_linear(o.color.b),
+    ];
     struct Tri {
         pts: [Point; 3],
         inv_z: [f64; 3],
@@ -180,7 +216,12 @@ fn shade(img: &mut Pixmap, mesh: &Mesh, cam: &Camera, o: &RenderOptions) -> Resu
         } else {
             ([pa, pc, pb], [1.0 / za, 1.0 / zc, 1.0 / zb], [ca, cc, cb])
         };
-        tris.push(Tri { pts, inv_z, depth: (za + zb + zc) / 3.0, color });
+        tris.push(Tri {
+            pts,
+            inv_z,
+            depth: (za + zb + zc) / 3.0,
+            color,
+        });
     }
     tris.sort_by(|a, b| b.depth.total_cmp(&a.depth));
     // Colour: back to front, each triangle overwriting the pixels it touches where it is
@@ -203,7 +244,10 @@ fn shade(img: &mut Pixmap, mesh: &Mesh, cam: &Camera, o: &RenderOptions) -> Resu
         }
         let [p0, p1, p2] = t.pts;
         let det = (p1 - p0).cross(p2 - p0);
-        let (lo, hi) = (t.inv_z.iter().copied().fold(f64::INFINITY, f64::min), t.inv_z.iter().copied().fold(0.0, f64::max));
+        let (lo, hi) = (
+            t.inv_z.iter().copied().fold(f64::INFINITY, f64::min),
+            t.inv_z.iter().copied().fold(0.0, f64::max),
+        );
         r.rasterize(FillRule::NonZero, |y, x0, cov| {
             let row = y as usize * w + x0 as usize;
             for (k, &c) in cov.iter().enumerate() {
@@ -213,13 +257,18 @@ fn shade(img: &mut Pixmap, mesh: &Mesh, cam: &Camera, o: &RenderOptions) -> Resu
                 let q = Point::new(x0 as f64 + k as f64 + 0.5, y as f64 + 0.5);
                 let b1 = (q - p0).cross(p2 - p0) / det;
                 let b2 = (p1 - p0).cross(q - p0) / det;
-                let iz = (t.inv_z[0] * (1.0 - b1 - b2) + t.inv_z[1] * b1 + t.inv_z[2] * b2).clamp(lo, hi);
+                let iz = (t.inv_z[0] * (1.0 - b1 - b2) + t.inv_z[1] * b1 + t.inv_z[2] * b2)
+                    .clamp(lo, hi);
                 if iz >= nearest[row + k] {
                     nearest[row + k] = iz;
                     let (w1, w2) = (b1.clamp(0.0, 1.0) as f32, b2.clamp(0.0, 1.0) as f32);
                     let w0 = (1.0 - w1 - w2).max(0.0);
                     let sum = w0 + w1 + w2;
-                    colors[row + k] = [0, 1, 2].map(|ch| linear_to_srgb((t.color[0][ch] * w0 + t.color[1][ch] * w1 + t.color[2][ch] * w2) / sum));
+                    colors[row + k] = [0, 1, 2].map(|ch| {
+                        linear_to_srgb(
+                            (t.color[0][ch] * w0 + t.color[1][ch] * w1 + t.color[2][ch] * w2) / sum,
+                        )
+                    });
                 }
             }
         });
@@ -233,7 +282,8 @@ fn shade(img: &mut Pixmap, mesh: &Mesh, cam: &Camera, o: &RenderOptions) -> Resu
             let col = colors[i];
             let a = c as u32;
             for ch in 0..3 {
-                data[i * 4 + ch] = crate::image::div255(col[ch] as u32 * a + bg[ch] as u32 * (255 - a));
+                data[i * 4 + ch] =
+                    crate::image::div255(col[ch] as u32 * a + bg[ch] as u32 * (255 - a));
             }
             data[i * 4 + 3] = crate::image::div255(255 * a + bg[3] as u32 * (255 - a));
         }
@@ -244,18 +294,30 @@ fn shade(img: &mut Pixmap, mesh: &Mesh, cam: &Camera, o: &RenderOptions) -> Resu
 
 /// Project a 3-D curve densely enough for a smooth stroke.
 fn project_curve(cam: &Camera, f: impl Fn(f64) -> Point3) -> Vec<Point> {
-    (0..=64).map(|i| cam.project(f(i as f64 / 64.0)).0).collect()
+    (0..=64)
+        .map(|i| cam.project(f(i as f64 / 64.0)).0)
+        .collect()
 }
 
-fn draw_isocurves(img: &mut Pixmap, patches: &[BezierPatch], cam: &Camera) -> Result<(), RasterError> {
+fn draw_isocurves(
+    img: &mut Pixmap,
+    patches: &[BezierPatch],
+    cam: &Camera,
+) -> Result<(), RasterError> {
     let ink = Color::rgba(40, 40, 60, 255);
     let mut b = PathBuilder::new();
     let mut any = false;
     for p in patches {
         for k in 0..=4 {
             let s = k as f64 / 4.0;
-            for line in [project_curve(cam, |t| p.eval_unchecked(s, t)), project_curve(cam, |t| p.eval_unchecked(t, s))] {
-                if let Some(path) = crate::image::draw::polyline_path(&line, if k == 0 || k == 4 { 1.1 } else { 0.7 }) {
+            for line in [
+                project_curve(cam, |t| p.eval_unchecked(s, t)),
+                project_curve(cam, |t| p.eval_unchecked(t, s)),
+            ] {
+                if let Some(path) = crate::image::draw::polyline_path(
+                    &line,
+                    if k == 0 || k == 4 { 1.1 } else { 0.7 },
+                ) {
                     for el in path.elements() {
                         b.push(*el);
                     }
@@ -272,7 +334,11 @@ fn draw_isocurves(img: &mut Pixmap, patches: &[BezierPatch], cam: &Camera) -> Re
     Ok(())
 }
 
-fn draw_control_net(img: &mut Pixmap, patches: &[BezierPatch], cam: &Camera) -> Result<(), RasterError> {
+fn draw_control_net(
+    img: &mut Pixmap,
+    patches: &[BezierPatch],
+    cam: &Camera,
+) -> Result<(), RasterError> {
     let red = Color::rgba(200, 30, 30, 200);
     for p in patches {
         let (m, n) = p.degrees();

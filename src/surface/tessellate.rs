@@ -47,7 +47,10 @@ const MAX_LEVEL: u32 = 7;
 fn curve_level(cam: &Camera, pts: &[Point3], tol: f64, depth: u32) -> u32 {
     let proj: Vec<Point> = pts.iter().map(|p| cam.project(*p).0).collect();
     let chord = Line::new(proj[0], proj[proj.len() - 1]);
-    let err = proj[1..proj.len() - 1].iter().map(|p| chord.distance_to(*p)).fold(0.0, f64::max);
+    let err = proj[1..proj.len() - 1]
+        .iter()
+        .map(|p| chord.distance_to(*p))
+        .fold(0.0, f64::max);
     if err <= tol || depth >= MAX_LEVEL {
         return 0;
     }
@@ -59,7 +62,13 @@ fn curve_level(cam: &Camera, pts: &[Point3], tol: f64, depth: u32) -> u32 {
 /// bilinear quad through its projected corners.
 fn patch_level(cam: &Camera, p: &BezierPatch, tol: f64, depth: u32) -> u32 {
     let (m, n) = p.degrees();
-    let c = [p.control(0, 0), p.control(0, n), p.control(m, 0), p.control(m, n)].map(|q| cam.project(q).0);
+    let c = [
+        p.control(0, 0),
+        p.control(0, n),
+        p.control(m, 0),
+        p.control(m, n),
+    ]
+    .map(|q| cam.project(q).0);
     let mut err: f64 = 0.0;
     for i in 0..=m {
         for j in 0..=n {
@@ -71,7 +80,12 @@ fn patch_level(cam: &Camera, p: &BezierPatch, tol: f64, depth: u32) -> u32 {
     if err <= tol || depth >= MAX_LEVEL {
         return 0;
     }
-    1 + p.subdivide().iter().map(|q| patch_level(cam, q, tol, depth + 1)).max().unwrap_or(0)
+    1 + p
+        .subdivide()
+        .iter()
+        .map(|q| patch_level(cam, q, tol, depth + 1))
+        .max()
+        .unwrap_or(0)
 }
 
 /// Tessellate patches for a camera: each patch becomes a uniform grid whose level comes from
@@ -102,15 +116,18 @@ pub fn tessellate(patches: &[BezierPatch], cam: &Camera, tolerance_px: f64) -> M
                 } else {
                     None
                 };
-                mesh.positions.push(snapped.unwrap_or_else(|| p.eval_unchecked(u, v)));
+                mesh.positions
+                    .push(snapped.unwrap_or_else(|| p.eval_unchecked(u, v)));
                 mesh.normals.push(p.normal(u, v));
             }
         }
         let id = |a: usize, b: usize| base + (a * (k + 1) + b) as u32;
         for a in 0..k {
             for b in 0..k {
-                mesh.triangles.push([id(a, b), id(a + 1, b), id(a + 1, b + 1)]);
-                mesh.triangles.push([id(a, b), id(a + 1, b + 1), id(a, b + 1)]);
+                mesh.triangles
+                    .push([id(a, b), id(a + 1, b), id(a + 1, b + 1)]);
+                mesh.triangles
+                    .push([id(a, b), id(a + 1, b + 1), id(a, b + 1)]);
             }
         }
     }
@@ -129,5 +146,9 @@ fn snap(curve: &[Point3], edge_level: u32, level: u32, idx: usize) -> Option<Poi
     }
     let f = rem as f64 / step as f64;
     let (a, b) = (at(lo), at(lo + 1));
-    Some(Point3::new(a.x + (b.x - a.x) * f, a.y + (b.y - a.y) * f, a.z + (b.z - a.z) * f))
+    Some(Point3::new(
+        a.x + (b.x - a.x) * f,
+        a.y + (b.y - a.y) * f,
+        a.z + (b.z - a.z) * f,
+    ))
 }

@@ -29,7 +29,15 @@ impl GlyphCache {
 
     /// The bitmap of `glyph` of `font` (index `font_index` in the caller's list) at `size`
     /// px/em, pen at phase `(px, py)` in `1/SUBPIXEL_STEPS` px.
-    pub fn get(&mut self, font: &Font<'_>, font_index: usize, glyph: GlyphId, size: f64, px: u8, py: u8) -> Result<&GlyphBitmap, FontError> {
+    pub fn get(
+        &mut self,
+        font: &Font<'_>,
+        font_index: usize,
+        glyph: GlyphId,
+        size: f64,
+        px: u8,
+        py: u8,
+    ) -> Result<&GlyphBitmap, FontError> {
         let key = (font_index, glyph.0, size.to_bits(), px, py);
         if self.map.contains_key(&key) {
             self.hits += 1;

@@ -54,7 +54,13 @@ pub struct TextOptions {
 
 impl Default for TextOptions {
     fn default() -> Self {
-        TextOptions { size: 48.0, wrap_width: None, align: Align::Left, line_height: 1.0, features: Vec::new() }
+        TextOptions {
+            size: 48.0,
+            wrap_width: None,
+            align: Align::Left,
+            line_height: 1.0,
+            features: Vec::new(),
+        }
     }
 }
 
@@ -91,7 +97,11 @@ pub fn parse_features(s: &str) -> Result<Vec<rustybuzz::Feature>, TextError> {
         .filter(|p| !p.is_empty())
         .map(|p| {
             // rustybuzz accepts a bare sign, so check the tag: 1 to 4 letters or digits.
-            let tag: String = p.trim_start_matches(['+', '-']).chars().take_while(|c| !matches!(c, '[' | '=')).collect();
+            let tag: String = p
+                .trim_start_matches(['+', '-'])
+                .chars()
+                .take_while(|c| !matches!(c, '[' | '='))
+                .collect();
             let ok = (1..=4).contains(&tag.len()) && tag.chars().all(|c| c.is_ascii_alphanumeric());
             let f = p.parse::<rustybuzz::Feature>().ok().filter(|_| ok);
             f.ok_or_else(|| TextError::BadFeature(p.to_string()))
@@ -164,7 +174,9 @@ pub fn layout(fonts: &[Font<'_>], text: &str, opts: &TextOptions) -> Result<Layo
     let s0 = scale(first);
     let ascent = first.ascender() as f64 * s0;
     let descent = -(first.descender() as f64) * s0;
-    let line_h = (first.ascender() as f64 - first.descender() as f64 + first.line_gap() as f64) * s0 * opts.line_height;
+    let line_h = (first.ascender() as f64 - first.descender() as f64 + first.line_gap() as f64)
+        * s0
+        * opts.line_height;
 
     let mut missing: Vec<char> = Vec::new();
     let mut lines: Vec<(Vec<Item>, f64)> = Vec::new();
@@ -184,12 +196,23 @@ pub fn layout(fonts: &[Font<'_>], text: &str, opts: &TextOptions) -> Result<Layo
             Align::Right => width - w,
         };
         for it in items {
-            glyphs.push(PlacedGlyph { font: it.font, glyph: it.glyph, x: x + it.dx, y: baseline - it.dy });
+            glyphs.push(PlacedGlyph {
+                font: it.font,
+                glyph: it.glyph,
+                x: x + it.dx,
+                y: baseline - it.dy,
+            });
             x += it.advance;
         }
     }
     let n = lines.len();
-    Ok(Layout { glyphs, width, height: ascent + (n.saturating_sub(1)) as f64 * line_h + descent, lines: n, missing })
+    Ok(Layout {
+        glyphs,
+        width,
+        height: ascent + (n.saturating_sub(1)) as f64 * line_h + descent,
+        lines: n,
+        missing,
+    })
 }
 
 fn shape_paragraph(
@@ -233,7 +256,10 @@ fn shape_paragraph(
         let s = scale(font);
         let run = &para[a..b];
         for (info, pos) in out.glyph_infos().iter().zip(out.glyph_positions()) {
-            let space = run[info.cluster as usize..].chars().next().is_some_and(|c| c == ' ' || c == '\u{3000}');
+            let space = run[info.cluster as usize..]
+                .chars()
+                .next()
+                .is_some_and(|c| c == ' ' || c == '\u{3000}');
             items.push(Item {
                 font: f,
                 glyph: GlyphId(info.glyph_id as u16),
@@ -281,7 +307,9 @@ fn break_lines(items: Vec<Item>, wrap: Option<f64>, lines: &mut Vec<(Vec<Item>, 
     lines.push((line, w));
 }
 
-/// Draw a layout into a pixmap with its top-left at `(ox, oy)`.
+/// Draw a layout into a pixmap with its top-left at `(ox, oy)`, rasterizing glyphs through
+/// `cache`.
+#[allow(clippy::too_many_arguments)] // each is a separate input of the draw; none is optional
 pub fn draw(
     target: &mut Pixmap,
     fonts: &[Font<'_>],
@@ -298,13 +326,29 @@ pub fn draw(
         let (ix, iy) = (px.floor(), py.floor());
         let (fx, fy) = (((px - ix) * steps).round(), ((py - iy) * steps).round());
         // A phase that rounds up to a whole pixel moves to the next pixel's phase 0.
-        let (ix, fx) = if fx >= steps { (ix + 1.0, 0.0) } else { (ix, fx) };
-        let (iy, fy) = if fy >= steps { (iy + 1.0, 0.0) } else { (iy, fy) };
+        let (ix, fx) = if fx >= steps {
+            (ix + 1.0, 0.0)
+        } else {
+            (ix, fx)
+        };
+        let (iy, fy) = if fy >= steps {
+            (iy + 1.0, 0.0)
+        } else {
+            (iy, fy)
+        };
         let bm = cache.get(&fonts[g.font], g.font, g.glyph, size, fx as u8, fy as u8)?;
         if bm.width == 0 {
             continue;
         }
-        target.draw_coverage(&bm.data, bm.width, bm.height, ix as i64 + bm.left as i64, iy as i64 + bm.top as i64, color, blend);
+        target.draw_coverage(
+            &bm.data,
+            bm.width,
+            bm.height,
+            ix as i64 + bm.left as i64,
+            iy as i64 + bm.top as i64,
+            color,
+            blend,
+        );
     }
     Ok(())
 }
@@ -326,7 +370,13 @@ pub struct RenderStyle {
 
 impl Default for RenderStyle {
     fn default() -> Self {
-        RenderStyle { color: Color::BLACK, background: Color::WHITE, padding: 16, width: None, blend: BlendSpace::Linear }
+        RenderStyle {
+            color: Color::BLACK,
+            background: Color::WHITE,
+            padding: 16,
+            width: None,
+            blend: BlendSpace::Linear,
+        }
     }
 }
 
@@ -356,25 +406,47 @@ impl std::error::Error for RenderError {}
 /// Lay out and draw text into a new pixmap sized to it (plus padding) or to `style.width`.
 /// `options.wrap_width` is replaced by the width less the padding when `style.width` is set.
 /// Returns the image and the layout (whose `missing` lists characters no font has).
-pub fn render(fonts: &[Font<'_>], text: &str, options: &TextOptions, style: &RenderStyle) -> Result<(Pixmap, Layout), RenderError> {
+pub fn render(
+    fonts: &[Font<'_>],
+    text: &str,
+    options: &TextOptions,
+    style: &RenderStyle,
+) -> Result<(Pixmap, Layout), RenderError> {
     let pad = style.padding as f64;
     let mut opts = options.clone();
     if let Some(w) = style.width {
         if w as f64 <= 2.0 * pad {
-            return Err(RenderError::Text(TextError::InvalidOption("width (it leaves no room inside the padding)")));
+            return Err(RenderError::Text(TextError::InvalidOption(
+                "width (it leaves no room inside the padding)",
+            )));
         }
         opts.wrap_width = Some(w as f64 - 2.0 * pad);
     }
     let lay = layout(fonts, text, &opts).map_err(RenderError::Text)?;
-    let w = style.width.map_or((lay.width + 2.0 * pad).ceil(), |w| w as f64);
+    let w = style
+        .width
+        .map_or((lay.width + 2.0 * pad).ceil(), |w| w as f64);
     let h = (lay.height + 2.0 * pad).ceil();
-    let too_large = crate::raster::RasterError::TooLarge { width: w as u64, height: h as u64 };
+    let too_large = crate::raster::RasterError::TooLarge {
+        width: w as u64,
+        height: h as u64,
+    };
     if !(w >= 1.0 && h >= 1.0 && w <= u32::MAX as f64 && h <= u32::MAX as f64) {
         return Err(RenderError::Raster(too_large));
     }
     let mut img = Pixmap::new(w as u32, h as u32).map_err(RenderError::Raster)?;
     img.fill(style.background);
     let mut cache = GlyphCache::new();
-    draw(&mut img, fonts, &lay, opts.size, (pad, pad), style.color, style.blend, &mut cache).map_err(RenderError::Font)?;
+    draw(
+        &mut img,
+        fonts,
+        &lay,
+        opts.size,
+        (pad, pad),
+        style.color,
+        style.blend,
+        &mut cache,
+    )
+    .map_err(RenderError::Font)?;
     Ok((img, lay))
 }

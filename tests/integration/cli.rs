@@ -22,14 +22,22 @@ fn fails(args: &[&str], code: i32) -> String {
     let err = String::from_utf8_lossy(&out.stderr).to_string();
     assert_eq!(out.status.code(), Some(code), "{args:?}: {err}");
     assert!(!err.contains("panicked"), "{args:?} panicked: {err}");
-    assert_eq!(err.trim().lines().count(), 1, "{args:?}: not one line: {err}");
+    assert_eq!(
+        err.trim().lines().count(),
+        1,
+        "{args:?}: not one line: {err}"
+    );
     err
 }
 
 #[test]
 fn text_with_the_embedded_font_makes_a_png() {
     let out = tmp("hello.png");
-    let st = bin().args(["text", "Hello", "-o"]).arg(&out).status().unwrap();
+    let st = bin()
+        .args(["text", "Hello", "-o"])
+        .arg(&out)
+        .status()
+        .unwrap();
     assert!(st.success());
     let img = casteljau::image::Pixmap::load_png(&out).unwrap();
     assert!(img.width() > 100 && img.height() > 40);
@@ -41,19 +49,43 @@ fn text_with_the_embedded_font_makes_a_png() {
 #[test]
 fn glyph_json_and_png_agree() {
     let out = tmp("g.png");
-    let o = bin().args(["glyph", &font("DejaVuSans.ttf"), "g", "--size", "24", "--json", "-o"]).arg(&out).output().unwrap();
+    let o = bin()
+        .args([
+            "glyph",
+            &font("DejaVuSans.ttf"),
+            "g",
+            "--size",
+            "24",
+            "--json",
+            "-o",
+        ])
+        .arg(&out)
+        .output()
+        .unwrap();
     assert!(o.status.success());
     let line = String::from_utf8(o.stdout).unwrap();
     let field = |k: &str| -> i64 {
         let i = line.find(&format!("\"{k}\":")).unwrap() + k.len() + 3;
-        line[i..].split([',', '}']).next().unwrap().parse::<f64>().unwrap() as i64
+        line[i..]
+            .split([',', '}'])
+            .next()
+            .unwrap()
+            .parse::<f64>()
+            .unwrap() as i64
     };
     let img = image::open(&out).unwrap();
     assert_eq!(img.width() as i64, field("width"));
     assert_eq!(img.height() as i64, field("height"));
-    assert!(field("top") < 0 && field("top") + field("height") > 0, "{line}");
+    assert!(
+        field("top") < 0 && field("top") + field("height") > 0,
+        "{line}"
+    );
     // A space is empty: a 1×1 image, width 0 in the JSON.
-    let o = bin().args(["glyph", &font("DejaVuSans.ttf"), " ", "--json", "-o"]).arg(tmp("space.png")).output().unwrap();
+    let o = bin()
+        .args(["glyph", &font("DejaVuSans.ttf"), " ", "--json", "-o"])
+        .arg(tmp("space.png"))
+        .output()
+        .unwrap();
     assert!(String::from_utf8(o.stdout).unwrap().contains("\"width\":0"));
     assert_eq!(image::open(tmp("space.png")).unwrap().width(), 1);
 }
@@ -80,37 +112,107 @@ fn bad_input_is_a_one_line_error_with_status_2() {
     let e = fails(&["text", "Hi", "-f", bm.to_str().unwrap(), "-o", out], 2);
     assert!(e.contains("outlines"), "{e}");
     // Face index out of range.
-    fails(&["text", "Hi", "-f", &font("NotoMono+Cantarell.ttc"), "--face", "2", "-o", out], 2);
+    fails(
+        &[
+            "text",
+            "Hi",
+            "-f",
+            &font("NotoMono+Cantarell.ttc"),
+            "--face",
+            "2",
+            "-o",
+            out,
+        ],
+        2,
+    );
     // Unknown axis; variations on a static font.
-    fails(&["text", "Hi", "-f", &font("Inter-roman.var.ttf"), "--var", "wdth=80", "-o", out], 2);
+    fails(
+        &[
+            "text",
+            "Hi",
+            "-f",
+            &font("Inter-roman.var.ttf"),
+            "--var",
+            "wdth=80",
+            "-o",
+            out,
+        ],
+        2,
+    );
     fails(&["text", "Hi", "--var", "wght=700", "-o", out], 2);
     // Nothing renderable.
     fails(&["text", "  \n ", "-o", out], 2);
     // Too large to allocate.
-    fails(&["text", "Hi", "--size", "9000", "--padding", "40000", "-o", out], 2);
+    fails(
+        &[
+            "text",
+            "Hi",
+            "--size",
+            "9000",
+            "--padding",
+            "40000",
+            "-o",
+            out,
+        ],
+        2,
+    );
     fails(&["text", "Hi", "--width", "100000", "-o", out], 2);
     // Bad sizes and options.
     fails(&["text", "Hi", "--size", "NaN", "-o", out], 2);
     fails(&["text", "Hi", "--color", "nocolour", "-o", out], 2);
     fails(&["text", "Hi", "--features", "+", "-o", out], 2);
     fails(&["glyph", &font("DejaVuSans.ttf"), "ab", "-o", out], 2);
-    fails(&["glyph", &font("DejaVuSans.ttf"), "\u{10FFFD}", "-o", out], 2);
+    fails(
+        &["glyph", &font("DejaVuSans.ttf"), "\u{10FFFD}", "-o", out],
+        2,
+    );
     // Paths.
     let e = fails(&["path", "M 10 10 L 20 x", "-o", out], 2);
     assert!(e.contains("byte 13"), "{e}");
     fails(&["path", "M 0 0 L 10 10 Z", "--size", "0x10", "-o", out], 2);
     fails(&["path", "M 0 0 L 1e30 1e30 L 0 1e30 Z", "-o", out], 2);
-    fails(&["path", "M 0 0 L 10 10 Z", "--fill-rule", "odd", "-o", out], 2);
+    fails(
+        &["path", "M 0 0 L 10 10 Z", "--fill-rule", "odd", "-o", out],
+        2,
+    );
     // Curves.
-    fails(&["curve", "--kind", "bezier", "--points", "1,2", "-o", out], 2);
-    fails(&["curve", "--kind", "hermite", "--points", "1,2 3,4", "-o", out], 2);
-    fails(&["curve", "--kind", "centripetal", "--points", "1,2 3,x", "-o", out], 2);
-    fails(&["curve", "--kind", "spiral", "--points", "1,2 3,4", "-o", out], 2);
+    fails(
+        &["curve", "--kind", "bezier", "--points", "1,2", "-o", out],
+        2,
+    );
+    fails(
+        &[
+            "curve", "--kind", "hermite", "--points", "1,2 3,4", "-o", out,
+        ],
+        2,
+    );
+    fails(
+        &[
+            "curve",
+            "--kind",
+            "centripetal",
+            "--points",
+            "1,2 3,x",
+            "-o",
+            out,
+        ],
+        2,
+    );
+    fails(
+        &[
+            "curve", "--kind", "spiral", "--points", "1,2 3,4", "-o", out,
+        ],
+        2,
+    );
 }
 
 #[test]
 fn missing_characters_are_reported_once() {
-    let o = bin().args(["text", "a\u{10FFFD}b\u{10FFFD}", "-o"]).arg(tmp("missing.png")).output().unwrap();
+    let o = bin()
+        .args(["text", "a\u{10FFFD}b\u{10FFFD}", "-o"])
+        .arg(tmp("missing.png"))
+        .output()
+        .unwrap();
     assert!(o.status.success());
     let err = String::from_utf8_lossy(&o.stderr);
     assert_eq!(err.matches("U+10FFFD").count(), 1, "{err}");
@@ -118,28 +220,72 @@ fn missing_characters_are_reported_once() {
 
 #[test]
 fn info_lists_collection_faces_and_instances() {
-    let o = bin().args(["info", &font("NotoMono+Cantarell.ttc")]).output().unwrap();
+    let o = bin()
+        .args(["info", &font("NotoMono+Cantarell.ttc")])
+        .output()
+        .unwrap();
     let s = String::from_utf8(o.stdout).unwrap();
-    assert!(s.contains("2 face(s)") && s.contains("Noto Mono") && s.contains("CFF"), "{s}");
-    let o = bin().args(["info", &font("Inter-roman.var.ttf")]).output().unwrap();
+    assert!(
+        s.contains("2 face(s)") && s.contains("Noto Mono") && s.contains("CFF"),
+        "{s}"
+    );
+    let o = bin()
+        .args(["info", &font("Inter-roman.var.ttf")])
+        .output()
+        .unwrap();
     let s = String::from_utf8(o.stdout).unwrap();
-    assert!(s.contains("wght 100 to 900") && s.contains("Bold (wght=700)"), "{s}");
+    assert!(
+        s.contains("wght 100 to 900") && s.contains("Bold (wght=700)"),
+        "{s}"
+    );
 }
 
 #[test]
 fn curve_prints_joint_continuity() {
-    let o = bin().args(["curve", "--kind", "centripetal", "--points", "10,10 50,80 90,20 130,70", "-o"]).arg(tmp("c.png")).output().unwrap();
+    let o = bin()
+        .args([
+            "curve",
+            "--kind",
+            "centripetal",
+            "--points",
+            "10,10 50,80 90,20 130,70",
+            "-o",
+        ])
+        .arg(tmp("c.png"))
+        .output()
+        .unwrap();
     assert!(o.status.success());
     let s = String::from_utf8(o.stdout).unwrap();
     assert_eq!(s.matches(": C1").count(), 2, "{s}");
-    let o = bin().args(["curve", "--kind", "kochanek-bartels", "--tcb", "0,0.7,0", "--points", "10,10 50,80 90,20", "-o"]).arg(tmp("kb.png")).output().unwrap();
-    assert!(String::from_utf8(o.stdout).unwrap().contains("joint 1 at (50, 80): C0"));
+    let o = bin()
+        .args([
+            "curve",
+            "--kind",
+            "kochanek-bartels",
+            "--tcb",
+            "0,0.7,0",
+            "--points",
+            "10,10 50,80 90,20",
+            "-o",
+        ])
+        .arg(tmp("kb.png"))
+        .output()
+        .unwrap();
+    assert!(String::from_utf8(o.stdout)
+        .unwrap()
+        .contains("joint 1 at (50, 80): C0"));
 }
 
 #[test]
 fn diff_exit_status_says_match_differ_or_bad_input() {
-    let golden = format!("{}/tests/golden/paths/star-nonzero.png", env!("CARGO_MANIFEST_DIR"));
-    let other = format!("{}/tests/golden/paths/star-evenodd.png", env!("CARGO_MANIFEST_DIR"));
+    let golden = format!(
+        "{}/tests/golden/paths/star-nonzero.png",
+        env!("CARGO_MANIFEST_DIR")
+    );
+    let other = format!(
+        "{}/tests/golden/paths/star-evenodd.png",
+        env!("CARGO_MANIFEST_DIR")
+    );
     let run = |args: &[&str]| bin().arg("diff").args(args).output().unwrap();
     let o = run(&[&golden, &golden]);
     assert_eq!(o.status.code(), Some(0));
@@ -147,16 +293,25 @@ fn diff_exit_status_says_match_differ_or_bad_input() {
     let o = run(&[&golden, &other, "-o", pic.to_str().unwrap()]);
     assert_eq!(o.status.code(), Some(1));
     let s = String::from_utf8(o.stdout).unwrap();
-    assert!(s.contains("pixel(s) differ") && s.contains("largest difference"), "{s}");
+    assert!(
+        s.contains("pixel(s) differ") && s.contains("largest difference"),
+        "{s}"
+    );
     assert_eq!(image::open(&pic).unwrap().width(), 120 * 3 + 8);
     // Within a generous tolerance and budget they match.
-    assert_eq!(run(&[&golden, &other, "--tolerance", "255"]).status.code(), Some(0));
+    assert_eq!(
+        run(&[&golden, &other, "--tolerance", "255"]).status.code(),
+        Some(0)
+    );
     // Bad input: missing file, not a PNG, different sizes.
     fails(&["diff", &golden, "/nonexistent.png"], 2);
     let junk = tmp("junk.png");
     std::fs::write(&junk, b"GIF89a").unwrap();
     fails(&["diff", &golden, junk.to_str().unwrap()], 2);
-    let curve = format!("{}/tests/golden/curves/bezier.png", env!("CARGO_MANIFEST_DIR"));
+    let curve = format!(
+        "{}/tests/golden/curves/bezier.png",
+        env!("CARGO_MANIFEST_DIR")
+    );
     fails(&["diff", &golden, &curve], 2);
 }
 
@@ -164,16 +319,61 @@ fn diff_exit_status_says_match_differ_or_bad_input() {
 fn surface_renders_and_rejects_malformed_files() {
     let teapot = format!("{}/data/teapot.bpt", env!("CARGO_MANIFEST_DIR"));
     let (png, obj) = (tmp("teapot.png"), tmp("teapot.obj"));
-    let o = bin().args(["surface", &teapot, "--size", "160x120", "--obj", obj.to_str().unwrap(), "-o", png.to_str().unwrap()]).output().unwrap();
+    let o = bin()
+        .args([
+            "surface",
+            &teapot,
+            "--size",
+            "160x120",
+            "--obj",
+            obj.to_str().unwrap(),
+            "-o",
+            png.to_str().unwrap(),
+        ])
+        .output()
+        .unwrap();
     assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
     assert_eq!(image::open(&png).unwrap().width(), 160);
     let text = std::fs::read_to_string(&obj).unwrap();
-    assert!(text.lines().any(|l| l.starts_with("vn ")) && text.lines().any(|l| l.starts_with("f ")));
+    assert!(
+        text.lines().any(|l| l.starts_with("vn ")) && text.lines().any(|l| l.starts_with("f "))
+    );
     let bad = tmp("bad.bpt");
     std::fs::write(&bad, "1\n3 3\n0 0 0\n1 2\n").unwrap();
-    let e = fails(&["surface", bad.to_str().unwrap(), "-o", png.to_str().unwrap()], 2);
+    let e = fails(
+        &[
+            "surface",
+            bad.to_str().unwrap(),
+            "-o",
+            png.to_str().unwrap(),
+        ],
+        2,
+    );
     assert!(e.contains("line 4"), "{e}");
-    fails(&["surface", &teapot, "--view", "sideways", "-o", png.to_str().unwrap()], 2);
-    fails(&["surface", &teapot, "--size", "0x10", "-o", png.to_str().unwrap()], 2);
-    fails(&["surface", "/nonexistent.bpt", "-o", png.to_str().unwrap()], 2);
+    fails(
+        &[
+            "surface",
+            &teapot,
+            "--view",
+            "sideways",
+            "-o",
+            png.to_str().unwrap(),
+        ],
+        2,
+    );
+    fails(
+        &[
+            "surface",
+            &teapot,
+            "--size",
+            "0x10",
+            "-o",
+            png.to_str().unwrap(),
+        ],
+        2,
+    );
+    fails(
+        &["surface", "/nonexistent.bpt", "-o", png.to_str().unwrap()],
+        2,
+    );
 }

@@ -20,7 +20,9 @@ fn point3() -> impl Strategy<Value = Point3> {
     (coord(), coord(), coord()).prop_map(|(x, y, z)| Point3::new(x, y, z))
 }
 fn extent(pts: &[Point]) -> f64 {
-    pts.iter().map(|p| p.x.abs().max(p.y.abs())).fold(1.0, f64::max)
+    pts.iter()
+        .map(|p| p.x.abs().max(p.y.abs()))
+        .fold(1.0, f64::max)
 }
 
 /// Signed distance sign test: is `p` inside (or on) the convex polygon `hull` (ccw, y-up)?
@@ -229,7 +231,9 @@ proptest! {
 
 #[test]
 fn one_dimensional_catmull_rom() {
-    let s = CatmullRom::<f64>::centripetal().build(&[0.0, 1.0, 4.0, 9.0]).unwrap();
+    let s = CatmullRom::<f64>::centripetal()
+        .build(&[0.0, 1.0, 4.0, 9.0])
+        .unwrap();
     assert_eq!(s.segments.len(), 3);
     assert_eq!(s.eval(s.knots[2]).unwrap(), 4.0);
 }
@@ -237,21 +241,42 @@ fn one_dimensional_catmull_rom() {
 #[test]
 fn bad_spline_input_is_an_error() {
     assert!(CatmullRom::<Vec2>::uniform().build(&[Point::ZERO]).is_err());
-    assert!(CatmullRom::<Vec2>::uniform().build(&[Point::ZERO, Point::new(f64::NAN, 1.0)]).is_err());
-    let kb_centripetal = CatmullRom { tcb: (0.5, 0.0, 0.0), ..CatmullRom::<Vec2>::centripetal() };
-    assert!(kb_centripetal.build(&[Point::ZERO, Point::new(1.0, 1.0)]).is_err());
-    let bad_tangent = CatmullRom::uniform().with_ends(EndCondition::Tangents(Vec2::new(f64::INFINITY, 0.0), Vec2::ZERO));
-    assert!(bad_tangent.build(&[Point::ZERO, Point::new(1.0, 1.0)]).is_err());
+    assert!(CatmullRom::<Vec2>::uniform()
+        .build(&[Point::ZERO, Point::new(f64::NAN, 1.0)])
+        .is_err());
+    let kb_centripetal = CatmullRom {
+        tcb: (0.5, 0.0, 0.0),
+        ..CatmullRom::<Vec2>::centripetal()
+    };
+    assert!(kb_centripetal
+        .build(&[Point::ZERO, Point::new(1.0, 1.0)])
+        .is_err());
+    let bad_tangent = CatmullRom::uniform().with_ends(EndCondition::Tangents(
+        Vec2::new(f64::INFINITY, 0.0),
+        Vec2::ZERO,
+    ));
+    assert!(bad_tangent
+        .build(&[Point::ZERO, Point::new(1.0, 1.0)])
+        .is_err());
 }
 
 #[test]
 fn kochanek_bartels_continuity_breaks_c1_on_purpose() {
-    let pts = [Point::new(0.0, 0.0), Point::new(10.0, 10.0), Point::new(20.0, 0.0), Point::new(30.0, 10.0)];
-    let s = CatmullRom::kochanek_bartels(0.0, 0.8, 0.0).build(&pts).unwrap();
+    let pts = [
+        Point::new(0.0, 0.0),
+        Point::new(10.0, 10.0),
+        Point::new(20.0, 0.0),
+        Point::new(30.0, 10.0),
+    ];
+    let s = CatmullRom::kochanek_bartels(0.0, 0.8, 0.0)
+        .build(&pts)
+        .unwrap();
     let c = s.continuity(1e-9);
     assert!(c.iter().all(|c| *c == Continuity::C0), "{c:?}");
     // Tension 1 gives zero tangents at inner points.
-    let s = CatmullRom::kochanek_bartels(1.0, 0.0, 0.0).build(&pts).unwrap();
+    let s = CatmullRom::kochanek_bartels(1.0, 0.0, 0.0)
+        .build(&pts)
+        .unwrap();
     assert_eq!(s.segments[1][1], pts[1]);
 }
 
@@ -279,20 +304,36 @@ fn uniform_loops_where_centripetal_does_not() {
     // As in Yuksel et al.: a short segment between far neighbours. Uniform Catmull-Rom's
     // tangents at the short segment's ends are half the long chords, so the segment loops;
     // centripetal spacing shrinks them.
-    let pts = [Point::new(-20.0, -5.0), Point::new(0.0, 0.0), Point::new(1.0, 0.0), Point::new(21.0, -5.0)];
+    let pts = [
+        Point::new(-20.0, -5.0),
+        Point::new(0.0, 0.0),
+        Point::new(1.0, 0.0),
+        Point::new(21.0, -5.0),
+    ];
     let sample = |seg: &[Point; 4]| -> Vec<Point> {
         let c = CubicBez::new(seg[0], seg[1], seg[2], seg[3]);
         (0..=4000).map(|i| c.eval(i as f64 / 4000.0)).collect()
     };
     let uni = CatmullRom::uniform().build(&pts).unwrap();
     let cen = CatmullRom::centripetal().build(&pts).unwrap();
-    assert!(self_intersects(&sample(&uni.segments[1])), "uniform should loop");
-    assert!(!self_intersects(&sample(&cen.segments[1])), "centripetal must not loop");
+    assert!(
+        self_intersects(&sample(&uni.segments[1])),
+        "uniform should loop"
+    );
+    assert!(
+        !self_intersects(&sample(&cen.segments[1])),
+        "centripetal must not loop"
+    );
     // Uniform matches the basis-matrix form.
     for i in 0..=10 {
         let u = i as f64 / 10.0;
         let m = matrix::eval_points(&matrix::CATMULL_ROM, &pts, u);
-        let b = CubicBez::new(uni.segments[1][0], uni.segments[1][1], uni.segments[1][2], uni.segments[1][3]);
+        let b = CubicBez::new(
+            uni.segments[1][0],
+            uni.segments[1][1],
+            uni.segments[1][2],
+            uni.segments[1][3],
+        );
         assert!((m - b.eval(u)).length() < 1e-12);
     }
 }

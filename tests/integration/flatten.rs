@@ -12,12 +12,17 @@ const SAMPLES: usize = 3000;
 /// far closer to the curve than `tol`).
 fn check(eval: impl Fn(f64) -> Point, poly: &[Point], tol: f64, scale: f64) -> Result<(), String> {
     let eps = 1e-9 * scale.max(1.0);
-    let dense: Vec<Point> = (0..=SAMPLES).map(|i| eval(i as f64 / SAMPLES as f64)).collect();
+    let dense: Vec<Point> = (0..=SAMPLES)
+        .map(|i| eval(i as f64 / SAMPLES as f64))
+        .collect();
     let mut near = 0;
     for (i, p) in dense.iter().enumerate() {
         let d = windowed_distance(*p, poly, &mut near, 8, tol + eps);
         if d > tol + eps {
-            return Err(format!("curve at t = {} is {d} from the polyline (tol {tol})", i as f64 / SAMPLES as f64));
+            return Err(format!(
+                "curve at t = {} is {d} from the polyline (tol {tol})",
+                i as f64 / SAMPLES as f64
+            ));
         }
     }
     // The dense polyline deviates from the curve by far less than the slack allowed here.
@@ -28,7 +33,9 @@ fn check(eval: impl Fn(f64) -> Point, poly: &[Point], tol: f64, scale: f64) -> R
         for q in [w[0], w[0].midpoint(w[1])] {
             let d = windowed_distance(q, &dense, &mut near, window, tol + slack);
             if d > tol + slack {
-                return Err(format!("polyline point {q:?} is {d} from the curve (tol {tol})"));
+                return Err(format!(
+                    "polyline point {q:?} is {d} from the curve (tol {tol})"
+                ));
             }
         }
     }
@@ -132,23 +139,58 @@ proptest! {
 fn named_degenerate_curves() {
     let cases = [
         // Cusp: the tangent reverses at t = 0.5.
-        CubicBez::new(Point::new(0.0, 0.0), Point::new(100.0, 100.0), Point::new(0.0, 100.0), Point::new(100.0, 0.0)),
+        CubicBez::new(
+            Point::new(0.0, 0.0),
+            Point::new(100.0, 100.0),
+            Point::new(0.0, 100.0),
+            Point::new(100.0, 0.0),
+        ),
         // Loop.
-        CubicBez::new(Point::new(0.0, 0.0), Point::new(200.0, 100.0), Point::new(-100.0, 100.0), Point::new(100.0, 0.0)),
+        CubicBez::new(
+            Point::new(0.0, 0.0),
+            Point::new(200.0, 100.0),
+            Point::new(-100.0, 100.0),
+            Point::new(100.0, 0.0),
+        ),
         // Inflection.
-        CubicBez::new(Point::new(0.0, 0.0), Point::new(50.0, 100.0), Point::new(50.0, -100.0), Point::new(100.0, 0.0)),
+        CubicBez::new(
+            Point::new(0.0, 0.0),
+            Point::new(50.0, 100.0),
+            Point::new(50.0, -100.0),
+            Point::new(100.0, 0.0),
+        ),
         // Collinear with overshoot, as (0,0),(20,0),(10,0) for a quadratic.
-        CubicBez::new(Point::new(0.0, 0.0), Point::new(20.0, 0.0), Point::new(20.0, 0.0), Point::new(10.0, 0.0)),
+        CubicBez::new(
+            Point::new(0.0, 0.0),
+            Point::new(20.0, 0.0),
+            Point::new(20.0, 0.0),
+            Point::new(10.0, 0.0),
+        ),
         // Closed: start = end.
-        CubicBez::new(Point::new(0.0, 0.0), Point::new(50.0, 80.0), Point::new(-50.0, 80.0), Point::new(0.0, 0.0)),
+        CubicBez::new(
+            Point::new(0.0, 0.0),
+            Point::new(50.0, 80.0),
+            Point::new(-50.0, 80.0),
+            Point::new(0.0, 0.0),
+        ),
         // All points equal.
-        CubicBez::new(Point::new(3.0, 3.0), Point::new(3.0, 3.0), Point::new(3.0, 3.0), Point::new(3.0, 3.0)),
+        CubicBez::new(
+            Point::new(3.0, 3.0),
+            Point::new(3.0, 3.0),
+            Point::new(3.0, 3.0),
+            Point::new(3.0, 3.0),
+        ),
     ];
     for c in cases {
         for tol in [0.25, 0.05, 0.01] {
-            check(|t| c.eval(t), &cubic_poly(&c, tol), tol, 200.0).unwrap_or_else(|e| panic!("{c:?}: {e}"));
+            check(|t| c.eval(t), &cubic_poly(&c, tol), tol, 200.0)
+                .unwrap_or_else(|e| panic!("{c:?}: {e}"));
         }
     }
-    let q = QuadBez::new(Point::new(0.0, 0.0), Point::new(20.0, 0.0), Point::new(10.0, 0.0));
+    let q = QuadBez::new(
+        Point::new(0.0, 0.0),
+        Point::new(20.0, 0.0),
+        Point::new(10.0, 0.0),
+    );
     check(|t| q.eval(t), &quad_poly(&q, 0.05), 0.05, 20.0).unwrap();
 }

@@ -14,7 +14,10 @@ pub fn without_outlines(data: &[u8]) -> Vec<u8> {
     for i in 0..n {
         let o = 12 + 16 * i;
         let tag = &mut d[o..o + 4];
-        if [b"glyf", b"loca", b"CFF ", b"CFF2"].iter().any(|t| tag == *t) {
+        if [b"glyf", b"loca", b"CFF ", b"CFF2"]
+            .iter()
+            .any(|t| tag == *t)
+        {
             tag[0] = b'X';
         }
     }
@@ -36,19 +39,36 @@ fn formats_are_recognised() {
         assert_eq!(font.outline_format(), fmt, "{f} {i}");
         let g = font.glyph_id('a').unwrap();
         let bm = font.rasterize(g, 48.0).unwrap();
-        assert!(bm.width > 5 && bm.height > 5 && bm.data.iter().any(|&v| v == 255), "{f} {i}");
+        assert!(
+            bm.width > 5 && bm.height > 5 && bm.data.contains(&255),
+            "{f} {i}"
+        );
         // 'a' sits on the baseline: its bitmap ends just below the origin.
-        assert!(bm.top < 0 && bm.top + bm.height as i32 >= 0 && bm.top + (bm.height as i32) <= 2, "{f}: {} {}", bm.top, bm.height);
+        assert!(
+            bm.top < 0 && bm.top + bm.height as i32 >= 0 && bm.top + (bm.height as i32) <= 2,
+            "{f}: {} {}",
+            bm.top,
+            bm.height
+        );
     }
 }
 
 #[test]
 fn bad_fonts_are_errors_not_panics() {
     let d = read("DejaVuSans.ttf");
-    assert!(matches!(Font::from_bytes(b"nope", 0), Err(FontError::Parse(_))));
-    assert_eq!(Font::from_bytes(&without_outlines(&d), 0).unwrap_err(), FontError::NoOutlines);
+    assert!(matches!(
+        Font::from_bytes(b"nope", 0),
+        Err(FontError::Parse(_))
+    ));
+    assert_eq!(
+        Font::from_bytes(&without_outlines(&d), 0).unwrap_err(),
+        FontError::NoOutlines
+    );
     let ttc = read("NotoMono+Cantarell.ttc");
-    assert_eq!(Font::from_bytes(&ttc, 2).unwrap_err(), FontError::FaceIndexOutOfRange { index: 2, count: 2 });
+    assert_eq!(
+        Font::from_bytes(&ttc, 2).unwrap_err(),
+        FontError::FaceIndexOutOfRange { index: 2, count: 2 }
+    );
     let f = Font::from_bytes(&d, 0).unwrap();
     let g = f.glyph_id('a').unwrap();
     assert!(f.rasterize(g, f64::NAN).is_err());
@@ -60,11 +80,17 @@ fn bad_fonts_are_errors_not_panics() {
 #[test]
 fn truncated_fonts_never_panic() {
     // Every glyph of every truncation either rasterizes or errors.
-    for name in ["DejaVuSans.ttf", "Cantarell-Regular.otf", "SourceSans3VF-Italic.otf"] {
+    for name in [
+        "DejaVuSans.ttf",
+        "Cantarell-Regular.otf",
+        "SourceSans3VF-Italic.otf",
+    ] {
         let d = read(name);
         for k in 1..40 {
             let cut = &d[..d.len() * k / 40];
-            let Ok(f) = Font::from_bytes(cut, 0) else { continue };
+            let Ok(f) = Font::from_bytes(cut, 0) else {
+                continue;
+            };
             for c in ['a', 'g', '&', 'W', 'é'] {
                 if let Some(g) = f.glyph_id(c) {
                     let _ = f.rasterize(g, 16.0);
@@ -83,15 +109,26 @@ fn variations_change_outlines_and_are_checked() {
     f.set_variation("wght", 900.0).unwrap();
     let heavy = f.rasterize(g, 48.0).unwrap();
     let ink = |b: &casteljau::font::GlyphBitmap| b.data.iter().map(|&v| v as u64).sum::<u64>();
-    assert!(ink(&heavy) > ink(&light) * 3 / 2, "{} vs {}", ink(&heavy), ink(&light));
+    assert!(
+        ink(&heavy) > ink(&light) * 3 / 2,
+        "{} vs {}",
+        ink(&heavy),
+        ink(&light)
+    );
     assert!(f.advance(g) > 0.0);
-    assert_eq!(f.set_variation("wdth", 80.0), Err(FontError::UnknownAxis("wdth".into())));
+    assert_eq!(
+        f.set_variation("wdth", 80.0),
+        Err(FontError::UnknownAxis("wdth".into()))
+    );
     f.set_named_instance("Thin").unwrap();
     assert!(ink(&f.rasterize(g, 48.0).unwrap()) < ink(&light));
     assert!(f.set_named_instance("Ultra").is_err());
     let dv = read("DejaVuSans.ttf");
     let mut plain = Font::from_bytes(&dv, 0).unwrap();
-    assert_eq!(plain.set_variation("wght", 700.0), Err(FontError::NotVariable));
+    assert_eq!(
+        plain.set_variation("wght", 700.0),
+        Err(FontError::NotVariable)
+    );
     // CFF2 blend.
     let s = read("SourceSans3VF-Italic.otf");
     let mut f = Font::from_bytes(&s, 0).unwrap();

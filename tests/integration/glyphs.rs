@@ -24,8 +24,18 @@ fn max_error(font: &Font<'_>, c: char, px: f64) -> f64 {
         PathEl::LineTo(p) => polys.last_mut().unwrap().push(p),
         _ => {}
     });
-    let exact = crate::exact::coverage(&polys, FillRule::NonZero, bm.width as usize, bm.height as usize, 512);
-    bm.data.iter().zip(&exact).map(|(&a, &e)| (a as f64 - 255.0 * e).abs()).fold(0.0, f64::max)
+    let exact = crate::exact::coverage(
+        &polys,
+        FillRule::NonZero,
+        bm.width as usize,
+        bm.height as usize,
+        512,
+    );
+    bm.data
+        .iter()
+        .zip(&exact)
+        .map(|(&a, &e)| (a as f64 - 255.0 * e).abs())
+        .fold(0.0, f64::max)
 }
 
 #[test]

@@ -26,19 +26,34 @@ fn root() -> PathBuf {
 
 /// Compare `actual` with the reference `area/name`, or rewrite it under `UPDATE_GOLDEN=1`.
 pub fn check_golden(area: &str, name: &str, actual: &Pixmap) -> Result<(), String> {
-    let reference = root().join("tests/golden").join(area).join(format!("{name}.png"));
+    let reference = root()
+        .join("tests/golden")
+        .join(area)
+        .join(format!("{name}.png"));
     check_against(&reference, area, name, actual)
 }
 
-fn check_against(reference: &std::path::Path, area: &str, name: &str, actual: &Pixmap) -> Result<(), String> {
+fn check_against(
+    reference: &std::path::Path,
+    area: &str,
+    name: &str,
+    actual: &Pixmap,
+) -> Result<(), String> {
     if std::env::var_os("UPDATE_GOLDEN").is_some_and(|v| v == "1") {
         std::fs::create_dir_all(reference.parent().unwrap()).unwrap();
         actual.save_png(reference).unwrap();
         return Ok(());
     }
-    let expected = Pixmap::load_png(reference)
-        .map_err(|e| format!("{}: {e} (run with UPDATE_GOLDEN=1 to create it)", reference.display()))?;
-    let diff_path = root().join("target/golden-diff").join(area).join(format!("{name}.png"));
+    let expected = Pixmap::load_png(reference).map_err(|e| {
+        format!(
+            "{}: {e} (run with UPDATE_GOLDEN=1 to create it)",
+            reference.display()
+        )
+    })?;
+    let diff_path = root()
+        .join("target/golden-diff")
+        .join(area)
+        .join(format!("{name}.png"));
     let write_diff = || {
         std::fs::create_dir_all(diff_path.parent().unwrap()).unwrap();
         if let Ok(p) = diff_picture(&expected, actual, TOLERANCE) {
@@ -49,7 +64,10 @@ fn check_against(reference: &std::path::Path, area: &str, name: &str, actual: &P
         Ok(c) if c.matches => Ok(()),
         Ok(c) => {
             write_diff();
-            Err(format!("golden {area}/{name}: {c}; diff picture: {}", diff_path.display()))
+            Err(format!(
+                "golden {area}/{name}: {c}; diff picture: {}",
+                diff_path.display()
+            ))
         }
         Err(e) => Err(format!("golden {area}/{name}: {e}")),
     }
@@ -62,41 +80,78 @@ fn font_data(name: &str) -> Vec<u8> {
 const SAMPLE: &str = "Hamburgefonstiv 0123 ﬁ AV&";
 
 fn text(fonts: &[Font<'_>], s: &str, size: f64, align: Align, width: Option<u32>) -> Pixmap {
-    let opts = TextOptions { size, align, ..TextOptions::default() };
-    let style = RenderStyle { width, padding: 8, ..RenderStyle::default() };
+    let opts = TextOptions {
+        size,
+        align,
+        ..TextOptions::default()
+    };
+    let style = RenderStyle {
+        width,
+        padding: 8,
+        ..RenderStyle::default()
+    };
     render(fonts, s, &opts, &style).unwrap().0
 }
 
 fn run_all(cases: Vec<(&str, String, Pixmap)>) {
-    let failures: Vec<String> = cases.iter().filter_map(|(area, name, img)| check_golden(area, name, img).err()).collect();
+    let failures: Vec<String> = cases
+        .iter()
+        .filter_map(|(area, name, img)| check_golden(area, name, img).err())
+        .collect();
     assert!(failures.is_empty(), "{}", failures.join("\n"));
 }
 
 #[test]
 fn golden_text() {
     let mut cases = Vec::new();
-    for (file, face) in [("DejaVuSans.ttf", 0), ("Cantarell-Regular.otf", 0), ("Inter-roman.var.ttf", 0), ("SourceSans3VF-Italic.otf", 0), ("NotoMono+Cantarell.ttc", 0), ("NotoMono+Cantarell.ttc", 1)] {
+    for (file, face) in [
+        ("DejaVuSans.ttf", 0),
+        ("Cantarell-Regular.otf", 0),
+        ("Inter-roman.var.ttf", 0),
+        ("SourceSans3VF-Italic.otf", 0),
+        ("NotoMono+Cantarell.ttc", 0),
+        ("NotoMono+Cantarell.ttc", 1),
+    ] {
         let data = font_data(file);
         let font = Font::from_bytes(&data, face).unwrap();
         for size in [12.0, 24.0, 48.0] {
             let stem = file.split('.').next().unwrap().replace('+', "-");
-            cases.push(("text", format!("{stem}-face{face}-{size}px"), text(&[font.clone()], SAMPLE, size, Align::Left, None)));
+            cases.push((
+                "text",
+                format!("{stem}-face{face}-{size}px"),
+                text(std::slice::from_ref(&font), SAMPLE, size, Align::Left, None),
+            ));
         }
     }
-    for (file, weights) in [("Inter-roman.var.ttf", [300.0, 800.0]), ("SourceSans3VF-Italic.otf", [300.0, 800.0])] {
+    for (file, weights) in [
+        ("Inter-roman.var.ttf", [300.0, 800.0]),
+        ("SourceSans3VF-Italic.otf", [300.0, 800.0]),
+    ] {
         let data = font_data(file);
         for w in weights {
             let mut font = Font::from_bytes(&data, 0).unwrap();
             font.set_variation("wght", w).unwrap();
             let stem = file.split('.').next().unwrap();
-            cases.push(("text", format!("{stem}-wght{w}"), text(&[font], SAMPLE, 32.0, Align::Left, None)));
+            cases.push((
+                "text",
+                format!("{stem}-wght{w}"),
+                text(&[font], SAMPLE, 32.0, Align::Left, None),
+            ));
         }
     }
     let para = "Bézier curves, flattened under a strict bound, are filled by an exact-area rasterizer: every pixel's coverage is the area inside it.";
     let dv = font_data("DejaVuSans.ttf");
     let font = Font::from_bytes(&dv, 0).unwrap();
-    for (align, name) in [(Align::Left, "left"), (Align::Center, "center"), (Align::Right, "right")] {
-        cases.push(("text", format!("paragraph-{name}"), text(&[font.clone()], para, 16.0, align, Some(320))));
+    for (align, name) in [
+        (Align::Left, "left"),
+        (Align::Center, "center"),
+        (Align::Right, "right"),
+    ] {
+        cases.push((
+            "text",
+            format!("paragraph-{name}"),
+            text(std::slice::from_ref(&font), para, 16.0, align, Some(320)),
+        ));
     }
     run_all(cases);
 }
@@ -104,8 +159,13 @@ fn golden_text() {
 fn fill(d: &str, w: u32, h: u32, rule: FillRule, t: Affine, color: Color) -> Pixmap {
     let mut p = Pixmap::new(w, h).unwrap();
     p.fill(Color::WHITE);
-    let paint = Paint { color, fill_rule: rule, ..Paint::default() };
-    p.fill_path(&Path::from_svg(d).unwrap(), &paint, &t).unwrap();
+    let paint = Paint {
+        color,
+        fill_rule: rule,
+        ..Paint::default()
+    };
+    p.fill_path(&Path::from_svg(d).unwrap(), &paint, &t)
+        .unwrap();
     p
 }
 
@@ -113,7 +173,8 @@ fn fill(d: &str, w: u32, h: u32, rule: FillRule, t: Affine, color: Color) -> Pix
 fn golden_paths() {
     let star = "M 60 5 L 95 110 L 5 45 L 115 45 L 25 110 Z";
     let blue = Color::rgba(30, 80, 200, 255);
-    let curves = "M 10 60 C 10 10 110 10 110 60 S 60 110 10 60 Z M 40 60 Q 60 30 80 60 Q 60 90 40 60 Z";
+    let curves =
+        "M 10 60 C 10 10 110 10 110 60 S 60 110 10 60 Z M 40 60 Q 60 30 80 60 Q 60 90 40 60 Z";
     let cases = vec![
         ("paths", "star-nonzero".to_string(), fill(star, 120, 120, FillRule::NonZero, Affine::IDENTITY, blue)),
         ("paths", "star-evenodd".to_string(), fill(star, 120, 120, FillRule::EvenOdd, Affine::IDENTITY, blue)),
@@ -139,7 +200,10 @@ fn golden_curve_plots() {
     ] {
         let out = dir.join(format!("{kind}.png"));
         let mut cmd = std::process::Command::new(env!("CARGO_BIN_EXE_casteljau"));
-        cmd.args(["curve", "--kind", kind, "--points", pts, "--size", "260x200", "-o"]).arg(&out);
+        cmd.args([
+            "curve", "--kind", kind, "--points", pts, "--size", "260x200", "-o",
+        ])
+        .arg(&out);
         if kind == "hermite" {
             cmd.args(["--tangents", "200,-100 200,0 100,150"]);
         }
@@ -167,11 +231,20 @@ fn an_altered_reference_fails() {
         return;
     }
     let err = check_against(&tmp, "paths", "altered-star", &actual).unwrap_err();
-    assert!(err.contains("1 pixel(s) differ") && err.contains("(60, 60)") && err.contains("golden-diff"), "{err}");
-    assert!(root().join("target/golden-diff/paths/altered-star.png").exists());
+    assert!(
+        err.contains("1 pixel(s) differ")
+            && err.contains("(60, 60)")
+            && err.contains("golden-diff"),
+        "{err}"
+    );
+    assert!(root()
+        .join("target/golden-diff/paths/altered-star.png")
+        .exists());
     // A difference of 1 is within the tolerance.
     let mut data = actual.data().to_vec();
-    data[i] = data[i].saturating_sub(1).max(if data[i] == 0 { 1 } else { 0 });
+    data[i] = data[i]
+        .saturating_sub(1)
+        .max(if data[i] == 0 { 1 } else { 0 });
     let near = Pixmap::from_data(120, 120, data).unwrap();
     near.save_png(&tmp).unwrap();
     assert!(check_against(&tmp, "paths", "near-star", &actual).is_ok());
@@ -190,9 +263,24 @@ fn fast_paths_give_identical_bytes() {
         let g = font.glyph_id(c).unwrap();
         for (dx, dy) in [(0.0, 0.0), (0.25, 0.5), (0.75, 0.25)] {
             let plain = font.rasterize_subpixel(g, 31.0, dx, dy).unwrap();
-            let reused = font.rasterize_with(g, 31.0, dx, dy, casteljau::flatten::DEFAULT_TOLERANCE, &mut scratch).unwrap();
-            let cached = cache.get(&font, 0, g, 31.0, (dx * 4.0) as u8, (dy * 4.0) as u8).unwrap().clone();
-            let again = cache.get(&font, 0, g, 31.0, (dx * 4.0) as u8, (dy * 4.0) as u8).unwrap().clone();
+            let reused = font
+                .rasterize_with(
+                    g,
+                    31.0,
+                    dx,
+                    dy,
+                    casteljau::flatten::DEFAULT_TOLERANCE,
+                    &mut scratch,
+                )
+                .unwrap();
+            let cached = cache
+                .get(&font, 0, g, 31.0, (dx * 4.0) as u8, (dy * 4.0) as u8)
+                .unwrap()
+                .clone();
+            let again = cache
+                .get(&font, 0, g, 31.0, (dx * 4.0) as u8, (dy * 4.0) as u8)
+                .unwrap()
+                .clone();
             assert_eq!(plain, reused);
             assert_eq!(plain, cached);
             assert_eq!(plain, again);
@@ -200,8 +288,22 @@ fn fast_paths_give_identical_bytes() {
     }
     assert!(cache.hits() > 0 && cache.misses() == 15);
     // Empty rows skipped: the same shape drawn alone and with a thin sliver touching every row.
-    let a = fill("M 10 40 L 50 40 L 30 70 Z", 64, 128, FillRule::NonZero, Affine::IDENTITY, Color::BLACK);
-    let b = fill("M 10 40 L 50 40 L 30 70 Z M 63 0 L 64 0 L 64 128 L 63 128 Z", 64, 128, FillRule::NonZero, Affine::IDENTITY, Color::BLACK);
+    let a = fill(
+        "M 10 40 L 50 40 L 30 70 Z",
+        64,
+        128,
+        FillRule::NonZero,
+        Affine::IDENTITY,
+        Color::BLACK,
+    );
+    let b = fill(
+        "M 10 40 L 50 40 L 30 70 Z M 63 0 L 64 0 L 64 128 L 63 128 Z",
+        64,
+        128,
+        FillRule::NonZero,
+        Affine::IDENTITY,
+        Color::BLACK,
+    );
     for y in 0..128 {
         for x in 0..63 {
             assert_eq!(a.pixel(x, y), b.pixel(x, y));

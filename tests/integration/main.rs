@@ -1,8 +1,8 @@
 //! Integration tests, built as one binary.
 
+mod cli;
 mod curves;
 mod exact;
-mod cli;
 mod flatten;
 mod fonts;
 mod glyphs;

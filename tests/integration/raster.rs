@@ -77,12 +77,23 @@ fn overlapping_squares_are_exact_under_both_rules() {
     // inside for non-zero and outside for even-odd, with exact edges at fractional positions.
     for rule in [FillRule::NonZero, FillRule::EvenOdd] {
         let mut b = PathBuilder::new();
-        b.move_to(1.3, 1.3).line_to(6.7, 1.3).line_to(6.7, 6.7).line_to(1.3, 6.7).close();
-        b.move_to(3.5, 3.5).line_to(9.2, 3.5).line_to(9.2, 9.2).line_to(3.5, 9.2).close();
+        b.move_to(1.3, 1.3)
+            .line_to(6.7, 1.3)
+            .line_to(6.7, 6.7)
+            .line_to(1.3, 6.7)
+            .close();
+        b.move_to(3.5, 3.5)
+            .line_to(9.2, 3.5)
+            .line_to(9.2, 9.2)
+            .line_to(3.5, 9.2)
+            .close();
         let path = b.finish().unwrap();
         let m = fill_mask(&path, &Affine::IDENTITY, rule, 10, 10).unwrap();
         let inside_overlap = m.get(5, 5);
-        assert_eq!(inside_overlap, if rule == FillRule::NonZero { 255 } else { 0 });
+        assert_eq!(
+            inside_overlap,
+            if rule == FillRule::NonZero { 255 } else { 0 }
+        );
         assert_eq!(m.get(1, 1), (0.7f64 * 0.7 * 255.0).round() as u8);
     }
 }
@@ -93,9 +104,21 @@ fn horizontal_edge_between_clusters_regression() {
     // of a row, so the winding left of the second cluster changes part-way down the row.
     // Two overlapping bars with their horizontal edges inside one pixel row.
     let mut b = PathBuilder::new();
-    b.move_to(0.5, 2.3).line_to(7.5, 2.3).line_to(7.5, 2.9).line_to(0.5, 2.9).close();
-    b.move_to(2.2, 0.5).line_to(2.6, 0.5).line_to(2.6, 5.5).line_to(2.2, 5.5).close();
-    b.move_to(5.2, 0.5).line_to(5.6, 0.5).line_to(5.6, 5.5).line_to(5.2, 5.5).close();
+    b.move_to(0.5, 2.3)
+        .line_to(7.5, 2.3)
+        .line_to(7.5, 2.9)
+        .line_to(0.5, 2.9)
+        .close();
+    b.move_to(2.2, 0.5)
+        .line_to(2.6, 0.5)
+        .line_to(2.6, 5.5)
+        .line_to(2.2, 5.5)
+        .close();
+    b.move_to(5.2, 0.5)
+        .line_to(5.6, 0.5)
+        .line_to(5.6, 5.5)
+        .line_to(5.2, 5.5)
+        .close();
     let path = b.finish().unwrap();
     let m = fill_mask(&path, &Affine::IDENTITY, FillRule::NonZero, 8, 6).unwrap();
     // Pixel (3, 2): only the bar, 0.6 px tall: 153.
@@ -108,7 +131,12 @@ fn horizontal_edge_between_clusters_regression() {
 fn crossing_in_one_pixel_regression() {
     // A bow-tie whose crossing lies inside pixel (1, 1): accumulation alone gives the average
     // winding there, not the area.
-    let poly = [Point::new(0.0, 0.0), Point::new(3.0, 3.0), Point::new(3.0, 0.0), Point::new(0.0, 3.0)];
+    let poly = [
+        Point::new(0.0, 0.0),
+        Point::new(3.0, 3.0),
+        Point::new(3.0, 0.0),
+        Point::new(0.0, 3.0),
+    ];
     for rule in [FillRule::NonZero, FillRule::EvenOdd] {
         check_exact(&poly, rule, 3, 3).unwrap();
     }
@@ -138,7 +166,14 @@ fn paths_far_outside_and_huge_do_not_panic_or_leak() {
     assert!(m.data.iter().all(|&v| v == 255));
     // Zero-area paths cover nothing.
     for d in &cases[6..] {
-        let m = fill_mask(&Path::from_svg(d).unwrap(), &Affine::IDENTITY, FillRule::NonZero, 16, 16).unwrap();
+        let m = fill_mask(
+            &Path::from_svg(d).unwrap(),
+            &Affine::IDENTITY,
+            FillRule::NonZero,
+            16,
+            16,
+        )
+        .unwrap();
         assert!(m.data.iter().all(|&v| v <= 1), "{d}");
     }
 }
@@ -162,10 +197,14 @@ fn a_huge_image_of_a_small_shape_needs_only_row_buffers() {
 
 #[test]
 fn output_is_identical_between_runs() {
-    let p = Path::from_svg("M 3 3 C 30 -10 40 50 10 40 Q -5 30 3 3 Z M 10 10 L 20 12 L 12 20 Z").unwrap();
+    let p = Path::from_svg("M 3 3 C 30 -10 40 50 10 40 Q -5 30 3 3 Z M 10 10 L 20 12 L 12 20 Z")
+        .unwrap();
     let a = fill_mask(&p, &Affine::rotate(0.3), FillRule::EvenOdd, 48, 48).unwrap();
     for _ in 0..3 {
-        assert_eq!(fill_mask(&p, &Affine::rotate(0.3), FillRule::EvenOdd, 48, 48).unwrap(), a);
+        assert_eq!(
+            fill_mask(&p, &Affine::rotate(0.3), FillRule::EvenOdd, 48, 48).unwrap(),
+            a
+        );
     }
 }
 
@@ -174,5 +213,12 @@ fn zero_size_is_an_error() {
     let p = Path::from_svg("M 0 0 L 1 1 L 0 1 Z").unwrap();
     assert!(fill_mask(&p, &Affine::IDENTITY, FillRule::NonZero, 0, 5).is_err());
     assert!(fill_mask(&p, &Affine::IDENTITY, FillRule::NonZero, 70000, 5).is_err());
-    assert!(fill_mask(&p, &Affine([f64::NAN, 0.0, 0.0, 1.0, 0.0, 0.0]), FillRule::NonZero, 5, 5).is_err());
+    assert!(fill_mask(
+        &p,
+        &Affine([f64::NAN, 0.0, 0.0, 1.0, 0.0, 0.0]),
+        FillRule::NonZero,
+        5,
+        5
+    )
+    .is_err());
 }

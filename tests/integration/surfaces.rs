@@ -7,7 +7,11 @@ use casteljau::surface::{parse_bpt, tessellate, BezierPatch};
 use proptest::prelude::*;
 
 fn teapot() -> Vec<BezierPatch> {
-    parse_bpt(&std::fs::read_to_string(format!("{}/data/teapot.bpt", env!("CARGO_MANIFEST_DIR"))).unwrap()).unwrap()
+    parse_bpt(
+        &std::fs::read_to_string(format!("{}/data/teapot.bpt", env!("CARGO_MANIFEST_DIR")))
+            .unwrap(),
+    )
+    .unwrap()
 }
 
 fn p3() -> impl Strategy<Value = Point3> {
@@ -15,7 +19,8 @@ fn p3() -> impl Strategy<Value = Point3> {
 }
 
 fn patch(m: usize, n: usize) -> impl Strategy<Value = BezierPatch> {
-    prop::collection::vec(p3(), (m + 1) * (n + 1)).prop_map(move |pts| BezierPatch::new(m, n, pts).unwrap())
+    prop::collection::vec(p3(), (m + 1) * (n + 1))
+        .prop_map(move |pts| BezierPatch::new(m, n, pts).unwrap())
 }
 
 fn any_patch() -> impl Strategy<Value = BezierPatch> {
@@ -125,7 +130,10 @@ fn the_teapot_loads_and_its_normals_are_finite_everywhere() {
             for b in 0..=8 {
                 let (u, v) = (a as f64 / 8.0, b as f64 / 8.0);
                 let n = p.normal(u, v);
-                assert!(n.x.is_finite() && n.y.is_finite() && n.z.is_finite(), "{n:?}");
+                assert!(
+                    n.x.is_finite() && n.y.is_finite() && n.z.is_finite(),
+                    "{n:?}"
+                );
                 assert!((n.length() - 1.0).abs() < 1e-9);
                 if p.tangent_u(u, v).cross(p.tangent_v(u, v)).length() < 1e-12 {
                     collapsed += 1;
@@ -143,7 +151,11 @@ fn teapot_boundaries_are_continuous() {
     // Rim patch 0 ends where body patch 4 begins (shared row of control points).
     assert!(t[0].continuity_u(&t[4], 1e-9) >= Continuity::C0);
     // The two upper body rings join smoothly.
-    assert!(t[4].continuity_u(&t[8], 1e-6) >= Continuity::G1, "{:?}", t[4].continuity_u(&t[8], 1e-6));
+    assert!(
+        t[4].continuity_u(&t[8], 1e-6) >= Continuity::G1,
+        "{:?}",
+        t[4].continuity_u(&t[8], 1e-6)
+    );
     // Patches that do not touch.
     assert_eq!(t[0].continuity_u(&t[20], 1e-9), Continuity::Discontinuous);
 }
@@ -151,10 +163,27 @@ fn teapot_boundaries_are_continuous() {
 #[test]
 fn tessellation_adapts_to_the_projected_size() {
     let t = teapot();
-    let near = Camera::look_at(Point3::new(6.0, 0.0, 1.5), Point3::new(0.0, 0.0, 1.5), 0.6, 512, 512);
-    let far = Camera::look_at(Point3::new(60.0, 0.0, 1.5), Point3::new(0.0, 0.0, 1.5), 0.6, 512, 512);
+    let near = Camera::look_at(
+        Point3::new(6.0, 0.0, 1.5),
+        Point3::new(0.0, 0.0, 1.5),
+        0.6,
+        512,
+        512,
+    );
+    let far = Camera::look_at(
+        Point3::new(60.0, 0.0, 1.5),
+        Point3::new(0.0, 0.0, 1.5),
+        0.6,
+        512,
+        512,
+    );
     let (mn, mf) = (tessellate(&t, &near, 0.25), tessellate(&t, &far, 0.25));
-    assert!(mn.triangles.len() > 2 * mf.triangles.len(), "{} vs {}", mn.triangles.len(), mf.triangles.len());
+    assert!(
+        mn.triangles.len() > 2 * mf.triangles.len(),
+        "{} vs {}",
+        mn.triangles.len(),
+        mf.triangles.len()
+    );
     assert!(mn.normals.iter().all(|n| (n.length() - 1.0).abs() < 1e-9));
 }
 
@@ -163,16 +192,39 @@ fn shared_boundaries_get_identical_vertices() {
     // Two patches sharing a boundary at very different levels: the finer one's boundary
     // vertices must lie on the coarser one's boundary polyline.
     let t = teapot();
-    let cam = Camera::look_at(Point3::new(5.0, -2.0, 2.0), Point3::new(0.0, 0.0, 1.5), 0.6, 800, 800);
+    let cam = Camera::look_at(
+        Point3::new(5.0, -2.0, 2.0),
+        Point3::new(0.0, 0.0, 1.5),
+        0.6,
+        800,
+        800,
+    );
     let mesh = tessellate(&[t[0].clone(), t[4].clone()], &cam, 0.1);
     // Vertices of patch 0's u = 1 edge and patch 4's u = 0 edge coincide as sets.
-    let on_edge: Vec<Point3> = mesh.positions.iter().copied().filter(|p| {
-        let row: Vec<Point3> = t[0].row(3);
-        let d = (0..=200).map(|k| casteljau::curve::Bezier::new(row.clone()).unwrap().eval(k as f64 / 200.0).unwrap()).map(|q| (q - *p).length()).fold(f64::INFINITY, f64::min);
-        d < 1e-3
-    }).collect();
+    let on_edge: Vec<Point3> = mesh
+        .positions
+        .iter()
+        .copied()
+        .filter(|p| {
+            let row: Vec<Point3> = t[0].row(3);
+            let d = (0..=200)
+                .map(|k| {
+                    casteljau::curve::Bezier::new(row.clone())
+                        .unwrap()
+                        .eval(k as f64 / 200.0)
+                        .unwrap()
+                })
+                .map(|q| (q - *p).length())
+                .fold(f64::INFINITY, f64::min);
+            d < 1e-3
+        })
+        .collect();
     for p in &on_edge {
-        let twins = mesh.positions.iter().filter(|q| (**q - *p).length() < 1e-12).count();
+        let twins = mesh
+            .positions
+            .iter()
+            .filter(|q| (**q - *p).length() < 1e-12)
+            .count();
         assert!(twins >= 2, "boundary vertex {p:?} is not shared");
     }
     assert!(on_edge.len() >= 4);
@@ -180,19 +232,59 @@ fn shared_boundaries_get_identical_vertices() {
 
 #[test]
 fn obj_has_vertices_normals_and_faces() {
-    let (_, mesh) = render(&teapot()[..2], &RenderOptions { width: 128, height: 128, ..RenderOptions::default() }).unwrap();
+    let (_, mesh) = render(
+        &teapot()[..2],
+        &RenderOptions {
+            width: 128,
+            height: 128,
+            ..RenderOptions::default()
+        },
+    )
+    .unwrap();
     let obj = mesh.to_obj();
-    assert_eq!(obj.lines().filter(|l| l.starts_with("v ")).count(), mesh.positions.len());
-    assert_eq!(obj.lines().filter(|l| l.starts_with("vn ")).count(), mesh.normals.len());
-    assert_eq!(obj.lines().filter(|l| l.starts_with("f ")).count(), mesh.triangles.len());
-    assert!(mesh.triangles.iter().flatten().all(|&i| (i as usize) < mesh.positions.len()));
+    assert_eq!(
+        obj.lines().filter(|l| l.starts_with("v ")).count(),
+        mesh.positions.len()
+    );
+    assert_eq!(
+        obj.lines().filter(|l| l.starts_with("vn ")).count(),
+        mesh.normals.len()
+    );
+    assert_eq!(
+        obj.lines().filter(|l| l.starts_with("f ")).count(),
+        mesh.triangles.len()
+    );
+    assert!(mesh
+        .triangles
+        .iter()
+        .flatten()
+        .all(|&i| (i as usize) < mesh.positions.len()));
 }
 
 #[test]
 fn golden_teapots() {
     let t = teapot();
-    let shaded = render(&t, &RenderOptions { width: 320, height: 320, ..RenderOptions::default() }).unwrap().0;
-    let wire = render(&t, &RenderOptions { width: 320, height: 320, wireframe: true, ..RenderOptions::default() }).unwrap().0;
+    let shaded = render(
+        &t,
+        &RenderOptions {
+            width: 320,
+            height: 320,
+            ..RenderOptions::default()
+        },
+    )
+    .unwrap()
+    .0;
+    let wire = render(
+        &t,
+        &RenderOptions {
+            width: 320,
+            height: 320,
+            wireframe: true,
+            ..RenderOptions::default()
+        },
+    )
+    .unwrap()
+    .0;
     let mut errs = Vec::new();
     for (name, img) in [("teapot-shaded", &shaded), ("teapot-wireframe", &wire)] {
         if let Err(e) = crate::golden::check_golden("surfaces", name, img) {
@@ -202,7 +294,17 @@ fn golden_teapots() {
     assert!(errs.is_empty(), "{}", errs.join("\n"));
     // No seams: over a transparent background, every pixel well inside the body must be
     // fully opaque (conflation would leave alpha < 255 along the triangle edges).
-    let clear = render(&t, &RenderOptions { width: 320, height: 320, background: casteljau::image::Color::TRANSPARENT, ..RenderOptions::default() }).unwrap().0;
+    let clear = render(
+        &t,
+        &RenderOptions {
+            width: 320,
+            height: 320,
+            background: casteljau::image::Color::TRANSPARENT,
+            ..RenderOptions::default()
+        },
+    )
+    .unwrap()
+    .0;
     let mut interior = 0;
     for y in 150..230 {
         for x in 110..210 {

@@ -27,7 +27,9 @@ pub fn tiny_skia_mask(path: &Path, rule: FillRule, w: u32, h: u32) -> Option<Vec
             PathEl::MoveTo(p) => pb.move_to(p.x as f32, p.y as f32),
             PathEl::LineTo(p) => pb.line_to(p.x as f32, p.y as f32),
             PathEl::QuadTo(a, p) => pb.quad_to(a.x as f32, a.y as f32, p.x as f32, p.y as f32),
-            PathEl::CubicTo(a, b, p) => pb.cubic_to(a.x as f32, a.y as f32, b.x as f32, b.y as f32, p.x as f32, p.y as f32),
+            PathEl::CubicTo(a, b, p) => pb.cubic_to(
+                a.x as f32, a.y as f32, b.x as f32, b.y as f32, p.x as f32, p.y as f32,
+            ),
             PathEl::Close => pb.close(),
         }
     }
@@ -147,18 +149,35 @@ fn corpus_total_coverage_agrees_within_one_percent() {
     use proptest::test_runner::TestRunner;
     let mut runner = TestRunner::deterministic();
     let strat = (
-        prop::collection::vec((4.0..124.0f64, 4.0..124.0f64).prop_map(|(x, y)| Point::new(x, y)), 12..30),
+        prop::collection::vec(
+            (4.0..124.0f64, 4.0..124.0f64).prop_map(|(x, y)| Point::new(x, y)),
+            12..30,
+        ),
         prop::collection::vec(any::<u8>(), 4..10),
     );
     let (mut ours, mut theirs) = (0u64, 0u64);
     for i in 0..150 {
         let (pts, kinds) = strat.new_tree(&mut runner).unwrap().current();
-        let rule = if i % 2 == 0 { FillRule::NonZero } else { FillRule::EvenOdd };
+        let rule = if i % 2 == 0 {
+            FillRule::NonZero
+        } else {
+            FillRule::EvenOdd
+        };
         let path = random_path(&pts, &kinds);
-        let Some(t) = tiny_skia_mask(&path, rule, 128, 128) else { continue };
+        let Some(t) = tiny_skia_mask(&path, rule, 128, 128) else {
+            continue;
+        };
         theirs += t.iter().map(|&v| v as u64).sum::<u64>();
-        ours += fill_mask(&path, &Affine::IDENTITY, rule, 128, 128).unwrap().data.iter().map(|&v| v as u64).sum::<u64>();
+        ours += fill_mask(&path, &Affine::IDENTITY, rule, 128, 128)
+            .unwrap()
+            .data
+            .iter()
+            .map(|&v| v as u64)
+            .sum::<u64>();
     }
     let ratio = ours as f64 / theirs as f64;
-    assert!(theirs > 0 && (ratio - 1.0).abs() <= 0.01, "corpus coverage ratio {ratio}");
+    assert!(
+        theirs > 0 && (ratio - 1.0).abs() <= 0.01,
+        "corpus coverage ratio {ratio}"
+    );
 }
