@@ -16,14 +16,12 @@ use super::FillRule;
 /// the bounds leave room for a bad pixel, the caller computes the cluster exactly.
 pub(super) fn raw_is_exact(
     cluster: &[Piece],
-    left: &[Piece],
+    breaks: &[(f64, i32)],
     rule: FillRule,
     sc: &mut SafeScratch,
 ) -> bool {
-    match cluster {
-        [_] => return true,
-        [a, b] if a.contour == b.contour && a.index.abs_diff(b.index) <= 1 => return true,
-        _ => {}
+    if let Some(known) = quick_verdict(cluster) {
+        return known;
     }
     // Runs of consecutive same-direction pieces (horizontal pieces join any run).
     let SafeScratch {
@@ -72,34 +70,34 @@ pub(super) fn raw_is_exact(
     if moving.len() <= 1 {
         return true;
     }
-    // Horizontal slabs cut at every run end and every end of a partial piece to the left:
-    // inside a slab each run spans it fully or not at all, and the winding entering from the
-    // left is one number. The windings of all slabs together must pass the rule's test, as a
-    // pixel spans the whole row.
+    // Horizontal slabs cut at every run end and every change of the winding entering from the
+    // left: inside a slab each run spans it fully or not at all, and the entering winding is
+    // one number. The windings of all slabs together must pass the rule's test, as a pixel
+    // spans the whole row.
     ys.clear();
     ys.extend([0.0, 1.0]);
     for r in moving {
         ys.extend([r.ya, r.yb]);
     }
-    for p in left
-        .iter()
-        .filter(|p| p.dir != 0.0 && !(p.ya <= 0.0 && p.yb >= 1.0))
-    {
-        ys.extend([p.ya, p.yb]);
-    }
+    ys.extend(
+        breaks
+            .iter()
+            .map(|b| b.0 as f32)
+            .filter(|y| *y > 0.0 && *y < 1.0),
+    );
     ys.sort_unstable_by(f32::total_cmp);
     ys.dedup();
     let (mut lo, mut hi) = (i32::MAX, i32::MIN);
+    let (mut bi, mut wl) = (0usize, 0i32);
     for w in ys.windows(2) {
         if w[1] <= w[0] {
             continue;
         }
         let mid = 0.5 * (w[0] + w[1]);
-        let wl: i32 = left
-            .iter()
-            .filter(|p| p.dir != 0.0 && p.ya <= mid && p.yb > mid)
-            .map(|p| p.dir as i32)
-            .sum();
+        while bi < breaks.len() && breaks[bi].0 as f32 <= mid {
+            wl += breaks[bi].1;
+            bi += 1;
+        }
         ev.clear();
         for r in moving.iter().filter(|r| r.ya <= mid && r.yb > mid) {
             ev.push((r.xmin, true, r.dir));
@@ -132,6 +130,20 @@ pub(super) fn raw_is_exact(
     }
 }
 
+/// The verdict of [`raw_is_exact`] where it needs no winding from the left: one piece, or two
+/// joined at a vertex (exact), or a cluster too large to be worth proving (not proved).
+pub(super) fn quick_verdict(cluster: &[Piece]) -> Option<bool> {
+    match cluster {
+        [_] => Some(true),
+        [a, b] if a.contour == b.contour && a.index.abs_diff(b.index) <= 1 => Some(true),
+        _ if cluster.len() > MAX_PROVED => Some(false),
+        _ => None,
+    }
+}
+
+/// The largest cluster [`raw_is_exact`] tries to prove safe.
+const MAX_PROVED: usize = 48;
+
 /// Buffers for [`raw_is_exact`], reused across clusters and rows.
 #[derive(Clone, Debug, Default)]
 pub(super) struct SafeScratch {
@@ -153,13 +165,37 @@ pub(super) struct Run {
     yb: f32,
 }
 
+/// Merge unsorted break points `added` into the sorted `breaks` (`added` is sorted in place).
+pub(super) fn merge_breaks(breaks: &mut Vec<(f64, i32)>, added: &mut [(f64, i32)]) {
+    if added.is_empty() {
+        return;
+    }
+    added.sort_unstable_by(|a, b| a.0.total_cmp(&b.0));
+    let old_len = breaks.len();
+    breaks.extend_from_slice(added);
+    // Merge the two sorted halves in place from the back.
+    let (mut i, mut j, mut k) = (old_len, added.len(), breaks.len());
+    while j > 0 {
+        k -= 1;
+        if i > 0 && breaks[i - 1].0 > added[j - 1].0 {
+            breaks[k] = breaks[i - 1];
+            i -= 1;
+        } else {
+            breaks[k] = added[j - 1];
+            j -= 1;
+        }
+    }
+}
+
 /// Buffers reused across clusters and rows.
 #[derive(Clone, Debug, Default)]
 pub(super) struct Scratch {
     lines: Vec<L>,
     ys: Vec<f64>,
-    acc: Vec<f32>,
     order: Vec<(f64, f64, f64, i32)>,
+    breaks: Vec<(f64, i32)>,
+    added: Vec<(f64, i32)>,
+    acc: Vec<f32>,
 }
 
 /// A piece in f64: `x(y) = xa + (y − ya)·k`.
@@ -187,15 +223,19 @@ fn inside(w: i32, rule: FillRule) -> bool {
     }
 }
 
-/// Exact coverage of columns `c0 ..= c1` for a cluster, given the pieces `left` of the row that
-/// lie wholly left of it: the row is cut into sub-strips at every end point and crossing, the
-/// winding entering each strip from the left is summed from `left`, the pieces of the strip are
-/// ordered, and only the pieces where the rule's inside changes are integrated. Appends
-/// `c1 − c0 + 1` values in `[0, 1]` to `out`.
+/// Exact coverage of columns `c0 ..= c1` for a cluster, given the winding entering it from the
+/// left as sorted break points `(y, change)`. Appends `c1 − c0 + 1` values in `[0, 1]` to `out`.
+///
+/// Column by column: the cluster's pieces are clipped to the column; the row is cut into
+/// sub-strips at every end point, crossing and change of the winding entering from the left;
+/// in each sub-strip the pieces are ordered and only those where the rule's inside changes are
+/// integrated. The winding entering a column is a step function of y, carried from column to
+/// column as sorted break points, so the work grows with the pieces of each column, not with
+/// the square of the whole row's pieces.
 #[allow(clippy::too_many_arguments)]
 pub(super) fn cluster_coverage(
     cluster: &[Piece],
-    left: &[Piece],
+    entering: &[(f64, i32)],
     rule: FillRule,
     c0: usize,
     c1: usize,
@@ -205,98 +245,159 @@ pub(super) fn cluster_coverage(
     let Scratch {
         lines,
         ys,
-        acc,
         order,
+        breaks,
+        added,
+        acc,
     } = scratch;
-    lines.clear();
-    lines.extend(cluster.iter().map(|p| {
-        let (xa, ya, xb, yb) = (p.xa as f64, p.ya as f64, p.xb as f64, p.yb as f64);
-        L {
-            xa,
-            ya,
-            xb,
-            yb,
-            k: (xb - xa) / (yb - ya),
-            w: p.dir as i32,
-        }
-    }));
-    ys.clear();
-    ys.push(0.0);
-    ys.push(1.0);
-    for l in lines.iter() {
-        ys.push(l.ya);
-        ys.push(l.yb);
-    }
-    for i in 0..lines.len() {
-        for j in i + 1..lines.len() {
-            let (a, b) = (&lines[i], &lines[j]);
-            let (lo, hi) = (a.ya.max(b.ya), a.yb.min(b.yb));
+    breaks.clear();
+    breaks.extend_from_slice(entering);
+    // A small cluster is one group of columns; a large one goes a column at a time.
+    let group = if cluster.len() <= SMALL_CLUSTER {
+        c1 - c0 + 1
+    } else {
+        1
+    };
+    let mut g0 = c0;
+    while g0 <= c1 {
+        let g1 = (g0 + group - 1).min(c1);
+        let (xl, xr) = (g0 as f64, g1 as f64 + 1.0);
+        let c = g0;
+        // The pieces clipped to this group of columns.
+        lines.clear();
+        ys.clear();
+        ys.extend([0.0, 1.0]);
+        for p in cluster
+            .iter()
+            .filter(|p| p.cmin as usize <= g1 && c <= p.cmax as usize)
+        {
+            let (xa, ya, xb, yb) = (p.xa as f64, p.ya as f64, p.xb as f64, p.yb as f64);
+            if p.dir == 0.0 {
+                ys.push(ya);
+                continue;
+            }
+            let k = (xb - xa) / (yb - ya);
+            // The y-range where the piece is inside [xl, xr].
+            let (mut lo, mut hi) = (ya, yb);
+            if xa != xb {
+                let (t0, t1) = (ya + (xl - xa) / k, ya + (xr - xa) / k);
+                lo = lo.max(t0.min(t1));
+                hi = hi.min(t0.max(t1));
+            }
             if hi <= lo {
                 continue;
             }
-            let (dl, dh) = (a.x(lo) - b.x(lo), a.x(hi) - b.x(hi));
-            if (dl < 0.0 && dh > 0.0) || (dl > 0.0 && dh < 0.0) {
-                ys.push(lo + (hi - lo) * (dl / (dl - dh)));
+            let l = L {
+                xa,
+                ya,
+                xb,
+                yb,
+                k,
+                w: p.dir as i32,
+            };
+            let (x0, x1) = (l.x(lo).clamp(xl, xr), l.x(hi).clamp(xl, xr));
+            let kk = if hi > lo { (x1 - x0) / (hi - lo) } else { 0.0 };
+            lines.push(L {
+                xa: x0,
+                ya: lo,
+                xb: x1,
+                yb: hi,
+                k: kk,
+                w: l.w,
+            });
+            ys.push(lo);
+            ys.push(hi);
+        }
+        for &(y, _) in breaks.iter() {
+            if y > 0.0 && y < 1.0 {
+                ys.push(y);
             }
         }
-    }
-    ys.sort_unstable_by(f64::total_cmp);
-    ys.dedup();
-
-    let n = c1 - c0 + 1;
-    acc.clear();
-    acc.resize(n + 2, 0.0);
-    let w = (n + 1) as f32;
-    for s in ys.windows(2) {
-        let (s0, s1) = (s[0], s[1]);
-        if s1 - s0 <= 1e-12 {
-            continue;
-        }
-        order.clear();
-        for l in lines.iter() {
-            if l.ya <= s0 && l.yb >= s1 {
-                order.push((l.x(s0), l.x(s1), 0.0, l.w));
+        for i in 0..lines.len() {
+            for j in i + 1..lines.len() {
+                let (a, b) = (&lines[i], &lines[j]);
+                let (lo, hi) = (a.ya.max(b.ya), a.yb.min(b.yb));
+                if hi <= lo {
+                    continue;
+                }
+                let (dl, dh) = (a.x(lo) - b.x(lo), a.x(hi) - b.x(hi));
+                if (dl < 0.0 && dh > 0.0) || (dl > 0.0 && dh < 0.0) {
+                    ys.push(lo + (hi - lo) * (dl / (dl - dh)));
+                }
             }
         }
-        for o in order.iter_mut() {
-            o.2 = o.0 + o.1;
-        }
-        order.sort_unstable_by(|a, b| a.2.total_cmp(&b.2).then(a.3.cmp(&b.3)));
-        let mid = 0.5 * (s0 + s1);
-        let mut wn: i32 = left
-            .iter()
-            .filter(|p| p.dir != 0.0 && (p.ya as f64) <= mid && (p.yb as f64) > mid)
-            .map(|p| p.dir as i32)
-            .sum();
-        let mut was = inside(wn, rule);
-        if was {
-            // Inside from the cluster's left boundary on.
-            accumulate(acc, &Piece::local(0.0, s0 as f32, 0.0, s1 as f32, 1.0, w));
-        }
-        for &(xs0, xs1, _, dw) in order.iter() {
-            wn += dw;
-            let now = inside(wn, rule);
-            if now != was {
-                let sign = if now { 1.0 } else { -1.0 };
-                let p = Piece::local(
-                    (xs0 - c0 as f64) as f32,
-                    s0 as f32,
-                    (xs1 - c0 as f64) as f32,
-                    s1 as f32,
-                    sign,
-                    w,
+        ys.sort_unstable_by(f64::total_cmp);
+        ys.dedup();
+        let n = g1 - g0 + 1;
+        acc.clear();
+        acc.resize(n + 2, 0.0);
+        let width = (n + 1) as f32;
+        // Walk the strips in y order with the break points, so the entering winding is known.
+        let (mut bi, mut wl) = (0usize, 0i32);
+        for s in ys.windows(2) {
+            let (s0, s1) = (s[0], s[1]);
+            let mid = 0.5 * (s0 + s1);
+            while bi < breaks.len() && breaks[bi].0 <= mid {
+                wl += breaks[bi].1;
+                bi += 1;
+            }
+            if s1 - s0 <= 1e-12 {
+                continue;
+            }
+            order.clear();
+            for l in lines.iter() {
+                if l.ya <= s0 && l.yb >= s1 {
+                    let (a, b) = (l.x(s0), l.x(s1));
+                    order.push((a, b, a + b, l.w));
+                }
+            }
+            order.sort_unstable_by(|a, b| a.2.total_cmp(&b.2).then(a.3.cmp(&b.3)));
+            let mut wn = wl;
+            let mut was = inside(wn, rule);
+            if was {
+                // Inside from the column's left edge on.
+                accumulate(
+                    acc,
+                    &Piece::local(0.0, s0 as f32, 0.0, s1 as f32, 1.0, width),
                 );
-                accumulate(acc, &p);
-                was = now;
+            }
+            for &(xs0, xs1, _, dw) in order.iter() {
+                wn += dw;
+                let now = inside(wn, rule);
+                if now != was {
+                    let sign = if now { 1.0 } else { -1.0 };
+                    let p = Piece::local(
+                        (xs0 - xl) as f32,
+                        s0 as f32,
+                        (xs1 - xl) as f32,
+                        s1 as f32,
+                        sign,
+                        width,
+                    );
+                    accumulate(acc, &p);
+                    was = now;
+                }
             }
         }
-    }
-    let mut sum = 0.0f32;
-    for v in acc.iter().take(n) {
-        sum += v;
-        out.push(sum.clamp(0.0, 1.0));
+        let mut sum = 0.0f32;
+        for v in acc.iter().take(n) {
+            sum += v;
+            out.push(sum.clamp(0.0, 1.0));
+        }
+        // The winding entering the next column adds this column's pieces.
+        added.clear();
+        for l in lines.iter() {
+            added.push((l.ya, l.w));
+            added.push((l.yb, -l.w));
+        }
+        merge_breaks(breaks, added);
+        g0 = g1 + 1;
     }
 }
+
+/// Clusters up to this many pieces are computed in one sweep over all their columns; larger
+/// ones a column at a time (bounded work per column).
+const SMALL_CLUSTER: usize = 24;
 
 #[cfg(test)]
 mod tests {

@@ -157,6 +157,8 @@ pub struct Rasterizer {
     pieces: Vec<Piece>,
     exact: exact::Scratch,
     safe: exact::SafeScratch,
+    breaks: Vec<(f64, i32)>,
+    added: Vec<(f64, i32)>,
 }
 
 impl Rasterizer {
@@ -181,6 +183,8 @@ impl Rasterizer {
             pieces: Vec::new(),
             exact: exact::Scratch::default(),
             safe: exact::SafeScratch::default(),
+            breaks: Vec::new(),
+            added: Vec::new(),
         })
     }
 
@@ -381,6 +385,10 @@ impl Rasterizer {
             overrides.clear();
             let mut i = 0;
             let (mut span0, mut span1) = (usize::MAX, 0usize);
+            // The winding entering the next cluster, as sorted break points in y, built lazily
+            // from the pieces before `built` when a cluster needs it.
+            self.breaks.clear();
+            let mut built = 0usize;
             while i < self.pieces.len() {
                 let mut j = i + 1;
                 let mut cmax = self.pieces[i].cmax;
@@ -388,8 +396,7 @@ impl Rasterizer {
                     cmax = cmax.max(self.pieces[j].cmax);
                     j += 1;
                 }
-                let (left, rest) = self.pieces.split_at(i);
-                let cluster = &rest[..j - i];
+                let cluster = &self.pieces[i..j];
                 let c0 = cluster[0].cmin as usize;
                 span0 = span0.min(c0);
                 span1 = span1.max(cmax as usize + 1);
@@ -398,11 +405,20 @@ impl Rasterizer {
                         accumulate(&mut self.acc, p);
                     }
                 }
-                if !exact::raw_is_exact(cluster, left, rule, &mut self.safe) {
+                let exact_needed = match exact::quick_verdict(cluster) {
+                    Some(safe) => !safe,
+                    None => {
+                        built =
+                            add_breaks(&self.pieces, built, i, &mut self.breaks, &mut self.added);
+                        !exact::raw_is_exact(cluster, &self.breaks, rule, &mut self.safe)
+                    }
+                };
+                if exact_needed {
+                    built = add_breaks(&self.pieces, built, i, &mut self.breaks, &mut self.added);
                     let start = exact_vals.len();
                     exact::cluster_coverage(
                         cluster,
-                        left,
+                        &self.breaks,
                         rule,
                         c0,
                         cmax as usize,
@@ -456,6 +472,25 @@ impl Rasterizer {
         });
         Ok(m)
     }
+}
+
+/// Merge the winding changes of `pieces[from..to]` into the sorted break points; returns `to`.
+fn add_breaks(
+    pieces: &[Piece],
+    from: usize,
+    to: usize,
+    breaks: &mut Vec<(f64, i32)>,
+    added: &mut Vec<(f64, i32)>,
+) -> usize {
+    if from < to {
+        added.clear();
+        for p in pieces[from..to].iter().filter(|p| p.dir != 0.0) {
+            added.push((p.ya as f64, p.dir as i32));
+            added.push((p.yb as f64, -(p.dir as i32)));
+        }
+        exact::merge_breaks(breaks, added);
+    }
+    to.max(from)
 }
 
 /// Coverage of an accumulated winding integral under a fill rule.

@@ -222,3 +222,37 @@ fn zero_size_is_an_error() {
     )
     .is_err());
 }
+
+#[test]
+fn rows_of_many_crossing_curves_regression() {
+    // Found with the path-fill benchmark: a random closed path of many cubics makes each row
+    // one cluster of hundreds of crossing pieces, which the exact sweep once handled in time
+    // that grew with the cube of the row's pieces. Now large clusters go a column at a time;
+    // the result must still be exact (against the independent reference, for the polyline).
+    let mut s = 0x9E37_79B9_7F4A_7C15u64;
+    let mut r = || {
+        s ^= s << 13;
+        s ^= s >> 7;
+        s ^= s << 17;
+        (s >> 11) as f64 / (1u64 << 53) as f64
+    };
+    let mut b = PathBuilder::new();
+    b.move_to(16.0, 16.0);
+    for _ in 0..60 {
+        let mut p = || 32.0 * r();
+        let (a, c, d, e, f, g) = (p(), p(), p(), p(), p(), p());
+        b.cubic_to(a, c, d, e, f, g);
+    }
+    b.close();
+    let path = b.finish().unwrap();
+    // Flatten once, coarsely, and rasterize that polygon: the comparison is then exact.
+    let mut poly: Vec<Point> = Vec::new();
+    casteljau::flatten::flatten(&path, 0.05, |el| match el {
+        casteljau::path::PathEl::MoveTo(p) | casteljau::path::PathEl::LineTo(p) => poly.push(p),
+        _ => {}
+    });
+    assert!(poly.len() > 300, "{}", poly.len());
+    for rule in [FillRule::NonZero, FillRule::EvenOdd] {
+        check_exact(&poly, rule, 32, 32).unwrap();
+    }
+}
