@@ -276,8 +276,14 @@ fn composite_span(px: &mut [u8], cov: &[u8], color: Color, blend: BlendSpace) {
     match blend {
         BlendSpace::Srgb => {
             let src = color.premultiplied();
+            let opaque = src[3] == 255;
             for (p, &c) in px.chunks_exact_mut(4).zip(cov) {
                 if c == 0 {
+                    continue;
+                }
+                if c == 255 && opaque {
+                    // Full coverage of an opaque colour: the same bytes as the blend below.
+                    p.copy_from_slice(&src);
                     continue;
                 }
                 let c = c as u32;

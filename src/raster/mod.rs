@@ -336,6 +336,8 @@ impl Rasterizer {
         let mut out: Vec<u8> = vec![0; w];
         let mut exact_vals: Vec<f32> = Vec::new();
         let mut overrides: Vec<(usize, usize, usize)> = Vec::new();
+        // Column ranges the clusters wrote to, in order: the only cells with non-zero deltas.
+        let mut touched: Vec<(usize, usize)> = Vec::new();
         let mut active: Vec<usize> = Vec::new();
         let mut next = 0usize;
         let first_row = self.edges[0].y0.floor().max(0.0) as u32;
@@ -385,6 +387,7 @@ impl Rasterizer {
             overrides.clear();
             let mut i = 0;
             let (mut span0, mut span1) = (usize::MAX, 0usize);
+            touched.clear();
             // The winding entering the next cluster, as sorted break points in y, built lazily
             // from the pieces before `built` when a cluster needs it.
             self.breaks.clear();
@@ -400,6 +403,11 @@ impl Rasterizer {
                 let c0 = cluster[0].cmin as usize;
                 span0 = span0.min(c0);
                 span1 = span1.max(cmax as usize + 1);
+                // Accumulation writes cells c0 ..= cmax + 1.
+                match touched.last_mut() {
+                    Some(t) if c0 <= t.1 => t.1 = t.1.max(cmax as usize + 2),
+                    _ => touched.push((c0, cmax as usize + 2)),
+                }
                 for p in cluster {
                     if p.dir != 0.0 {
                         accumulate(&mut self.acc, p);
@@ -431,21 +439,49 @@ impl Rasterizer {
             }
             // Sweep: prefix sums over the touched span, constant after it.
             let span1 = span1.min(w);
+            // Prefix sums over the touched ranges only; between them the sum is constant, so the
+            // coverage is one value filled across the gap.
             let mut sum = 0.0f32;
-            for (a, o) in self.acc[span0..span1]
-                .iter_mut()
-                .zip(&mut out[span0..span1])
-            {
-                sum += *a;
-                *a = 0.0;
-                *o = to_u8(coverage(sum, rule));
+            let mut pos = span0;
+            for &(a, b) in &touched {
+                let (a, b) = (a.min(span1), b.min(span1));
+                if a > pos {
+                    out[pos..a].fill(to_u8(coverage(sum, rule)));
+                }
+                let cells = self.acc[a..b].iter_mut().zip(&mut out[a..b]);
+                // One loop per rule, so the rule is not matched per pixel.
+                match rule {
+                    FillRule::NonZero => {
+                        for (c, o) in cells {
+                            sum += *c;
+                            *c = 0.0;
+                            *o = to_u8(sum.abs().min(1.0));
+                        }
+                    }
+                    FillRule::EvenOdd => {
+                        for (c, o) in cells {
+                            sum += *c;
+                            *c = 0.0;
+                            *o = to_u8(coverage(sum, FillRule::EvenOdd));
+                        }
+                    }
+                }
+                pos = pos.max(b);
+            }
+            if span1 > pos {
+                out[pos..span1].fill(to_u8(coverage(sum, rule)));
             }
             for &(a, b, off) in &overrides {
                 for x in a..b.min(w) {
                     out[x] = to_u8(exact_vals[off + x - a]);
                 }
             }
-            for v in self.acc[span1..].iter_mut() {
+            // Cells past the span can only be non-zero up to the last touched range.
+            let tend = touched
+                .last()
+                .map_or(span1, |t| t.1)
+                .clamp(span1, self.acc.len());
+            for v in self.acc[span1..tend].iter_mut() {
                 sum += *v;
                 *v = 0.0;
             }
