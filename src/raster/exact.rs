@@ -33,12 +33,7 @@ pub(super) fn raw_is_exact(
     runs.clear();
     order.clear();
     order.extend(0..cluster.len());
-    order.sort_unstable_by(|&a, &b| {
-        let (a, b) = (&cluster[a], &cluster[b]);
-        (a.contour, a.index)
-            .cmp(&(b.contour, b.index))
-            .then(a.ya.total_cmp(&b.ya))
-    });
+    order.sort_unstable_by_key(|&i| ((cluster[i].contour as u64) << 32) | cluster[i].index as u64);
     for p in order.iter().map(|&i| &cluster[i]) {
         let (lo, hi) = (p.xa.min(p.xb), p.xa.max(p.xb));
         if let Some(r) = runs.last_mut() {

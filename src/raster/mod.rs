@@ -375,12 +375,11 @@ impl Rasterizer {
                 y += 1;
                 continue;
             }
-            self.pieces.sort_unstable_by(|a, b| {
-                a.cmin
-                    .cmp(&b.cmin)
-                    .then(a.index.cmp(&b.index))
-                    .then(a.ya.total_cmp(&b.ya))
-            });
+            // By column, then position along the contour, as one integer key. Pieces with equal
+            // keys (the parts of one clipped line) keep an order fixed by the input, so the
+            // result is the same on every run.
+            self.pieces
+                .sort_unstable_by_key(|p| ((p.cmin as u64) << 32) | p.index as u64);
             // Cluster pieces that share columns; accumulate every piece raw, and compute exact
             // coverage for clusters where raw accumulation could be wrong.
             exact_vals.clear();

@@ -113,10 +113,25 @@ impl<P: AffineSpace> BezierPatch<P> {
     }
 
     pub(crate) fn eval_unchecked(&self, u: f64, v: f64) -> P {
+        if let Some(b) = self.bicubic() {
+            // The common case on the stack: four column cubics, then the moving cubic.
+            let col = |j: usize| cubic_at([b[j], b[4 + j], b[8 + j], b[12 + j]], u);
+            return cubic_at([col(0), col(1), col(2), col(3)], v);
+        }
         let moving: Vec<P> = (0..=self.n)
             .map(|j| de_casteljau(&self.column(j), u))
             .collect();
         de_casteljau(&moving, v)
+    }
+
+    /// The 16 control points of a bicubic patch, row-major, or `None` for other degrees.
+    #[inline]
+    fn bicubic(&self) -> Option<&[P; 16]> {
+        if (self.m, self.n) == (3, 3) {
+            self.pts.as_slice().try_into().ok()
+        } else {
+            None
+        }
     }
 
     /// The Bernstein tensor form `Σ_i Σ_j b_ij B_i^m(u) B_j^n(v)`.
@@ -335,6 +350,21 @@ impl<P: AffineSpace> BezierPatch<P> {
     }
 }
 
+/// de Casteljau on four points.
+#[inline]
+fn cubic_at<P: AffineSpace>(p: [P; 4], t: f64) -> P {
+    let (a, b, c) = (p[0].lerp(p[1], t), p[1].lerp(p[2], t), p[2].lerp(p[3], t));
+    let (d, e) = (a.lerp(b, t), b.lerp(c, t));
+    d.lerp(e, t)
+}
+
+/// de Casteljau on three points.
+#[inline]
+fn quad_at<P: AffineSpace>(p: [P; 3], t: f64) -> P {
+    let (a, b) = (p[0].lerp(p[1], t), p[1].lerp(p[2], t));
+    a.lerp(b, t)
+}
+
 /// Evaluate a derivative patch, whose degrees may be zero.
 fn eval_vec(p: &BezierPatch<Vec3>, u: f64, v: f64) -> Vec3 {
     let moving: Vec<Vec3> = (0..=p.n).map(|j| de_casteljau(&p.column(j), u)).collect();
@@ -344,10 +374,21 @@ fn eval_vec(p: &BezierPatch<Vec3>, u: f64, v: f64) -> Vec3 {
 impl BezierPatch<Point3> {
     /// `t_u = ∂x/∂u` at `(u, v)`.
     pub fn tangent_u(&self, u: f64, v: f64) -> Vec3 {
+        if let Some(b) = self.bicubic() {
+            // The hodograph in u, on the stack: 3(b_{i+1,j} − b_ij), quadratic in u.
+            let d = |i: usize, j: usize| (b[(i + 1) * 4 + j] - b[i * 4 + j]) * 3.0;
+            let col = |j: usize| quad_at([d(0, j), d(1, j), d(2, j)], u);
+            return cubic_at([col(0), col(1), col(2), col(3)], v);
+        }
         eval_vec(&self.derivative_u(), u, v)
     }
     /// `t_v = ∂x/∂v` at `(u, v)`.
     pub fn tangent_v(&self, u: f64, v: f64) -> Vec3 {
+        if let Some(b) = self.bicubic() {
+            let d = |i: usize, j: usize| (b[i * 4 + j + 1] - b[i * 4 + j]) * 3.0;
+            let col = |j: usize| cubic_at([d(0, j), d(1, j), d(2, j), d(3, j)], u);
+            return quad_at([col(0), col(1), col(2)], v);
+        }
         eval_vec(&self.derivative_v(), u, v)
     }
 
