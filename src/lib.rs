@@ -9,6 +9,38 @@
 //! [`font`] → outline → [`path`] → [`flatten`] → [`raster`] → [`image`], with the curve
 //! mathematics in [`curve`] and the geometry values in [`geom`].
 //!
+//! ## Features
+//! - Bézier curves of any degree, cubic Hermite, Catmull-Rom (uniform, centripetal, chordal),
+//!   Kochanek-Bartels, continuity of piecewise curves ([`curve`]); Bézier patches and the
+//!   Utah teapot ([`surface`]).
+//! - Paths with SVG data in and out ([`path`]); flattening under a strict bound ([`flatten`]).
+//! - An exact-area rasterizer, non-zero and even-odd, exact for self-intersecting and
+//!   overlapping outlines too ([`raster`]).
+//! - TrueType, CFF and CFF2 glyphs, collections, variable fonts ([`font`]); shaped,
+//!   wrapped, aligned text with fallback fonts ([`text`]).
+//! - Premultiplied RGBA pixmaps, sRGB or linear-light compositing, PNG, and pixel comparison
+//!   for golden-image tests ([`image`]).
+//!
+//! ## From font bytes to PNG
+//! ```
+//! use casteljau::font::Font;
+//! use casteljau::image::Pixmap;
+//! use casteljau::text::{render, RenderStyle, TextOptions};
+//!
+//! // One glyph's coverage, positioned relative to the pen origin (y down).
+//! let font = Font::default_font();
+//! let g = font.glyph_id('g').unwrap();
+//! let bitmap = font.rasterize(g, 24.0).unwrap();
+//! assert!(bitmap.top < 0 && bitmap.width > 0);
+//!
+//! // A line of text, shaped and drawn in linear light, as PNG bytes.
+//! let opts = TextOptions { size: 32.0, ..TextOptions::default() };
+//! let (image, layout) = render(&[font], "Hello", &opts, &RenderStyle::default()).unwrap();
+//! assert!(layout.missing.is_empty());
+//! let png = image.encode_png().unwrap();
+//! assert_eq!(Pixmap::decode_png(&png).unwrap(), image);
+//! ```
+//!
 //! ## Conventions
 //! - Image space is y-down pixels, origin at the top-left corner of the top-left pixel; pixel
 //!   `(x, y)` covers `[x, x+1] × [y, y+1]`.
