@@ -45,3 +45,35 @@ impl Rng {
         (self.0 >> 11) as f64 / (1u64 << 53) as f64
     }
 }
+
+/// A tiny-skia path from a casteljau path.
+pub fn skia_path(p: &casteljau::path::Path) -> Option<tiny_skia::Path> {
+    use casteljau::path::PathEl;
+    let mut pb = tiny_skia::PathBuilder::new();
+    for e in p.elements() {
+        match *e {
+            PathEl::MoveTo(a) => pb.move_to(a.x as f32, a.y as f32),
+            PathEl::LineTo(a) => pb.line_to(a.x as f32, a.y as f32),
+            PathEl::QuadTo(a, b) => pb.quad_to(a.x as f32, a.y as f32, b.x as f32, b.y as f32),
+            PathEl::CubicTo(a, b, c) => pb.cubic_to(
+                a.x as f32, a.y as f32, b.x as f32, b.y as f32, c.x as f32, c.y as f32,
+            ),
+            PathEl::Close => pb.close(),
+        }
+    }
+    pb.finish()
+}
+
+/// Run the criterion groups then the ratio summary, or the summary alone with
+/// `--summary-only`.
+pub fn run(benches: fn(), summary: fn()) {
+    if std::env::args().any(|a| a == "--summary-only") {
+        summary();
+        return;
+    }
+    benches();
+    criterion::Criterion::default()
+        .configure_from_args()
+        .final_summary();
+    summary();
+}

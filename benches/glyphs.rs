@@ -110,22 +110,6 @@ fn zeno_commands(p: &casteljau::path::Path) -> Vec<zeno::Command> {
         .collect()
 }
 
-fn skia_path(p: &casteljau::path::Path) -> Option<tiny_skia::Path> {
-    let mut pb = tiny_skia::PathBuilder::new();
-    for e in p.elements() {
-        match *e {
-            PathEl::MoveTo(a) => pb.move_to(a.x as f32, a.y as f32),
-            PathEl::LineTo(a) => pb.line_to(a.x as f32, a.y as f32),
-            PathEl::QuadTo(a, b) => pb.quad_to(a.x as f32, a.y as f32, b.x as f32, b.y as f32),
-            PathEl::CubicTo(a, b, c) => pb.cubic_to(
-                a.x as f32, a.y as f32, b.x as f32, b.y as f32, c.x as f32, c.y as f32,
-            ),
-            PathEl::Close => pb.close(),
-        }
-    }
-    pb.finish()
-}
-
 fn zeno_run(paths: &[Vec<zeno::Command>]) -> usize {
     paths
         .iter()
@@ -250,13 +234,5 @@ fn summary() {
 criterion_group!(benches, bench);
 
 fn main() {
-    if std::env::args().any(|a| a == "--summary-only") {
-        summary();
-        return;
-    }
-    benches();
-    criterion::Criterion::default()
-        .configure_from_args()
-        .final_summary();
-    summary();
+    run(benches, summary);
 }

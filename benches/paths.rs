@@ -57,22 +57,6 @@ fn ours(path: &Path, rule: FillRule, size: u32) -> Pixmap {
     px
 }
 
-fn skia_path(p: &Path) -> tiny_skia::Path {
-    let mut pb = tiny_skia::PathBuilder::new();
-    for e in p.elements() {
-        match *e {
-            PathEl::MoveTo(a) => pb.move_to(a.x as f32, a.y as f32),
-            PathEl::LineTo(a) => pb.line_to(a.x as f32, a.y as f32),
-            PathEl::QuadTo(a, b) => pb.quad_to(a.x as f32, a.y as f32, b.x as f32, b.y as f32),
-            PathEl::CubicTo(a, b, c) => pb.cubic_to(
-                a.x as f32, a.y as f32, b.x as f32, b.y as f32, c.x as f32, c.y as f32,
-            ),
-            PathEl::Close => pb.close(),
-        }
-    }
-    pb.finish().unwrap()
-}
-
 fn skia(path: &tiny_skia::Path, rule: FillRule, size: u32) -> tiny_skia::Pixmap {
     let mut px = tiny_skia::Pixmap::new(size, size).unwrap();
     let mut paint = tiny_skia::Paint::default();
@@ -120,7 +104,7 @@ fn bench(c: &mut Criterion) {
     for size in SIZES {
         let mut g = c.benchmark_group(format!("paths/{size}"));
         for (name, p, rule) in shapes(size as f64) {
-            let (sp, kp) = (skia_path(&p), kurbo_path(&p));
+            let (sp, kp) = (skia_path(&p).unwrap(), kurbo_path(&p));
             g.bench_function(format!("casteljau/{name}"), |b| {
                 b.iter(|| ours(&p, rule, size))
             });
@@ -143,7 +127,7 @@ fn summary() {
     );
     for size in SIZES {
         for (name, p, rule) in shapes(size as f64) {
-            let (sp, kp) = (skia_path(&p), kurbo_path(&p));
+            let (sp, kp) = (skia_path(&p).unwrap(), kurbo_path(&p));
             let it = if size >= 4096 { 1 } else { 5 };
             let o = time_per_call(
                 || {
@@ -181,13 +165,5 @@ fn summary() {
 criterion_group!(benches, bench);
 
 fn main() {
-    if std::env::args().any(|a| a == "--summary-only") {
-        summary();
-        return;
-    }
-    benches();
-    criterion::Criterion::default()
-        .configure_from_args()
-        .final_summary();
-    summary();
+    run(benches, summary);
 }
