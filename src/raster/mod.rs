@@ -159,6 +159,8 @@ pub struct Rasterizer {
     safe: exact::SafeScratch,
     breaks: Vec<(f64, i32)>,
     added: Vec<(f64, i32)>,
+    counts: Vec<usize>,
+    sorted: Vec<Edge>,
 }
 
 impl Rasterizer {
@@ -185,6 +187,8 @@ impl Rasterizer {
             safe: exact::SafeScratch::default(),
             breaks: Vec::new(),
             added: Vec::new(),
+            counts: Vec::new(),
+            sorted: Vec::new(),
         })
     }
 
@@ -330,8 +334,7 @@ impl Rasterizer {
         if self.edges.is_empty() {
             return;
         }
-        self.edges
-            .sort_unstable_by(|a, b| a.y0.total_cmp(&b.y0).then(a.index.cmp(&b.index)));
+        self.bucket_edges_by_row();
         let w = self.width as usize;
         let mut out: Vec<u8> = vec![0; w];
         let mut exact_vals: Vec<f32> = Vec::new();
@@ -495,6 +498,29 @@ impl Rasterizer {
             y += 1;
         }
         self.reset();
+    }
+
+    /// Order the edges by the row they start in (a counting sort, stable, O(edges + rows)):
+    /// the row walk needs no finer order than that.
+    fn bucket_edges_by_row(&mut self) {
+        let h = self.height as usize;
+        let row = |e: &Edge| (e.y0.max(0.0) as usize).min(h);
+        self.counts.clear();
+        self.counts.resize(h + 2, 0);
+        for e in &self.edges {
+            self.counts[row(e) + 1] += 1;
+        }
+        for i in 1..self.counts.len() {
+            self.counts[i] += self.counts[i - 1];
+        }
+        self.sorted.clear();
+        self.sorted.resize(self.edges.len(), self.edges[0]);
+        for e in &self.edges {
+            let r = row(e);
+            self.sorted[self.counts[r]] = *e;
+            self.counts[r] += 1;
+        }
+        core::mem::swap(&mut self.edges, &mut self.sorted);
     }
 
     /// Rasterize into a new mask of the rasterizer's size.
