@@ -9,11 +9,11 @@ use super::FillRule;
 ///
 /// Proved without the exact sweep, from bounds: the cluster's pieces are merged into runs of
 /// consecutive edges of one contour going one way (each a y-monotone chain, crossing any
-/// horizontal line at most once); at a point `x`, a rising run can only lower the winding if it
-/// starts left of `x`, and can only be counted as crossed for certain if it spans the whole row
-/// and ends left of `x`, and the same for falling runs. The winding entering from the left is
-/// summed exactly over the row's sub-strips from the pieces of the clusters to the left. When
-/// the bounds leave room for a bad pixel, the caller computes the cluster exactly.
+/// horizontal line at most once), and the row is cut into slabs at every run end and every
+/// change of the entering winding (`breaks`, sorted `(y, change)` points). Within a slab, a run
+/// that starts left of `x` may have been crossed, one that ends left of `x` has been, which
+/// bounds the winding at every `x`. When the bounds leave room for a bad pixel, the caller
+/// computes the cluster exactly.
 pub(super) fn raw_is_exact(
     cluster: &[Piece],
     breaks: &[(f64, i32)],
@@ -257,14 +257,13 @@ pub(super) fn cluster_coverage(
     while g0 <= c1 {
         let g1 = (g0 + group - 1).min(c1);
         let (xl, xr) = (g0 as f64, g1 as f64 + 1.0);
-        let c = g0;
         // The pieces clipped to this group of columns.
         lines.clear();
         ys.clear();
         ys.extend([0.0, 1.0]);
         for p in cluster
             .iter()
-            .filter(|p| p.cmin as usize <= g1 && c <= p.cmax as usize)
+            .filter(|p| p.cmin as usize <= g1 && g0 <= p.cmax as usize)
         {
             let (xa, ya, xb, yb) = (p.xa as f64, p.ya as f64, p.xb as f64, p.yb as f64);
             if p.dir == 0.0 {

@@ -161,6 +161,21 @@ pub struct Rasterizer {
     added: Vec<(f64, i32)>,
     counts: Vec<usize>,
     sorted: Vec<Edge>,
+    rows: RowBuffers,
+}
+
+/// Buffers of [`Rasterizer::rasterize`], reused across calls.
+#[derive(Clone, Debug, Default)]
+struct RowBuffers {
+    /// One row of coverage.
+    out: Vec<u8>,
+    /// Exact coverage of the clusters that needed it, and where it goes.
+    exact_vals: Vec<f32>,
+    overrides: Vec<(usize, usize, usize)>,
+    /// Column ranges the clusters wrote to, in order: the only cells with non-zero deltas.
+    touched: Vec<(usize, usize)>,
+    /// Edges crossing the current row.
+    active: Vec<usize>,
 }
 
 impl Rasterizer {
@@ -189,6 +204,7 @@ impl Rasterizer {
             added: Vec::new(),
             counts: Vec::new(),
             sorted: Vec::new(),
+            rows: RowBuffers::default(),
         })
     }
 
@@ -336,12 +352,18 @@ impl Rasterizer {
         }
         self.bucket_edges_by_row();
         let w = self.width as usize;
-        let mut out: Vec<u8> = vec![0; w];
-        let mut exact_vals: Vec<f32> = Vec::new();
-        let mut overrides: Vec<(usize, usize, usize)> = Vec::new();
-        // Column ranges the clusters wrote to, in order: the only cells with non-zero deltas.
-        let mut touched: Vec<(usize, usize)> = Vec::new();
-        let mut active: Vec<usize> = Vec::new();
+        // Per-row buffers, kept in the rasterizer between calls (no allocation per glyph).
+        let mut rows = core::mem::take(&mut self.rows);
+        rows.out.clear();
+        rows.out.resize(w, 0);
+        rows.active.clear();
+        let RowBuffers {
+            out,
+            exact_vals,
+            overrides,
+            touched,
+            active,
+        } = &mut rows;
         let mut next = 0usize;
         let first_row = self.edges[0].y0.floor().max(0.0) as u32;
         let mut y = first_row;
@@ -364,7 +386,7 @@ impl Rasterizer {
             }
             // Pieces of the active edges inside this row.
             self.pieces.clear();
-            for &i in &active {
+            for &i in active.iter() {
                 let e = &self.edges[i];
                 if let Some(p) = Piece::of_edge(e.x0, e.y0, e.x1, e.y1, e.dir, top, w as f32) {
                     self.pieces.push(Piece {
@@ -432,7 +454,7 @@ impl Rasterizer {
                         rule,
                         c0,
                         cmax as usize,
-                        &mut exact_vals,
+                        exact_vals,
                         &mut self.exact,
                     );
                     overrides.push((c0, cmax as usize + 1, start));
@@ -445,7 +467,7 @@ impl Rasterizer {
             // coverage is one value filled across the gap.
             let mut sum = 0.0f32;
             let mut pos = span0;
-            for &(a, b) in &touched {
+            for &(a, b) in touched.iter() {
                 let (a, b) = (a.min(span1), b.min(span1));
                 if a > pos {
                     out[pos..a].fill(to_u8(coverage(sum, rule)));
@@ -473,7 +495,7 @@ impl Rasterizer {
             if span1 > pos {
                 out[pos..span1].fill(to_u8(coverage(sum, rule)));
             }
-            for &(a, b, off) in &overrides {
+            for &(a, b, off) in overrides.iter() {
                 for x in a..b.min(w) {
                     out[x] = to_u8(exact_vals[off + x - a]);
                 }
@@ -497,6 +519,7 @@ impl Rasterizer {
             }
             y += 1;
         }
+        self.rows = rows;
         self.reset();
     }
 
