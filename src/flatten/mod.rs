@@ -27,6 +27,8 @@
 //! (over ~10¹⁰ px long at 0.25 px) gets its last chords with a larger error. The rasterizer clips
 //! first (see [`flatten_clipped`]), so huge curves only refine where they cross the image.
 
+pub mod uniform;
+
 use crate::curve::{CubicBez, Line, QuadBez};
 use crate::geom::{Point, Rect};
 use crate::path::{Path, PathEl, Segment};

@@ -1,10 +1,10 @@
 //! Rasterizing one glyph.
 
-use super::{glyph_path, Font, FontError, GlyphId, MAX_PX_PER_EM};
-use crate::flatten::DEFAULT_TOLERANCE;
-use crate::geom::Affine;
-use crate::path::Path;
-use crate::raster::{FillRule, Rasterizer};
+use super::{Font, FontError, GlyphId, Outline, Verb, MAX_PX_PER_EM};
+use crate::flatten::{uniform, DEFAULT_TOLERANCE};
+use crate::geom::Point;
+use crate::raster::{DenseRasterizer, LineSink};
+use std::cell::RefCell;
 
 /// A glyph's coverage bitmap, positioned relative to the pen origin (y-down).
 #[derive(Clone, Debug, Default, PartialEq, Eq)]
@@ -22,15 +22,24 @@ pub struct GlyphBitmap {
     pub data: Vec<u8>,
 }
 
+thread_local! {
+    /// The rasterizer behind [`Font::rasterize`], kept per thread so that a warm glyph allocates
+    /// only its bitmap.
+    static SCRATCH: RefCell<DenseRasterizer> = RefCell::new(DenseRasterizer::new());
+}
+
 impl<'a> Font<'a> {
     /// The transform from font units (y-up) to pixels (y-down) at `px_per_em`, with the pen
     /// origin at `(dx, dy)`.
-    pub fn pixel_transform(&self, px_per_em: f64, dx: f64, dy: f64) -> Affine {
+    pub fn pixel_transform(&self, px_per_em: f64, dx: f64, dy: f64) -> crate::geom::Affine {
         let s = px_per_em / self.units_per_em().max(1) as f64;
-        Affine([s, 0.0, 0.0, -s, dx, dy])
+        crate::geom::Affine([s, 0.0, 0.0, -s, dx, dy])
     }
 
     /// Rasterize a glyph at `px_per_em` with the pen origin at `(0, 0)`.
+    ///
+    /// The outline is decoded on the first call for a glyph and kept in the font (until its
+    /// variation changes), so later calls only flatten and fill.
     pub fn rasterize(&self, glyph: GlyphId, px_per_em: f64) -> Result<GlyphBitmap, FontError> {
         self.rasterize_subpixel(glyph, px_per_em, 0.0, 0.0)
     }
@@ -44,11 +53,21 @@ impl<'a> Font<'a> {
         dx: f64,
         dy: f64,
     ) -> Result<GlyphBitmap, FontError> {
-        let mut r = None;
-        self.rasterize_with(glyph, px_per_em, dx, dy, DEFAULT_TOLERANCE, &mut r)
+        SCRATCH.with(|s| match s.try_borrow_mut() {
+            Ok(mut r) => self.rasterize_with(glyph, px_per_em, dx, dy, DEFAULT_TOLERANCE, &mut r),
+            Err(_) => self.rasterize_with(
+                glyph,
+                px_per_em,
+                dx,
+                dy,
+                DEFAULT_TOLERANCE,
+                &mut DenseRasterizer::new(),
+            ),
+        })
     }
 
-    /// [`Font::rasterize_subpixel`] with a flattening tolerance and a reusable rasterizer.
+    /// [`Font::rasterize_subpixel`] with a flattening tolerance (pixels) and a rasterizer to
+    /// reuse.
     pub fn rasterize_with(
         &self,
         glyph: GlyphId,
@@ -56,43 +75,65 @@ impl<'a> Font<'a> {
         dx: f64,
         dy: f64,
         tolerance: f64,
-        scratch: &mut Option<Rasterizer>,
+        scratch: &mut DenseRasterizer,
     ) -> Result<GlyphBitmap, FontError> {
-        if !(px_per_em.is_finite() && px_per_em > 0.0 && px_per_em <= MAX_PX_PER_EM) {
-            return Err(FontError::InvalidSize(px_per_em));
-        }
-        if !(dx.is_finite() && dy.is_finite() && dx.abs() < 1e6 && dy.abs() < 1e6) {
-            return Err(FontError::InvalidSize(dx));
-        }
-        let Some(path) = glyph_path(self, glyph)? else {
+        check_placement(px_per_em, dx, dy)?;
+        let Some(outline) = self.outlines.get(self, glyph)? else {
             return Ok(GlyphBitmap::default());
         };
-        rasterize_path(
-            &path,
-            &self.pixel_transform(px_per_em, dx, dy),
-            tolerance,
-            scratch,
-            glyph.0,
-        )
+        self.rasterize_outline(outline, glyph, px_per_em, dx, dy, tolerance, scratch)
+    }
+
+    /// Rasterize an outline of this font (from [`super::decode_outline`], font units) as
+    /// [`Font::rasterize_with`] does; `glyph` names it in errors.
+    #[allow(clippy::too_many_arguments)]
+    pub fn rasterize_outline(
+        &self,
+        outline: &Outline,
+        glyph: GlyphId,
+        px_per_em: f64,
+        dx: f64,
+        dy: f64,
+        tolerance: f64,
+        scratch: &mut DenseRasterizer,
+    ) -> Result<GlyphBitmap, FontError> {
+        check_placement(px_per_em, dx, dy)?;
+        if !(tolerance.is_finite() && tolerance > 0.0) {
+            return Err(FontError::InvalidSize(tolerance));
+        }
+        let s = px_per_em / self.units_per_em().max(1) as f64;
+        rasterize_outline(outline, s, dx, dy, tolerance, scratch, glyph.0)
     }
 }
 
-/// Rasterize a glyph outline (font units) under a font-to-pixel transform into a tight bitmap.
-pub(crate) fn rasterize_path(
-    path: &Path,
-    t: &Affine,
+fn check_placement(px_per_em: f64, dx: f64, dy: f64) -> Result<(), FontError> {
+    if !(px_per_em.is_finite() && px_per_em > 0.0 && px_per_em <= MAX_PX_PER_EM) {
+        return Err(FontError::InvalidSize(px_per_em));
+    }
+    if !(dx.is_finite() && dy.is_finite() && dx.abs() < 1e6 && dy.abs() < 1e6) {
+        return Err(FontError::InvalidSize(dx));
+    }
+    Ok(())
+}
+
+/// Rasterize an outline (font units, y-up) at scale `s` (pixels per font unit) with the pen
+/// origin at `(dx, dy)` into a tight bitmap.
+fn rasterize_outline(
+    o: &Outline,
+    s: f64,
+    dx: f64,
+    dy: f64,
     tolerance: f64,
-    scratch: &mut Option<Rasterizer>,
+    ras: &mut DenseRasterizer,
     gid: u16,
 ) -> Result<GlyphBitmap, FontError> {
-    let Some(b) = path.control_bounds() else {
+    if o.verbs.is_empty() {
         return Ok(GlyphBitmap::default());
-    };
-    // Pixel bounds of the transformed control box (the outline lies inside it).
-    let corners = [(b.x0, b.y0), (b.x1, b.y0), (b.x0, b.y1), (b.x1, b.y1)]
-        .map(|(x, y)| *t * crate::geom::Point::new(x, y));
-    let r = crate::geom::Rect::from_points(corners).ok_or(FontError::MalformedGlyph(gid))?;
-    let (x0, y0, x1, y1) = (r.x0.floor(), r.y0.floor(), r.x1.ceil(), r.y1.ceil());
+    }
+    // Pixel bounds of the control box (the outline lies inside it); y flips.
+    let b = o.bounds;
+    let (x0, x1) = ((b.0 as f64 * s + dx).floor(), (b.2 as f64 * s + dx).ceil());
+    let (y0, y1) = ((dy - b.3 as f64 * s).floor(), (dy - b.1 as f64 * s).ceil());
     if !(x0.is_finite() && y0.is_finite() && x1.is_finite() && y1.is_finite()) {
         return Err(FontError::MalformedGlyph(gid));
     }
@@ -107,19 +148,19 @@ pub(crate) fn rasterize_path(
         return Err(FontError::TooLarge);
     }
     let (w, h) = (w as u32, h as u32);
-    let shift = Affine::translate(-x0, -y0) * *t;
-    let ras = match scratch {
-        Some(r) if r.width() == w && r.height() == h => r,
-        _ => scratch.insert(Rasterizer::new(w, h).map_err(|_| FontError::TooLarge)?),
-    };
-    ras.reset();
-    ras.add_path(path, &shift, tolerance)
-        .map_err(|_| FontError::MalformedGlyph(gid))?;
+    // Font units to bitmap pixels.
+    let (ox, oy) = (dx - x0, dy - y0);
+    let px = move |p: (f32, f32)| Point::new(p.0 as f64 * s + ox, oy - p.1 as f64 * s);
     let mut data = vec![0u8; w as usize * h as usize];
-    ras.rasterize(FillRule::NonZero, |y, xs, cov| {
-        let o = y as usize * w as usize + xs as usize;
-        data[o..o + cov.len()].copy_from_slice(cov);
-    });
+    if o.proved {
+        let mut sink = ras.begin_proved(w, h);
+        emit(o, px, tolerance, &mut sink);
+        sink.finish(&mut data);
+    } else {
+        ras.begin(w, h);
+        emit(o, px, tolerance, ras);
+        ras.finish(&mut data);
+    }
     Ok(GlyphBitmap {
         left: x0 as i32,
         top: y0 as i32,
@@ -127,4 +168,34 @@ pub(crate) fn rasterize_path(
         height: h,
         data,
     })
+}
+
+/// Flatten an outline into a sink, mapping its points with `px`.
+#[inline(always)]
+fn emit(o: &Outline, px: impl Fn((f32, f32)) -> Point, tolerance: f64, sink: &mut impl LineSink) {
+    let mut pts = o.points.iter().copied();
+    let mut next = || px(pts.next().unwrap_or_default());
+    let mut cur = Point::ZERO;
+    for v in &o.verbs {
+        match v {
+            Verb::Move => {
+                cur = next();
+                sink.move_to(cur);
+            }
+            Verb::Line => {
+                cur = next();
+                sink.line_to(cur);
+            }
+            Verb::Quad => {
+                let (c, p) = (next(), next());
+                uniform::quad(cur, c, p, tolerance, |q| sink.line_to(q));
+                cur = p;
+            }
+            Verb::Cubic => {
+                let (c1, c2, p) = (next(), next(), next());
+                uniform::cubic(cur, c1, c2, p, tolerance, |q| sink.line_to(q));
+                cur = p;
+            }
+        }
+    }
 }

@@ -16,7 +16,7 @@ mod glyph;
 mod outline;
 
 pub use glyph::GlyphBitmap;
-pub use outline::glyph_path;
+pub use outline::{decode_outline, glyph_path, Outline, Verb};
 pub use ttf_parser::GlyphId;
 
 use core::fmt;
@@ -135,6 +135,9 @@ pub struct NamedInstance {
 pub struct Font<'a> {
     face: rustybuzz::Face<'a>,
     format: OutlineFormat,
+    /// Outlines decoded so far at the current variation (shared by clones until one of them
+    /// changes its variation).
+    outlines: std::sync::Arc<outline::OutlineCache>,
 }
 
 impl fmt::Debug for Font<'_> {
@@ -171,6 +174,7 @@ impl<'a> Font<'a> {
         Ok(Font {
             face: rustybuzz::Face::from_face(face),
             format,
+            outlines: Default::default(),
         })
     }
 
@@ -294,6 +298,8 @@ impl<'a> Font<'a> {
         if !self.face.variation_axes().into_iter().any(|a| a.tag == t) {
             return Err(FontError::UnknownAxis(tag.to_string()));
         }
+        // The cached outlines belong to the old coordinates.
+        self.outlines = Default::default();
         self.face
             .set_variation(t, value)
             .ok_or_else(|| FontError::UnknownAxis(tag.to_string()))

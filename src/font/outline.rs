@@ -1,71 +1,282 @@
-//! Glyph outlines as paths.
+//! Glyph outlines: decoded once from the font, in font units (y-up).
 
 use super::{Font, FontError, GlyphId};
 use crate::path::{Path, PathBuilder};
+use crate::raster::{refine_until_proved, winding_is_zero_or_one, BezierPiece};
 
-/// Collects ttf-parser's outline callbacks into a path, in font units (y-up). A contour that
-/// the font leaves open is closed; a drawing command before any move-to marks the outline
-/// malformed.
+/// Rounds of curve splitting the outline proof may use (each halves the curves that stop it).
+const PROOF_ROUNDS: usize = 4;
+use std::sync::OnceLock;
+
+/// One command of an [`Outline`]; its points follow in [`Outline::points`].
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Verb {
+    /// Start a contour at one point.
+    Move,
+    /// A line to one point.
+    Line,
+    /// A quadratic Bézier through a control point to an end point.
+    Quad,
+    /// A cubic Bézier through two control points to an end point.
+    Cubic,
+}
+
+/// A glyph outline in font units (y-up), as ttf-parser decodes it: contours of lines and
+/// quadratic or cubic Béziers, every contour closed (a contour ends where the next [`Verb::Move`]
+/// starts, or at the end). Points are finite.
+#[derive(Clone, Debug, Default, PartialEq)]
+pub struct Outline {
+    /// The commands.
+    pub verbs: Vec<Verb>,
+    /// The points, 1 per move or line, 2 per quadratic, 3 per cubic, in order.
+    pub points: Vec<(f32, f32)>,
+    /// The box of every point, control points included: `(x0, y0, x1, y1)`.
+    pub bounds: (f32, f32, f32, f32),
+    /// Whether [`crate::raster::winding_is_zero_or_one`] proved the outline (set by the font's
+    /// outline cache; false for a freshly decoded outline).
+    pub(crate) proved: bool,
+}
+
+impl Outline {
+    /// The outline as Bézier pieces per contour (zero-length pieces dropped, each contour closed
+    /// by a line when it does not end where it starts).
+    pub fn pieces(&self) -> Vec<Vec<BezierPiece>> {
+        let mut out: Vec<Vec<BezierPiece>> = Vec::new();
+        let mut pts = self.points.iter().map(|&(x, y)| (x as f64, y as f64));
+        let mut next = || pts.next().unwrap_or_default();
+        let (mut start, mut cur) = ((0.0, 0.0), (0.0, 0.0));
+        let close = |out: &mut Vec<Vec<BezierPiece>>, cur, start| {
+            if let Some(c) = out.last_mut() {
+                if cur != start {
+                    c.push(piece(&[cur, start]));
+                }
+            }
+        };
+        for v in &self.verbs {
+            let p = match v {
+                Verb::Move => {
+                    close(&mut out, cur, start);
+                    start = next();
+                    cur = start;
+                    out.push(Vec::new());
+                    continue;
+                }
+                Verb::Line => piece(&[cur, next()]),
+                Verb::Quad => piece(&[cur, next(), next()]),
+                Verb::Cubic => piece(&[cur, next(), next(), next()]),
+            };
+            cur = p.pts[p.n - 1];
+            if p.pts[1..p.n].iter().any(|&q| q != p.pts[0]) {
+                if let Some(c) = out.last_mut() {
+                    c.push(p);
+                }
+            }
+        }
+        close(&mut out, cur, start);
+        out.retain(|c| !c.is_empty());
+        out
+    }
+
+    /// The outline of contours of pieces (each contour's last piece ending at its start).
+    fn from_pieces(contours: &[Vec<BezierPiece>]) -> Outline {
+        let mut c = Collector {
+            o: Outline::default(),
+            open: false,
+            bad: false,
+        };
+        let f = |q: (f64, f64)| (q.0 as f32, q.1 as f32);
+        for contour in contours {
+            let (x, y) = f(contour[0].pts[0]);
+            c.o.verbs.push(Verb::Move);
+            c.push(x, y);
+            for p in contour {
+                c.o.verbs
+                    .push([Verb::Line, Verb::Quad, Verb::Cubic][p.n - 2]);
+                for &q in &p.pts[1..p.n] {
+                    let (x, y) = f(q);
+                    c.push(x, y);
+                }
+            }
+        }
+        c.o
+    }
+
+    /// Run the whole-outline exactness proof (see [`crate::raster::winding_is_zero_or_one`]),
+    /// splitting curves where that makes it hold. On success the outline holds the split
+    /// curves (the same shape) and is marked proved.
+    fn prove(&mut self) {
+        let mut pieces = self.pieces();
+        if refine_until_proved(&mut pieces, PROOF_ROUNDS) {
+            // Check again on the points as stored (f32).
+            let refined = Outline::from_pieces(&pieces);
+            if winding_is_zero_or_one(&refined.pieces()) {
+                *self = refined;
+                self.proved = true;
+            }
+        }
+    }
+
+    /// Whether the outline is proved to fill with winding numbers 0 and one other value only.
+    pub fn is_proved(&self) -> bool {
+        self.proved
+    }
+
+    /// The outline as a path (font units, y-up).
+    pub fn to_path(&self) -> Result<Path, FontError> {
+        let mut b = PathBuilder::new();
+        let mut pts = self.points.iter().map(|&(x, y)| (x as f64, y as f64));
+        let mut next = || pts.next().unwrap_or_default();
+        for (k, v) in self.verbs.iter().enumerate() {
+            match v {
+                Verb::Move => {
+                    if k > 0 {
+                        b.close();
+                    }
+                    let p = next();
+                    b.move_to(p.0, p.1);
+                }
+                Verb::Line => {
+                    let p = next();
+                    b.line_to(p.0, p.1);
+                }
+                Verb::Quad => {
+                    let (c, p) = (next(), next());
+                    b.quad_to(c.0, c.1, p.0, p.1);
+                }
+                Verb::Cubic => {
+                    let (c1, c2, p) = (next(), next(), next());
+                    b.cubic_to(c1.0, c1.1, c2.0, c2.1, p.0, p.1);
+                }
+            }
+        }
+        if !self.verbs.is_empty() {
+            b.close();
+        }
+        b.finish().map_err(|_| FontError::MalformedGlyph(0))
+    }
+}
+
+fn piece(p: &[(f64, f64)]) -> BezierPiece {
+    let mut pts = [(0.0, 0.0); 4];
+    pts[..p.len()].copy_from_slice(p);
+    BezierPiece { pts, n: p.len() }
+}
+
+/// Collects ttf-parser's outline callbacks. A drawing command before any move-to, or a point that
+/// is not finite, marks the outline malformed.
 struct Collector {
-    b: PathBuilder,
+    o: Outline,
     open: bool,
     bad: bool,
 }
 
+impl Collector {
+    #[inline]
+    fn push(&mut self, x: f32, y: f32) {
+        self.bad |= !(x.is_finite() && y.is_finite());
+        let b = &mut self.o.bounds;
+        if self.o.points.is_empty() {
+            *b = (x, y, x, y);
+        } else {
+            *b = (b.0.min(x), b.1.min(y), b.2.max(x), b.3.max(y));
+        }
+        self.o.points.push((x, y));
+    }
+    #[inline]
+    fn draw(&mut self, v: Verb) {
+        self.bad |= !self.open;
+        self.o.verbs.push(v);
+    }
+}
+
 impl ttf_parser::OutlineBuilder for Collector {
     fn move_to(&mut self, x: f32, y: f32) {
-        if self.open {
-            self.b.close();
-        }
-        self.b.move_to(x as f64, y as f64);
+        self.o.verbs.push(Verb::Move);
+        self.push(x, y);
         self.open = true;
     }
     fn line_to(&mut self, x: f32, y: f32) {
-        self.bad |= !self.open;
-        self.b.line_to(x as f64, y as f64);
+        self.draw(Verb::Line);
+        self.push(x, y);
     }
     fn quad_to(&mut self, x1: f32, y1: f32, x: f32, y: f32) {
-        self.bad |= !self.open;
-        self.b.quad_to(x1 as f64, y1 as f64, x as f64, y as f64);
+        self.draw(Verb::Quad);
+        self.push(x1, y1);
+        self.push(x, y);
     }
     fn curve_to(&mut self, x1: f32, y1: f32, x2: f32, y2: f32, x: f32, y: f32) {
-        self.bad |= !self.open;
-        self.b.cubic_to(
-            x1 as f64, y1 as f64, x2 as f64, y2 as f64, x as f64, y as f64,
-        );
+        self.draw(Verb::Cubic);
+        self.push(x1, y1);
+        self.push(x2, y2);
+        self.push(x, y);
     }
     fn close(&mut self) {
-        if self.open {
-            self.b.close();
-        }
         self.open = false;
     }
 }
 
-/// The outline of a glyph in font units, y-up, as the font stores it. `Ok(None)` for a glyph
-/// with no outline (a space); an error for one whose outline is malformed.
-pub fn glyph_path(font: &Font<'_>, glyph: GlyphId) -> Result<Option<Path>, FontError> {
+/// Decode a glyph's outline from the font (no cache). `Ok(None)` for a glyph with no outline (a
+/// space); an error for one whose outline is malformed.
+pub fn decode_outline(font: &Font<'_>, glyph: GlyphId) -> Result<Option<Outline>, FontError> {
     let mut c = Collector {
-        b: PathBuilder::new(),
+        o: Outline::default(),
         open: false,
         bad: false,
     };
     let result = font.face().outline_glyph(glyph, &mut c);
-    if c.open {
-        c.b.close();
-    }
-    let path =
-        c.b.finish()
-            .map_err(|_| FontError::MalformedGlyph(glyph.0))?;
     if c.bad {
         return Err(FontError::MalformedGlyph(glyph.0));
     }
     match result {
         // ttf-parser returns None both for empty glyphs and for outlines it gave up on; an
         // outline that sent segments before giving up is malformed, not empty.
-        None if !path.is_empty() => Err(FontError::MalformedGlyph(glyph.0)),
+        None if !c.o.verbs.is_empty() => Err(FontError::MalformedGlyph(glyph.0)),
         None => Ok(None),
-        Some(_) if path.is_empty() => Ok(None),
-        Some(_) => Ok(Some(path)),
+        Some(_) if c.o.verbs.is_empty() => Ok(None),
+        Some(_) => Ok(Some(c.o)),
+    }
+}
+
+/// The outline of a glyph in font units, y-up, as the font stores it. `Ok(None)` for a glyph
+/// with no outline (a space); an error for one whose outline is malformed.
+pub fn glyph_path(font: &Font<'_>, glyph: GlyphId) -> Result<Option<Path>, FontError> {
+    match decode_outline(font, glyph)? {
+        None => Ok(None),
+        Some(o) => o
+            .to_path()
+            .map(Some)
+            .map_err(|_| FontError::MalformedGlyph(glyph.0)),
+    }
+}
+
+/// Decoded outlines of one font at one variation, filled on first use: one slot per glyph, set
+/// once, read without locking.
+#[derive(Debug, Default)]
+pub(crate) struct OutlineCache {
+    slots: OnceLock<Box<[OnceLock<Option<Outline>>]>>,
+}
+
+impl OutlineCache {
+    /// The cached outline of `glyph`, decoding it on first use. Errors are not cached.
+    pub(crate) fn get<'c>(
+        &'c self,
+        font: &Font<'_>,
+        glyph: GlyphId,
+    ) -> Result<Option<&'c Outline>, FontError> {
+        let slots = self
+            .slots
+            .get_or_init(|| (0..font.glyph_count()).map(|_| OnceLock::new()).collect());
+        let Some(slot) = slots.get(glyph.0 as usize) else {
+            // Past the last glyph: ttf-parser decides (it reports no outline).
+            return Ok(None);
+        };
+        if let Some(o) = slot.get() {
+            return Ok(o.as_ref());
+        }
+        let mut o = decode_outline(font, glyph)?;
+        if let Some(o) = &mut o {
+            o.prove();
+        }
+        Ok(slot.get_or_init(|| o).as_ref())
     }
 }

@@ -27,13 +27,18 @@
 
 mod accumulate;
 mod clip;
+mod dense;
 mod exact;
+mod simple;
 
 use crate::flatten::{self, DEFAULT_TOLERANCE};
 use crate::geom::{Affine, Point, Rect};
 use crate::path::{Path, PathEl};
 use accumulate::{accumulate, Piece};
 use core::fmt;
+pub(crate) use dense::LineSink;
+pub use dense::{fill_contours, DenseRasterizer};
+pub use simple::{refine_until_proved, winding_is_zero_or_one, BezierPiece};
 
 /// How winding numbers map to inside and outside.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]

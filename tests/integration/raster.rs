@@ -1,8 +1,12 @@
 //! Exactness of the rasterizer against an independent computation, and robustness.
 
 use casteljau::geom::{Affine, Point};
+use casteljau::path::PathEl;
 use casteljau::path::{Path, PathBuilder};
-use casteljau::raster::{fill_mask, FillRule, Rasterizer};
+use casteljau::raster::{
+    fill_contours, fill_mask, winding_is_zero_or_one, BezierPiece, DenseRasterizer, FillRule,
+    Rasterizer,
+};
 use proptest::prelude::*;
 
 fn reference(poly: &[Point], rule: FillRule, w: usize, h: usize) -> Vec<f64> {
@@ -255,4 +259,184 @@ fn rows_of_many_crossing_curves_regression() {
     for rule in [FillRule::NonZero, FillRule::EvenOdd] {
         check_exact(&poly, rule, 32, 32).unwrap();
     }
+}
+
+/// Polygons through the dense rasterizer (every point inside the image), against the exact
+/// reference under the non-zero rule. Returns whether the per-pixel proof held.
+fn check_dense(polys: &[Vec<Point>], w: u32, h: u32) -> Result<bool, String> {
+    let mut d = DenseRasterizer::new();
+    d.begin(w, h);
+    for poly in polys {
+        d.move_to(poly[0]);
+        for &p in &poly[1..] {
+            d.line_to(p);
+        }
+    }
+    let mut out = vec![0u8; (w * h) as usize];
+    let proved = d.finish(&mut out);
+    let r = crate::exact::coverage(polys, FillRule::NonZero, w as usize, h as usize, 1024);
+    for (i, (&got, &want)) in out.iter().zip(&r).enumerate() {
+        let err = (got as f64 - 255.0 * want).abs();
+        if err > 1.0 {
+            return Err(format!(
+                "pixel ({}, {}): got {got}, exact {:.3} (proved {proved}, {polys:?})",
+                i % w as usize,
+                i / w as usize,
+                255.0 * want
+            ));
+        }
+    }
+    Ok(proved)
+}
+
+fn inside(range: f64) -> impl Strategy<Value = Point> {
+    (0.0..range, 0.0..range).prop_map(|(x, y)| Point::new(x, y))
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig::with_cases(160))]
+
+    #[test]
+    fn dense_rasterizer_is_exact_on_overlapping_polygons(
+        polys in prop::collection::vec(prop::collection::vec(inside(24.0), 3..9), 1..4)
+    ) {
+        if let Err(e) = check_dense(&polys, 24, 24) {
+            return Err(TestCaseError::fail(e));
+        }
+    }
+
+    #[test]
+    fn dense_rasterizer_is_exact_on_many_edges_per_pixel(
+        polys in prop::collection::vec(prop::collection::vec(inside(4.0), 3..12), 1..3)
+    ) {
+        if let Err(e) = check_dense(&polys, 4, 4) {
+            return Err(TestCaseError::fail(e));
+        }
+    }
+
+    #[test]
+    fn dense_rasterizer_proves_convex_polygons(
+        cx in 6.0..18.0f64, cy in 6.0..18.0f64, r in 1.0..5.5f64, n in 3usize..40, phase in 0.0..1.0f64
+    ) {
+        // Convex and alone: every pixel holds one monotone chain (or the start's wrap), so the
+        // dense pass must prove it, not fall back.
+        let poly: Vec<Point> = (0..n)
+            .map(|i| {
+                let a = (i as f64 + phase) / n as f64 * std::f64::consts::TAU;
+                Point::new(cx + r * a.cos(), cy + r * a.sin())
+            })
+            .collect();
+        match check_dense(&[poly], 24, 24) {
+            Ok(proved) => prop_assert!(proved, "a convex polygon fell back"),
+            Err(e) => return Err(TestCaseError::fail(e)),
+        }
+    }
+}
+
+/// A circle as four cubic arcs (clockwise or not), as Bézier pieces.
+fn circle_pieces(cx: f64, cy: f64, r: f64, ccw: bool) -> Vec<BezierPiece> {
+    let k = 0.552_284_749_831 * r;
+    let pts = [
+        [
+            (cx + r, cy),
+            (cx + r, cy + k),
+            (cx + k, cy + r),
+            (cx, cy + r),
+        ],
+        [
+            (cx, cy + r),
+            (cx - k, cy + r),
+            (cx - r, cy + k),
+            (cx - r, cy),
+        ],
+        [
+            (cx - r, cy),
+            (cx - r, cy - k),
+            (cx - k, cy - r),
+            (cx, cy - r),
+        ],
+        [
+            (cx, cy - r),
+            (cx + k, cy - r),
+            (cx + r, cy - k),
+            (cx + r, cy),
+        ],
+    ];
+    let mut v: Vec<BezierPiece> = pts.iter().map(|p| BezierPiece { pts: *p, n: 4 }).collect();
+    if ccw {
+        v.reverse();
+        for p in &mut v {
+            p.pts.reverse();
+        }
+    }
+    v
+}
+
+fn contours_path(contours: &[Vec<BezierPiece>]) -> Path {
+    let mut b = PathBuilder::new();
+    for c in contours {
+        b.move_to(c[0].pts[0].0, c[0].pts[0].1);
+        for p in c {
+            let q = p.pts;
+            b.cubic_to(q[1].0, q[1].1, q[2].0, q[2].1, q[3].0, q[3].1);
+        }
+        b.close();
+    }
+    b.finish().unwrap()
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig::with_cases(96))]
+
+    #[test]
+    fn whole_outline_proof_is_sound(
+        circles in prop::collection::vec((4.0..28.0f64, 4.0..28.0f64, 0.4..4.0f64, any::<bool>()), 1..6)
+    ) {
+        // Circles that may nest, touch or overlap, either way round: whenever the proof holds,
+        // raw accumulation must give the exact area (within the flattening), and when it does
+        // not, the checked paths must.
+        let contours: Vec<Vec<BezierPiece>> =
+            circles.iter().map(|&(x, y, r, ccw)| circle_pieces(x, y, r, ccw)).collect();
+        let (mask, _proved) = fill_contours(&contours, 32, 32, 0.005, &mut DenseRasterizer::new()).unwrap();
+        let mut polys: Vec<Vec<Point>> = Vec::new();
+        casteljau::flatten::flatten(&contours_path(&contours), 1e-4, |el| match el {
+            PathEl::MoveTo(p) => polys.push(vec![p]),
+            PathEl::LineTo(p) => polys.last_mut().unwrap().push(p),
+            _ => {}
+        });
+        let exact = crate::exact::coverage(&polys, FillRule::NonZero, 32, 32, 256);
+        for (i, (&got, &want)) in mask.data.iter().zip(&exact).enumerate() {
+            let err = (got as f64 - 255.0 * want).abs();
+            prop_assert!(err <= 3.0, "pixel ({}, {}): got {got}, exact {:.2}", i % 32, i / 32, 255.0 * want);
+        }
+    }
+}
+
+#[test]
+fn whole_outline_proof_holds_for_a_ring_and_fails_for_overlaps() {
+    let ring = vec![
+        circle_pieces(16.0, 16.0, 10.0, false),
+        circle_pieces(16.0, 16.0, 9.0, true),
+    ];
+    let (_, proved) = fill_contours(&ring, 32, 32, 0.005, &mut DenseRasterizer::new()).unwrap();
+    assert!(proved, "a thin ring must be proved after splitting");
+    assert!(
+        !winding_is_zero_or_one(&ring),
+        "the ring's hulls overlap before splitting"
+    );
+    let same = vec![
+        circle_pieces(16.0, 16.0, 10.0, false),
+        circle_pieces(16.0, 16.0, 9.0, false),
+    ];
+    let (_, proved) = fill_contours(&same, 32, 32, 0.005, &mut DenseRasterizer::new()).unwrap();
+    assert!(
+        !proved,
+        "nested circles of one orientation have winding 2 inside"
+    );
+    let overlap = vec![
+        circle_pieces(12.0, 16.0, 6.0, false),
+        circle_pieces(19.0, 16.0, 6.0, false),
+    ];
+    let (_, proved) = fill_contours(&overlap, 32, 32, 0.005, &mut DenseRasterizer::new()).unwrap();
+    assert!(!proved);
 }

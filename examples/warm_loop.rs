@@ -1,0 +1,21 @@
+//! Profiling loop: warm ASCII glyphs at one size.
+use casteljau::font::Font;
+fn main() {
+    let a: Vec<String> = std::env::args().collect();
+    let data = std::fs::read(&a[1]).unwrap();
+    let px: f64 = a[2].parse().unwrap();
+    let f = Font::from_bytes(&data, 0).unwrap();
+    let ids: Vec<_> = ('!'..='~').map(|c| f.glyph_id(c).unwrap()).collect();
+    let mut n = 0;
+    let t = std::time::Instant::now();
+    let iters: u32 = std::env::var("ITERS")
+        .ok()
+        .and_then(|v| v.parse().ok())
+        .unwrap_or(2000);
+    for _ in 0..iters {
+        for &g in &ids {
+            n += f.rasterize(g, px).unwrap().data.len();
+        }
+    }
+    println!("{n} {:?}/glyph", t.elapsed() / (iters * ids.len() as u32));
+}

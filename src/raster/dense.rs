@@ -1,0 +1,909 @@
+//! Dense accumulation for small images (glyphs), with a per-pixel proof that it is exact.
+//!
+//! # What it computes
+//! The same coverage as [`super::Rasterizer`] under the non-zero rule: the area of each pixel
+//! inside the polyline, linear, 8 bits. Lines are in pixel space, y-down, inside
+//! `[0, width] × [0, height]` (coordinates are clamped to it).
+//!
+//! # How
+//! Lines go straight into a `width × height` buffer of signed area and cover, as in font-rs; one
+//! prefix sum per row then gives the winding number integrated over each pixel. There are no
+//! per-row edge lists, sorts or clusters.
+//!
+//! Integrated winding maps exactly to coverage in a pixel whose winding numbers are two
+//! consecutive integers. Two ways to know that, cheapest first:
+//!
+//! - for a whole outline, once: [`super::winding_is_zero_or_one`] proves that every flattening
+//!   of it has windings 0 and one other value only (the glyph outline cache does this). Lines
+//!   then only accumulate;
+//! - per pixel, as lines arrive ([`DenseRasterizer::begin`]): the winding numbers in a pixel are
+//!   two consecutive integers when every part of the outline inside the (open) pixel belongs to
+//!   one chain of consecutive lines of one contour that is monotone along some direction. A
+//!   straight path between two points of the pixel crosses such a chain alternately from either
+//!   side, so their windings differ by at most one. A chain is monotone while its directions fit
+//!   in an arc under a half turn, or all go weakly one way along an axis. Every pixel a line
+//!   touches records its chain so far (last line, direction arc, shared axes); a line of another
+//!   contour, or one that would end the monotony, makes the pixel unproved. A chain may leave the
+//!   pixel and come back (the lines in between join it), and may run through the contour's
+//!   start (its last lines and its first ones form one chain).
+//!
+//! When any pixel is unproved the image is drawn by the exact row rasterizer
+//! ([`super::Rasterizer`]) from the same lines, so the result is exact either way; the proofs
+//! decide only how fast.
+//!
+//! # Limits
+//! Lines must lie inside the image: points outside are clamped onto its border, which changes
+//! the shape (the glyph rasterizer sizes the image from the outline's control box, so nothing is
+//! outside). Memory is `width × height` cells: this is for glyph-sized images.
+
+use super::{to_u8, BezierPiece, FillRule, Rasterizer};
+
+/// Something lines go into: the dense rasterizer, tracked or proved.
+pub(crate) trait LineSink {
+    /// Start a contour at `p` (closing the previous one).
+    fn move_to(&mut self, p: Point);
+    /// A line from the current point to `p`.
+    fn line_to(&mut self, p: Point);
+}
+use crate::geom::Point;
+
+/// Per-pixel state: the last line's index in the low 32 bits, then the chain's direction arc
+/// (first and last sector, counter-clockwise), then two flags.
+const INDEX_MASK: u64 = 0xffff_ffff;
+const LO_SHIFT: u32 = 32;
+const HI_SHIFT: u32 = 40;
+const HEAD: u64 = 1 << 48;
+const WRAP: u64 = 1 << 49;
+const AXES_SHIFT: u32 = 50;
+const ARC_SHIFT: u32 = 54;
+
+/// Axis directions a line goes along weakly, one bit each: a chain whose lines share one is
+/// weakly monotone along that axis, which allows exact half turns (a U of three sides).
+const DX_POS: u8 = 1;
+const DX_NEG: u8 = 2;
+const DY_POS: u8 = 4;
+const DY_NEG: u8 = 8;
+
+#[inline]
+fn axes(dx: f32, dy: f32) -> u8 {
+    (if dx >= 0.0 { DX_POS } else { 0 })
+        | (if dx <= 0.0 { DX_NEG } else { 0 })
+        | (if dy >= 0.0 { DY_POS } else { 0 })
+        | (if dy <= 0.0 { DY_NEG } else { 0 })
+}
+
+/// Directions are quantized to 256 sectors of a pseudo-angle that is exact on the axes and
+/// opposite for opposite directions (the half turn is 128 sectors). A chain whose directions lie
+/// in at most this many consecutive sectors turns by less than a half turn (with room for
+/// rounding at the sector boundaries), so it is monotone along the arc's bisector.
+const MAX_ARC: u32 = 126;
+
+/// The most lines a chain may run outside a pixel before coming back (a bound on the work per
+/// pixel, not needed for the proof).
+const MAX_GAP: u32 = 256;
+
+/// How far into a contour a pixel's first line may be for its chain to start at the contour's
+/// first line (so that it can join the contour's last lines).
+const MAX_HEAD: u32 = 16;
+
+/// The sector of a direction, `0..256`, counter-clockwise in y-down pixel space from `+x`.
+#[inline]
+pub(super) fn sector(dx: f32, dy: f32) -> u8 {
+    let p = dy / (dx.abs() + dy.abs());
+    let a = if dx >= 0.0 {
+        if dy >= 0.0 {
+            p
+        } else {
+            4.0 + p
+        }
+    } else {
+        2.0 - p
+    };
+    ((a * 64.0) as u32 & 255) as u8
+}
+
+/// The arc `lo ..= hi` grown to hold sector `s`, or `None` when it would reach a half turn.
+#[inline]
+pub(super) fn grow_arc(lo: u8, hi: u8, s: u8) -> Option<(u8, u8)> {
+    let len = hi.wrapping_sub(lo) as u32;
+    if (s.wrapping_sub(lo) as u32) <= len {
+        return Some((lo, hi));
+    }
+    // Extend on the nearer side.
+    let up = s.wrapping_sub(lo) as u32; // new arc lo ..= s
+    let down = hi.wrapping_sub(s) as u32; // new arc s ..= hi
+    let (arc, lo, hi) = if up <= down {
+        (up, lo, s)
+    } else {
+        (down, s, hi)
+    };
+    (arc < MAX_ARC).then_some((lo, hi))
+}
+
+/// What a chain of lines has in common: a direction arc under a half turn (when `arc`), and the
+/// axes every line goes along weakly. The chain is monotone while either holds.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+struct Chain {
+    lo: u8,
+    hi: u8,
+    axes: u8,
+    arc: bool,
+}
+
+impl Chain {
+    /// The chain of one line of direction `d` (sector in the low byte, axes in the high one).
+    #[inline]
+    fn of(d: u16) -> Chain {
+        let s = d as u8;
+        Chain {
+            lo: s,
+            hi: s,
+            axes: (d >> 8) as u8,
+            arc: true,
+        }
+    }
+
+    /// The chain with one more line, or `None` when it is no longer monotone.
+    #[inline]
+    fn with(self, d: u16) -> Option<Chain> {
+        let axes = self.axes & (d >> 8) as u8;
+        let (lo, hi, arc) = match self.arc.then(|| grow_arc(self.lo, self.hi, d as u8)) {
+            Some(Some((lo, hi))) => (lo, hi, true),
+            _ => (self.lo, self.hi, false),
+        };
+        (arc || axes != 0).then_some(Chain { lo, hi, axes, arc })
+    }
+
+    #[inline]
+    fn pack(self, i: u32, flags: u64) -> u64 {
+        i as u64
+            | (self.lo as u64) << LO_SHIFT
+            | (self.hi as u64) << HI_SHIFT
+            | (self.axes as u64) << AXES_SHIFT
+            | (self.arc as u64) << ARC_SHIFT
+            | flags
+    }
+
+    #[inline]
+    fn unpack(s: u64) -> Chain {
+        Chain {
+            lo: (s >> LO_SHIFT) as u8,
+            hi: (s >> HI_SHIFT) as u8,
+            axes: (s >> AXES_SHIFT) as u8 & 15,
+            arc: (s >> ARC_SHIFT) & 1 != 0,
+        }
+    }
+}
+
+/// The accumulation buffers: signed area and cover per cell, rows of `width + 2` cells, and one
+/// bit per cell that any line wrote to. Both are all zero between images: the sweep clears what
+/// it reads, so nothing is cleared per image.
+#[derive(Clone, Debug, Default)]
+struct Grid {
+    width: usize,
+    height: usize,
+    stride: usize,
+    words: usize,
+    acc: Vec<f32>,
+    bits: Vec<u64>,
+    wf: f32,
+    hf: f32,
+}
+
+impl Grid {
+    fn reset(&mut self, width: u32, height: u32) {
+        let (w, h) = (width as usize, height as usize);
+        self.width = w;
+        self.height = h;
+        self.stride = w + 2;
+        self.words = (w + 2).div_ceil(64);
+        self.wf = w as f32;
+        self.hf = h as f32;
+        // Growing only: the existing cells are zero already.
+        let cells = self.stride * h;
+        if self.acc.len() < cells {
+            self.acc.resize(cells, 0.0);
+        }
+        let words = self.words * h;
+        if self.bits.len() < words {
+            self.bits.resize(words, 0);
+        }
+    }
+
+    /// Zero everything (after a fallback, which does not sweep).
+    fn clear(&mut self) {
+        self.acc.fill(0.0);
+        self.bits.fill(0);
+    }
+
+    /// A point clamped into the image; NaN becomes 0.
+    #[inline(always)]
+    fn clamp(&self, p: Point) -> (f32, f32) {
+        let c = |v: f64, hi: f32| {
+            let v = v as f32;
+            // Comparisons, not `max`/`min`, compile to single instructions; NaN fails both
+            // `>` tests and is caught by the last.
+            if v > hi {
+                hi
+            } else if v > 0.0 {
+                v
+            } else {
+                0.0
+            }
+        };
+        (c(p.x, self.wf), c(p.y, self.hf))
+    }
+
+    /// Accumulate a line (inside the image); `row(r, xa, xb)` sees each row it crosses.
+    #[inline(always)]
+    fn line(&mut self, x0: f32, y0: f32, x1: f32, y1: f32, mut row: impl FnMut(usize, f32, f32)) {
+        if y0 == y1 {
+            return;
+        }
+        let (dir, x0, y0, x1, y1) = if y0 < y1 {
+            (1.0f32, x0, y0, x1, y1)
+        } else {
+            (-1.0f32, x1, y1, x0, y0)
+        };
+        let r0 = idx(y0);
+        let r1 = ceil_idx(y1).min(self.height);
+        if r0 + 1 >= r1 {
+            // Within one row: the common case for short chords.
+            self.cells(r0, x0, x1, (y1 - y0) * dir);
+            row(r0, x0, x1);
+            return;
+        }
+        let k = (x1 - x0) / (y1 - y0);
+        let (lo, hi) = (x0.min(x1), x0.max(x1));
+        let (mut xa, mut ya) = (x0, y0);
+        for r in r0..r1 {
+            let yb = y1.min((r + 1) as f32);
+            let xb = if yb == y1 {
+                x1
+            } else {
+                (x0 + (yb - y0) * k).max(lo).min(hi)
+            };
+            self.cells(r, xa, xb, (yb - ya) * dir);
+            row(r, xa, xb);
+            xa = xb;
+            ya = yb;
+        }
+    }
+
+    /// Add the signed area and cover of a line piece crossing row `r` (from x `xa` to `xb`,
+    /// signed height `d`): cell `c` gets the area right of the piece inside it, cell `c + 1` the
+    /// rest, so that the row's prefix sum is the integrated winding. As in font-rs.
+    #[inline(always)]
+    fn cells(&mut self, r: usize, xa: f32, xb: f32, d: f32) {
+        let (xl, xr) = if xa <= xb { (xa, xb) } else { (xb, xa) };
+        let c0 = idx(xl);
+        let c1 = ceil_idx(xr).max(c0);
+        let acc = &mut self.acc[r * self.stride..(r + 1) * self.stride];
+        if c1 <= c0 + 1 {
+            // One cell (or a vertical line on a cell edge).
+            let xm = 0.5 * (xl + xr) - c0 as f32;
+            acc[c0] += d - d * xm;
+            acc[c0 + 1] += d * xm;
+            mark(&mut self.bits[r * self.words..], c0, c0 + 1);
+            return;
+        }
+        // A triangle in the first cell, trapezoids between, the complement in the last.
+        let s = 1.0 / (xr - xl);
+        let f0 = xl - c0 as f32;
+        let a0 = 0.5 * s * (1.0 - f0) * (1.0 - f0);
+        let f1 = xr - c1 as f32 + 1.0;
+        let am = 0.5 * s * f1 * f1;
+        acc[c0] += d * a0;
+        if c1 == c0 + 2 {
+            acc[c0 + 1] += d * (1.0 - a0 - am);
+        } else {
+            let a1 = s * (1.5 - f0);
+            acc[c0 + 1] += d * (a1 - a0);
+            for v in &mut acc[c0 + 2..c1 - 1] {
+                *v += d * s;
+            }
+            let a2 = a1 + (c1 - c0 - 3) as f32 * s;
+            acc[c1 - 1] += d * (1.0 - a2 - am);
+        }
+        acc[c1] += d * am;
+        mark(&mut self.bits[r * self.words..], c0, c1);
+    }
+
+    /// Prefix sums over the written cells of each row into `out` (row-major `width × height`,
+    /// zero on entry); runs between written cells hold one value and are filled. Clears what it
+    /// reads.
+    fn sweep(&mut self, out: &mut [u8]) {
+        let (w, stride, words) = (self.width, self.stride, self.words);
+        for r in 0..self.height {
+            let acc = &mut self.acc[r * stride..(r + 1) * stride];
+            let bits = &mut self.bits[r * words..(r + 1) * words];
+            let o = &mut out[r * w..(r + 1) * w];
+            let mut sum = 0.0f32;
+            let mut x = 0usize;
+            for (k, word) in bits.iter_mut().enumerate() {
+                let mut b = *word;
+                *word = 0;
+                while b != 0 {
+                    let c = k * 64 + b.trailing_zeros() as usize;
+                    b &= b - 1;
+                    if c > x {
+                        let v = to_u8(sum.abs().min(1.0));
+                        if v != 0 {
+                            o[x..c.min(w)].fill(v);
+                        }
+                    }
+                    sum += acc[c];
+                    acc[c] = 0.0;
+                    if c < w {
+                        o[c] = to_u8(sum.abs().min(1.0));
+                    }
+                    x = c + 1;
+                }
+            }
+            if x < w {
+                let v = to_u8(sum.abs().min(1.0));
+                if v != 0 {
+                    o[x..].fill(v);
+                }
+            }
+        }
+    }
+}
+
+/// `v as usize` for `0 ≤ v < 2³¹` (through `i32`, which converts in fewer instructions).
+#[inline(always)]
+fn idx(v: f32) -> usize {
+    v as i32 as usize
+}
+
+/// `⌈v⌉` for `0 ≤ v < 2³¹`, without a libm call.
+#[inline(always)]
+fn ceil_idx(v: f32) -> usize {
+    let t = v as i32;
+    (t + ((t as f32) < v) as i32) as usize
+}
+
+/// Set bits `c0 ..= c1` of a row's bit set.
+#[inline(always)]
+fn mark(bits: &mut [u64], c0: usize, c1: usize) {
+    let (w0, w1) = (c0 / 64, c1 / 64);
+    let lo = !0u64 << (c0 % 64);
+    let hi = !0u64 >> (63 - c1 % 64);
+    if w0 == w1 {
+        bits[w0] |= lo & hi;
+    } else {
+        bits[w0] |= lo;
+        for b in &mut bits[w0 + 1..w1] {
+            *b = !0;
+        }
+        bits[w1] |= hi;
+    }
+}
+
+/// A rasterizer for small images under the non-zero rule. Reuse it: its buffers are kept.
+#[derive(Clone, Debug, Default)]
+pub struct DenseRasterizer {
+    grid: Grid,
+    /// Per pixel: 0 when no line touched it; else the last line's index, the chain's direction
+    /// arc, [`HEAD`] when the chain began with the contour's first line and [`WRAP`] once it ran
+    /// through the contour's start.
+    state: Vec<u64>,
+    /// Per line (index 0 unused): its direction's sector, and its axes in the high byte.
+    dirs: Vec<u16>,
+    /// Every line, for the fallback.
+    lines: Vec<[f32; 4]>,
+    /// Index of the first line of each contour.
+    contours: Vec<u32>,
+    /// Pixels whose chain runs through the current contour's start.
+    wraps: Vec<usize>,
+    cstart: u32,
+    proved: bool,
+    start: (f32, f32),
+    cur: (f32, f32),
+    open: bool,
+    fallback: Option<Rasterizer>,
+    last_proved: bool,
+}
+
+impl DenseRasterizer {
+    /// An empty rasterizer; [`DenseRasterizer::begin`] sets the size.
+    pub fn new() -> DenseRasterizer {
+        DenseRasterizer::default()
+    }
+
+    /// Whether the last [`DenseRasterizer::finish`] was proved exact by the dense pass (false
+    /// when it fell back to the row rasterizer).
+    pub fn last_proved(&self) -> bool {
+        self.last_proved
+    }
+
+    /// Start an image of `width × height`, forgetting every line. The caller checks the size.
+    pub fn begin(&mut self, width: u32, height: u32) {
+        self.grid.reset(width, height);
+        self.state.clear();
+        self.state.resize(width as usize * height as usize, 0);
+        self.dirs.clear();
+        self.dirs.push(0);
+        self.lines.clear();
+        self.lines.push([0.0; 4]);
+        self.contours.clear();
+        self.wraps.clear();
+        self.cstart = 1;
+        self.proved = true;
+        self.open = false;
+    }
+
+    /// Start an image for an outline that [`super::winding_is_zero_or_one`] proved: no pixel
+    /// needs its own proof, so lines only accumulate. Finish with [`ProvedSink::finish`].
+    pub(crate) fn begin_proved(&mut self, width: u32, height: u32) -> ProvedSink<'_> {
+        self.grid.reset(width, height);
+        self.last_proved = true;
+        ProvedSink::new(&mut self.grid)
+    }
+
+    /// Start a contour at `p` (closing the previous one).
+    pub fn move_to(&mut self, p: Point) {
+        self.close();
+        let p = self.grid.clamp(p);
+        self.start = p;
+        self.cur = p;
+        self.cstart = self.dirs.len() as u32;
+        self.contours.push(self.cstart);
+        self.open = true;
+    }
+
+    /// A line from the current point to `p`.
+    #[inline]
+    pub fn line_to(&mut self, p: Point) {
+        let p = self.grid.clamp(p);
+        let a = self.cur;
+        self.cur = p;
+        self.line(a.0, a.1, p.0, p.1);
+    }
+
+    /// Close the current contour with a line back to its start.
+    pub fn close(&mut self) {
+        if !self.open {
+            return;
+        }
+        let (a, b) = (self.cur, self.start);
+        self.line(a.0, a.1, b.0, b.1);
+        self.open = false;
+        // Chains through the start must reach the contour's last line.
+        let last = self.dirs.len() as u32 - 1;
+        for k in 0..self.wraps.len() {
+            let s = self.state[self.wraps[k]];
+            let from = (s & INDEX_MASK) as u32 + 1;
+            if self.extend(Chain::unpack(s), from, last + 1).is_none() {
+                self.proved = false;
+            }
+        }
+        self.wraps.clear();
+    }
+
+    /// The chain grown by lines `from .. to`.
+    #[inline]
+    fn extend(&self, mut c: Chain, from: u32, to: u32) -> Option<Chain> {
+        if to - from > MAX_GAP {
+            return None;
+        }
+        for &d in &self.dirs[from as usize..to as usize] {
+            c = c.with(d)?;
+        }
+        Some(c)
+    }
+
+    /// The chain of the current contour's lines from its first up to `i`.
+    #[inline]
+    fn head_chain(&self, i: u32) -> Option<Chain> {
+        let first = self.dirs[self.cstart as usize];
+        self.extend(Chain::of(first), self.cstart + 1, i + 1)
+    }
+
+    /// Record that line `i` (direction `d`) touches pixel `cell`.
+    #[inline]
+    fn touch(&mut self, cell: usize, i: u32, d: u16) {
+        let s = self.state[cell];
+        if s == 0 {
+            // A chain that can be taken back to the contour's first line may later run into
+            // the contour's last lines.
+            let head = i - self.cstart <= MAX_HEAD && self.head_chain(i).is_some();
+            self.state[cell] = Chain::of(d).pack(i, if head { HEAD } else { 0 });
+            return;
+        }
+        let b = (s & INDEX_MASK) as u32;
+        let mut flags = s & (HEAD | WRAP);
+        if b < self.cstart {
+            // Another contour was here.
+            self.proved = false;
+            return;
+        }
+        let c = Chain::unpack(s);
+        let grown = if i == b + 1 {
+            c.with(d)
+        } else {
+            // The chain left the pixel and came back: the lines between join it.
+            match self.extend(c, b + 1, i + 1) {
+                Some(c) => Some(c),
+                None if flags == HEAD => {
+                    // The chain from the contour's first line to here, and one that will run
+                    // into it from the contour's last lines.
+                    flags |= WRAP;
+                    self.wraps.push(cell);
+                    self.head_chain(b).and_then(|h| h.with(d))
+                }
+                None => None,
+            }
+        };
+        match grown {
+            Some(c) => self.state[cell] = c.pack(i, flags),
+            None => self.proved = false,
+        }
+    }
+
+    /// Mark the pixels of row `r` whose open interior the span `xl ..= xr` touches.
+    #[inline]
+    fn touch_span(&mut self, w: usize, r: usize, xl: f32, xr: f32, i: u32, d: u16) {
+        let c0 = idx(xl);
+        let c1 = if xr > xl {
+            ceil_idx(xr).min(w)
+        } else if xl == c0 as f32 {
+            // On a pixel boundary: inside no pixel.
+            return;
+        } else {
+            c0 + 1
+        };
+        for c in r * w + c0..r * w + c1 {
+            self.touch(c, i, d);
+        }
+    }
+
+    fn line(&mut self, x0: f32, y0: f32, x1: f32, y1: f32) {
+        let (dx, dy) = (x1 - x0, y1 - y0);
+        if dx == 0.0 && dy == 0.0 {
+            return;
+        }
+        let d = sector(dx, dy) as u16 | (axes(dx, dy) as u16) << 8;
+        let i = self.dirs.len() as u32;
+        self.dirs.push(d);
+        self.lines.push([x0, y0, x1, y1]);
+        if !self.proved {
+            // The fallback draws everything; only the lines are needed.
+            return;
+        }
+        if dy == 0.0 {
+            // No area, but it divides the pixels it runs through.
+            let r = idx(y0);
+            if y0 != r as f32 && r < self.grid.height {
+                self.touch_span(self.grid.width, r, x0.min(x1), x0.max(x1), i, d);
+            }
+            return;
+        }
+        // The grid is moved out while its rows call back into the pixel states.
+        let mut grid = core::mem::take(&mut self.grid);
+        let w = grid.width;
+        grid.line(x0, y0, x1, y1, |r, xa, xb| {
+            self.touch_span(w, r, xa.min(xb), xa.max(xb), i, d)
+        });
+        self.grid = grid;
+    }
+
+    /// Finish: close the open contour and write the coverage of every pixel into `out`
+    /// (`width × height`, row-major, zero on entry). Returns true when the dense proof held for
+    /// every pixel, false when the exact row rasterizer drew the image.
+    pub fn finish(&mut self, out: &mut [u8]) -> bool {
+        self.close();
+        self.last_proved = self.proved;
+        let (w, h) = (self.grid.width, self.grid.height);
+        assert!(out.len() >= w * h, "output buffer too small");
+        if !self.proved {
+            self.grid.clear();
+            self.draw_exact(out);
+            return false;
+        }
+        self.grid.sweep(out);
+        true
+    }
+
+    /// Draw the lines with the exact row rasterizer.
+    fn draw_exact(&mut self, out: &mut [u8]) {
+        let (w, h) = (self.grid.width as u32, self.grid.height as u32);
+        let ras = match &mut self.fallback {
+            Some(r) if r.width() == w && r.height() == h => r,
+            slot => slot.insert(Rasterizer::new(w, h).expect("size checked by the caller")),
+        };
+        ras.reset();
+        let n = self.lines.len() as u32;
+        for (k, &first) in self.contours.iter().enumerate() {
+            let end = self.contours.get(k + 1).copied().unwrap_or(n);
+            ras.begin_contour();
+            for l in &self.lines[first as usize..end as usize] {
+                let p = |x: f32, y: f32| Point::new(x as f64, y as f64);
+                ras.add_line(p(l[0], l[1]), p(l[2], l[3]));
+            }
+        }
+        out[..w as usize * h as usize].fill(0);
+        let wu = w as usize;
+        ras.rasterize(FillRule::NonZero, |y, x0, cov| {
+            let o = y as usize * wu + x0 as usize;
+            out[o..o + cov.len()].copy_from_slice(cov);
+        });
+    }
+}
+
+impl LineSink for DenseRasterizer {
+    #[inline]
+    fn move_to(&mut self, p: Point) {
+        DenseRasterizer::move_to(self, p)
+    }
+    #[inline]
+    fn line_to(&mut self, p: Point) {
+        DenseRasterizer::line_to(self, p)
+    }
+}
+
+/// Lines of a proved outline, straight into the accumulator.
+///
+/// A chord with both ends in one pixel (most chords, at fine tolerances) adds its area and cover
+/// to a pending pixel held here, written out when a chord lands elsewhere: consecutive chords then
+/// add in registers, not through memory. Longer chords take [`Grid::line`].
+pub(crate) struct ProvedSink<'a> {
+    grid: &'a mut Grid,
+    start: (f32, f32),
+    cur: (f32, f32),
+    /// The pending pixel's row and column (`usize::MAX`: none), and its two deltas.
+    pr: usize,
+    pc: usize,
+    pa: f32,
+    pb: f32,
+}
+
+impl<'a> ProvedSink<'a> {
+    fn new(grid: &'a mut Grid) -> ProvedSink<'a> {
+        ProvedSink {
+            grid,
+            start: (0.0, 0.0),
+            cur: (0.0, 0.0),
+            pr: usize::MAX,
+            pc: 0,
+            pa: 0.0,
+            pb: 0.0,
+        }
+    }
+
+    /// Write the pending pixel out.
+    #[inline(always)]
+    fn flush(&mut self) {
+        if self.pr != usize::MAX {
+            let g = &mut *self.grid;
+            let at = self.pr * g.stride + self.pc;
+            g.acc[at] += self.pa;
+            g.acc[at + 1] += self.pb;
+            mark(&mut g.bits[self.pr * g.words..], self.pc, self.pc + 1);
+        }
+    }
+
+    #[inline(always)]
+    fn line(&mut self, a: (f32, f32), b: (f32, f32)) {
+        let (r, c) = (idx(a.1), idx(a.0));
+        if r == idx(b.1) && c == idx(b.0) && r < self.grid.height {
+            // Inside pixel (c, r): the area right of the chord and the rest of its height.
+            let d = b.1 - a.1;
+            let xm = 0.5 * (a.0 + b.0) - c as f32;
+            if r == self.pr && c == self.pc {
+                self.pa += d - d * xm;
+                self.pb += d * xm;
+            } else {
+                self.flush();
+                (self.pr, self.pc, self.pa, self.pb) = (r, c, d - d * xm, d * xm);
+            }
+            return;
+        }
+        long_line(self.grid, a, b);
+    }
+
+    /// Close the last contour and sweep into `out` (`width × height`, zero on entry).
+    pub(crate) fn finish(mut self, out: &mut [u8]) {
+        self.line(self.cur, self.start);
+        self.flush();
+        self.grid.sweep(out);
+    }
+}
+
+/// A chord that leaves its pixel, kept out of line so that the short-chord path stays small.
+#[inline(never)]
+fn long_line(grid: &mut Grid, a: (f32, f32), b: (f32, f32)) {
+    grid.line(a.0, a.1, b.0, b.1, |_, _, _| {});
+}
+
+impl LineSink for ProvedSink<'_> {
+    #[inline]
+    fn move_to(&mut self, p: Point) {
+        self.line(self.cur, self.start);
+        let p = self.grid.clamp(p);
+        self.start = p;
+        self.cur = p;
+    }
+    #[inline(always)]
+    fn line_to(&mut self, p: Point) {
+        let p = self.grid.clamp(p);
+        let a = self.cur;
+        self.cur = p;
+        self.line(a, p);
+    }
+}
+
+/// Fill closed contours of Bézier pieces (pixel space, y-down, inside `[0, w] × [0, h]`) under
+/// the non-zero rule into a `w × h` mask with the dense rasterizer, flattening to `tolerance`
+/// pixels. The contours are first put through [`super::refine_until_proved`]: when the
+/// whole-outline proof holds (the second value returned) lines only accumulate; otherwise each
+/// pixel proves itself or the row rasterizer draws the image. Exact either way.
+pub fn fill_contours(
+    contours: &[Vec<BezierPiece>],
+    width: u32,
+    height: u32,
+    tolerance: f64,
+    ras: &mut DenseRasterizer,
+) -> Result<(super::Mask, bool), super::RasterError> {
+    let mut mask = super::Mask::new(width, height)?;
+    let mut refined = contours.to_vec();
+    let proved = super::refine_until_proved(&mut refined, 4);
+    let emit = |sink: &mut dyn FnMut(bool, Point)| {
+        for c in &refined {
+            let Some(first) = c.first() else { continue };
+            sink(true, Point::new(first.pts[0].0, first.pts[0].1));
+            for p in c {
+                let q = |i: usize| Point::new(p.pts[i].0, p.pts[i].1);
+                match p.n {
+                    2 => sink(false, q(1)),
+                    3 => crate::flatten::uniform::quad(q(0), q(1), q(2), tolerance, |v| {
+                        sink(false, v)
+                    }),
+                    _ => crate::flatten::uniform::cubic(q(0), q(1), q(2), q(3), tolerance, |v| {
+                        sink(false, v)
+                    }),
+                }
+            }
+        }
+    };
+    if proved {
+        let mut s = ras.begin_proved(width, height);
+        emit(&mut |m, p| if m { s.move_to(p) } else { s.line_to(p) });
+        s.finish(&mut mask.data);
+    } else {
+        ras.begin(width, height);
+        emit(&mut |m, p| if m { ras.move_to(p) } else { ras.line_to(p) });
+        ras.finish(&mut mask.data);
+    }
+    Ok((mask, proved))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// Draw closed polygons with the dense rasterizer (tracked) and with the row rasterizer.
+    fn both(polys: &[&[(f64, f64)]], w: u32, h: u32) -> (Vec<u8>, Vec<u8>, bool) {
+        let mut d = DenseRasterizer::new();
+        d.begin(w, h);
+        let mut r = Rasterizer::new(w, h).unwrap();
+        for poly in polys {
+            let p = |i: usize| Point::new(poly[i % poly.len()].0, poly[i % poly.len()].1);
+            d.move_to(p(0));
+            r.begin_contour();
+            for i in 1..=poly.len() {
+                d.line_to(p(i));
+                r.add_line(p(i - 1), p(i));
+            }
+        }
+        let mut dense = vec![0; (w * h) as usize];
+        let proved = d.finish(&mut dense);
+        let exact = r.to_mask(FillRule::NonZero).unwrap().data;
+        (dense, exact, proved)
+    }
+
+    #[test]
+    fn a_simple_polygon_is_proved_and_matches_the_row_rasterizer() {
+        let tri: &[(f64, f64)] = &[(1.2, 0.7), (9.6, 2.3), (4.1, 8.9)];
+        let (dense, exact, proved) = both(&[tri], 11, 10);
+        assert!(proved);
+        for (a, b) in dense.iter().zip(&exact) {
+            assert!((*a as i32 - *b as i32).abs() <= 1, "{dense:?} vs {exact:?}");
+        }
+        assert!(dense.contains(&255) && dense.iter().any(|&v| v > 0 && v < 255));
+    }
+
+    #[test]
+    fn two_contours_in_one_pixel_fall_back_and_stay_exact() {
+        // Two thin bars of the same orientation overlapping in column 2: winding 2 there, where
+        // raw accumulation over-covers.
+        let a: &[(f64, f64)] = &[(0.5, 0.0), (2.6, 0.0), (2.6, 4.0), (0.5, 4.0)];
+        let b: &[(f64, f64)] = &[(2.2, 0.0), (4.5, 0.0), (4.5, 4.0), (2.2, 4.0)];
+        let (dense, exact, proved) = both(&[a, b], 5, 4);
+        assert!(!proved);
+        assert_eq!(dense, exact);
+        // Column 2 is covered from 2.0 to 3.0... by the union: [2.0, 2.6] ∪ [2.2, 3.0] = all.
+        assert_eq!(dense[2], 255);
+    }
+
+    #[test]
+    fn a_bow_tie_falls_back_and_stays_exact() {
+        // Crossing inside pixel (1, 1) or so, not on a pixel corner (where each pixel would hold
+        // one side only, and raw accumulation is exact).
+        let bow: &[(f64, f64)] = &[(0.3, 0.1), (3.7, 3.9), (3.8, 0.2), (0.2, 3.6)];
+        let (dense, exact, proved) = both(&[bow], 4, 4);
+        assert!(!proved);
+        assert_eq!(dense, exact);
+        // Raw accumulation would be wrong here: the two lobes have opposite windings.
+        let corner: &[(f64, f64)] = &[(0.0, 0.0), (4.0, 4.0), (4.0, 0.0), (0.0, 4.0)];
+        let (dense, exact, proved) = both(&[corner], 4, 4);
+        assert!(
+            proved,
+            "a crossing on a pixel corner leaves one side per pixel"
+        );
+        for (a, b) in dense.iter().zip(&exact) {
+            assert!((*a as i32 - *b as i32).abs() <= 1);
+        }
+    }
+
+    #[test]
+    fn a_sharp_turn_inside_one_pixel_is_proved_by_the_arc() {
+        // A spike whose two sides meet at a sharp angle inside pixel (5, 2), not along an axis.
+        let spike: &[(f64, f64)] = &[(0.5, 0.5), (5.5, 2.5), (0.5, 3.0)];
+        let (dense, exact, proved) = both(&[spike], 7, 4);
+        assert!(proved);
+        for (a, b) in dense.iter().zip(&exact) {
+            assert!((*a as i32 - *b as i32).abs() <= 1);
+        }
+    }
+
+    #[test]
+    fn bottom_edge_horizontal_chord_regression() {
+        // A chord lying on the image's bottom edge has both ends in "row h", which does not
+        // exist: the short-chord path indexed past the buffers.
+        let mut d = DenseRasterizer::new();
+        let mut sink = d.begin_proved(3, 2);
+        sink.move_to(Point::new(0.0, 0.0));
+        sink.line_to(Point::new(2.5, 0.0));
+        sink.line_to(Point::new(2.5, 2.0));
+        sink.line_to(Point::new(2.2, 2.0));
+        sink.line_to(Point::new(0.0, 2.0));
+        let mut out = vec![0; 6];
+        sink.finish(&mut out);
+        assert_eq!(out, [255, 255, 128, 255, 255, 128]);
+    }
+
+    #[test]
+    fn buffers_from_a_larger_image_leave_no_trace() {
+        let big: &[(f64, f64)] = &[(0.3, 0.2), (40.0, 3.0), (20.0, 30.0)];
+        let small: &[(f64, f64)] = &[(0.5, 0.5), (3.5, 1.0), (1.0, 3.5)];
+        let mut d = DenseRasterizer::new();
+        let mut draw = |poly: &[(f64, f64)], w: u32, h: u32| {
+            let mut sink = d.begin_proved(w, h);
+            sink.move_to(Point::new(poly[0].0, poly[0].1));
+            for q in &poly[1..] {
+                sink.line_to(Point::new(q.0, q.1));
+            }
+            let mut out = vec![0; (w * h) as usize];
+            sink.finish(&mut out);
+            out
+        };
+        let fresh = draw(small, 4, 4);
+        draw(big, 41, 31);
+        assert_eq!(draw(small, 4, 4), fresh);
+    }
+
+    #[test]
+    fn arcs_grow_on_the_near_side_and_stop_before_a_half_turn() {
+        assert_eq!(grow_arc(10, 20, 15), Some((10, 20)));
+        assert_eq!(grow_arc(10, 20, 30), Some((10, 30)));
+        assert_eq!(grow_arc(10, 20, 250), Some((250, 20)));
+        assert_eq!(grow_arc(0, 100, 130), None);
+        // Opposite directions are exactly a half turn apart.
+        assert_eq!(sector(1.0, 0.0), 0);
+        assert_eq!(sector(-1.0, 0.0), 128);
+        assert_eq!(sector(0.0, 1.0), 64);
+        assert_eq!(sector(0.0, -1.0), 192);
+        assert_eq!(sector(1.0, 1.0).wrapping_add(128), sector(-1.0, -1.0));
+    }
+}

@@ -1,0 +1,447 @@
+//! A proof, once per outline, that raw accumulation is exact for every flattening of it.
+//!
+//! Accumulated winding maps exactly to coverage wherever the winding numbers of the fill are `0`
+//! and one other value `s = ±1`. [`winding_is_zero_or_one`] proves that for a whole outline of
+//! Bézier pieces, for any polyline whose chords lie within each piece's convex hull (every
+//! flattening does: chords join points of the curve):
+//!
+//! 1. each piece turns by less than a half turn (its control polygon's directions fit in an arc
+//!    under 180°), so it is monotone along a direction and any such polyline of it is simple;
+//! 2. the convex hulls of pieces that do not follow one another are disjoint, with a margin; two
+//!    pieces that follow one another meet only at their shared end point, their hulls lying on
+//!    the two sides of a line through it. So no two chords of different pieces cross, and the
+//!    contours stay simple and disjoint at every tolerance;
+//! 3. every contour `k` has a clear orientation `o_k` (the sign of its exact area), and the
+//!    winding `P_k` of the other contours around its first point (on control polygons: the point
+//!    is outside their hulls, so any flattening gives the same number) satisfies
+//!    `{P_k, P_k + o_k} ⊆ {0, s}`. Inside a contour's boundary the winding is then `P_k + o_k`
+//!    and outside it `P_k`, for every contour: the fill only ever has `0` and `s`.
+//!
+//! Only sums, products, comparisons and one division per direction are used, so the verdict is
+//! the same on every platform. Hostile outlines fail the proof and take the checked path.
+
+use super::dense::{grow_arc, sector};
+
+/// A Bézier piece of an outline: 2 (line), 3 (quadratic) or 4 (cubic) control points.
+#[derive(Clone, Copy, Debug)]
+pub struct BezierPiece {
+    /// Control points; the first `n` are used.
+    pub pts: [(f64, f64); 4],
+    /// How many control points.
+    pub n: usize,
+}
+
+/// Hull points closer than this to another hull, relative to the outline's size, fail the proof:
+/// room for the rounding of the pixel coordinates.
+const MARGIN: f64 = 1e-5;
+
+/// True when every flattening of the outline (contours of pieces, each contour closed, its last
+/// piece ending where its first begins) has winding numbers `0` and one other value only.
+pub fn winding_is_zero_or_one(contours: &[Vec<BezierPiece>]) -> bool {
+    let mut split = Vec::new();
+    pieces_apart(contours, &mut split) && nesting_is_zero_or_one(contours)
+}
+
+/// [`winding_is_zero_or_one`], splitting (at `t = ½`, by de Casteljau) the pieces that stop the
+/// proof, for at most `rounds` rounds: hulls shrink quadratically with splitting, so curves that
+/// pass close to each other (two sides of a thin stroke) separate. On success the contours hold
+/// the split pieces, the same curves.
+pub fn refine_until_proved(contours: &mut [Vec<BezierPiece>], rounds: usize) -> bool {
+    let mut split = Vec::new();
+    for round in 0..=rounds {
+        split.clear();
+        if pieces_apart(contours, &mut split) {
+            return nesting_is_zero_or_one(contours);
+        }
+        if round == rounds {
+            break;
+        }
+        split.sort_unstable();
+        split.dedup();
+        // Split from the back so that indices stay valid.
+        for &(k, i) in split.iter().rev() {
+            let (a, b) = split_half(&contours[k][i]);
+            contours[k][i] = a;
+            contours[k].insert(i + 1, b);
+        }
+    }
+    false
+}
+
+/// The halves of a piece at `t = ½`.
+fn split_half(p: &BezierPiece) -> (BezierPiece, BezierPiece) {
+    let mid = |a: (f64, f64), b: (f64, f64)| (0.5 * (a.0 + b.0), 0.5 * (a.1 + b.1));
+    let q = &p.pts;
+    let mk = |pts: &[(f64, f64)]| {
+        let mut a = [(0.0, 0.0); 4];
+        a[..pts.len()].copy_from_slice(pts);
+        BezierPiece {
+            pts: a,
+            n: pts.len(),
+        }
+    };
+    match p.n {
+        2 => {
+            let m = mid(q[0], q[1]);
+            (mk(&[q[0], m]), mk(&[m, q[1]]))
+        }
+        3 => {
+            let (a, b) = (mid(q[0], q[1]), mid(q[1], q[2]));
+            let m = mid(a, b);
+            (mk(&[q[0], a, m]), mk(&[m, b, q[2]]))
+        }
+        _ => {
+            let (a, b, c) = (mid(q[0], q[1]), mid(q[1], q[2]), mid(q[2], q[3]));
+            let (d, e) = (mid(a, b), mid(b, c));
+            let m = mid(d, e);
+            (mk(&[q[0], a, d, m]), mk(&[m, e, c, q[3]]))
+        }
+    }
+}
+
+/// Steps 1 and 2: every piece turns under a half turn, and hulls are apart. Pieces that stop the
+/// proof go to `split` as `(contour, index)`; false when there are any, or when the outline
+/// cannot be proved by splitting.
+fn pieces_apart(contours: &[Vec<BezierPiece>], split: &mut Vec<(usize, usize)>) -> bool {
+    let mut all: Vec<(usize, usize, Bbox)> = Vec::new();
+    let (mut lo, mut hi) = ((f64::MAX, f64::MAX), (f64::MIN, f64::MIN));
+    for (k, c) in contours.iter().enumerate() {
+        if c.len() < 3 {
+            // Two pieces meet at both ends; one piece closes on itself.
+            split.extend((0..c.len()).map(|i| (k, i)));
+            continue;
+        }
+        for (i, p) in c.iter().enumerate() {
+            if p.n < 2 || p.n > 4 {
+                return false;
+            }
+            if !turns_under_half(p) {
+                split.push((k, i));
+            }
+            let b = Bbox::of(p);
+            lo = (lo.0.min(b.x0), lo.1.min(b.y0));
+            hi = (hi.0.max(b.x1), hi.1.max(b.y1));
+            all.push((k, i, b));
+        }
+    }
+    let size = (hi.0 - lo.0).max(hi.1 - lo.1);
+    if !(size.is_finite() && size > 0.0) {
+        return false;
+    }
+    let margin = MARGIN * size;
+    // Pairs, sorted by left edge so that only boxes overlapping in x are compared.
+    all.sort_by(|a, b| a.2.x0.total_cmp(&b.2.x0));
+    for a in 0..all.len() {
+        let (ka, ia, ba) = all[a];
+        for &(kb, ib, bb) in &all[a + 1..] {
+            if bb.x0 > ba.x1 + margin {
+                break;
+            }
+            if bb.y0 > ba.y1 + margin || ba.y0 > bb.y1 + margin {
+                continue;
+            }
+            let (pa, pb) = (&contours[ka][ia], &contours[kb][ib]);
+            let n = contours[ka].len();
+            let ok = if ka == kb && (ib + 1) % n == ia {
+                meet_at_end(pb, pa)
+            } else if ka == kb && (ia + 1) % n == ib {
+                meet_at_end(pa, pb)
+            } else {
+                separated(pa, pb, margin)
+            };
+            if !ok {
+                split.extend([(ka, ia), (kb, ib)]);
+            }
+        }
+    }
+    split.is_empty()
+}
+
+/// Step 3: orientations and nesting give windings `0` and `s` only.
+fn nesting_is_zero_or_one(contours: &[Vec<BezierPiece>]) -> bool {
+    let size = contours
+        .iter()
+        .flatten()
+        .map(|p| {
+            let b = Bbox::of(p);
+            (b.x1 - b.x0).max(b.y1 - b.y0)
+        })
+        .fold(0.0, f64::max);
+    let margin = MARGIN * size;
+    let mut sign = 0i32;
+    for (k, c) in contours.iter().enumerate() {
+        let area: f64 = c.iter().map(piece_area).sum();
+        if area.is_nan() || area.abs() <= margin * margin {
+            return false;
+        }
+        let o = if area > 0.0 { 1 } else { -1 };
+        let v = c[0].pts[0];
+        let p: i32 = contours
+            .iter()
+            .enumerate()
+            .filter(|&(j, _)| j != k)
+            .map(|(_, d)| polygon_winding(d, v))
+            .sum();
+        // {p, p + o} must be {0, s}.
+        let s = match (p, p + o) {
+            (0, s) | (s, 0) => s,
+            _ => return false,
+        };
+        if sign != 0 && s != sign {
+            return false;
+        }
+        sign = s;
+    }
+    sign != 0
+}
+
+#[derive(Clone, Copy, Debug)]
+struct Bbox {
+    x0: f64,
+    y0: f64,
+    x1: f64,
+    y1: f64,
+}
+
+impl Bbox {
+    fn of(p: &BezierPiece) -> Bbox {
+        let mut b = Bbox {
+            x0: p.pts[0].0,
+            y0: p.pts[0].1,
+            x1: p.pts[0].0,
+            y1: p.pts[0].1,
+        };
+        for q in &p.pts[1..p.n] {
+            b.x0 = b.x0.min(q.0);
+            b.y0 = b.y0.min(q.1);
+            b.x1 = b.x1.max(q.0);
+            b.y1 = b.y1.max(q.1);
+        }
+        b
+    }
+}
+
+/// The control polygon's directions fit in an arc under a half turn (so the curve's tangents do
+/// too: the hodograph is a combination of them with non-negative weights).
+fn turns_under_half(p: &BezierPiece) -> bool {
+    let mut arc = None;
+    for w in p.pts[..p.n].windows(2) {
+        let (dx, dy) = (w[1].0 - w[0].0, w[1].1 - w[0].1);
+        if dx == 0.0 && dy == 0.0 {
+            continue;
+        }
+        let s = sector(dx as f32, dy as f32);
+        arc = match arc {
+            None => Some((s, s)),
+            Some((lo, hi)) => match grow_arc(lo, hi, s) {
+                Some(a) => Some(a),
+                None => return false,
+            },
+        };
+    }
+    arc.is_some()
+}
+
+#[inline]
+fn cross(a: (f64, f64), b: (f64, f64)) -> f64 {
+    a.0 * b.1 - a.1 * b.0
+}
+
+/// Whether the convex hulls of two pieces are apart by more than `margin`: some axis (normal to
+/// a line through two control points of either) separates their projections.
+fn separated(a: &BezierPiece, b: &BezierPiece, margin: f64) -> bool {
+    let pa = &a.pts[..a.n];
+    let pb = &b.pts[..b.n];
+    for pts in [pa, pb] {
+        for i in 0..pts.len() {
+            for j in i + 1..pts.len() {
+                let (dx, dy) = (pts[j].0 - pts[i].0, pts[j].1 - pts[i].1);
+                let len = dx.hypot(dy);
+                if len.is_nan() || len <= 0.0 {
+                    continue;
+                }
+                let nrm = (-dy / len, dx / len);
+                let proj = |q: &(f64, f64)| q.0 * nrm.0 + q.1 * nrm.1;
+                let (amin, amax) = min_max(pa.iter().map(proj));
+                let (bmin, bmax) = min_max(pb.iter().map(proj));
+                if amax + margin < bmin || bmax + margin < amin {
+                    return true;
+                }
+            }
+        }
+    }
+    false
+}
+
+fn min_max(it: impl Iterator<Item = f64>) -> (f64, f64) {
+    it.fold((f64::MAX, f64::MIN), |(lo, hi), v| (lo.min(v), hi.max(v)))
+}
+
+/// Piece `a` ends where `b` starts, at `j`; true when their hulls meet only there: some line
+/// through `j` along a hull edge at `j` has every other point of `a` strictly on one side and
+/// every other point of `b` strictly on the other, by an angle.
+fn meet_at_end(a: &BezierPiece, b: &BezierPiece) -> bool {
+    let j = a.pts[a.n - 1];
+    if b.pts[0] != j {
+        return false;
+    }
+    let rel = |q: &(f64, f64)| (q.0 - j.0, q.1 - j.1);
+    let ra: Vec<(f64, f64)> = a.pts[..a.n - 1].iter().map(rel).collect();
+    let rb: Vec<(f64, f64)> = b.pts[1..b.n].iter().map(rel).collect();
+    let sides = |d: (f64, f64), pts: &[(f64, f64)]| -> (bool, bool) {
+        // All strictly left of d, all strictly right of d, by a small angle.
+        let dl = d.0.hypot(d.1);
+        let mut left = true;
+        let mut right = true;
+        for &q in pts {
+            let c = cross(d, q);
+            let m = 1e-6 * dl * q.0.hypot(q.1);
+            left &= c > m;
+            right &= c < -m;
+        }
+        (left, right)
+    };
+    for &d in ra.iter().chain(rb.iter()) {
+        if d == (0.0, 0.0) {
+            continue;
+        }
+        // The line through j along d: a on one side, b on the other; the points on d itself
+        // are the edge, so test a rotated copy a hair to each side instead.
+        for d in [rotate(d, 1e-4), rotate(d, -1e-4)] {
+            let (al, ar) = sides(d, &ra);
+            let (bl, br) = sides(d, &rb);
+            if (al && br) || (ar && bl) {
+                return true;
+            }
+        }
+    }
+    false
+}
+
+/// `d` turned by a small angle `t` (radians), from its Taylor terms (no libm).
+fn rotate(d: (f64, f64), t: f64) -> (f64, f64) {
+    let (c, s) = (1.0 - 0.5 * t * t, t);
+    (d.0 * c - d.1 * s, d.0 * s + d.1 * c)
+}
+
+/// Exact signed area contribution `½∮(x dy − y dx)` of a piece.
+fn piece_area(p: &BezierPiece) -> f64 {
+    let q = &p.pts;
+    match p.n {
+        2 => 0.5 * cross(q[0], q[1]),
+        3 => (2.0 * cross(q[0], q[1]) + 2.0 * cross(q[1], q[2]) + cross(q[0], q[2])) / 6.0,
+        _ => {
+            (6.0 * cross(q[0], q[1])
+                + 3.0 * cross(q[0], q[2])
+                + cross(q[0], q[3])
+                + 3.0 * cross(q[1], q[2])
+                + 3.0 * cross(q[1], q[3])
+                + 6.0 * cross(q[2], q[3]))
+                / 20.0
+        }
+    }
+}
+
+/// Winding number of a contour's control polygon around `v` (crossings of the ray to `+x`,
+/// half-open in y).
+fn polygon_winding(c: &[BezierPiece], v: (f64, f64)) -> i32 {
+    let mut w = 0;
+    for p in c {
+        for e in p.pts[..p.n].windows(2) {
+            let (a, b) = (e[0], e[1]);
+            if (a.1 <= v.1) != (b.1 <= v.1) {
+                let side = cross((b.0 - a.0, b.1 - a.1), (v.0 - a.0, v.1 - a.1));
+                if b.1 > a.1 && side > 0.0 {
+                    w += 1;
+                } else if b.1 <= a.1 && side < 0.0 {
+                    w -= 1;
+                }
+            }
+        }
+    }
+    w
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn line(a: (f64, f64), b: (f64, f64)) -> BezierPiece {
+        BezierPiece {
+            pts: [a, b, (0.0, 0.0), (0.0, 0.0)],
+            n: 2,
+        }
+    }
+
+    fn square(x: f64, y: f64, s: f64, ccw: bool) -> Vec<BezierPiece> {
+        let mut p = [(x, y), (x + s, y), (x + s, y + s), (x, y + s)];
+        if !ccw {
+            p.reverse();
+        }
+        (0..4).map(|i| line(p[i], p[(i + 1) % 4])).collect()
+    }
+
+    #[test]
+    fn nested_squares_prove_only_with_opposite_orientations() {
+        let outer = square(0.0, 0.0, 10.0, true);
+        let hole = square(3.0, 3.0, 4.0, false);
+        let same = square(3.0, 3.0, 4.0, true);
+        assert!(winding_is_zero_or_one(&[outer.clone(), hole.clone()]));
+        // Same orientation nested: winding 2 inside.
+        assert!(!winding_is_zero_or_one(&[outer.clone(), same.clone()]));
+        // Two separate squares of opposite orientation: +1 and −1.
+        let apart = square(20.0, 0.0, 4.0, false);
+        assert!(!winding_is_zero_or_one(&[outer.clone(), apart.clone()]));
+        let apart = square(20.0, 0.0, 4.0, true);
+        assert!(winding_is_zero_or_one(&[outer.clone(), apart.clone()]));
+    }
+
+    #[test]
+    fn overlapping_and_touching_contours_fail() {
+        let a = square(0.0, 0.0, 10.0, true);
+        let b = square(5.0, 5.0, 10.0, true);
+        assert!(!winding_is_zero_or_one(&[a.clone(), b.clone()]));
+        let c = square(10.0, 0.0, 10.0, true);
+        assert!(!winding_is_zero_or_one(&[a.clone(), c.clone()]));
+    }
+
+    #[test]
+    fn a_bow_tie_fails() {
+        let p = [(0.0, 0.0), (10.0, 10.0), (10.0, 0.0), (0.0, 10.0)];
+        let c: Vec<BezierPiece> = (0..4).map(|i| line(p[i], p[(i + 1) % 4])).collect();
+        assert!(!winding_is_zero_or_one(std::slice::from_ref(&c)));
+    }
+
+    #[test]
+    fn quadratic_hulls_that_overlap_fail() {
+        // A thin lens-like contour whose control triangles cross: not provable.
+        let q = |a, c, b| BezierPiece {
+            pts: [a, c, b, (0.0, 0.0)],
+            n: 3,
+        };
+        let c = vec![
+            q((0.0, 0.0), (5.0, 8.0), (10.0, 0.0)),
+            line((10.0, 0.0), (10.0, 1.0)),
+            q((10.0, 1.0), (5.0, -6.0), (0.0, 1.0)),
+            line((0.0, 1.0), (0.0, 0.0)),
+        ];
+        assert!(!winding_is_zero_or_one(std::slice::from_ref(&c)));
+    }
+
+    #[test]
+    fn areas_are_exact() {
+        // A quadratic with its control point on the chord is a line.
+        let q = BezierPiece {
+            pts: [(1.0, 2.0), (2.0, 3.0), (3.0, 4.0), (0.0, 0.0)],
+            n: 3,
+        };
+        assert!((piece_area(&q) - 0.5 * cross((1.0, 2.0), (3.0, 4.0))).abs() < 1e-12);
+        // The cubic (0,0) (0,1) (1,1) (1,0) closed by a line: area 3/5 (clockwise in y-up).
+        let c = BezierPiece {
+            pts: [(1.0, 0.0), (1.0, 1.0), (0.0, 1.0), (0.0, 0.0)],
+            n: 4,
+        };
+        let total = piece_area(&c) + piece_area(&line((0.0, 0.0), (1.0, 0.0)));
+        assert!((total - 0.6).abs() < 1e-12, "{total}");
+    }
+}
