@@ -4,7 +4,7 @@
 
 mod common;
 use casteljau::curve::{CubicBez, QuadBez};
-use casteljau::flatten::{distance_to_polyline, flatten_cubic, flatten_quad};
+use casteljau::flatten::{distance_to_polyline, flatten_cubic, flatten_quad, uniform};
 use casteljau::font::{glyph_path, Font};
 use casteljau::geom::Point;
 use casteljau::path::Segment;
@@ -77,6 +77,22 @@ fn ours(c: &Corpus, tol: f64) -> usize {
     n
 }
 
+/// The uniform flattener the glyph rasterizer uses (closed-form counts, direct evaluation).
+fn ours_uniform(c: &Corpus, tol: f64) -> usize {
+    let mut n = 0;
+    let mut sink = |p: Point| {
+        std::hint::black_box(p);
+        n += 1;
+    };
+    for q in &c.quads {
+        uniform::quad(q.p0, q.p1, q.p2, tol, &mut sink);
+    }
+    for k in &c.cubics {
+        uniform::cubic(k.p0, k.p1, k.p2, k.p3, tol, &mut sink);
+    }
+    n
+}
+
 fn lyon(c: &Corpus, tol: f64) -> usize {
     let mut n = 0;
     let mut sink = |s: &lyon_geom::LineSegment<f64>| {
@@ -92,8 +108,10 @@ fn lyon(c: &Corpus, tol: f64) -> usize {
     n
 }
 
-/// Largest distance from densely sampled curve points to each polyline (curve → polyline).
-fn max_errors(c: &Corpus, tol: f64) -> (f64, f64) {
+/// Largest distance from densely sampled curve points to each polyline (curve → polyline):
+/// adaptive, lyon, uniform.
+fn max_errors(c: &Corpus, tol: f64) -> (f64, f64, f64) {
+    let mut eu = 0.0f64;
     let (mut eo, mut el) = (0.0f64, 0.0f64);
     let sample = |eval: &dyn Fn(f64) -> Point, poly: &[Point]| -> f64 {
         (0..=400)
@@ -107,6 +125,9 @@ fn max_errors(c: &Corpus, tol: f64) -> (f64, f64) {
         lc(k).for_each_flattened(tol, &mut |s| pl.push(Point::new(s.to.x, s.to.y)));
         eo = eo.max(sample(&|t| k.eval(t), &po));
         el = el.max(sample(&|t| k.eval(t), &pl));
+        let mut pu = vec![k.p0];
+        uniform::cubic(k.p0, k.p1, k.p2, k.p3, tol, |p| pu.push(p));
+        eu = eu.max(sample(&|t| k.eval(t), &pu));
     }
     for q in c.quads.iter().step_by(3) {
         let mut po = vec![q.p0];
@@ -115,8 +136,11 @@ fn max_errors(c: &Corpus, tol: f64) -> (f64, f64) {
         lq(q).for_each_flattened(tol, &mut |s| pl.push(Point::new(s.to.x, s.to.y)));
         eo = eo.max(sample(&|t| q.eval(t), &po));
         el = el.max(sample(&|t| q.eval(t), &pl));
+        let mut pu = vec![q.p0];
+        uniform::quad(q.p0, q.p1, q.p2, tol, |p| pu.push(p));
+        eu = eu.max(sample(&|t| q.eval(t), &pu));
     }
-    (eo, el)
+    (eo, el, eu)
 }
 
 fn bench(cr: &mut Criterion) {
@@ -124,6 +148,7 @@ fn bench(cr: &mut Criterion) {
     for tol in [0.25, 0.05] {
         let mut g = cr.benchmark_group(format!("flatten/tol{tol}"));
         g.bench_function("casteljau", |b| b.iter(|| ours(&c, tol)));
+        g.bench_function("casteljau-uniform", |b| b.iter(|| ours_uniform(&c, tol)));
         g.bench_function("lyon", |b| b.iter(|| lyon(&c, tol)));
         g.finish();
     }
@@ -137,26 +162,11 @@ fn summary() {
         c.cubics.len()
     );
     println!(
-        "{:>6} | {:>9} {:>9} {:>6} | {:>10} {:>10} {:>6} | {:>9} {:>9}",
-        "tol",
-        "segs ours",
-        "segs lyon",
-        "ratio",
-        "time ours",
-        "time lyon",
-        "ratio",
-        "max err o",
-        "max err l"
+        "{:>6} {:>9} | {:>9} {:>9} {:>6} | {:>10} {:>10} {:>6} | {:>8} {:>8}",
+        "tol", "ours", "segs ours", "segs lyon", "ratio", "time ours", "time lyon", "ratio", "err ours", "err lyon"
     );
     for tol in [0.25, 0.05] {
-        let (so, sl) = (ours(&c, tol), lyon(&c, tol));
-        let to = time_per_call(
-            || {
-                std::hint::black_box(ours(&c, tol));
-            },
-            5,
-            11,
-        );
+        let sl = lyon(&c, tol);
         let tl = time_per_call(
             || {
                 std::hint::black_box(lyon(&c, tol));
@@ -164,23 +174,31 @@ fn summary() {
             5,
             11,
         );
-        let (eo, el) = max_errors(&c, tol);
-        println!(
-            "{tol:>6} | {so:>9} {sl:>9} {:>6.3} | {:>10} {:>10} {:>6.2} | {eo:>9.4} {el:>9.4}",
-            so as f64 / sl as f64,
-            fmt(to),
-            fmt(tl),
-            to.as_secs_f64() / tl.as_secs_f64()
-        );
+        let (eo, el, eu) = max_errors(&c, tol);
+        let methods: [(&str, fn(&Corpus, f64) -> usize, f64); 2] =
+            [("adaptive", ours, eo), ("uniform", ours_uniform, eu)];
+        for (name, f, e) in methods {
+            let so = f(&c, tol);
+            let to = time_per_call(
+                || {
+                    std::hint::black_box(f(&c, tol));
+                },
+                5,
+                11,
+            );
+            println!(
+                "{tol:>6} {name:>9} | {so:>9} {sl:>9} {:>6.3} | {:>10} {:>10} {:>6.2} | {e:>8.4} {el:>8.4}",
+                so as f64 / sl as f64,
+                fmt(to),
+                fmt(tl),
+                to.as_secs_f64() / tl.as_secs_f64()
+            );
+        }
     }
 }
 
 criterion_group!(benches, bench);
 
 fn main() {
-    benches();
-    criterion::Criterion::default()
-        .configure_from_args()
-        .final_summary();
-    summary();
+    run(benches, summary);
 }

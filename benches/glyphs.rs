@@ -3,13 +3,15 @@
 //! and 200 px.
 //!
 //! - warm: fontdue's `Font::rasterize` (its outlines are flattened once at load); casteljau's
-//!   `Font::rasterize` (decodes the outline each time: casteljau keeps no per-font cache, so its
-//!   warm and cold paths are the same); zeno and tiny-skia fill pre-built paths.
-//! - cold: casteljau, ab_glyph (`outline_glyph` + `draw`) and zeno with the outline decoded from
-//!   the font each time.
+//!   `Font::rasterize` (outlines decoded and proved once, on first use, and kept in the font);
+//!   ab_glyph's `outline_glyph` + `draw`; zeno and tiny-skia fill pre-built paths.
+//! - cold: casteljau (`decode_outline` + `rasterize_outline`, no cache), ab_glyph (as above: it
+//!   decodes every time) and zeno (outline decoded through ttf-parser every time).
 
 mod common;
-use casteljau::font::{glyph_path, Font};
+use casteljau::flatten::DEFAULT_TOLERANCE;
+use casteljau::font::{decode_outline, glyph_path, Font};
+use casteljau::raster::DenseRasterizer;
 use casteljau::path::PathEl;
 use common::*;
 use criterion::{criterion_group, BenchmarkId, Criterion};
@@ -41,6 +43,32 @@ fn ours(f: &Font<'_>, chars: &[char], px: f32) -> usize {
         let g = f.glyph_id(c).unwrap();
         let b = f.rasterize(g, px as f64).unwrap();
         n += std::hint::black_box(b.data).len();
+    }
+    n
+}
+
+/// Cold: the outline decoded from the font for every glyph, no cache.
+fn ours_cold(f: &Font<'_>, chars: &[char], px: f32, r: &mut DenseRasterizer) -> usize {
+    let mut n = 0;
+    for &c in chars {
+        let g = f.glyph_id(c).unwrap();
+        let o = decode_outline(f, g).unwrap().unwrap();
+        let b = f
+            .rasterize_outline(&o, g, px as f64, 0.0, 0.0, DEFAULT_TOLERANCE, r)
+            .unwrap();
+        n += std::hint::black_box(b.data).len();
+    }
+    n
+}
+
+/// Cold zeno: the outline decoded from the font (through ttf-parser, as ours) for every glyph.
+fn zeno_cold(f: &Font<'_>, chars: &[char], px: f32) -> usize {
+    let t = f.pixel_transform(px as f64, 0.0, 0.0);
+    let mut n = 0;
+    for &c in chars {
+        let g = f.glyph_id(c).unwrap();
+        let p = glyph_path(f, g).unwrap().unwrap().transform(&t).unwrap();
+        n += std::hint::black_box(zeno::Mask::new(&zeno_commands(&p)).render().0).len();
     }
     n
 }
@@ -165,6 +193,20 @@ fn bench(c: &mut Criterion) {
             });
         }
         g.finish();
+        let mut g = c.benchmark_group(format!("glyphs-cold/{name}"));
+        let mut r = DenseRasterizer::new();
+        for px in SIZES {
+            g.bench_with_input(BenchmarkId::new("casteljau", px), &px, |b, &px| {
+                b.iter(|| ours_cold(&font, &p.chars, px, &mut r))
+            });
+            g.bench_with_input(BenchmarkId::new("ab_glyph", px), &px, |b, &px| {
+                b.iter(|| ab_glyph_run(&ab, &p.chars, px))
+            });
+            g.bench_with_input(BenchmarkId::new("zeno", px), &px, |b, &px| {
+                b.iter(|| zeno_cold(&font, &p.chars, px))
+            });
+        }
+        g.finish();
     }
 }
 
@@ -226,6 +268,51 @@ fn summary() {
                 fmt(ze),
                 fmt(sk),
                 fd.as_secs_f64() / o.as_secs_f64()
+            );
+        }
+    }
+    println!("\ncold glyph summary: outline decoded every time; peer's time ÷ ours (>1: ours is faster)");
+    println!(
+        "{:<22} {:>5} | {:>9} {:>9} {:>9} | {:>8} {:>8}",
+        "font", "px", "ours", "ab_glyph", "zeno", "ab/ours", "zeno/ours"
+    );
+    for name in FONTS {
+        let p = peers(name);
+        let font = Font::from_bytes(&p.data, 0).unwrap();
+        let ab = ab_glyph::FontRef::try_from_slice(&p.data).unwrap();
+        let n = p.chars.len() as u32;
+        let mut r = DenseRasterizer::new();
+        for px in SIZES {
+            let iters = if px > 60.0 { 3 } else { 20 };
+            let per = |d: Duration| d / n;
+            let o = per(time_per_call(
+                || {
+                    ours_cold(&font, &p.chars, px, &mut r);
+                },
+                iters,
+                9,
+            ));
+            let ab_t = per(time_per_call(
+                || {
+                    ab_glyph_run(&ab, &p.chars, px);
+                },
+                iters,
+                9,
+            ));
+            let ze = per(time_per_call(
+                || {
+                    zeno_cold(&font, &p.chars, px);
+                },
+                iters,
+                9,
+            ));
+            println!(
+                "{name:<22} {px:>5} | {:>9} {:>9} {:>9} | {:>8.2} {:>8.2}",
+                fmt(o),
+                fmt(ab_t),
+                fmt(ze),
+                ab_t.as_secs_f64() / o.as_secs_f64(),
+                ze.as_secs_f64() / o.as_secs_f64()
             );
         }
     }

@@ -188,10 +188,16 @@ struct Grid {
     bits: Vec<u64>,
     wf: f32,
     hf: f32,
+    /// Set between `reset` and the sweep: an image left unfinished leaves cells to clear.
+    dirty: bool,
 }
 
 impl Grid {
     fn reset(&mut self, width: u32, height: u32) {
+        if self.dirty {
+            self.clear();
+        }
+        self.dirty = true;
         let (w, h) = (width as usize, height as usize);
         self.width = w;
         self.height = h;
@@ -212,6 +218,7 @@ impl Grid {
 
     /// Zero everything (after a fallback, which does not sweep).
     fn clear(&mut self) {
+        self.dirty = false;
         self.acc.fill(0.0);
         self.bits.fill(0);
     }
@@ -254,20 +261,23 @@ impl Grid {
             return;
         }
         let k = (x1 - x0) / (y1 - y0);
-        let (lo, hi) = (x0.min(x1), x0.max(x1));
-        let (mut xa, mut ya) = (x0, y0);
-        for r in r0..r1 {
-            let yb = y1.min((r + 1) as f32);
-            let xb = if yb == y1 {
-                x1
-            } else {
-                (x0 + (yb - y0) * k).max(lo).min(hi)
-            };
-            self.cells(r, xa, xb, (yb - ya) * dir);
-            row(r, xa, xb);
+        let (lo, hi) = if x0 < x1 { (x0, x1) } else { (x1, x0) };
+        // The first row's part, whole rows, then the last row's part.
+        let mut yb = (r0 + 1) as f32;
+        let mut xa = x0;
+        let mut xb = clamp_to(x0 + (yb - y0) * k, lo, hi);
+        self.cells(r0, xa, xb, (yb - y0) * dir);
+        row(r0, xa, xb);
+        for r in r0 + 1..r1 - 1 {
             xa = xb;
-            ya = yb;
+            yb += 1.0;
+            xb = clamp_to(x0 + (yb - y0) * k, lo, hi);
+            self.cells(r, xa, xb, dir);
+            row(r, xa, xb);
         }
+        let r = r1 - 1;
+        self.cells(r, xb, x1, (y1 - r as f32) * dir);
+        row(r, xb, x1);
     }
 
     /// Add the signed area and cover of a line piece crossing row `r` (from x `xa` to `xb`,
@@ -313,6 +323,7 @@ impl Grid {
     /// zero on entry); runs between written cells hold one value and are filled. Clears what it
     /// reads.
     fn sweep(&mut self, out: &mut [u8]) {
+        self.dirty = false;
         let (w, stride, words) = (self.width, self.stride, self.words);
         for r in 0..self.height {
             let acc = &mut self.acc[r * stride..(r + 1) * stride];
@@ -347,6 +358,18 @@ impl Grid {
                 }
             }
         }
+    }
+}
+
+/// `v` limited to `lo ..= hi` (plain comparisons: the values are never NaN).
+#[inline(always)]
+fn clamp_to(v: f32, lo: f32, hi: f32) -> f32 {
+    if v < lo {
+        lo
+    } else if v > hi {
+        hi
+    } else {
+        v
     }
 }
 
@@ -396,6 +419,12 @@ pub struct DenseRasterizer {
     contours: Vec<u32>,
     /// Pixels whose chain runs through the current contour's start.
     wraps: Vec<usize>,
+    /// Pixels with a state, to clear at the end.
+    touched: Vec<u32>,
+    /// Rows holding an unproved pixel.
+    bad_rows: Vec<bool>,
+    /// The image width.
+    width: usize,
     cstart: u32,
     proved: bool,
     start: (f32, f32),
@@ -420,8 +449,13 @@ impl DenseRasterizer {
     /// Start an image of `width × height`, forgetting every line. The caller checks the size.
     pub fn begin(&mut self, width: u32, height: u32) {
         self.grid.reset(width, height);
-        self.state.clear();
-        self.state.resize(width as usize * height as usize, 0);
+        // The states are zero between images (finish clears the ones it set), so only growth
+        // costs.
+        self.clear_states();
+        let cells = width as usize * height as usize;
+        if self.state.len() < cells {
+            self.state.resize(cells, 0);
+        }
         self.dirs.clear();
         self.dirs.push(0);
         self.lines.clear();
@@ -430,6 +464,9 @@ impl DenseRasterizer {
         self.wraps.clear();
         self.cstart = 1;
         self.proved = true;
+        self.bad_rows.clear();
+        self.bad_rows.resize(height as usize, false);
+        self.width = width as usize;
         self.open = false;
     }
 
@@ -475,7 +512,7 @@ impl DenseRasterizer {
             let s = self.state[self.wraps[k]];
             let from = (s & INDEX_MASK) as u32 + 1;
             if self.extend(Chain::unpack(s), from, last + 1).is_none() {
-                self.proved = false;
+                self.fail(self.wraps[k]);
             }
         }
         self.wraps.clear();
@@ -491,6 +528,14 @@ impl DenseRasterizer {
             c = c.with(d)?;
         }
         Some(c)
+    }
+
+    /// Zero the pixel states that were set.
+    fn clear_states(&mut self) {
+        for &c in &self.touched {
+            self.state[c as usize] = 0;
+        }
+        self.touched.clear();
     }
 
     /// The chain of the current contour's lines from its first up to `i`.
@@ -509,13 +554,14 @@ impl DenseRasterizer {
             // the contour's last lines.
             let head = i - self.cstart <= MAX_HEAD && self.head_chain(i).is_some();
             self.state[cell] = Chain::of(d).pack(i, if head { HEAD } else { 0 });
+            self.touched.push(cell as u32);
             return;
         }
         let b = (s & INDEX_MASK) as u32;
         let mut flags = s & (HEAD | WRAP);
         if b < self.cstart {
             // Another contour was here.
-            self.proved = false;
+            self.fail(cell);
             return;
         }
         let c = Chain::unpack(s);
@@ -537,8 +583,16 @@ impl DenseRasterizer {
         };
         match grown {
             Some(c) => self.state[cell] = c.pack(i, flags),
-            None => self.proved = false,
+            None => self.fail(cell),
         }
+    }
+
+    /// Pixel `cell` is unproved: its row goes to the row rasterizer.
+    #[cold]
+    fn fail(&mut self, cell: usize) {
+        self.proved = false;
+        // Not the grid's width: the grid is moved out while lines walk it.
+        self.bad_rows[cell / self.width] = true;
     }
 
     /// Mark the pixels of row `r` whose open interior the span `xl ..= xr` touches.
@@ -567,10 +621,6 @@ impl DenseRasterizer {
         let i = self.dirs.len() as u32;
         self.dirs.push(d);
         self.lines.push([x0, y0, x1, y1]);
-        if !self.proved {
-            // The fallback draws everything; only the lines are needed.
-            return;
-        }
         if dy == 0.0 {
             // No area, but it divides the pixels it runs through.
             let r = idx(y0);
@@ -594,18 +644,17 @@ impl DenseRasterizer {
     pub fn finish(&mut self, out: &mut [u8]) -> bool {
         self.close();
         self.last_proved = self.proved;
+        self.clear_states();
         let (w, h) = (self.grid.width, self.grid.height);
         assert!(out.len() >= w * h, "output buffer too small");
-        if !self.proved {
-            self.grid.clear();
-            self.draw_exact(out);
-            return false;
-        }
         self.grid.sweep(out);
-        true
+        if !self.proved {
+            self.draw_exact(out);
+        }
+        self.proved
     }
 
-    /// Draw the lines with the exact row rasterizer.
+    /// Redraw the unproved rows with the exact row rasterizer.
     fn draw_exact(&mut self, out: &mut [u8]) {
         let (w, h) = (self.grid.width as u32, self.grid.height as u32);
         let ras = match &mut self.fallback {
@@ -622,9 +671,14 @@ impl DenseRasterizer {
                 ras.add_line(p(l[0], l[1]), p(l[2], l[3]));
             }
         }
-        out[..w as usize * h as usize].fill(0);
         let wu = w as usize;
-        ras.rasterize(FillRule::NonZero, |y, x0, cov| {
+        for (y, &bad) in self.bad_rows.iter().enumerate() {
+            if bad {
+                out[y * wu..(y + 1) * wu].fill(0);
+            }
+        }
+        let rows = &self.bad_rows;
+        ras.rasterize_rows(FillRule::NonZero, Some(rows), |y, x0, cov| {
             let o = y as usize * wu + x0 as usize;
             out[o..o + cov.len()].copy_from_slice(cov);
         });
@@ -651,6 +705,9 @@ pub(crate) struct ProvedSink<'a> {
     grid: &'a mut Grid,
     start: (f32, f32),
     cur: (f32, f32),
+    /// The cell of `cur`.
+    cr: usize,
+    cc: usize,
     /// The pending pixel's row and column (`usize::MAX`: none), and its two deltas.
     pr: usize,
     pc: usize,
@@ -664,6 +721,8 @@ impl<'a> ProvedSink<'a> {
             grid,
             start: (0.0, 0.0),
             cur: (0.0, 0.0),
+            cr: 0,
+            cc: 0,
             pr: usize::MAX,
             pc: 0,
             pa: 0.0,
@@ -683,10 +742,15 @@ impl<'a> ProvedSink<'a> {
         }
     }
 
+    /// A chord from the current point (whose cell is `(self.cr, self.cc)`) to `b`.
     #[inline(always)]
-    fn line(&mut self, a: (f32, f32), b: (f32, f32)) {
-        let (r, c) = (idx(a.1), idx(a.0));
-        if r == idx(b.1) && c == idx(b.0) && r < self.grid.height {
+    fn chord(&mut self, b: (f32, f32)) {
+        let a = self.cur;
+        let (r, c) = (self.cr, self.cc);
+        let (rb, cb) = (idx(b.1), idx(b.0));
+        self.cur = b;
+        (self.cr, self.cc) = (rb, cb);
+        if r == rb && c == cb && r < self.grid.height {
             // Inside pixel (c, r): the area right of the chord and the rest of its height.
             let d = b.1 - a.1;
             let xm = 0.5 * (a.0 + b.0) - c as f32;
@@ -704,7 +768,7 @@ impl<'a> ProvedSink<'a> {
 
     /// Close the last contour and sweep into `out` (`width × height`, zero on entry).
     pub(crate) fn finish(mut self, out: &mut [u8]) {
-        self.line(self.cur, self.start);
+        self.chord(self.start);
         self.flush();
         self.grid.sweep(out);
     }
@@ -719,17 +783,16 @@ fn long_line(grid: &mut Grid, a: (f32, f32), b: (f32, f32)) {
 impl LineSink for ProvedSink<'_> {
     #[inline]
     fn move_to(&mut self, p: Point) {
-        self.line(self.cur, self.start);
+        self.chord(self.start);
         let p = self.grid.clamp(p);
         self.start = p;
         self.cur = p;
+        (self.cr, self.cc) = (idx(p.1), idx(p.0));
     }
     #[inline(always)]
     fn line_to(&mut self, p: Point) {
         let p = self.grid.clamp(p);
-        let a = self.cur;
-        self.cur = p;
-        self.line(a, p);
+        self.chord(p);
     }
 }
 
@@ -891,6 +954,28 @@ mod tests {
         let fresh = draw(small, 4, 4);
         draw(big, 41, 31);
         assert_eq!(draw(small, 4, 4), fresh);
+    }
+
+    #[test]
+    fn an_unfinished_image_leaves_no_trace() {
+        let tri: &[(f64, f64)] = &[(1.2, 0.7), (9.6, 2.3), (4.1, 8.9)];
+        let (fresh, _, _) = both(&[tri], 11, 10);
+        let mut d = DenseRasterizer::new();
+        // Started and abandoned, tracked and proved.
+        d.begin(11, 10);
+        d.move_to(Point::new(0.5, 0.5));
+        d.line_to(Point::new(7.5, 3.5));
+        d.line_to(Point::new(2.5, 9.0));
+        let mut s = d.begin_proved(11, 10);
+        s.move_to(Point::new(3.5, 0.5));
+        s.line_to(Point::new(9.5, 8.5));
+        d.begin(11, 10);
+        d.move_to(Point::new(tri[0].0, tri[0].1));
+        d.line_to(Point::new(tri[1].0, tri[1].1));
+        d.line_to(Point::new(tri[2].0, tri[2].1));
+        let mut out = vec![0; 110];
+        d.finish(&mut out);
+        assert_eq!(out, fresh);
     }
 
     #[test]

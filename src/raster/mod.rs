@@ -351,7 +351,17 @@ impl Rasterizer {
     /// Rasterize every edge added so far. `row(y, x0, coverage)` is called once per row that
     /// has any coverage, in increasing `y`, with the coverage of pixels `x0 .. x0 + len`; pixels
     /// of the row outside that span are 0.
-    pub fn rasterize(&mut self, rule: FillRule, mut row: impl FnMut(u32, u32, &[u8])) {
+    pub fn rasterize(&mut self, rule: FillRule, row: impl FnMut(u32, u32, &[u8])) {
+        self.rasterize_rows(rule, None, row);
+    }
+
+    /// [`Rasterizer::rasterize`] for the rows `y` with `rows[y]` only (all rows for `None`).
+    pub(crate) fn rasterize_rows(
+        &mut self,
+        rule: FillRule,
+        rows_wanted: Option<&[bool]>,
+        mut row: impl FnMut(u32, u32, &[u8]),
+    ) {
         if self.edges.is_empty() {
             return;
         }
@@ -387,6 +397,10 @@ impl Rasterizer {
                 }
                 // Jump to the next edge's first row.
                 y = (self.edges[next].y0.floor() as u32).max(y + 1);
+                continue;
+            }
+            if rows_wanted.is_some_and(|r| !r.get(y as usize).copied().unwrap_or(false)) {
+                y += 1;
                 continue;
             }
             // Pieces of the active edges inside this row.
