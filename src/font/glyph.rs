@@ -152,6 +152,16 @@ fn rasterize_outline(
     let (ox, oy) = (dx - x0, dy - y0);
     let px = move |p: (f32, f32)| Point::new(p.0 as f64 * s + ox, oy - p.1 as f64 * s);
     let mut data = vec![0u8; w as usize * h as usize];
+    // An outline never proved (decoded without the cache): proving it costs less than the
+    // per-pixel proof, and at small sizes that one gives up on most rows (two contours share
+    // pixels), which then go to the row rasterizer.
+    let proved_here;
+    let o = if !o.tried {
+        proved_here = o.proved_copy();
+        proved_here.as_ref().unwrap_or(o)
+    } else {
+        o
+    };
     if o.proved {
         let mut sink = ras.begin_proved(w, h);
         emit(o, px, tolerance, &mut sink);

@@ -35,6 +35,8 @@ pub struct Outline {
     /// Whether [`crate::raster::winding_is_zero_or_one`] proved the outline (set by the font's
     /// outline cache; false for a freshly decoded outline).
     pub(crate) proved: bool,
+    /// Whether the proof was run (so that a failed one is not run again).
+    pub(crate) tried: bool,
 }
 
 impl Outline {
@@ -105,15 +107,31 @@ impl Outline {
     /// splitting curves where that makes it hold. On success the outline holds the split
     /// curves (the same shape) and is marked proved.
     fn prove(&mut self) {
+        self.tried = true;
         let mut pieces = self.pieces();
+        let before = pieces.iter().map(Vec::len).sum::<usize>();
         if refine_until_proved(&mut pieces, PROOF_ROUNDS) {
-            // Check again on the points as stored (f32).
+            if pieces.iter().map(Vec::len).sum::<usize>() == before {
+                // Nothing was split: the proof was on the stored points.
+                self.proved = true;
+                return;
+            }
+            // Check again on the split points as stored (f32).
             let refined = Outline::from_pieces(&pieces);
             if winding_is_zero_or_one(&refined.pieces()) {
                 *self = refined;
                 self.proved = true;
+                self.tried = true;
             }
         }
+    }
+
+    /// A proved copy of the outline (its curves split where the proof needed it), or `None`
+    /// when the proof does not hold.
+    pub(crate) fn proved_copy(&self) -> Option<Outline> {
+        let mut o = self.clone();
+        o.prove();
+        o.proved.then_some(o)
     }
 
     /// Whether the outline is proved to fill with winding numbers 0 and one other value only.

@@ -242,6 +242,12 @@ fn turns_under_half(p: &BezierPiece) -> bool {
     arc.is_some()
 }
 
+/// `√(x² + y²)` from IEEE operations (libm's `hypot` is slower and may differ by platform).
+#[inline]
+fn norm(x: f64, y: f64) -> f64 {
+    (x * x + y * y).sqrt()
+}
+
 #[inline]
 fn cross(a: (f64, f64), b: (f64, f64)) -> f64 {
     a.0 * b.1 - a.1 * b.0
@@ -256,7 +262,7 @@ fn separated(a: &BezierPiece, b: &BezierPiece, margin: f64) -> bool {
         for i in 0..pts.len() {
             for j in i + 1..pts.len() {
                 let (dx, dy) = (pts[j].0 - pts[i].0, pts[j].1 - pts[i].1);
-                let len = dx.hypot(dy);
+                let len = norm(dx, dy);
                 if len.is_nan() || len <= 0.0 {
                     continue;
                 }
@@ -285,17 +291,24 @@ fn meet_at_end(a: &BezierPiece, b: &BezierPiece) -> bool {
     if b.pts[0] != j {
         return false;
     }
-    let rel = |q: &(f64, f64)| (q.0 - j.0, q.1 - j.1);
-    let ra: Vec<(f64, f64)> = a.pts[..a.n - 1].iter().map(rel).collect();
-    let rb: Vec<(f64, f64)> = b.pts[1..b.n].iter().map(rel).collect();
+    let rel = |p: &BezierPiece, from: usize, to: usize| {
+        let mut r = [(0.0, 0.0); 3];
+        for (k, q) in p.pts[from..to].iter().enumerate() {
+            r[k] = (q.0 - j.0, q.1 - j.1);
+        }
+        (r, to - from)
+    };
+    let (ra, na) = rel(a, 0, a.n - 1);
+    let (rb, nb) = rel(b, 1, b.n);
+    let (ra, rb) = (&ra[..na], &rb[..nb]);
     let sides = |d: (f64, f64), pts: &[(f64, f64)]| -> (bool, bool) {
         // All strictly left of d, all strictly right of d, by a small angle.
-        let dl = d.0.hypot(d.1);
+        let dl = norm(d.0, d.1);
         let mut left = true;
         let mut right = true;
         for &q in pts {
             let c = cross(d, q);
-            let m = 1e-6 * dl * q.0.hypot(q.1);
+            let m = 1e-6 * dl * norm(q.0, q.1);
             left &= c > m;
             right &= c < -m;
         }
@@ -308,8 +321,8 @@ fn meet_at_end(a: &BezierPiece, b: &BezierPiece) -> bool {
         // The line through j along d: a on one side, b on the other; the points on d itself
         // are the edge, so test a rotated copy a hair to each side instead.
         for d in [rotate(d, 1e-4), rotate(d, -1e-4)] {
-            let (al, ar) = sides(d, &ra);
-            let (bl, br) = sides(d, &rb);
+            let (al, ar) = sides(d, ra);
+            let (bl, br) = sides(d, rb);
             if (al && br) || (ar && bl) {
                 return true;
             }
