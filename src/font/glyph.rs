@@ -3,7 +3,7 @@
 use super::{Font, FontError, GlyphId, Outline, Verb, MAX_PX_PER_EM};
 use crate::flatten::{uniform, DEFAULT_TOLERANCE};
 use crate::geom::Point;
-use crate::raster::{DenseRasterizer, LineSink};
+use crate::raster::{dense_fits, DenseRasterizer, LineSink};
 use std::cell::RefCell;
 
 /// A glyph's coverage bitmap, positioned relative to the pen origin (y-down).
@@ -156,13 +156,13 @@ fn rasterize_outline(
     // per-pixel proof, and at small sizes that one gives up on most rows (two contours share
     // pixels), which then go to the row rasterizer.
     let proved_here;
-    let o = if !o.tried {
+    let o = if !o.tried && dense_fits(w, h) {
         proved_here = o.proved_copy();
         proved_here.as_ref().unwrap_or(o)
     } else {
         o
     };
-    if o.proved {
+    if o.proved && dense_fits(w, h) {
         let mut sink = ras.begin_proved(w, h);
         emit(o, px, tolerance, &mut sink);
         sink.finish(&mut data);

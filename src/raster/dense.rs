@@ -403,6 +403,15 @@ fn mark(bits: &mut [u64], c0: usize, c1: usize) {
     }
 }
 
+/// The most pixels an image may have for dense buffers (16 MiB of accumulation cells); larger
+/// images go to the row rasterizer, whose memory grows with the width only.
+pub const DENSE_MAX_PIXELS: usize = 1 << 22;
+
+/// Whether a `width × height` image takes the dense buffers.
+pub(crate) fn dense_fits(width: u32, height: u32) -> bool {
+    (width as usize).saturating_mul(height as usize) <= DENSE_MAX_PIXELS
+}
+
 /// A rasterizer for small images under the non-zero rule. Reuse it: its buffers are kept.
 #[derive(Clone, Debug, Default)]
 pub struct DenseRasterizer {
@@ -423,8 +432,11 @@ pub struct DenseRasterizer {
     touched: Vec<u32>,
     /// Rows holding an unproved pixel.
     bad_rows: Vec<bool>,
-    /// The image width.
+    /// The image size.
     width: usize,
+    height: usize,
+    /// Too large for dense buffers: every row goes to the row rasterizer.
+    rows_only: bool,
     cstart: u32,
     proved: bool,
     start: (f32, f32),
@@ -448,12 +460,15 @@ impl DenseRasterizer {
 
     /// Start an image of `width × height`, forgetting every line. The caller checks the size.
     pub fn begin(&mut self, width: u32, height: u32) {
-        self.grid.reset(width, height);
+        self.rows_only = !dense_fits(width, height);
+        if !self.rows_only {
+            self.grid.reset(width, height);
+        }
         // The states are zero between images (finish clears the ones it set), so only growth
         // costs.
         self.clear_states();
         let cells = width as usize * height as usize;
-        if self.state.len() < cells {
+        if !self.rows_only && self.state.len() < cells {
             self.state.resize(cells, 0);
         }
         self.dirs.clear();
@@ -467,6 +482,7 @@ impl DenseRasterizer {
         self.bad_rows.clear();
         self.bad_rows.resize(height as usize, false);
         self.width = width as usize;
+        self.height = height as usize;
         self.open = false;
     }
 
@@ -481,7 +497,7 @@ impl DenseRasterizer {
     /// Start a contour at `p` (closing the previous one).
     pub fn move_to(&mut self, p: Point) {
         self.close();
-        let p = self.grid.clamp(p);
+        let p = self.clamp(p);
         self.start = p;
         self.cur = p;
         self.cstart = self.dirs.len() as u32;
@@ -492,7 +508,7 @@ impl DenseRasterizer {
     /// A line from the current point to `p`.
     #[inline]
     pub fn line_to(&mut self, p: Point) {
-        let p = self.grid.clamp(p);
+        let p = self.clamp(p);
         let a = self.cur;
         self.cur = p;
         self.line(a.0, a.1, p.0, p.1);
@@ -528,6 +544,22 @@ impl DenseRasterizer {
             c = c.with(d)?;
         }
         Some(c)
+    }
+
+    /// A point clamped into the image (the grid's size is not set for row-only images).
+    #[inline]
+    fn clamp(&self, p: Point) -> (f32, f32) {
+        let c = |v: f64, hi: usize| {
+            let (v, hi) = (v as f32, hi as f32);
+            if v > hi {
+                hi
+            } else if v > 0.0 {
+                v
+            } else {
+                0.0
+            }
+        };
+        (c(p.x, self.width), c(p.y, self.height))
     }
 
     /// Zero the pixel states that were set.
@@ -621,6 +653,9 @@ impl DenseRasterizer {
         let i = self.dirs.len() as u32;
         self.dirs.push(d);
         self.lines.push([x0, y0, x1, y1]);
+        if self.rows_only {
+            return;
+        }
         if dy == 0.0 {
             // No area, but it divides the pixels it runs through.
             let r = idx(y0);
@@ -645,9 +680,15 @@ impl DenseRasterizer {
         self.close();
         self.last_proved = self.proved;
         self.clear_states();
-        let (w, h) = (self.grid.width, self.grid.height);
+        let (w, h) = (self.width, self.height);
         assert!(out.len() >= w * h, "output buffer too small");
-        self.grid.sweep(out);
+        if self.rows_only {
+            self.proved = false;
+            self.last_proved = false;
+            self.bad_rows.fill(true);
+        } else {
+            self.grid.sweep(out);
+        }
         if !self.proved {
             self.draw_exact(out);
         }
@@ -656,7 +697,7 @@ impl DenseRasterizer {
 
     /// Redraw the unproved rows with the exact row rasterizer.
     fn draw_exact(&mut self, out: &mut [u8]) {
-        let (w, h) = (self.grid.width as u32, self.grid.height as u32);
+        let (w, h) = (self.width as u32, self.height as u32);
         let ras = match &mut self.fallback {
             Some(r) if r.width() == w && r.height() == h => r,
             slot => slot.insert(Rasterizer::new(w, h).expect("size checked by the caller")),
@@ -810,7 +851,7 @@ pub fn fill_contours(
 ) -> Result<(super::Mask, bool), super::RasterError> {
     let mut mask = super::Mask::new(width, height)?;
     let mut refined = contours.to_vec();
-    let proved = super::refine_until_proved(&mut refined, 4);
+    let proved = dense_fits(width, height) && super::refine_until_proved(&mut refined, 4);
     let emit = |sink: &mut dyn FnMut(bool, Point)| {
         for c in &refined {
             let Some(first) = c.first() else { continue };

@@ -36,8 +36,9 @@ use crate::geom::{Affine, Point, Rect};
 use crate::path::{Path, PathEl};
 use accumulate::{accumulate, Piece};
 use core::fmt;
+pub(crate) use dense::dense_fits;
 pub(crate) use dense::LineSink;
-pub use dense::{fill_contours, DenseRasterizer};
+pub use dense::{fill_contours, DenseRasterizer, DENSE_MAX_PIXELS};
 pub use simple::{refine_until_proved, winding_is_zero_or_one, BezierPiece};
 
 /// How winding numbers map to inside and outside.

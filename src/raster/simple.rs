@@ -18,7 +18,8 @@
 //!    and outside it `P_k`, for every contour: the fill only ever has `0` and `s`.
 //!
 //! Only sums, products, comparisons and one division per direction are used, so the verdict is
-//! the same on every platform. Hostile outlines fail the proof and take the checked path.
+//! the same on every platform. Hostile outlines fail the proof and take the checked path; an
+//! outline of more than [`MAX_PIECES`] pieces is not tried (the pair test could be quadratic).
 
 use super::dense::{grow_arc, sector};
 
@@ -30,6 +31,9 @@ pub struct BezierPiece {
     /// How many control points.
     pub n: usize,
 }
+
+/// The most pieces an outline may have (after splitting) for the proof to be tried.
+pub const MAX_PIECES: usize = 4096;
 
 /// Hull points closer than this to another hull, relative to the outline's size, fail the proof:
 /// room for the rounding of the pixel coordinates.
@@ -53,7 +57,7 @@ pub fn refine_until_proved(contours: &mut [Vec<BezierPiece>], rounds: usize) -> 
         if pieces_apart(contours, &mut split) {
             return nesting_is_zero_or_one(contours);
         }
-        if round == rounds {
+        if round == rounds || split.is_empty() {
             break;
         }
         split.sort_unstable();
@@ -103,6 +107,10 @@ fn split_half(p: &BezierPiece) -> (BezierPiece, BezierPiece) {
 /// proof go to `split` as `(contour, index)`; false when there are any, or when the outline
 /// cannot be proved by splitting.
 fn pieces_apart(contours: &[Vec<BezierPiece>], split: &mut Vec<(usize, usize)>) -> bool {
+    if contours.iter().map(Vec::len).sum::<usize>() > MAX_PIECES {
+        // Pairs could take quadratic time: not worth proving.
+        return false;
+    }
     let mut all: Vec<(usize, usize, Bbox)> = Vec::new();
     let (mut lo, mut hi) = ((f64::MAX, f64::MAX), (f64::MIN, f64::MIN));
     for (k, c) in contours.iter().enumerate() {
@@ -416,6 +424,23 @@ mod tests {
         assert!(!winding_is_zero_or_one(&[a.clone(), b.clone()]));
         let c = square(10.0, 0.0, 10.0, true);
         assert!(!winding_is_zero_or_one(&[a.clone(), c.clone()]));
+    }
+
+    #[test]
+    fn outlines_of_too_many_pieces_are_not_tried() {
+        // A zig-zag over a base: provable when short, not tried past MAX_PIECES (the pair test
+        // could then be quadratic in the number of pieces).
+        let zigzag = |n: usize| {
+            let mut pts: Vec<(f64, f64)> = (0..n).map(|i| (i as f64, (i % 2) as f64)).collect();
+            pts.push((n as f64, -10.0));
+            pts.push((0.0, -10.0));
+            let c: Vec<BezierPiece> = (0..pts.len())
+                .map(|i| line(pts[i], pts[(i + 1) % pts.len()]))
+                .collect();
+            c
+        };
+        assert!(refine_until_proved(&mut [zigzag(500)], 4));
+        assert!(!refine_until_proved(&mut [zigzag(MAX_PIECES + 10)], 4));
     }
 
     #[test]
