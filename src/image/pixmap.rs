@@ -224,17 +224,39 @@ impl Pixmap {
 
     /// Encode as PNG (8-bit RGBA).
     pub fn encode_png(&self) -> Result<Vec<u8>, ImageError> {
-        let img = image::RgbaImage::from_raw(self.width, self.height, self.to_straight_rgba())
-            .ok_or_else(|| ImageError::Codec("buffer size".into()))?;
-        let mut out = std::io::Cursor::new(Vec::new());
-        img.write_to(&mut out, image::ImageFormat::Png)
-            .map_err(|e| ImageError::Codec(e.to_string()))?;
-        Ok(out.into_inner())
+        let mut out = Vec::new();
+        self.write_png(&mut out)?;
+        Ok(out)
     }
 
-    /// Write a PNG file.
+    /// Encode as PNG (8-bit RGBA) into a writer. An opaque image is encoded from its own bytes
+    /// (premultiplied and straight alpha agree there); others through a straight-alpha copy.
+    pub fn write_png(&self, w: impl std::io::Write) -> Result<(), ImageError> {
+        use image::ImageEncoder;
+        let opaque = self.data.chunks_exact(4).all(|px| px[3] == 255);
+        let straight;
+        let bytes = if opaque {
+            &self.data
+        } else {
+            straight = self.to_straight_rgba();
+            &straight
+        };
+        image::codecs::png::PngEncoder::new(w)
+            .write_image(
+                bytes,
+                self.width,
+                self.height,
+                image::ExtendedColorType::Rgba8,
+            )
+            .map_err(|e| ImageError::Codec(e.to_string()))
+    }
+
+    /// Write a PNG file, streaming the encoder's output to it.
     pub fn save_png(&self, path: impl AsRef<std::path::Path>) -> Result<(), ImageError> {
-        std::fs::write(path, self.encode_png()?).map_err(ImageError::Io)
+        let f = std::fs::File::create(path).map_err(ImageError::Io)?;
+        let mut w = std::io::BufWriter::new(f);
+        self.write_png(&mut w)?;
+        std::io::Write::flush(&mut w).map_err(ImageError::Io)
     }
 
     /// Decode a PNG (any colour type; converted to RGBA8 and premultiplied).

@@ -19,6 +19,12 @@
 //! integrates those exactly: the coverage of self-intersecting and overlapping paths is then
 //! exact too.
 //!
+//! Glyphs take a faster road, [`DenseRasterizer`]: a `width × height` accumulation buffer fed
+//! straight from the flattener, with no per-row edge lists. It is exact by proof rather than by
+//! construction: once per outline ([`winding_is_zero_or_one`]: every flattening of it has winding
+//! numbers 0 and one other value only), or per pixel as lines arrive; rows that neither proves
+//! are handed to the row rasterizer above.
+//!
 //! # Robustness
 //! Every coordinate is clipped in `f64` before it becomes a cell index: paths partly or wholly
 //! outside the image, coordinates of 1e30, slivers and zero-area paths cannot write out of bounds
