@@ -163,7 +163,16 @@ fn summary() {
     );
     println!(
         "{:>6} {:>9} | {:>9} {:>9} {:>6} | {:>10} {:>10} {:>6} | {:>8} {:>8}",
-        "tol", "ours", "segs ours", "segs lyon", "ratio", "time ours", "time lyon", "ratio", "err ours", "err lyon"
+        "tol",
+        "ours",
+        "segs ours",
+        "segs lyon",
+        "ratio",
+        "time ours",
+        "time lyon",
+        "ratio",
+        "err ours",
+        "err lyon"
     );
     for tol in [0.25, 0.05] {
         let sl = lyon(&c, tol);
@@ -175,7 +184,8 @@ fn summary() {
             11,
         );
         let (eo, el, eu) = max_errors(&c, tol);
-        let methods: [(&str, fn(&Corpus, f64) -> usize, f64); 2] =
+        type Flattener = fn(&Corpus, f64) -> usize;
+        let methods: [(&str, Flattener, f64); 2] =
             [("adaptive", ours, eo), ("uniform", ours_uniform, eu)];
         for (name, f, e) in methods {
             let so = f(&c, tol);

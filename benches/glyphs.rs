@@ -11,8 +11,8 @@
 mod common;
 use casteljau::flatten::DEFAULT_TOLERANCE;
 use casteljau::font::{decode_outline, glyph_path, Font};
-use casteljau::raster::DenseRasterizer;
 use casteljau::path::PathEl;
+use casteljau::raster::DenseRasterizer;
 use common::*;
 use criterion::{criterion_group, BenchmarkId, Criterion};
 use std::time::Duration;
@@ -210,6 +210,11 @@ fn bench(c: &mut Criterion) {
     }
 }
 
+/// Time per glyph of one run over `n` glyphs (median of 9 samples of `iters` runs).
+fn per_glyph(n: u32, iters: u32, f: impl FnMut()) -> Duration {
+    time_per_call(f, iters, 9) / n
+}
+
 fn summary() {
     println!("\nglyph summary: time per glyph (printable ASCII), and fontdue's time ÷ ours (>1: ours is faster)");
     println!(
@@ -224,42 +229,21 @@ fn summary() {
         for px in SIZES {
             let (z, t) = outlines(&font, &p.chars, px);
             let iters = if px > 60.0 { 3 } else { 20 };
-            let per = |d: Duration| d / n;
-            let o = per(time_per_call(
-                || {
-                    ours(&font, &p.chars, px);
-                },
-                iters,
-                9,
-            ));
-            let fd = per(time_per_call(
-                || {
-                    fontdue_run(&p.fontdue, &p.chars, px);
-                },
-                iters,
-                9,
-            ));
-            let ab_t = per(time_per_call(
-                || {
-                    ab_glyph_run(&ab, &p.chars, px);
-                },
-                iters,
-                9,
-            ));
-            let ze = per(time_per_call(
-                || {
-                    zeno_run(&z);
-                },
-                iters,
-                9,
-            ));
-            let sk = per(time_per_call(
-                || {
-                    skia_run(&t);
-                },
-                iters,
-                9,
-            ));
+            let o = per_glyph(n, iters, || {
+                ours(&font, &p.chars, px);
+            });
+            let fd = per_glyph(n, iters, || {
+                fontdue_run(&p.fontdue, &p.chars, px);
+            });
+            let ab_t = per_glyph(n, iters, || {
+                ab_glyph_run(&ab, &p.chars, px);
+            });
+            let ze = per_glyph(n, iters, || {
+                zeno_run(&z);
+            });
+            let sk = per_glyph(n, iters, || {
+                skia_run(&t);
+            });
             println!(
                 "{name:<22} {px:>5} | {:>9} {:>9} {:>9} {:>9} {:>9} | {:>8.2}",
                 fmt(o),
@@ -271,7 +255,9 @@ fn summary() {
             );
         }
     }
-    println!("\ncold glyph summary: outline decoded every time; peer's time ÷ ours (>1: ours is faster)");
+    println!(
+        "\ncold glyph summary: outline decoded every time; peer's time ÷ ours (>1: ours is faster)"
+    );
     println!(
         "{:<22} {:>5} | {:>9} {:>9} {:>9} | {:>8} {:>8}",
         "font", "px", "ours", "ab_glyph", "zeno", "ab/ours", "zeno/ours"
@@ -284,28 +270,15 @@ fn summary() {
         let mut r = DenseRasterizer::new();
         for px in SIZES {
             let iters = if px > 60.0 { 3 } else { 20 };
-            let per = |d: Duration| d / n;
-            let o = per(time_per_call(
-                || {
-                    ours_cold(&font, &p.chars, px, &mut r);
-                },
-                iters,
-                9,
-            ));
-            let ab_t = per(time_per_call(
-                || {
-                    ab_glyph_run(&ab, &p.chars, px);
-                },
-                iters,
-                9,
-            ));
-            let ze = per(time_per_call(
-                || {
-                    zeno_cold(&font, &p.chars, px);
-                },
-                iters,
-                9,
-            ));
+            let o = per_glyph(n, iters, || {
+                ours_cold(&font, &p.chars, px, &mut r);
+            });
+            let ab_t = per_glyph(n, iters, || {
+                ab_glyph_run(&ab, &p.chars, px);
+            });
+            let ze = per_glyph(n, iters, || {
+                zeno_cold(&font, &p.chars, px);
+            });
             println!(
                 "{name:<22} {px:>5} | {:>9} {:>9} {:>9} | {:>8.2} {:>8.2}",
                 fmt(o),

@@ -23,21 +23,27 @@ fn polygon_path(poly: &[Point]) -> Path {
     b.finish().unwrap()
 }
 
+/// The first pixel more than 1/255 from the exact coverage, as a message.
+fn off_by_more_than_one(got: &[u8], exact: &[f64], w: u32) -> Option<String> {
+    got.iter().zip(exact).enumerate().find_map(|(i, (&g, &e))| {
+        ((g as f64 - 255.0 * e).abs() > 1.0).then(|| {
+            format!(
+                "pixel ({}, {}): got {g}, exact {:.3}",
+                i % w as usize,
+                i / w as usize,
+                255.0 * e
+            )
+        })
+    })
+}
+
 fn check_exact(poly: &[Point], rule: FillRule, w: u32, h: u32) -> Result<(), String> {
     let mask = fill_mask(&polygon_path(poly), &Affine::IDENTITY, rule, w, h).unwrap();
     let r = reference(poly, rule, w as usize, h as usize);
-    for (i, (&got, &want)) in mask.data.iter().zip(&r).enumerate() {
-        let err = (got as f64 - 255.0 * want).abs();
-        if err > 1.0 {
-            return Err(format!(
-                "pixel ({}, {}): got {got}, exact {:.3} ({rule:?}, {poly:?})",
-                i % w as usize,
-                i / w as usize,
-                255.0 * want
-            ));
-        }
+    match off_by_more_than_one(&mask.data, &r, w) {
+        Some(e) => Err(format!("{e} ({rule:?}, {poly:?})")),
+        None => Ok(()),
     }
-    Ok(())
 }
 
 fn pt(range: f64) -> impl Strategy<Value = Point> {
@@ -275,18 +281,10 @@ fn check_dense(polys: &[Vec<Point>], w: u32, h: u32) -> Result<bool, String> {
     let mut out = vec![0u8; (w * h) as usize];
     let proved = d.finish(&mut out);
     let r = crate::exact::coverage(polys, FillRule::NonZero, w as usize, h as usize, 1024);
-    for (i, (&got, &want)) in out.iter().zip(&r).enumerate() {
-        let err = (got as f64 - 255.0 * want).abs();
-        if err > 1.0 {
-            return Err(format!(
-                "pixel ({}, {}): got {got}, exact {:.3} (proved {proved}, {polys:?})",
-                i % w as usize,
-                i / w as usize,
-                255.0 * want
-            ));
-        }
+    match off_by_more_than_one(&out, &r, w) {
+        Some(e) => Err(format!("{e} (proved {proved}, {polys:?})")),
+        None => Ok(proved),
     }
-    Ok(proved)
 }
 
 fn inside(range: f64) -> impl Strategy<Value = Point> {
