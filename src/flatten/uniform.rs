@@ -105,7 +105,13 @@ const SPLIT_FROM: usize = 24;
 /// then takes fewer.
 #[inline]
 pub fn quad(p0: Point, p1: Point, p2: Point, tolerance: f64, mut line_to: impl FnMut(Point)) {
-    quad_rec(p0, p1, p2, tolerance, MAX_DEPTH, &mut line_to);
+    let k = steps(quad_bound(p0, p1, p2), tolerance);
+    if k >= SPLIT_FROM {
+        quad_rec(p0, p1, p2, tolerance, MAX_DEPTH, &mut line_to);
+    } else {
+        // The common case stays inline, with `line_to` inlined into the loop.
+        quad_steps(p0, p1, p2, k, &mut line_to);
+    }
 }
 
 fn quad_rec(
@@ -130,6 +136,12 @@ fn quad_rec(
             return;
         }
     }
+    quad_steps(p0, p1, p2, k, line_to);
+}
+
+/// `k` equal steps of a quadratic.
+#[inline(always)]
+fn quad_steps(p0: Point, p1: Point, p2: Point, k: usize, line_to: &mut impl FnMut(Point)) {
     // Forward differences of p(t) = a t² + b t + p0 at steps h: two additions per vertex.
     let (ax, ay) = (p0.x - 2.0 * p1.x + p2.x, p0.y - 2.0 * p1.y + p2.y);
     let (bx, by) = (2.0 * (p1.x - p0.x), 2.0 * (p1.y - p0.y));
@@ -157,7 +169,12 @@ pub fn cubic(
     tolerance: f64,
     mut line_to: impl FnMut(Point),
 ) {
-    cubic_rec([p0, p1, p2, p3], tolerance, MAX_DEPTH, &mut line_to);
+    let k = steps(cubic_bound(p0, p1, p2, p3), tolerance);
+    if k >= SPLIT_FROM {
+        cubic_rec([p0, p1, p2, p3], tolerance, MAX_DEPTH, &mut line_to);
+    } else {
+        cubic_steps([p0, p1, p2, p3], k, &mut line_to);
+    }
 }
 
 fn cubic_rec(p: [Point; 4], tol: f64, depth: u32, line_to: &mut impl FnMut(Point)) {
@@ -178,6 +195,13 @@ fn cubic_rec(p: [Point; 4], tol: f64, depth: u32, line_to: &mut impl FnMut(Point
             return;
         }
     }
+    cubic_steps(p, k, line_to);
+}
+
+/// `k` equal steps of a cubic.
+#[inline(always)]
+fn cubic_steps(p: [Point; 4], k: usize, line_to: &mut impl FnMut(Point)) {
+    let [p0, p1, p2, p3] = p;
     // Forward differences of p(t) = a t³ + b t² + c t + p0 at steps h: three additions per
     // vertex per axis.
     let cx = 3.0 * (p1.x - p0.x);

@@ -792,19 +792,54 @@ impl<'a> ProvedSink<'a> {
         self.cur = b;
         (self.cr, self.cc) = (rb, cb);
         if r == rb && c == cb && r < self.grid.height {
-            // Inside pixel (c, r): the area right of the chord and the rest of its height.
-            let d = b.1 - a.1;
-            let xm = 0.5 * (a.0 + b.0) - c as f32;
-            if r == self.pr && c == self.pc {
-                self.pa += d - d * xm;
-                self.pb += d * xm;
-            } else {
-                self.flush();
-                (self.pr, self.pc, self.pa, self.pb) = (r, c, d - d * xm, d * xm);
-            }
-            return;
+            self.in_pixel(r, c, a, b);
+        } else {
+            self.across(a, b, (r, c), (rb, cb));
         }
-        long_line(self.grid, a, b);
+    }
+
+    /// A chord whose ends are in different pixels, `(r, c)` and `(rb, cb)` (row, column).
+    #[inline(never)]
+    fn across(
+        &mut self,
+        a: (f32, f32),
+        b: (f32, f32),
+        (r, c): (usize, usize),
+        (rb, cb): (usize, usize),
+    ) {
+        let h = self.grid.height;
+        if r == rb && r < h && (c + 1 == cb || cb + 1 == c) {
+            // Across one vertical pixel edge: a piece on each side.
+            let xs = c.max(cb) as f32;
+            let ys = a.1 + (xs - a.0) * ((b.1 - a.1) / (b.0 - a.0));
+            let ys = clamp_to(ys, a.1.min(b.1), a.1.max(b.1));
+            self.in_pixel(r, c, a, (xs, ys));
+            self.in_pixel(r, cb, (xs, ys), b);
+        } else if c == cb && (r + 1 == rb || rb + 1 == r) && r.max(rb) < h {
+            // Across one horizontal pixel edge.
+            let ys = r.max(rb) as f32;
+            let xs = a.0 + (ys - a.1) * ((b.0 - a.0) / (b.1 - a.1));
+            let xs = clamp_to(xs, a.0.min(b.0), a.0.max(b.0));
+            self.in_pixel(r, c, a, (xs, ys));
+            self.in_pixel(rb, c, (xs, ys), b);
+        } else {
+            self.grid.line(a.0, a.1, b.0, b.1, |_, _, _| {});
+        }
+    }
+
+    /// A chord piece from `a` to `b` inside pixel `(c, r)`: the area right of it and the rest of
+    /// its height, added to the pending pixel when it is that one.
+    #[inline(always)]
+    fn in_pixel(&mut self, r: usize, c: usize, a: (f32, f32), b: (f32, f32)) {
+        let d = b.1 - a.1;
+        let xm = 0.5 * (a.0 + b.0) - c as f32;
+        if r == self.pr && c == self.pc {
+            self.pa += d - d * xm;
+            self.pb += d * xm;
+        } else {
+            self.flush();
+            (self.pr, self.pc, self.pa, self.pb) = (r, c, d - d * xm, d * xm);
+        }
     }
 
     /// Close the last contour and sweep into `out` (`width × height`, zero on entry).
@@ -813,12 +848,6 @@ impl<'a> ProvedSink<'a> {
         self.flush();
         self.grid.sweep(out);
     }
-}
-
-/// A chord that leaves its pixel, kept out of line so that the short-chord path stays small.
-#[inline(never)]
-fn long_line(grid: &mut Grid, a: (f32, f32), b: (f32, f32)) {
-    grid.line(a.0, a.1, b.0, b.1, |_, _, _| {});
 }
 
 impl LineSink for ProvedSink<'_> {
