@@ -1,7 +1,7 @@
 //! Uniform-parameter flattening with the count given by a closed-form bound.
 //!
 //! The adaptive flattener in the parent module makes the fewest chords; this one makes more
-//! (about 1.5× on strongly curved cubics, about the same on glyph curves), but decides how many
+//! (about 1.7× on strongly curved cubics, about the same on glyph curves), but decides how many
 //! with a square root or two and steps through the vertices by forward differences, so it costs a
 //! few nanoseconds per chord. The glyph rasterizer uses it, where curves are small and many.
 //!
@@ -11,8 +11,10 @@
 //! differences of the control points (the parametric bound, as in Wang's formula). For a quadratic
 //! that turns by less than a quarter turn the sharper sagitta bound of [`quad`] is used. The count
 //! is the smallest `k` that keeps the bound within the tolerance, capped at
-//! [`super::MAX_SEGMENTS_PER_CURVE`]. A curve needing many chords is first halved (up to twice,
-//! by de Casteljau) where its halves need fewer chords together: each piece keeps its own bound.
+//! [`super::MAX_SEGMENTS_PER_CURVE`]. A curve needing many chords whose curvature is uneven (one
+//! end's second difference over twice the other's) is first halved, up to three times, by de
+//! Casteljau, where its halves need fewer chords together: each piece keeps its own bound. The
+//! thresholds are where the saved chords pay for the test (`--bench flatten`).
 //!
 //! Vertices come from forward differences in `f64`, exact end points from the control points:
 //! the accumulated rounding is below 1e-9 px for any curve inside a 65,536 px image.
@@ -78,24 +80,17 @@ fn quad_bound(p0: Point, p1: Point, p2: Point) -> f64 {
     }
 }
 
-/// Wang's bound numerator of a cubic: `3/4 · max|Δ²P|`.
-#[inline]
-fn cubic_bound(p0: Point, p1: Point, p2: Point, p3: Point) -> f64 {
-    let d0 = len(p0.x - 2.0 * p1.x + p2.x, p0.y - 2.0 * p1.y + p2.y);
-    let d1 = len(p1.x - 2.0 * p2.x + p3.x, p1.y - 2.0 * p2.y + p3.y);
-    0.75 * d0.max(d1)
-}
-
 #[inline]
 fn mid(a: Point, b: Point) -> Point {
     Point::new(0.5 * (a.x + b.x), 0.5 * (a.y + b.y))
 }
 
 /// How many times a curve may be halved to let its halves take fewer chords.
-const MAX_DEPTH: u32 = 2;
+const MAX_DEPTH: u32 = 3;
 
-/// Curves needing fewer chords than this are not worth the halving test.
-const SPLIT_FROM: usize = 24;
+/// Curves needing fewer chords than this are not worth the halving test (nor are curves of even
+/// curvature, see [`cubic`]).
+const SPLIT_FROM: usize = 32;
 
 /// Chords of the quadratic `p0, p1, p2` within `tolerance`: calls `line_to` with each vertex after
 /// `p0`, ending exactly at `p2`.
@@ -169,33 +164,79 @@ pub fn cubic(
     tolerance: f64,
     mut line_to: impl FnMut(Point),
 ) {
-    let k = steps(cubic_bound(p0, p1, p2, p3), tolerance);
+    let a = (p0.x - 2.0 * p1.x + p2.x, p0.y - 2.0 * p1.y + p2.y);
+    let b = (p1.x - 2.0 * p2.x + p3.x, p1.y - 2.0 * p2.y + p3.y);
+    let (na, nb) = (len(a.0, a.1), len(b.0, b.1));
+    let k = steps(0.75 * na.max(nb), tolerance);
     if k >= SPLIT_FROM {
-        cubic_rec([p0, p1, p2, p3], tolerance, MAX_DEPTH, &mut line_to);
+        let c = Cubic {
+            p: [p0, p1, p2, p3],
+            a,
+            b,
+            na,
+            nb,
+            k,
+        };
+        cubic_rec(c, tolerance, MAX_DEPTH, &mut line_to);
     } else {
         cubic_steps([p0, p1, p2, p3], k, &mut line_to);
     }
 }
 
-fn cubic_rec(p: [Point; 4], tol: f64, depth: u32, line_to: &mut impl FnMut(Point)) {
-    let [p0, p1, p2, p3] = p;
-    let k = steps(cubic_bound(p0, p1, p2, p3), tol);
-    if k >= SPLIT_FROM && depth > 0 {
-        let (a, b, c) = (mid(p0, p1), mid(p1, p2), mid(p2, p3));
-        let (d, e) = (mid(a, b), mid(b, c));
-        let m = mid(d, e);
-        let (l, r) = ([p0, a, d, m], [m, e, c, p3]);
+/// A cubic with its second differences `A = p0 − 2p1 + p2`, `B = p1 − 2p2 + p3` and their
+/// lengths, and the chord count they give.
+#[derive(Clone, Copy)]
+struct Cubic {
+    p: [Point; 4],
+    a: (f64, f64),
+    b: (f64, f64),
+    na: f64,
+    nb: f64,
+    k: usize,
+}
+
+fn cubic_rec(c: Cubic, tol: f64, depth: u32, line_to: &mut impl FnMut(Point)) {
+    // Halves gain only where the second differences differ: with |A| ≈ |B| each half needs
+    // about half the chords.
+    let uneven = c.na > 2.0 * c.nb || c.nb > 2.0 * c.na;
+    if c.k >= SPLIT_FROM && depth > 0 && uneven {
+        // The halves' second differences are A/4, (A+B)/8 and (A+B)/8, B/4 (de Casteljau at
+        // ½), so their counts need one more length only.
+        let s = (c.a.0 + c.b.0, c.a.1 + c.b.1);
+        let ns = len(s.0, s.1);
+        let count = |n0: f64, n1: f64| steps(0.75 * n0.max(n1) * (1.0 + 1e-12), tol);
         let (kl, kr) = (
-            steps(cubic_bound(l[0], l[1], l[2], l[3]), tol),
-            steps(cubic_bound(r[0], r[1], r[2], r[3]), tol),
+            count(0.25 * c.na, 0.125 * ns),
+            count(0.125 * ns, 0.25 * c.nb),
         );
-        if kl + kr < k {
-            cubic_rec(l, tol, depth - 1, line_to);
-            cubic_rec(r, tol, depth - 1, line_to);
+        if kl + kr < c.k {
+            let [p0, p1, p2, p3] = c.p;
+            let (a, b, cc) = (mid(p0, p1), mid(p1, p2), mid(p2, p3));
+            let (d, e) = (mid(a, b), mid(b, cc));
+            let m = mid(d, e);
+            let q = |v: (f64, f64), f: f64| (v.0 * f, v.1 * f);
+            let left = Cubic {
+                p: [p0, a, d, m],
+                a: q(c.a, 0.25),
+                b: q(s, 0.125),
+                na: 0.25 * c.na,
+                nb: 0.125 * ns,
+                k: kl,
+            };
+            let right = Cubic {
+                p: [m, e, cc, p3],
+                a: q(s, 0.125),
+                b: q(c.b, 0.25),
+                na: 0.125 * ns,
+                nb: 0.25 * c.nb,
+                k: kr,
+            };
+            cubic_rec(left, tol, depth - 1, line_to);
+            cubic_rec(right, tol, depth - 1, line_to);
             return;
         }
     }
-    cubic_steps(p, k, line_to);
+    cubic_steps(c.p, c.k, line_to);
 }
 
 /// `k` equal steps of a cubic.

@@ -1,7 +1,7 @@
 //! The flatness bound, checked by dense sampling over random and degenerate curves.
 
 use casteljau::curve::{CubicBez, QuadBez};
-use casteljau::flatten::{distance_to_polyline, flatten_cubic, flatten_quad};
+use casteljau::flatten::{distance_to_polyline, flatten_cubic, flatten_quad, uniform};
 use casteljau::geom::Point;
 use proptest::prelude::*;
 
@@ -76,6 +76,19 @@ fn cubic_poly(c: &CubicBez, tol: f64) -> Vec<Point> {
     v
 }
 
+/// The same curves through the glyph path's flattener (closed-form counts, uniform steps).
+fn quad_poly_uniform(q: &QuadBez, tol: f64) -> Vec<Point> {
+    let mut v = vec![q.p0];
+    uniform::quad(q.p0, q.p1, q.p2, tol, |p| v.push(p));
+    v
+}
+
+fn cubic_poly_uniform(c: &CubicBez, tol: f64) -> Vec<Point> {
+    let mut v = vec![c.p0];
+    uniform::cubic(c.p0, c.p1, c.p2, c.p3, tol, |p| v.push(p));
+    v
+}
+
 fn p(range: f64) -> impl Strategy<Value = Point> {
     (-range..range, -range..range).prop_map(|(x, y)| Point::new(x, y))
 }
@@ -90,18 +103,20 @@ proptest! {
     #[test]
     fn quadratics_stay_within_tolerance(a in p(200.0), b in p(200.0), c in p(200.0), tol in tol()) {
         let q = QuadBez::new(a, b, c);
-        let poly = quad_poly(&q, tol);
-        if let Err(e) = check(|t| q.eval(t), &poly, tol, 200.0) {
-            return Err(TestCaseError::fail(e));
+        for poly in [quad_poly(&q, tol), quad_poly_uniform(&q, tol)] {
+            if let Err(e) = check(|t| q.eval(t), &poly, tol, 200.0) {
+                return Err(TestCaseError::fail(e));
+            }
         }
     }
 
     #[test]
     fn cubics_stay_within_tolerance(a in p(200.0), b in p(200.0), c in p(200.0), d in p(200.0), tol in tol()) {
         let cb = CubicBez::new(a, b, c, d);
-        let poly = cubic_poly(&cb, tol);
-        if let Err(e) = check(|t| cb.eval(t), &poly, tol, 200.0) {
-            return Err(TestCaseError::fail(e));
+        for poly in [cubic_poly(&cb, tol), cubic_poly_uniform(&cb, tol)] {
+            if let Err(e) = check(|t| cb.eval(t), &poly, tol, 200.0) {
+                return Err(TestCaseError::fail(e));
+            }
         }
     }
 
@@ -114,12 +129,16 @@ proptest! {
             pts[k] = pts[k - 1];
         }
         let cb = CubicBez::new(pts[0], pts[1], pts[2], pts[3]);
-        if let Err(e) = check(|t| cb.eval(t), &cubic_poly(&cb, tol), tol, 50.0) {
-            return Err(TestCaseError::fail(e));
+        for poly in [cubic_poly(&cb, tol), cubic_poly_uniform(&cb, tol)] {
+            if let Err(e) = check(|t| cb.eval(t), &poly, tol, 50.0) {
+                return Err(TestCaseError::fail(e));
+            }
         }
         let q = QuadBez::new(pts[0], pts[1], pts[3]);
-        if let Err(e) = check(|t| q.eval(t), &quad_poly(&q, tol), tol, 50.0) {
-            return Err(TestCaseError::fail(e));
+        for poly in [quad_poly(&q, tol), quad_poly_uniform(&q, tol)] {
+            if let Err(e) = check(|t| q.eval(t), &poly, tol, 50.0) {
+                return Err(TestCaseError::fail(e));
+            }
         }
     }
 
@@ -128,9 +147,10 @@ proptest! {
         let sc = |q: Point| Point::new(q.x * s, q.y * s);
         let cb = CubicBez::new(sc(a), sc(b), sc(c), sc(d));
         let tol = 0.25;
-        let poly = cubic_poly(&cb, tol);
-        if let Err(e) = check(|t| cb.eval(t), &poly, tol, s) {
-            return Err(TestCaseError::fail(e));
+        for poly in [cubic_poly(&cb, tol), cubic_poly_uniform(&cb, tol)] {
+            if let Err(e) = check(|t| cb.eval(t), &poly, tol, s) {
+                return Err(TestCaseError::fail(e));
+            }
         }
     }
 }
