@@ -293,21 +293,56 @@ impl Mask {
     }
 }
 
+/// The length of the run of 255 at the start of `c`, 16 bytes at a time where it can.
+fn full_run(c: &[u8]) -> usize {
+    let mut n = 0;
+    for block in c.chunks_exact(16) {
+        if !block.iter().all(|&v| v == 255) {
+            break;
+        }
+        n += 16;
+    }
+    n + c[n..].iter().position(|&v| v != 255).unwrap_or(c.len() - n)
+}
+
+/// Fill RGBA pixels with one value: the first pixel written, then copied in doubling blocks.
+fn fill_pixels(px: &mut [u8], v: [u8; 4]) {
+    if px.len() < 4 {
+        return;
+    }
+    px[..4].copy_from_slice(&v);
+    let mut done = 4;
+    while done < px.len() {
+        let n = done.min(px.len() - done);
+        px.copy_within(..n, done);
+        done += n;
+    }
+}
+
 /// Source-over of a solid colour through coverage onto premultiplied pixels.
 fn composite_span(px: &mut [u8], cov: &[u8], color: Color, blend: BlendSpace) {
     match blend {
         BlendSpace::Srgb => {
             let src = color.premultiplied();
             let opaque = src[3] == 255;
-            for (p, &c) in px.chunks_exact_mut(4).zip(cov) {
+            let n = cov.len().min(px.len() / 4);
+            let mut i = 0;
+            while i < n {
+                let c = cov[i];
                 if c == 0 {
+                    i += 1;
                     continue;
                 }
                 if c == 255 && opaque {
-                    // Full coverage of an opaque colour: the same bytes as the blend below.
-                    p.copy_from_slice(&src);
+                    // A run of full coverage of an opaque colour: the same bytes as the blend
+                    // below, filled at memory speed.
+                    let run = full_run(&cov[i..n]);
+                    fill_pixels(&mut px[i * 4..(i + run) * 4], src);
+                    i += run;
                     continue;
                 }
+                let p = &mut px[i * 4..i * 4 + 4];
+                i += 1;
                 let c = c as u32;
                 let s = [
                     div255(src[0] as u32 * c),

@@ -75,6 +75,11 @@ fn overlapping_strokes_in_collections_and_instances_are_exact() {
     let mut light = Font::from_bytes(&ss, 0).unwrap();
     light.set_variation("wght", 300.0).unwrap();
     check_font(&light, "Source Sans 3 wght=300", "F8@", &[12.0, 48.0]);
+    // The same at wght 800 (accuracy.py: up to 81/255 on '3' at 200 px, the reference's
+    // rounding again).
+    let mut heavy = Font::from_bytes(&ss, 0).unwrap();
+    heavy.set_variation("wght", 800.0).unwrap();
+    check_font(&heavy, "Source Sans 3 wght=800", "3$%", &[12.0, 48.0, 100.0]);
 }
 
 fn check_font(font: &Font<'_>, file: &str, chars: &str, sizes: &[f64]) {
