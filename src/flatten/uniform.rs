@@ -41,6 +41,20 @@ fn steps(m: f64, tolerance: f64) -> usize {
     }
 }
 
+/// Where vertices go: any `FnMut(Point)`, or a type whose method the flattening loop can inline
+/// (the glyph rasterizer's sink).
+pub trait LineTo {
+    /// The next vertex.
+    fn line_to(&mut self, p: Point);
+}
+
+impl<F: FnMut(Point)> LineTo for F {
+    #[inline(always)]
+    fn line_to(&mut self, p: Point) {
+        self(p)
+    }
+}
+
 /// `√(x² + y²)` with IEEE operations only (libm's `hypot` differs between platforms and is
 /// slow); overflow gives infinity, which [`steps`] caps.
 #[inline]
@@ -99,7 +113,7 @@ const SPLIT_FROM: usize = 32;
 /// halves need fewer chords together than it does: where the curvature varies, the flat half
 /// then takes fewer.
 #[inline]
-pub fn quad(p0: Point, p1: Point, p2: Point, tolerance: f64, mut line_to: impl FnMut(Point)) {
+pub fn quad(p0: Point, p1: Point, p2: Point, tolerance: f64, mut line_to: impl LineTo) {
     let k = steps(quad_bound(p0, p1, p2), tolerance);
     if k >= SPLIT_FROM {
         quad_rec(p0, p1, p2, tolerance, MAX_DEPTH, &mut line_to);
@@ -109,14 +123,7 @@ pub fn quad(p0: Point, p1: Point, p2: Point, tolerance: f64, mut line_to: impl F
     }
 }
 
-fn quad_rec(
-    p0: Point,
-    p1: Point,
-    p2: Point,
-    tol: f64,
-    depth: u32,
-    line_to: &mut impl FnMut(Point),
-) {
+fn quad_rec(p0: Point, p1: Point, p2: Point, tol: f64, depth: u32, line_to: &mut impl LineTo) {
     let k = steps(quad_bound(p0, p1, p2), tol);
     if k >= SPLIT_FROM && depth > 0 {
         let (a, b) = (mid(p0, p1), mid(p1, p2));
@@ -136,7 +143,7 @@ fn quad_rec(
 
 /// `k` equal steps of a quadratic.
 #[inline(always)]
-fn quad_steps(p0: Point, p1: Point, p2: Point, k: usize, line_to: &mut impl FnMut(Point)) {
+fn quad_steps(p0: Point, p1: Point, p2: Point, k: usize, line_to: &mut impl LineTo) {
     // Forward differences of p(t) = a t² + b t + p0 at steps h: two additions per vertex.
     let (ax, ay) = (p0.x - 2.0 * p1.x + p2.x, p0.y - 2.0 * p1.y + p2.y);
     let (bx, by) = (2.0 * (p1.x - p0.x), 2.0 * (p1.y - p0.y));
@@ -149,21 +156,14 @@ fn quad_steps(p0: Point, p1: Point, p2: Point, k: usize, line_to: &mut impl FnMu
         y += dy;
         dx += ddx;
         dy += ddy;
-        line_to(Point::new(x, y));
+        line_to.line_to(Point::new(x, y));
     }
-    line_to(p2);
+    line_to.line_to(p2);
 }
 
 /// Chords of the cubic `p0, p1, p2, p3` within `tolerance`, as [`quad`] (with Wang's bound).
 #[inline]
-pub fn cubic(
-    p0: Point,
-    p1: Point,
-    p2: Point,
-    p3: Point,
-    tolerance: f64,
-    mut line_to: impl FnMut(Point),
-) {
+pub fn cubic(p0: Point, p1: Point, p2: Point, p3: Point, tolerance: f64, mut line_to: impl LineTo) {
     let a = (p0.x - 2.0 * p1.x + p2.x, p0.y - 2.0 * p1.y + p2.y);
     let b = (p1.x - 2.0 * p2.x + p3.x, p1.y - 2.0 * p2.y + p3.y);
     let (na, nb) = (len(a.0, a.1), len(b.0, b.1));
@@ -195,7 +195,7 @@ struct Cubic {
     k: usize,
 }
 
-fn cubic_rec(c: Cubic, tol: f64, depth: u32, line_to: &mut impl FnMut(Point)) {
+fn cubic_rec(c: Cubic, tol: f64, depth: u32, line_to: &mut impl LineTo) {
     // Halves gain only where the second differences differ: with |A| ≈ |B| each half needs
     // about half the chords.
     let uneven = c.na > 2.0 * c.nb || c.nb > 2.0 * c.na;
@@ -241,7 +241,7 @@ fn cubic_rec(c: Cubic, tol: f64, depth: u32, line_to: &mut impl FnMut(Point)) {
 
 /// `k` equal steps of a cubic.
 #[inline(always)]
-fn cubic_steps(p: [Point; 4], k: usize, line_to: &mut impl FnMut(Point)) {
+fn cubic_steps(p: [Point; 4], k: usize, line_to: &mut impl LineTo) {
     let [p0, p1, p2, p3] = p;
     // Forward differences of p(t) = a t³ + b t² + c t + p0 at steps h: three additions per
     // vertex per axis.
@@ -264,9 +264,9 @@ fn cubic_steps(p: [Point; 4], k: usize, line_to: &mut impl FnMut(Point)) {
         d1y += d2y;
         d2x += d3x;
         d2y += d3y;
-        line_to(Point::new(x, y));
+        line_to.line_to(Point::new(x, y));
     }
-    line_to(p3);
+    line_to.line_to(p3);
 }
 
 #[cfg(test)]

@@ -198,14 +198,24 @@ fn emit(o: &Outline, px: impl Fn((f32, f32)) -> Point, tolerance: f64, sink: &mu
             }
             Verb::Quad => {
                 let (c, p) = (next(), next());
-                uniform::quad(cur, c, p, tolerance, |q| sink.line_to(q));
+                uniform::quad(cur, c, p, tolerance, To(sink));
                 cur = p;
             }
             Verb::Cubic => {
                 let (c1, c2, p) = (next(), next(), next());
-                uniform::cubic(cur, c1, c2, p, tolerance, |q| sink.line_to(q));
+                uniform::cubic(cur, c1, c2, p, tolerance, To(sink));
                 cur = p;
             }
         }
+    }
+}
+
+/// A sink as the flattener's vertex target, its method inlined into the flattening loop.
+struct To<'a, S: LineSink>(&'a mut S);
+
+impl<S: LineSink> uniform::LineTo for To<'_, S> {
+    #[inline(always)]
+    fn line_to(&mut self, p: Point) {
+        self.0.line_to(p)
     }
 }

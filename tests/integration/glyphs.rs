@@ -79,7 +79,12 @@ fn overlapping_strokes_in_collections_and_instances_are_exact() {
     // rounding again).
     let mut heavy = Font::from_bytes(&ss, 0).unwrap();
     heavy.set_variation("wght", 800.0).unwrap();
-    check_font(&heavy, "Source Sans 3 wght=800", "3$%", &[12.0, 48.0, 100.0]);
+    check_font(
+        &heavy,
+        "Source Sans 3 wght=800",
+        "3$%",
+        &[12.0, 48.0, 100.0],
+    );
 }
 
 fn check_font(font: &Font<'_>, file: &str, chars: &str, sizes: &[f64]) {
