@@ -180,6 +180,24 @@ pub(super) fn merge_breaks(breaks: &mut Vec<(f64, i32)>, added: &mut [(f64, i32)
             j -= 1;
         }
     }
+    // Changes at one y add up; those that cancel go. A piece crossing several columns leaves a
+    // -w and a +w at the same y on each column edge it crosses (computed by the same
+    // expression, so equal), which would otherwise pile up and cut every later column into
+    // as many strips.
+    let mut out = 0;
+    for r in 0..breaks.len() {
+        let b = breaks[r];
+        if out > 0 && breaks[out - 1].0 == b.0 {
+            breaks[out - 1].1 += b.1;
+            if breaks[out - 1].1 == 0 {
+                out -= 1;
+            }
+        } else {
+            breaks[out] = b;
+            out += 1;
+        }
+    }
+    breaks.truncate(out);
 }
 
 /// Buffers reused across clusters and rows.
@@ -191,6 +209,7 @@ pub(super) struct Scratch {
     breaks: Vec<(f64, i32)>,
     added: Vec<(f64, i32)>,
     acc: Vec<f32>,
+    active: Vec<usize>,
 }
 
 /// A piece in f64: `x(y) = xa + (y − ya)·k`.
@@ -244,6 +263,7 @@ pub(super) fn cluster_coverage(
         breaks,
         added,
         acc,
+        active,
     } = scratch;
     breaks.clear();
     breaks.extend_from_slice(entering);
@@ -254,17 +274,23 @@ pub(super) fn cluster_coverage(
         1
     };
     let mut g0 = c0;
+    // The pieces touching the current columns, in cluster order (the cluster is sorted by
+    // first column): added as their first column comes, dropped after their last.
+    active.clear();
+    let mut next = 0;
     while g0 <= c1 {
         let g1 = (g0 + group - 1).min(c1);
         let (xl, xr) = (g0 as f64, g1 as f64 + 1.0);
+        while next < cluster.len() && cluster[next].cmin as usize <= g1 {
+            active.push(next);
+            next += 1;
+        }
+        active.retain(|&i| cluster[i].cmax as usize >= g0);
         // The pieces clipped to this group of columns.
         lines.clear();
         ys.clear();
         ys.extend([0.0, 1.0]);
-        for p in cluster
-            .iter()
-            .filter(|p| p.cmin as usize <= g1 && g0 <= p.cmax as usize)
-        {
+        for p in active.iter().map(|&i| &cluster[i]) {
             let (xa, ya, xb, yb) = (p.xa as f64, p.ya as f64, p.xb as f64, p.yb as f64);
             if p.dir == 0.0 {
                 ys.push(ya);
