@@ -2,7 +2,7 @@
 
 use super::{Font, FontError, GlyphId, Outline, Verb, MAX_PX_PER_EM};
 use crate::flatten::{uniform, DEFAULT_TOLERANCE};
-use crate::geom::Point;
+use crate::geom::{Affine, Point};
 use crate::raster::{dense_fits, DenseRasterizer, LineSink};
 use std::cell::RefCell;
 
@@ -31,9 +31,9 @@ thread_local! {
 impl<'a> Font<'a> {
     /// The transform from font units (y-up) to pixels (y-down) at `px_per_em`, with the pen
     /// origin at `(dx, dy)`.
-    pub fn pixel_transform(&self, px_per_em: f64, dx: f64, dy: f64) -> crate::geom::Affine {
+    pub fn pixel_transform(&self, px_per_em: f64, dx: f64, dy: f64) -> Affine {
         let s = px_per_em / self.units_per_em().max(1) as f64;
-        crate::geom::Affine([s, 0.0, 0.0, -s, dx, dy])
+        Affine([s, 0.0, 0.0, -s, dx, dy])
     }
 
     /// Rasterize a glyph at `px_per_em` with the pen origin at `(0, 0)`.
@@ -77,6 +77,7 @@ impl<'a> Font<'a> {
         tolerance: f64,
         scratch: &mut DenseRasterizer,
     ) -> Result<GlyphBitmap, FontError> {
+        // A bad size is an error even for a glyph with no outline.
         check_placement(px_per_em, dx, dy)?;
         let Some(outline) = self.outlines.get(self, glyph)? else {
             return Ok(GlyphBitmap::default());

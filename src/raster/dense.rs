@@ -27,14 +27,15 @@
 //!   pixel and come back (the lines in between join it), and may run through the contour's
 //!   start (its last lines and its first ones form one chain).
 //!
-//! When any pixel is unproved the image is drawn by the exact row rasterizer
+//! The rows holding an unproved pixel are drawn again by the exact row rasterizer
 //! ([`super::Rasterizer`]) from the same lines, so the result is exact either way; the proofs
 //! decide only how fast.
 //!
 //! # Limits
 //! Lines must lie inside the image: points outside are clamped onto its border, which changes
 //! the shape (the glyph rasterizer sizes the image from the outline's control box, so nothing is
-//! outside). Memory is `width × height` cells: this is for glyph-sized images.
+//! outside). Memory is `width × height` cells: this is for glyph-sized images, and images over
+//! [`DENSE_MAX_PIXELS`] go to the row rasterizer whole.
 
 use super::{to_u8, BezierPiece, FillRule, Rasterizer};
 
@@ -226,19 +227,7 @@ impl Grid {
     /// A point clamped into the image; NaN becomes 0.
     #[inline(always)]
     fn clamp(&self, p: Point) -> (f32, f32) {
-        let c = |v: f64, hi: f32| {
-            let v = v as f32;
-            // Comparisons, not `max`/`min`, compile to single instructions; NaN fails both
-            // `>` tests and is caught by the last.
-            if v > hi {
-                hi
-            } else if v > 0.0 {
-                v
-            } else {
-                0.0
-            }
-        };
-        (c(p.x, self.wf), c(p.y, self.hf))
+        clamp_point(p, self.wf, self.hf)
     }
 
     /// Accumulate a line (inside the image); `row(r, xa, xb)` sees each row it crosses.
@@ -359,6 +348,24 @@ impl Grid {
             }
         }
     }
+}
+
+/// A point in `f32`, clamped into `[0, w] × [0, h]`; NaN becomes 0.
+#[inline(always)]
+fn clamp_point(p: Point, w: f32, h: f32) -> (f32, f32) {
+    let c = |v: f64, hi: f32| {
+        let v = v as f32;
+        // Comparisons, not `max`/`min`, compile to single instructions; NaN fails both `>`
+        // tests and takes the last branch.
+        if v > hi {
+            hi
+        } else if v > 0.0 {
+            v
+        } else {
+            0.0
+        }
+    };
+    (c(p.x, w), c(p.y, h))
 }
 
 /// `v` limited to `lo ..= hi` (plain comparisons: the values are never NaN).
@@ -549,17 +556,7 @@ impl DenseRasterizer {
     /// A point clamped into the image (the grid's size is not set for row-only images).
     #[inline]
     fn clamp(&self, p: Point) -> (f32, f32) {
-        let c = |v: f64, hi: usize| {
-            let (v, hi) = (v as f32, hi as f32);
-            if v > hi {
-                hi
-            } else if v > 0.0 {
-                v
-            } else {
-                0.0
-            }
-        };
-        (c(p.x, self.width), c(p.y, self.height))
+        clamp_point(p, self.width as f32, self.height as f32)
     }
 
     /// Zero the pixel states that were set.
@@ -675,7 +672,8 @@ impl DenseRasterizer {
 
     /// Finish: close the open contour and write the coverage of every pixel into `out`
     /// (`width × height`, row-major, zero on entry). Returns true when the dense proof held for
-    /// every pixel, false when the exact row rasterizer drew the image.
+    /// every pixel, false when the exact row rasterizer drew some rows (or, for an image too
+    /// large for dense buffers, all of them).
     pub fn finish(&mut self, out: &mut [u8]) -> bool {
         self.close();
         self.last_proved = self.proved;
