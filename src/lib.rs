@@ -1,9 +1,10 @@
 //! # casteljau
 //!
 //! Turns vector outlines into anti-aliased pixels: TrueType (quadratic) and CFF/CFF2 (cubic)
-//! glyph outlines and SVG-style paths become piecewise Bézier paths, are flattened by adaptive
-//! de Casteljau subdivision under a strict flatness bound, and are scan-filled by an exact-area
-//! anti-aliased rasterizer.
+//! glyph outlines and SVG-style paths become piecewise Bézier paths, are flattened under a
+//! strict flatness bound (adaptive de Casteljau subdivision for paths, closed-form equal steps
+//! for glyphs), and are filled with exact-area anti-aliased coverage: by a scanline rasterizer,
+//! or, for glyphs, by a dense accumulator that is exact by proof.
 //!
 //! The data flows through the modules in this order:
 //! [`font`] → outline → [`path`] → [`flatten`] → [`raster`] → [`image`], with the curve
@@ -14,8 +15,9 @@
 //!   Kochanek-Bartels, continuity of piecewise curves ([`curve`]); Bézier patches and the
 //!   Utah teapot ([`surface`]).
 //! - Paths with SVG data in and out ([`path`]); flattening under a strict bound ([`flatten`]).
-//! - An exact-area rasterizer, non-zero and even-odd, exact for self-intersecting and
-//!   overlapping outlines too ([`raster`]).
+//! - Exact-area rasterizers, non-zero and even-odd, exact for self-intersecting and
+//!   overlapping outlines too, and a proof that an outline fills with windings 0 and 1 only
+//!   ([`raster`]).
 //! - TrueType, CFF and CFF2 glyphs, collections, variable fonts ([`font`]); shaped,
 //!   wrapped, aligned text with fallback fonts ([`text`]).
 //! - Premultiplied RGBA pixmaps, sRGB or linear-light compositing, PNG, and pixel comparison
