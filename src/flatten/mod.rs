@@ -21,6 +21,10 @@
 //! - otherwise (overshoot, loops, cusps) the parametric bound `|b(t) − ℓ(t)| ≤ n(n−1)/8 ·
 //!   max|Δ²b_i|`, where `ℓ` is the chord parameterized linearly.
 //!
+//! [`uniform`] flattens by equal parameter steps instead, their number from a closed-form bound
+//! under the same guarantee: more chords on strongly curved cubics, far less work per chord. The
+//! glyph rasterizer uses it.
+//!
 //! # Limits
 //! At most [`MAX_SEGMENTS_PER_CURVE`] chords per curve and a bounded number of retries per chord,
 //! so no curve, however hostile, can drive the subdivision deep; a curve that would need more
