@@ -206,15 +206,11 @@ impl Grid {
         self.words = (w + 2).div_ceil(64);
         self.wf = w as f32;
         self.hf = h as f32;
-        // Growing only: the existing cells are zero already.
+        // Growing only: the existing cells are zero already. Buffers left large by one big image
+        // are given back when a much smaller one comes.
         let cells = self.stride * h;
-        if self.acc.len() < cells {
-            self.acc.resize(cells, 0.0);
-        }
-        let words = self.words * h;
-        if self.bits.len() < words {
-            self.bits.resize(words, 0);
-        }
+        fit(&mut self.acc, cells);
+        fit(&mut self.bits, self.words * h);
     }
 
     /// Zero everything (after a fallback, which does not sweep).
@@ -350,6 +346,18 @@ impl Grid {
     }
 }
 
+/// Make a buffer of zeros at least `n` long: grown with zeros, or cut back (and its memory
+/// returned) when it is over four times `n` and over a million entries. The entries kept are
+/// zero already (every user clears what it wrote).
+fn fit<T: Copy + Default>(v: &mut Vec<T>, n: usize) {
+    if v.len() < n {
+        v.resize(n, T::default());
+    } else if v.len() > 4 * n && v.len() > 1 << 20 {
+        v.truncate(n);
+        v.shrink_to_fit();
+    }
+}
+
 /// A point in `f32`, clamped into `[0, w] × [0, h]`; NaN becomes 0.
 #[inline(always)]
 fn clamp_point(p: Point, w: f32, h: f32) -> (f32, f32) {
@@ -474,9 +482,8 @@ impl DenseRasterizer {
         // The states are zero between images (finish clears the ones it set), so only growth
         // costs.
         self.clear_states();
-        let cells = width as usize * height as usize;
-        if !self.rows_only && self.state.len() < cells {
-            self.state.resize(cells, 0);
+        if !self.rows_only {
+            fit(&mut self.state, width as usize * height as usize);
         }
         self.dirs.clear();
         self.dirs.push(0);
@@ -1044,6 +1051,25 @@ mod tests {
         let mut out = vec![0; 110];
         d.finish(&mut out);
         assert_eq!(out, fresh);
+    }
+
+    #[test]
+    fn buffers_of_a_big_image_are_given_back() {
+        let mut d = DenseRasterizer::new();
+        let tri = |d: &mut DenseRasterizer, s: f64, w: u32| {
+            d.begin(w, w);
+            d.move_to(Point::new(0.2 * s, 0.1 * s));
+            d.line_to(Point::new(0.9 * s, 0.4 * s));
+            d.line_to(Point::new(0.3 * s, 0.95 * s));
+            let mut out = vec![0; (w * w) as usize];
+            d.finish(&mut out);
+            out
+        };
+        let fresh = tri(&mut DenseRasterizer::new(), 10.0, 10);
+        tri(&mut d, 1100.0, 1100);
+        assert!(d.state.capacity() > 1 << 20);
+        assert_eq!(tri(&mut d, 10.0, 10), fresh);
+        assert!(d.state.capacity() < 1 << 20 && d.grid.acc.capacity() < 1 << 20);
     }
 
     #[test]
