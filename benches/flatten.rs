@@ -111,36 +111,43 @@ fn lyon(c: &Corpus, tol: f64) -> usize {
 /// Largest distance from densely sampled curve points to each polyline (curve → polyline):
 /// adaptive, lyon, uniform.
 fn max_errors(c: &Corpus, tol: f64) -> (f64, f64, f64) {
-    let mut eu = 0.0f64;
-    let (mut eo, mut el) = (0.0f64, 0.0f64);
-    let sample = |eval: &dyn Fn(f64) -> Point, poly: &[Point]| -> f64 {
-        (0..=400)
-            .map(|i| distance_to_polyline(eval(i as f64 / 400.0), poly))
-            .fold(0.0, f64::max)
+    type Fill<'a> = &'a dyn Fn(&mut Vec<Point>);
+    let mut worst = [0.0f64; 3];
+    // One curve: its three polylines, each starting at `p0`, against the curve.
+    let mut check = |eval: &dyn Fn(f64) -> Point, p0: Point, fill: [Fill; 3]| {
+        for (w, f) in worst.iter_mut().zip(fill) {
+            let mut poly = vec![p0];
+            f(&mut poly);
+            let e = (0..=400)
+                .map(|i| distance_to_polyline(eval(i as f64 / 400.0), &poly))
+                .fold(0.0, f64::max);
+            *w = w.max(e);
+        }
     };
+    let to = |s: &lyon_geom::LineSegment<f64>| Point::new(s.to.x, s.to.y);
     for k in c.cubics.iter().step_by(7) {
-        let mut po = vec![k.p0];
-        flatten_cubic(k, tol, |p| po.push(p));
-        let mut pl = vec![k.p0];
-        lc(k).for_each_flattened(tol, &mut |s| pl.push(Point::new(s.to.x, s.to.y)));
-        eo = eo.max(sample(&|t| k.eval(t), &po));
-        el = el.max(sample(&|t| k.eval(t), &pl));
-        let mut pu = vec![k.p0];
-        uniform::cubic(k.p0, k.p1, k.p2, k.p3, tol, |p| pu.push(p));
-        eu = eu.max(sample(&|t| k.eval(t), &pu));
+        check(
+            &|t| k.eval(t),
+            k.p0,
+            [
+                &|v| flatten_cubic(k, tol, |p| v.push(p)),
+                &|v| lc(k).for_each_flattened(tol, &mut |s| v.push(to(s))),
+                &|v| uniform::cubic(k.p0, k.p1, k.p2, k.p3, tol, |p| v.push(p)),
+            ],
+        );
     }
     for q in c.quads.iter().step_by(3) {
-        let mut po = vec![q.p0];
-        flatten_quad(q, tol, |p| po.push(p));
-        let mut pl = vec![q.p0];
-        lq(q).for_each_flattened(tol, &mut |s| pl.push(Point::new(s.to.x, s.to.y)));
-        eo = eo.max(sample(&|t| q.eval(t), &po));
-        el = el.max(sample(&|t| q.eval(t), &pl));
-        let mut pu = vec![q.p0];
-        uniform::quad(q.p0, q.p1, q.p2, tol, |p| pu.push(p));
-        eu = eu.max(sample(&|t| q.eval(t), &pu));
+        check(
+            &|t| q.eval(t),
+            q.p0,
+            [
+                &|v| flatten_quad(q, tol, |p| v.push(p)),
+                &|v| lq(q).for_each_flattened(tol, &mut |s| v.push(to(s))),
+                &|v| uniform::quad(q.p0, q.p1, q.p2, tol, |p| v.push(p)),
+            ],
+        );
     }
-    (eo, el, eu)
+    (worst[0], worst[1], worst[2])
 }
 
 fn bench(cr: &mut Criterion) {
