@@ -4,7 +4,6 @@ use super::{Font, FontError, GlyphId, Outline, Verb, MAX_PX_PER_EM};
 use crate::flatten::{uniform, DEFAULT_TOLERANCE};
 use crate::geom::{Affine, Point};
 use crate::raster::{dense_fits, DenseRasterizer, LineSink};
-use std::cell::RefCell;
 
 /// A glyph's coverage bitmap, positioned relative to the pen origin (y-down).
 #[derive(Clone, Debug, Default, PartialEq, Eq)]
@@ -20,12 +19,6 @@ pub struct GlyphBitmap {
     pub height: u32,
     /// Linear 8-bit coverage, row-major, `width × height`.
     pub data: Vec<u8>,
-}
-
-thread_local! {
-    /// The rasterizer behind [`Font::rasterize`], kept per thread so that a warm glyph allocates
-    /// only its bitmap.
-    static SCRATCH: RefCell<DenseRasterizer> = RefCell::new(DenseRasterizer::new());
 }
 
 impl<'a> Font<'a> {
@@ -53,16 +46,8 @@ impl<'a> Font<'a> {
         dx: f64,
         dy: f64,
     ) -> Result<GlyphBitmap, FontError> {
-        SCRATCH.with(|s| match s.try_borrow_mut() {
-            Ok(mut r) => self.rasterize_with(glyph, px_per_em, dx, dy, DEFAULT_TOLERANCE, &mut r),
-            Err(_) => self.rasterize_with(
-                glyph,
-                px_per_em,
-                dx,
-                dy,
-                DEFAULT_TOLERANCE,
-                &mut DenseRasterizer::new(),
-            ),
+        crate::raster::with_scratch(|r| {
+            self.rasterize_with(glyph, px_per_em, dx, dy, DEFAULT_TOLERANCE, r)
         })
     }
 

@@ -3,7 +3,7 @@
 use super::color::{div255, linear_to_srgb, srgb_to_linear, Color};
 use crate::geom::Affine;
 use crate::path::Path;
-use crate::raster::{check_size, FillRule, Mask, RasterError, Rasterizer};
+use crate::raster::{check_size, fill_path_into, FillRule, Mask, RasterError, RowSink};
 use core::fmt;
 
 /// Where source-over compositing happens.
@@ -88,13 +88,15 @@ impl Pixmap {
             width: width as u64,
             height: height as u64,
         })?;
-        let mut data = Vec::new();
-        data.try_reserve_exact(len)
+        // Probe that the memory can be had (an error, not an abort, when it cannot), then take
+        // it zeroed: the system hands out zero pages without writing them.
+        Vec::<u8>::new()
+            .try_reserve_exact(len)
             .map_err(|_| RasterError::TooLarge {
                 width: width as u64,
                 height: height as u64,
             })?;
-        data.resize(len, 0);
+        let data = vec![0u8; len];
         Ok(Pixmap {
             width,
             height,
@@ -159,16 +161,22 @@ impl Pixmap {
         paint: &Paint,
         transform: &Affine,
     ) -> Result<(), RasterError> {
-        let mut r = Rasterizer::new(self.width, self.height)?;
-        r.add_path(path, transform, paint.tolerance)?;
-        let w = self.width as usize;
-        let (color, blend) = (paint.color, paint.blend);
-        let data = &mut self.data;
-        r.rasterize(paint.fill_rule, |y, x0, cov| {
-            let o = (y as usize * w + x0 as usize) * 4;
-            composite_span(&mut data[o..o + cov.len() * 4], cov, color, blend);
-        });
-        Ok(())
+        let (w, h) = (self.width, self.height);
+        let mut sink = Compositor {
+            data: &mut self.data,
+            width: w as usize,
+            color: paint.color,
+            blend: paint.blend,
+        };
+        fill_path_into(
+            path,
+            transform,
+            paint.fill_rule,
+            paint.tolerance,
+            w,
+            h,
+            &mut sink,
+        )
     }
 
     /// Composite a coverage mask whose top-left pixel lands at `(left, top)` (which may be
@@ -293,6 +301,40 @@ impl Mask {
     }
 }
 
+/// Coverage composited onto a pixmap's pixels as it comes.
+struct Compositor<'a> {
+    data: &'a mut [u8],
+    width: usize,
+    color: Color,
+    blend: BlendSpace,
+}
+
+impl RowSink for Compositor<'_> {
+    fn span(&mut self, y: u32, x0: u32, cov: &[u8]) {
+        let o = (y as usize * self.width + x0 as usize) * 4;
+        composite_span(
+            &mut self.data[o..o + cov.len() * 4],
+            cov,
+            self.color,
+            self.blend,
+        );
+    }
+
+    fn run(&mut self, y: u32, x0: u32, len: u32, cov: u8) {
+        let o = (y as usize * self.width + x0 as usize) * 4;
+        let px = &mut self.data[o..o + len as usize * 4];
+        if cov == 255 && self.blend == BlendSpace::Srgb && self.color.a == 255 {
+            // Opaque over everything: the same bytes as the blend, at memory speed.
+            fill_pixels(px, self.color.premultiplied());
+            return;
+        }
+        let c = [cov; 64];
+        for p in px.chunks_mut(256) {
+            composite_span(p, &c, self.color, self.blend);
+        }
+    }
+}
+
 /// The length of the run of 255 at the start of `c`, 16 bytes at a time where it can.
 fn full_run(c: &[u8]) -> usize {
     let mut n = 0;
@@ -305,17 +347,19 @@ fn full_run(c: &[u8]) -> usize {
     n + c[n..].iter().position(|&v| v != 255).unwrap_or(c.len() - n)
 }
 
-/// Fill RGBA pixels with one value: the first pixel written, then copied in doubling blocks.
+/// Fill RGBA pixels with one value: 64-byte blocks stored from one pattern (stores only, no
+/// reads of the destination), then the rest pixel by pixel.
 fn fill_pixels(px: &mut [u8], v: [u8; 4]) {
-    if px.len() < 4 {
-        return;
+    let mut block = [0u8; 64];
+    for p in block.chunks_exact_mut(4) {
+        p.copy_from_slice(&v);
     }
-    px[..4].copy_from_slice(&v);
-    let mut done = 4;
-    while done < px.len() {
-        let n = done.min(px.len() - done);
-        px.copy_within(..n, done);
-        done += n;
+    let mut blocks = px.chunks_exact_mut(64);
+    for b in &mut blocks {
+        b.copy_from_slice(&block);
+    }
+    for p in blocks.into_remainder().chunks_exact_mut(4) {
+        p.copy_from_slice(&v);
     }
 }
 

@@ -1,9 +1,11 @@
-//! Dense accumulation for small images (glyphs), with a per-pixel proof that it is exact.
+//! Dense accumulation (glyphs, and path fills in bands of rows), with a per-pixel proof that it
+//! is exact.
 //!
 //! # What it computes
-//! The same coverage as [`super::Rasterizer`] under the non-zero rule: the area of each pixel
-//! inside the polyline, linear, 8 bits. Lines are in pixel space, y-down, inside
-//! `[0, width] × [0, height]` (coordinates are clamped to it).
+//! The same coverage as [`super::Rasterizer`], under the non-zero or the even-odd rule: the area
+//! of each pixel inside the polyline, linear, 8 bits. Lines are in pixel space, y-down. A line
+//! leaving `[0, width] × [0, height]` is cut where it crosses the border and each piece outside
+//! is projected onto it (see `project_pieces`), which leaves the coverage inside unchanged.
 //!
 //! # How
 //! Lines go straight into a `width × height` buffer of signed area and cover, as in font-rs; one
@@ -11,11 +13,11 @@
 //! per-row edge lists, sorts or clusters.
 //!
 //! Integrated winding maps exactly to coverage in a pixel whose winding numbers are two
-//! consecutive integers. Two ways to know that, cheapest first:
+//! consecutive integers, under either rule. Two ways to know that, cheapest first:
 //!
 //! - for a whole outline, once: [`super::winding_is_zero_or_one`] proves that every flattening
-//!   of it has windings 0 and one other value only (the glyph outline cache does this). Lines
-//!   then only accumulate;
+//!   of it has windings 0 and one other value only (the glyph outline cache does this, and path
+//!   fills for paths of up to 256 pieces). Lines then only accumulate;
 //! - per pixel, as lines arrive ([`DenseRasterizer::begin`]): the winding numbers in a pixel are
 //!   two consecutive integers when every part of the outline inside the (open) pixel belongs to
 //!   one chain of consecutive lines of one contour that is monotone along some direction. A
@@ -27,17 +29,28 @@
 //!   pixel and come back (the lines in between join it), and may run through the contour's
 //!   start (its last lines and its first ones form one chain).
 //!
-//! The rows holding an unproved pixel are drawn again by the exact row rasterizer
-//! ([`super::Rasterizer`]) from the same lines, so the result is exact either way; the proofs
-//! decide only how fast.
+//! An unproved pixel (contours overlapping in it, edges crossing, a chain turning round) gets its
+//! exact coverage on its own from the lines of its row ([`super::local`]), using the integrated
+//! winding the dense pass computed for it. A row that [`super::local`] refuses (which the
+//! rounding of ordinary inputs never causes) is drawn again by the row rasterizer.
 //!
 //! # Limits
-//! Lines must lie inside the image: points outside are clamped onto its border, which changes
-//! the shape (the glyph rasterizer sizes the image from the outline's control box, so nothing is
-//! outside). Memory is `width × height` cells: this is for glyph-sized images, and images over
-//! [`DENSE_MAX_PIXELS`] go to the row rasterizer whole.
+//! Memory is `width × height` cells: images over [`DENSE_MAX_PIXELS`] go to the row rasterizer
+//! whole, and path fills ([`super::fill_path_rows`]) cut larger images into bands.
 
-use super::{to_u8, BezierPiece, FillRule, Rasterizer};
+use super::local::Local;
+use super::{coverage, to_u8, BezierPiece, FillRule, Rasterizer};
+
+/// Where swept coverage goes, row by row (linear 8-bit coverage; pixels not given are 0).
+pub trait RowSink {
+    /// Coverage `cov` for pixels `x0 .. x0 + cov.len()` of row `y`.
+    fn span(&mut self, y: u32, x0: u32, cov: &[u8]);
+    /// Coverage `cov` (not 0) for each of pixels `x0 .. x0 + len` of row `y`.
+    fn run(&mut self, y: u32, x0: u32, len: u32, cov: u8);
+}
+
+/// Runs of one coverage value at least this long are given to a [`RowSink`] as runs.
+const RUN_MIN: usize = 16;
 
 /// Something lines go into: the dense rasterizer, tracked or proved.
 pub(crate) trait LineSink {
@@ -57,6 +70,8 @@ const HEAD: u64 = 1 << 48;
 const WRAP: u64 = 1 << 49;
 const AXES_SHIFT: u32 = 50;
 const ARC_SHIFT: u32 = 54;
+/// Set once the pixel is unproved (it is then in `bad_cells`).
+const FAILED: u64 = 1 << 63;
 
 /// Axis directions a line goes along weakly, one bit each: a chain whose lines share one is
 /// weakly monotone along that axis, which allows exact half turns (a U of three sides).
@@ -305,45 +320,192 @@ impl Grid {
     }
 
     /// Prefix sums over the written cells of each row into `out` (row-major `width × height`,
-    /// zero on entry); runs between written cells hold one value and are filled. Clears what it
-    /// reads.
-    fn sweep(&mut self, out: &mut [u8]) {
+    /// zero on entry) under `rule`. Clears what it reads.
+    /// Rows `r` where `wanted(r)` fails are only cleared.
+    fn sweep(&mut self, rule: FillRule, out: &mut [u8], wanted: impl Fn(usize) -> bool) {
+        match rule {
+            FillRule::NonZero => self.sweep_into(out, nonzero_u8, wanted),
+            FillRule::EvenOdd => self.sweep_into(out, evenodd_u8, wanted),
+        }
+    }
+
+    #[inline(always)]
+    fn sweep_into(
+        &mut self,
+        out: &mut [u8],
+        cov: impl Fn(f32) -> u8 + Copy,
+        wanted: impl Fn(usize) -> bool,
+    ) {
+        self.dirty = false;
+        let w = self.width;
+        for r in 0..self.height {
+            if wanted(r) {
+                self.sweep_row(r, &mut out[r * w..(r + 1) * w], cov);
+            } else {
+                self.clear_row(r);
+            }
+        }
+    }
+
+    /// Zero the written cells of row `r`.
+    fn clear_row(&mut self, r: usize) {
+        let (stride, words) = (self.stride, self.words);
+        let acc = &mut self.acc[r * stride..(r + 1) * stride];
+        for (k, word) in self.bits[r * words..(r + 1) * words].iter_mut().enumerate() {
+            let mut b = *word;
+            *word = 0;
+            while b != 0 {
+                acc[k * 64 + b.trailing_zeros() as usize] = 0.0;
+                b &= b - 1;
+            }
+        }
+    }
+
+    /// The sweep one row at a time, into `sink`, for the rows `r` where `wanted(r)` holds.
+    /// Runs of one value longer than [`RUN_MIN`] go out as runs, the rest as spans through
+    /// `buf`. Every row is cleared.
+    fn sweep_spans(
+        &mut self,
+        rule: FillRule,
+        buf: &mut Vec<u8>,
+        wanted: impl Fn(usize) -> bool,
+        sink: &mut impl RowSink,
+    ) {
+        match rule {
+            FillRule::NonZero => self.spans_with(buf, wanted, sink, nonzero_u8),
+            FillRule::EvenOdd => self.spans_with(buf, wanted, sink, evenodd_u8),
+        }
+    }
+
+    #[inline(always)]
+    fn spans_with(
+        &mut self,
+        buf: &mut Vec<u8>,
+        wanted: impl Fn(usize) -> bool,
+        sink: &mut impl RowSink,
+        cov: impl Fn(f32) -> u8,
+    ) {
         self.dirty = false;
         let (w, stride, words) = (self.width, self.stride, self.words);
+        buf.clear();
+        buf.resize(w, 0);
         for r in 0..self.height {
+            if !wanted(r) {
+                self.clear_row(r);
+                continue;
+            }
             let acc = &mut self.acc[r * stride..(r + 1) * stride];
             let bits = &mut self.bits[r * words..(r + 1) * words];
-            let o = &mut out[r * w..(r + 1) * w];
+            let y = r as u32;
             let mut sum = 0.0f32;
+            // Pixels before `x` are done; `buf[from..x]` is the part not yet given out.
             let mut x = 0usize;
+            let mut from = usize::MAX;
             for (k, word) in bits.iter_mut().enumerate() {
                 let mut b = *word;
                 *word = 0;
                 while b != 0 {
                     let c = k * 64 + b.trailing_zeros() as usize;
                     b &= b - 1;
-                    if c > x {
-                        let v = to_u8(sum.abs().min(1.0));
-                        if v != 0 {
-                            o[x..c.min(w)].fill(v);
-                        }
+                    if c >= w {
+                        // Past the last column: nothing visible.
+                        acc[c] = 0.0;
+                        continue;
                     }
+                    let before = sum;
                     sum += acc[c];
                     acc[c] = 0.0;
-                    if c < w {
-                        o[c] = to_u8(sum.abs().min(1.0));
+                    if from == usize::MAX {
+                        from = c;
+                    } else if c > x {
+                        // Pixels `x .. c` hold one value.
+                        let v = cov(before);
+                        if c - x >= RUN_MIN {
+                            sink.span(y, from as u32, &buf[from..x]);
+                            if v != 0 {
+                                sink.run(y, x as u32, (c - x) as u32, v);
+                            }
+                            from = c;
+                        } else {
+                            buf[x..c].fill(v);
+                        }
                     }
+                    buf[c] = cov(sum);
                     x = c + 1;
                 }
             }
-            if x < w {
-                let v = to_u8(sum.abs().min(1.0));
-                if v != 0 {
-                    o[x..].fill(v);
-                }
+            if from == usize::MAX {
+                continue;
+            }
+            let v = cov(sum);
+            if v == 0 || x == w {
+                sink.span(y, from as u32, &buf[from..x]);
+            } else if w - x >= RUN_MIN {
+                sink.span(y, from as u32, &buf[from..x]);
+                sink.run(y, x as u32, (w - x) as u32, v);
+            } else {
+                buf[x..w].fill(v);
+                sink.span(y, from as u32, &buf[from..w]);
             }
         }
     }
+
+    /// Prefix sums over the written cells of row `r` into `o` (zero on entry); runs between
+    /// written cells hold one value and are filled. Clears the cells it reads. Returns the span
+    /// of `o` it wrote (empty when it wrote nothing).
+    #[inline(always)]
+    fn sweep_row(&mut self, r: usize, o: &mut [u8], cov: impl Fn(f32) -> u8) -> (usize, usize) {
+        let (w, stride, words) = (self.width, self.stride, self.words);
+        let acc = &mut self.acc[r * stride..(r + 1) * stride];
+        let bits = &mut self.bits[r * words..(r + 1) * words];
+        let mut sum = 0.0f32;
+        let mut x = 0usize;
+        let mut first = usize::MAX;
+        for (k, word) in bits.iter_mut().enumerate() {
+            let mut b = *word;
+            *word = 0;
+            while b != 0 {
+                let c = k * 64 + b.trailing_zeros() as usize;
+                b &= b - 1;
+                if c > x {
+                    let v = cov(sum);
+                    if v != 0 {
+                        o[x..c.min(w)].fill(v);
+                    }
+                }
+                first = first.min(c);
+                sum += acc[c];
+                acc[c] = 0.0;
+                if c < w {
+                    o[c] = cov(sum);
+                }
+                x = c + 1;
+            }
+        }
+        if first >= w {
+            return (0, 0);
+        }
+        if x < w {
+            let v = cov(sum);
+            if v != 0 {
+                o[x..].fill(v);
+                return (first, w);
+            }
+        }
+        (first, x.min(w))
+    }
+}
+
+/// Coverage of an integrated winding under the non-zero rule, 8 bits.
+#[inline(always)]
+fn nonzero_u8(s: f32) -> u8 {
+    to_u8(s.abs().min(1.0))
+}
+
+/// Coverage of an integrated winding under the even-odd rule, 8 bits.
+#[inline(always)]
+fn evenodd_u8(s: f32) -> u8 {
+    to_u8(coverage(s, FillRule::EvenOdd))
 }
 
 /// Make a buffer of zeros at least `n` long: grown with zeros, or cut back (and its memory
@@ -447,6 +609,18 @@ pub struct DenseRasterizer {
     touched: Vec<u32>,
     /// Rows holding an unproved pixel.
     bad_rows: Vec<bool>,
+    /// The unproved pixels.
+    bad_cells: Vec<u32>,
+    /// How many rows hold unproved pixels, and past how many the image is given up.
+    bad_count: usize,
+    give_up_at: usize,
+    gave_up: bool,
+    /// Rows an unproved pixel of which [`super::local`] refused: the row rasterizer draws them.
+    redo: Vec<bool>,
+    /// The lines meeting each unproved row: `row_ids[row_start[r]..row_start[r + 1]]`.
+    row_start: Vec<u32>,
+    row_ids: Vec<u32>,
+    local: Local,
     /// The image size.
     width: usize,
     height: usize,
@@ -454,10 +628,14 @@ pub struct DenseRasterizer {
     rows_only: bool,
     cstart: u32,
     proved: bool,
-    start: (f32, f32),
-    cur: (f32, f32),
+    /// The contour's start and the current point, as given (before clipping).
+    start: Point,
+    cur: Point,
     open: bool,
+    rule: FillRule,
     fallback: Option<Rasterizer>,
+    /// The row buffer of [`DenseRasterizer::finish_rows`].
+    row: Vec<u8>,
     last_proved: bool,
 }
 
@@ -473,8 +651,16 @@ impl DenseRasterizer {
         self.last_proved
     }
 
-    /// Start an image of `width × height`, forgetting every line. The caller checks the size.
+    /// Start an image of `width × height` under the non-zero rule, forgetting every line. The
+    /// caller checks the size.
     pub fn begin(&mut self, width: u32, height: u32) {
+        self.begin_with_rule(width, height, FillRule::NonZero)
+    }
+
+    /// Start an image of `width × height` under a fill rule, forgetting every line. The caller
+    /// checks the size.
+    pub fn begin_with_rule(&mut self, width: u32, height: u32, rule: FillRule) {
+        self.rule = rule;
         self.rows_only = !dense_fits(width, height);
         if !self.rows_only {
             self.grid.reset(width, height);
@@ -495,8 +681,36 @@ impl DenseRasterizer {
         self.proved = true;
         self.bad_rows.clear();
         self.bad_rows.resize(height as usize, false);
+        self.bad_cells.clear();
+        self.bad_count = 0;
+        self.give_up_at = usize::MAX;
+        self.gave_up = false;
         self.width = width as usize;
         self.height = height as usize;
+        self.open = false;
+    }
+
+    /// Give the image up (see [`DenseRasterizer::gave_up`]) once over a quarter of its rows
+    /// hold unproved pixels: for callers that have a cheaper way to draw such images.
+    pub(crate) fn give_up_when_many_rows_fail(&mut self) {
+        self.give_up_at = self.height / 4;
+    }
+
+    /// Whether the image was given up: lines are no longer taken, and the caller must draw it
+    /// another way and call [`DenseRasterizer::abandon`].
+    pub(crate) fn gave_up(&self) -> bool {
+        self.gave_up
+    }
+
+    /// Drop the image, leaving the buffers clear for the next one.
+    pub(crate) fn abandon(&mut self) {
+        self.clear_states();
+        if !self.rows_only {
+            for r in 0..self.height {
+                self.grid.clear_row(r);
+            }
+            self.grid.dirty = false;
+        }
         self.open = false;
     }
 
@@ -505,13 +719,12 @@ impl DenseRasterizer {
     pub(crate) fn begin_proved(&mut self, width: u32, height: u32) -> ProvedSink<'_> {
         self.grid.reset(width, height);
         self.last_proved = true;
-        ProvedSink::new(&mut self.grid)
+        ProvedSink::new(&mut self.grid, &mut self.row)
     }
 
     /// Start a contour at `p` (closing the previous one).
     pub fn move_to(&mut self, p: Point) {
         self.close();
-        let p = self.clamp(p);
         self.start = p;
         self.cur = p;
         self.cstart = self.dirs.len() as u32;
@@ -522,10 +735,30 @@ impl DenseRasterizer {
     /// A line from the current point to `p`.
     #[inline]
     pub fn line_to(&mut self, p: Point) {
-        let p = self.clamp(p);
         let a = self.cur;
         self.cur = p;
-        self.line(a.0, a.1, p.0, p.1);
+        self.segment(a, p);
+    }
+
+    /// The line `a → b`: inside the image as it is; otherwise cut where it crosses the image's
+    /// border and each piece projected onto the image (see [`project_pieces`]). Lines with a
+    /// non-finite end are skipped.
+    #[inline(always)]
+    fn segment(&mut self, a: Point, b: Point) {
+        let (w, h) = (self.width as f64, self.height as f64);
+        let inside = |p: Point| p.x >= 0.0 && p.x <= w && p.y >= 0.0 && p.y <= h;
+        if inside(a) && inside(b) {
+            let (a, b) = (self.clamp(a), self.clamp(b));
+            self.line(a.0, a.1, b.0, b.1);
+        } else {
+            self.outside(a, b);
+        }
+    }
+
+    #[inline(never)]
+    fn outside(&mut self, a: Point, b: Point) {
+        let (w, h) = (self.width as f64, self.height as f64);
+        project_pieces(a, b, w, h, |p, q| self.line(p.0, p.1, q.0, q.1));
     }
 
     /// Close the current contour with a line back to its start.
@@ -534,7 +767,7 @@ impl DenseRasterizer {
             return;
         }
         let (a, b) = (self.cur, self.start);
-        self.line(a.0, a.1, b.0, b.1);
+        self.segment(a, b);
         self.open = false;
         // Chains through the start must reach the contour's last line.
         let last = self.dirs.len() as u32 - 1;
@@ -593,6 +826,9 @@ impl DenseRasterizer {
             self.touched.push(cell as u32);
             return;
         }
+        if s & FAILED != 0 {
+            return;
+        }
         let b = (s & INDEX_MASK) as u32;
         let mut flags = s & (HEAD | WRAP);
         if b < self.cstart {
@@ -623,12 +859,21 @@ impl DenseRasterizer {
         }
     }
 
-    /// Pixel `cell` is unproved: its row goes to the row rasterizer.
+    /// Pixel `cell` is unproved: its coverage is computed on its own ([`super::local`]).
     #[cold]
     fn fail(&mut self, cell: usize) {
         self.proved = false;
+        if self.state[cell] & FAILED == 0 {
+            self.state[cell] |= FAILED;
+            self.bad_cells.push(cell as u32);
+        }
         // Not the grid's width: the grid is moved out while lines walk it.
-        self.bad_rows[cell / self.width] = true;
+        let r = cell / self.width;
+        if !self.bad_rows[r] {
+            self.bad_rows[r] = true;
+            self.bad_count += 1;
+            self.gave_up |= self.bad_count > self.give_up_at;
+        }
     }
 
     /// Mark the pixels of row `r` whose open interior the span `xl ..= xr` touches.
@@ -650,7 +895,7 @@ impl DenseRasterizer {
 
     fn line(&mut self, x0: f32, y0: f32, x1: f32, y1: f32) {
         let (dx, dy) = (x1 - x0, y1 - y0);
-        if dx == 0.0 && dy == 0.0 {
+        if (dx == 0.0 && dy == 0.0) || self.gave_up {
             return;
         }
         let d = sector(dx, dy) as u16 | (axes(dx, dy) as u16) << 8;
@@ -682,26 +927,133 @@ impl DenseRasterizer {
     /// every pixel, false when the exact row rasterizer drew some rows (or, for an image too
     /// large for dense buffers, all of them).
     pub fn finish(&mut self, out: &mut [u8]) -> bool {
-        self.close();
-        self.last_proved = self.proved;
-        self.clear_states();
         let (w, h) = (self.width, self.height);
         assert!(out.len() >= w * h, "output buffer too small");
-        if self.rows_only {
-            self.proved = false;
-            self.last_proved = false;
-            self.bad_rows.fill(true);
-        } else {
-            self.grid.sweep(out);
+        self.finish_lines();
+        if !self.rows_only {
+            if !self.proved {
+                self.exact_rows(|r, cov| out[r * w..(r + 1) * w].copy_from_slice(cov));
+            }
+            let bad = &self.bad_rows;
+            self.grid.sweep(self.rule, out, |r| !bad[r]);
         }
-        if !self.proved {
-            self.draw_exact(out);
+        if self.redo.contains(&true) {
+            self.draw_exact(|y, x0, cov| {
+                let o = y as usize * w + x0 as usize;
+                out[o..o + cov.len()].copy_from_slice(cov);
+            });
         }
         self.proved
     }
 
-    /// Redraw the unproved rows with the exact row rasterizer.
-    fn draw_exact(&mut self, out: &mut [u8]) {
+    /// [`DenseRasterizer::finish`] row by row into `sink`, in no fixed order of rows (each pixel
+    /// is given at most once). Needs no `width × height` output.
+    pub fn finish_rows(&mut self, sink: &mut impl RowSink) -> bool {
+        self.finish_lines();
+        if !self.rows_only {
+            if !self.proved {
+                self.exact_rows(|r, cov| sink.span(r as u32, 0, cov));
+            }
+            let mut buf = core::mem::take(&mut self.row);
+            let bad = &self.bad_rows;
+            self.grid
+                .sweep_spans(self.rule, &mut buf, |r| !bad[r], sink);
+            self.row = buf;
+        }
+        if self.redo.contains(&true) {
+            self.draw_exact(|y, x0, cov| sink.span(y, x0, cov));
+        }
+        self.proved
+    }
+
+    /// Close the open contour and settle the proof.
+    fn finish_lines(&mut self) {
+        self.close();
+        self.last_proved = self.proved;
+        self.clear_states();
+        self.redo.clear();
+        self.redo.resize(self.height, false);
+        if self.rows_only {
+            self.proved = false;
+            self.last_proved = false;
+            self.redo.fill(true);
+        }
+    }
+
+    /// The rows holding unproved pixels, whole: `emit(r, coverage)` for each one whose pixels
+    /// [`Local`] could all compute (the others are marked in `redo`). Reads the grid without
+    /// clearing it.
+    fn exact_rows(&mut self, mut emit: impl FnMut(usize, &[u8])) {
+        let (w, h) = (self.width, self.height);
+        // The lines meeting each unproved row, by a counting sort (ascending within a row).
+        let rows = |l: &[f32; 4]| {
+            let (lo, hi) = (l[1].min(l[3]), l[1].max(l[3]));
+            let r0 = idx(lo).min(h - 1);
+            (r0, ceil_idx(hi).clamp(r0 + 1, h))
+        };
+        // Counts go one slot late, so that filling moves each row's cursor onto the next
+        // row's start and leaves `row_start[r]..row_start[r + 1]` as row `r`'s range.
+        self.row_start.clear();
+        self.row_start.resize(h + 2, 0);
+        for l in &self.lines[1..] {
+            let (r0, r1) = rows(l);
+            for r in r0..r1 {
+                self.row_start[r + 2] += self.bad_rows[r] as u32;
+            }
+        }
+        for r in 0..h {
+            self.row_start[r + 2] += self.row_start[r + 1];
+        }
+        self.row_ids.clear();
+        self.row_ids.resize(self.row_start[h + 1] as usize, 0);
+        for (i, l) in self.lines.iter().enumerate().skip(1) {
+            let (r0, r1) = rows(l);
+            for (r, bad) in self.bad_rows[r0..r1].iter().enumerate() {
+                if *bad {
+                    let at = &mut self.row_start[r0 + r + 1];
+                    self.row_ids[*at as usize] = i as u32;
+                    *at += 1;
+                }
+            }
+        }
+        self.bad_cells.sort_unstable();
+        let mut cov_row = core::mem::take(&mut self.row);
+        cov_row.clear();
+        cov_row.resize(w, 0);
+        let cov = |s: f32, rule| to_u8(coverage(s, rule));
+        let mut k = 0;
+        while k < self.bad_cells.len() {
+            let r = self.bad_cells[k] as usize / w;
+            let ids = &self.row_ids[self.row_start[r] as usize..self.row_start[r + 1] as usize];
+            let contours = &self.contours;
+            self.local
+                .set_row(r, ids, &self.lines, |i| contours.binary_search(&i).is_ok());
+            let acc = &self.grid.acc[r * self.grid.stride..];
+            let mut sum = 0.0f32;
+            let mut refused = false;
+            for (c, o) in cov_row.iter_mut().enumerate() {
+                sum += acc[c];
+                if k < self.bad_cells.len() && self.bad_cells[k] as usize == r * w + c {
+                    k += 1;
+                    match self.local.pixel(c, sum, self.rule) {
+                        Some(a) => *o = to_u8(a),
+                        None => refused = true,
+                    }
+                } else {
+                    *o = cov(sum, self.rule);
+                }
+            }
+            if refused {
+                self.redo[r] = true;
+            } else {
+                emit(r, &cov_row);
+            }
+        }
+        self.row = cov_row;
+    }
+
+    /// Draw the unproved rows with the exact row rasterizer.
+    fn draw_exact(&mut self, row: impl FnMut(u32, u32, &[u8])) {
         let (w, h) = (self.width as u32, self.height as u32);
         let ras = match &mut self.fallback {
             Some(r) if r.width() == w && r.height() == h => r,
@@ -717,17 +1069,59 @@ impl DenseRasterizer {
                 ras.add_line(p(l[0], l[1]), p(l[2], l[3]));
             }
         }
-        let wu = w as usize;
-        for (y, &bad) in self.bad_rows.iter().enumerate() {
-            if bad {
-                out[y * wu..(y + 1) * wu].fill(0);
+        ras.rasterize_rows(self.rule, Some(&self.redo[..]), row);
+    }
+}
+
+/// Cut the line `a → b` where it crosses the lines `x = 0`, `x = w`, `y = 0` and `y = h`, and
+/// project each piece onto `[0, w] × [0, h]` (in `f32`): a piece left of the image becomes
+/// vertical on `x = 0` (it still changes the winding of every pixel to its right), one right of
+/// it vertical on `x = w` (past the last column), one above or below horizontal on the border
+/// (no area). Coverage inside the image is unchanged, and the pieces join end to end, so chains
+/// through the image stay chains. Lines with a non-finite end give nothing.
+fn project_pieces(
+    a: Point,
+    b: Point,
+    w: f64,
+    h: f64,
+    mut piece: impl FnMut((f32, f32), (f32, f32)),
+) {
+    if !(a.is_finite() && b.is_finite()) {
+        return;
+    }
+    let mut ts = [0.0f64; 6];
+    let mut n = 1;
+    for (u, v, edge) in [
+        (a.x, b.x, 0.0),
+        (a.x, b.x, w),
+        (a.y, b.y, 0.0),
+        (a.y, b.y, h),
+    ] {
+        if (u < edge && v > edge) || (u > edge && v < edge) {
+            let t = (edge - u) / (v - u);
+            if t > 0.0 && t < 1.0 {
+                ts[n] = t;
+                n += 1;
             }
         }
-        let rows = &self.bad_rows;
-        ras.rasterize_rows(FillRule::NonZero, Some(rows), |y, x0, cov| {
-            let o = y as usize * wu + x0 as usize;
-            out[o..o + cov.len()].copy_from_slice(cov);
-        });
+    }
+    ts[n] = 1.0;
+    ts[1..n].sort_unstable_by(f64::total_cmp);
+    let at = |t: f64| {
+        let p = if t == 0.0 {
+            a
+        } else if t == 1.0 {
+            b
+        } else {
+            Point::new(a.x + (b.x - a.x) * t, a.y + (b.y - a.y) * t)
+        };
+        clamp_point(p, w as f32, h as f32)
+    };
+    let mut p = at(0.0);
+    for &t in &ts[1..=n] {
+        let q = at(t);
+        piece(p, q);
+        p = q;
     }
 }
 
@@ -749,6 +1143,8 @@ impl LineSink for DenseRasterizer {
 /// add in registers, not through memory. Longer chords take [`Grid::line`].
 pub(crate) struct ProvedSink<'a> {
     grid: &'a mut Grid,
+    /// The row buffer for [`ProvedSink::finish_rows`].
+    row: &'a mut Vec<u8>,
     start: (f32, f32),
     cur: (f32, f32),
     /// The cell of `cur`.
@@ -762,9 +1158,10 @@ pub(crate) struct ProvedSink<'a> {
 }
 
 impl<'a> ProvedSink<'a> {
-    fn new(grid: &'a mut Grid) -> ProvedSink<'a> {
+    fn new(grid: &'a mut Grid, row: &'a mut Vec<u8>) -> ProvedSink<'a> {
         ProvedSink {
             grid,
+            row,
             start: (0.0, 0.0),
             cur: (0.0, 0.0),
             cr: 0,
@@ -851,7 +1248,28 @@ impl<'a> ProvedSink<'a> {
     pub(crate) fn finish(mut self, out: &mut [u8]) {
         self.chord(self.start);
         self.flush();
-        self.grid.sweep(out);
+        // Windings 0 and one other value: both rules give the same coverage.
+        self.grid.sweep(FillRule::NonZero, out, |_| true);
+    }
+
+    /// [`ProvedSink::finish`] row by row into `sink` (see [`DenseRasterizer::finish_rows`]).
+    pub(crate) fn finish_rows(mut self, sink: &mut impl RowSink) {
+        self.chord(self.start);
+        self.flush();
+        self.grid
+            .sweep_spans(FillRule::NonZero, self.row, |_| true, sink);
+    }
+
+    /// A line from the current point, which was `from` before clamping, to `p`, which may lie
+    /// outside the image: cut and projected as [`DenseRasterizer::line_to`] does.
+    pub(crate) fn line_from(&mut self, from: Point, p: Point) {
+        let (w, h) = (self.grid.wf as f64, self.grid.hf as f64);
+        let inside = |p: Point| p.x >= 0.0 && p.x <= w && p.y >= 0.0 && p.y <= h;
+        if inside(from) && inside(p) {
+            self.line_to(p);
+        } else {
+            project_pieces(from, p, w, h, |_, q| self.chord(q));
+        }
     }
 }
 

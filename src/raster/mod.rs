@@ -19,11 +19,13 @@
 //! integrates those exactly: the coverage of self-intersecting and overlapping paths is then
 //! exact too.
 //!
-//! Glyphs take a faster road, [`DenseRasterizer`]: a `width × height` accumulation buffer fed
-//! straight from the flattener, with no per-row edge lists. It is exact by proof rather than by
-//! construction: once per outline ([`winding_is_zero_or_one`]: every flattening of it has winding
-//! numbers 0 and one other value only), or per pixel as lines arrive; rows that neither proves
-//! are handed to the row rasterizer above.
+//! Glyphs and path fills ([`fill_path_rows`], [`crate::image::Pixmap::fill_path`]) take a faster
+//! road, [`DenseRasterizer`]: a `width × height` accumulation buffer (in bands of rows for large
+//! images) fed straight from the flattener, with no per-row edge lists. It is exact by proof
+//! rather than by construction: once per outline ([`winding_is_zero_or_one`]: every flattening
+//! of it has winding numbers 0 and one other value only), or per pixel as lines arrive; pixels
+//! that neither proves get their exact coverage one by one from the lines of their row. Path
+//! fills whose crossings or overlaps reach many rows go to the row rasterizer above.
 //!
 //! # Robustness
 //! Every coordinate is clipped in `f64` before it becomes a cell index: paths partly or wholly
@@ -35,6 +37,8 @@ mod accumulate;
 mod clip;
 mod dense;
 mod exact;
+mod fill;
+mod local;
 mod simple;
 
 use crate::flatten::{self, DEFAULT_TOLERANCE};
@@ -44,7 +48,9 @@ use accumulate::{accumulate, Piece};
 use core::fmt;
 pub(crate) use dense::dense_fits;
 pub(crate) use dense::LineSink;
-pub use dense::{fill_contours, DenseRasterizer, DENSE_MAX_PIXELS};
+pub use dense::{fill_contours, DenseRasterizer, RowSink, DENSE_MAX_PIXELS};
+pub(crate) use fill::with_scratch;
+pub use fill::{fill_path_into, fill_path_rows, BAND_PIXELS};
 pub use simple::{refine_until_proved, winding_is_zero_or_one, BezierPiece};
 
 /// How winding numbers map to inside and outside.
@@ -609,7 +615,9 @@ fn coverage(sum: f32, rule: FillRule) -> f32 {
     match rule {
         FillRule::NonZero => sum.abs().min(1.0),
         FillRule::EvenOdd => {
-            let v = sum.abs() % 2.0;
+            // `|sum| mod 2` without libm's fmod (a truncation is exact for these magnitudes).
+            let a = sum.abs();
+            let v = a - 2.0 * ((a * 0.5) as i32 as f32);
             if v > 1.0 {
                 2.0 - v
             } else {
@@ -644,8 +652,19 @@ pub fn fill_mask_with_tolerance(
     height: u32,
     tolerance: f64,
 ) -> Result<Mask, RasterError> {
-    check_size(width, height)?;
-    let mut r = Rasterizer::new(width, height)?;
-    r.add_path(path, transform, tolerance)?;
-    r.to_mask(rule)
+    let mut m = Mask::new(width, height)?;
+    let w = width as usize;
+    fill_path_rows(
+        path,
+        transform,
+        rule,
+        tolerance,
+        width,
+        height,
+        |y, x0, cov| {
+            let o = y as usize * w + x0 as usize;
+            m.data[o..o + cov.len()].copy_from_slice(cov);
+        },
+    )?;
+    Ok(m)
 }

@@ -46,6 +46,13 @@ pub fn winding_is_zero_or_one(contours: &[Vec<BezierPiece>]) -> bool {
     pieces_apart(contours, &mut split) && nesting_is_zero_or_one(contours)
 }
 
+/// [`winding_is_zero_or_one`] without splitting, stopping at the first pair of pieces that
+/// fails: for paths, where a failure is more often a crossing than two close curves.
+pub(crate) fn proved_at_once(contours: &[Vec<BezierPiece>]) -> bool {
+    let mut split = Vec::new();
+    pieces_apart_until(contours, &mut split, true) && nesting_is_zero_or_one(contours)
+}
+
 /// [`winding_is_zero_or_one`], splitting (at `t = ½`, by de Casteljau) the pieces that stop the
 /// proof, for at most `rounds` rounds: hulls shrink quadratically with splitting, so curves that
 /// pass close to each other (two sides of a thin stroke) separate. On success the contours hold
@@ -107,6 +114,15 @@ fn split_half(p: &BezierPiece) -> (BezierPiece, BezierPiece) {
 /// proof go to `split` as `(contour, index)`; false when there are any, or when the outline
 /// cannot be proved by splitting.
 fn pieces_apart(contours: &[Vec<BezierPiece>], split: &mut Vec<(usize, usize)>) -> bool {
+    pieces_apart_until(contours, split, false)
+}
+
+/// [`pieces_apart`], returning at the first failure when `first`.
+fn pieces_apart_until(
+    contours: &[Vec<BezierPiece>],
+    split: &mut Vec<(usize, usize)>,
+    first: bool,
+) -> bool {
     if contours.iter().map(Vec::len).sum::<usize>() > MAX_PIECES {
         // Pairs could take quadratic time: not worth proving.
         return false;
@@ -159,6 +175,9 @@ fn pieces_apart(contours: &[Vec<BezierPiece>], split: &mut Vec<(usize, usize)>) 
             };
             if !ok {
                 split.extend([(ka, ia), (kb, ib)]);
+                if first {
+                    return false;
+                }
             }
         }
     }

@@ -270,8 +270,20 @@ fn rows_of_many_crossing_curves_regression() {
 /// Polygons through the dense rasterizer (every point inside the image), against the exact
 /// reference under the non-zero rule. Returns whether the per-pixel proof held.
 fn check_dense(polys: &[Vec<Point>], w: u32, h: u32) -> Result<bool, String> {
+    check_dense_rule(polys, w, h, FillRule::NonZero)
+}
+
+fn rule_of(evenodd: bool) -> FillRule {
+    if evenodd {
+        FillRule::EvenOdd
+    } else {
+        FillRule::NonZero
+    }
+}
+
+fn check_dense_rule(polys: &[Vec<Point>], w: u32, h: u32, rule: FillRule) -> Result<bool, String> {
     let mut d = DenseRasterizer::new();
-    d.begin(w, h);
+    d.begin_with_rule(w, h, rule);
     for poly in polys {
         d.move_to(poly[0]);
         for &p in &poly[1..] {
@@ -280,9 +292,9 @@ fn check_dense(polys: &[Vec<Point>], w: u32, h: u32) -> Result<bool, String> {
     }
     let mut out = vec![0u8; (w * h) as usize];
     let proved = d.finish(&mut out);
-    let r = crate::exact::coverage(polys, FillRule::NonZero, w as usize, h as usize, 1024);
+    let r = crate::exact::coverage(polys, rule, w as usize, h as usize, 1024);
     match off_by_more_than_one(&out, &r, w) {
-        Some(e) => Err(format!("{e} (proved {proved}, {polys:?})")),
+        Some(e) => Err(format!("{e} (proved {proved}, {rule:?}, {polys:?})")),
         None => Ok(proved),
     }
 }
@@ -296,28 +308,43 @@ proptest! {
 
     #[test]
     fn dense_rasterizer_is_exact_on_overlapping_polygons(
-        polys in prop::collection::vec(prop::collection::vec(inside(24.0), 3..9), 1..4)
+        polys in prop::collection::vec(prop::collection::vec(inside(24.0), 3..9), 1..4),
+        evenodd in any::<bool>()
     ) {
-        if let Err(e) = check_dense(&polys, 24, 24) {
+        if let Err(e) = check_dense_rule(&polys, 24, 24, rule_of(evenodd)) {
             return Err(TestCaseError::fail(e));
         }
     }
 
     #[test]
     fn dense_rasterizer_is_exact_on_many_edges_per_pixel(
-        polys in prop::collection::vec(prop::collection::vec(inside(4.0), 3..12), 1..3)
+        polys in prop::collection::vec(prop::collection::vec(inside(4.0), 3..12), 1..3),
+        evenodd in any::<bool>()
     ) {
-        if let Err(e) = check_dense(&polys, 4, 4) {
+        if let Err(e) = check_dense_rule(&polys, 4, 4, rule_of(evenodd)) {
+            return Err(TestCaseError::fail(e));
+        }
+    }
+
+    #[test]
+    fn dense_rasterizer_is_exact_with_lines_outside_the_image(
+        polys in prop::collection::vec(prop::collection::vec(pt(16.0), 3..9), 1..3),
+        evenodd in any::<bool>()
+    ) {
+        // Lines leaving the image are cut at its border and projected onto it.
+        if let Err(e) = check_dense_rule(&polys, 16, 16, rule_of(evenodd)) {
             return Err(TestCaseError::fail(e));
         }
     }
 
     #[test]
     fn dense_rasterizer_proves_convex_polygons(
-        cx in 6.0..18.0f64, cy in 6.0..18.0f64, r in 1.0..5.5f64, n in 3usize..40, phase in 0.0..1.0f64
+        cx in 6.0..18.0f64, cy in 6.0..18.0f64, r in 2.0..5.5f64, n in 3usize..40, phase in 0.0..1.0f64
     ) {
         // Convex and alone: every pixel holds one monotone chain (or the start's wrap), so the
-        // dense pass must prove it, not fall back.
+        // dense pass must prove it, not fall back. (Below r = 2 one pixel can hold all three
+        // sides of a triangle, a chain turning a full circle, which no per-pixel proof takes;
+        // such a pixel is computed on its own, and exactness is checked either way.)
         let poly: Vec<Point> = (0..n)
             .map(|i| {
                 let a = (i as f64 + phase) / n as f64 * std::f64::consts::TAU;
@@ -437,4 +464,60 @@ fn whole_outline_proof_holds_for_a_ring_and_fails_for_overlaps() {
     ];
     let (_, proved) = fill_contours(&overlap, 32, 32, 0.005, &mut DenseRasterizer::new()).unwrap();
     assert!(!proved);
+}
+
+/// The largest difference between two masks, and where.
+fn max_diff(a: &[u8], b: &[u8], w: u32) -> (u8, u32, u32) {
+    let (i, d) = a
+        .iter()
+        .zip(b)
+        .map(|(&x, &y)| x.abs_diff(y))
+        .enumerate()
+        .max_by_key(|&(_, d)| d)
+        .unwrap_or((0, 0));
+    (d, i as u32 % w, i as u32 / w)
+}
+
+#[test]
+fn fills_larger_than_a_band_match_the_row_rasterizer() {
+    // Three bands of dense buffers. The shapes cross the bands' edges and leave the image on
+    // every side; the star crosses itself everywhere (its bands go to the row rasterizer).
+    let (w, h) = (1500u32, 1400u32);
+    assert!((w * h) as usize > 2 * casteljau::raster::BAND_PIXELS);
+    let polygon = |pts: &[Point]| polygon_path(pts);
+    let ngon: Vec<Point> = (0..200)
+        .map(|i| {
+            let a = i as f64 / 200.0 * std::f64::consts::TAU;
+            Point::new(150.0 + 700.0 * a.cos(), 650.0 + 700.0 * a.sin())
+        })
+        .collect();
+    let star: Vec<Point> = (0..7)
+        .map(|i| {
+            let a = (i * 3 % 7) as f64 / 7.0 * std::f64::consts::TAU;
+            Point::new(750.0 + 800.0 * a.cos(), 700.0 + 800.0 * a.sin())
+        })
+        .collect();
+    let row = |p: &Path, rule| {
+        let mut r = Rasterizer::new(w, h).unwrap();
+        r.add_path(p, &Affine::IDENTITY, 0.005).unwrap();
+        r.to_mask(rule).unwrap().data
+    };
+    for (name, p, rule) in [
+        ("200-gon", polygon(&ngon), FillRule::NonZero),
+        ("200-gon", polygon(&ngon), FillRule::EvenOdd),
+        ("star", polygon(&star), FillRule::NonZero),
+        ("star", polygon(&star), FillRule::EvenOdd),
+    ] {
+        let got = fill_mask(&p, &Affine::IDENTITY, rule, w, h).unwrap().data;
+        // Same lines, both exact: rounding only.
+        let (d, x, y) = max_diff(&got, &row(&p, rule), w);
+        assert!(d <= 1, "{name} {rule:?}: off by {d} at ({x}, {y})");
+    }
+    // Curves: the two flatteners' polylines differ, each within 0.005 px of the curve, so a
+    // pixel's area differs by at most 2 × 0.005 × √2 (the longest boundary in a pixel), 3.6/255.
+    let circle = casteljau::image::draw::circle_path(Point::new(-100.0, 1300.0), 900.0);
+    let got = fill_mask(&circle, &Affine::IDENTITY, FillRule::NonZero, w, h).unwrap();
+    let (d, x, y) = max_diff(&got.data, &row(&circle, FillRule::NonZero), w);
+    assert!(d <= 4, "circle: off by {d} at ({x}, {y})");
+    assert!(got.data.contains(&255) && got.data.contains(&0));
 }

@@ -1,0 +1,79 @@
+//! Profiling: the paths bench's shapes (`random`, `circle`, `star`) filled into an s × s pixmap.
+use casteljau::geom::{Affine, Point};
+use casteljau::image::{Color, Paint, Pixmap};
+use casteljau::path::{PathBuilder, PathEl};
+use casteljau::raster::FillRule;
+fn main() {
+    let mut args = std::env::args().skip(1);
+    let shape = args.next().unwrap_or_else(|| "star".into());
+    let s: u32 = args.next().and_then(|v| v.parse().ok()).unwrap_or(256);
+    let iters: u32 = std::env::var("ITERS")
+        .ok()
+        .and_then(|v| v.parse().ok())
+        .unwrap_or(20);
+    let sf = s as f64;
+    let mut b = PathBuilder::new();
+    let mut rule = FillRule::NonZero;
+    match shape.as_str() {
+        "random" => {
+            // The bench's generator (xorshift).
+            let mut state = 0x2545_F491_4F6C_DD1Du64;
+            let mut next = || {
+                state ^= state << 13;
+                state ^= state >> 7;
+                state ^= state << 17;
+                (state >> 11) as f64 / (1u64 << 53) as f64
+            };
+            let mut p = || Point::new(sf * (0.05 + 0.9 * next()), sf * (0.05 + 0.9 * next()));
+            let p0 = p();
+            b.move_to(p0.x, p0.y);
+            for _ in 0..200 {
+                let (c1, c2, e) = (p(), p(), p());
+                b.cubic_to(c1.x, c1.y, c2.x, c2.y, e.x, e.y);
+            }
+        }
+        "circle" => {
+            let c = casteljau::image::draw::circle_path(Point::new(0.5 * sf, 0.5 * sf), 0.45 * sf);
+            for e in c.elements() {
+                match *e {
+                    PathEl::MoveTo(p) => b.move_to(p.x, p.y),
+                    PathEl::LineTo(p) => b.line_to(p.x, p.y),
+                    PathEl::QuadTo(a, p) => b.quad_to(a.x, a.y, p.x, p.y),
+                    PathEl::CubicTo(a, c, p) => b.cubic_to(a.x, a.y, c.x, c.y, p.x, p.y),
+                    PathEl::Close => b.close(),
+                };
+            }
+        }
+        _ => {
+            rule = FillRule::EvenOdd;
+            let n = 64;
+            for k in 0..n {
+                let a = (k * 27 % n) as f64 * std::f64::consts::TAU / n as f64;
+                let q = Point::new(
+                    0.5 * sf + 0.45 * sf * a.cos(),
+                    0.5 * sf + 0.45 * sf * a.sin(),
+                );
+                if k == 0 {
+                    b.move_to(q.x, q.y);
+                } else {
+                    b.line_to(q.x, q.y);
+                }
+            }
+        }
+    }
+    b.close();
+    let path = b.finish().unwrap();
+    let paint = Paint {
+        color: Color::rgba(20, 60, 200, 255),
+        fill_rule: rule,
+        ..Paint::default()
+    };
+    let t = std::time::Instant::now();
+    let mut n = 0u64;
+    for _ in 0..iters {
+        let mut p = Pixmap::new(s, s).unwrap();
+        p.fill_path(&path, &paint, &Affine::IDENTITY).unwrap();
+        n += p.data().iter().map(|&v| v as u64).sum::<u64>();
+    }
+    println!("{n} {:?}/fill", t.elapsed() / iters);
+}

@@ -1,0 +1,370 @@
+//! Path fills: a path, under a transform, into coverage rows through the dense rasterizer.
+//!
+//! The image is cut into bands of whole rows, at most [`BAND_PIXELS`] pixels each, so that the
+//! dense buffers stay a few MiB whatever the image size. Each band takes the whole path, moved up
+//! by the band's top: lines outside the band are projected onto its border by
+//! [`DenseRasterizer`], which keeps the coverage inside exact, and curves whose control points
+//! all lie outside the band become their chords (the region between a curve and its chord lies
+//! in the hull of its control points, so no pixel of the band changes).
+//!
+//! Curves are flattened by [`crate::flatten::uniform`] when they are of the image's order of
+//! size, and by the clipping adaptive flattener ([`crate::flatten::flatten_clipped`]) when they
+//! reach far outside it, so that a huge curve refines only where it crosses the band.
+
+use super::dense::ProvedSink;
+use super::{
+    check_size, BezierPiece, DenseRasterizer, FillRule, LineSink, RasterError, Rasterizer, RowSink,
+};
+use crate::curve::{CubicBez, QuadBez};
+use crate::flatten::{self, uniform};
+use crate::geom::{Affine, Point, Rect};
+use crate::path::{Path, PathEl, Segment};
+use std::cell::RefCell;
+
+/// The most pixels in one band of a path fill (4 MiB of accumulation cells).
+pub const BAND_PIXELS: usize = 1 << 20;
+
+thread_local! {
+    /// The dense rasterizer behind glyph and path fills, kept per thread so that its buffers
+    /// are allocated once.
+    static SCRATCH: RefCell<DenseRasterizer> = RefCell::new(DenseRasterizer::new());
+}
+
+/// Run `f` with this thread's dense rasterizer (a fresh one when it is in use further up the
+/// stack).
+pub(crate) fn with_scratch<R>(f: impl FnOnce(&mut DenseRasterizer) -> R) -> R {
+    SCRATCH.with(|s| match s.try_borrow_mut() {
+        Ok(mut r) => f(&mut r),
+        Err(_) => f(&mut DenseRasterizer::new()),
+    })
+}
+
+/// Fill `path` (mapped to pixels by `transform`, flattened to `tolerance` pixels; open contours
+/// are closed) into a `width × height` image: `row(y, x0, coverage)` gets the linear 8-bit
+/// coverage of pixels `x0 ..` of row `y`, for the pixels with coverage, each pixel at most once,
+/// in no fixed order; the pixels not given are 0. Exact area, as [`super::Rasterizer`].
+pub fn fill_path_rows(
+    path: &Path,
+    transform: &Affine,
+    rule: FillRule,
+    tolerance: f64,
+    width: u32,
+    height: u32,
+    row: impl FnMut(u32, u32, &[u8]),
+) -> Result<(), RasterError> {
+    /// Runs written out into a buffer.
+    struct Spans<F>(F, Vec<u8>);
+    impl<F: FnMut(u32, u32, &[u8])> RowSink for Spans<F> {
+        fn span(&mut self, y: u32, x0: u32, cov: &[u8]) {
+            (self.0)(y, x0, cov)
+        }
+        fn run(&mut self, y: u32, x0: u32, len: u32, cov: u8) {
+            self.1.clear();
+            self.1.resize(len as usize, cov);
+            (self.0)(y, x0, &self.1)
+        }
+    }
+    fill_path_into(
+        path,
+        transform,
+        rule,
+        tolerance,
+        width,
+        height,
+        &mut Spans(row, Vec::new()),
+    )
+}
+
+/// [`fill_path_rows`] into a [`RowSink`]; rows may come in pieces, in no fixed order, each
+/// pixel at most once.
+pub fn fill_path_into(
+    path: &Path,
+    transform: &Affine,
+    rule: FillRule,
+    tolerance: f64,
+    width: u32,
+    height: u32,
+    sink: &mut impl RowSink,
+) -> Result<(), RasterError> {
+    /// A sink for one band: rows moved down by the band's top.
+    struct Band<'a, S>(&'a mut S, u32);
+    impl<S: RowSink> RowSink for Band<'_, S> {
+        #[inline]
+        fn span(&mut self, y: u32, x0: u32, cov: &[u8]) {
+            self.0.span(y + self.1, x0, cov)
+        }
+        #[inline]
+        fn run(&mut self, y: u32, x0: u32, len: u32, cov: u8) {
+            self.0.run(y + self.1, x0, len, cov)
+        }
+    }
+    check_size(width, height)?;
+    if !transform.is_finite() || !tolerance.is_finite() {
+        return Err(RasterError::NonFinite);
+    }
+    let t = *transform;
+    let mut bounds: Option<Rect> = None;
+    for el in path.elements() {
+        let mut add = |p: Point| {
+            let q = t * p;
+            bounds = Some(bounds.map_or(Rect::new(q.x, q.y, q.x, q.y), |b| b.union_point(q)));
+            q.is_finite()
+        };
+        let finite = match *el {
+            PathEl::MoveTo(p) | PathEl::LineTo(p) => add(p),
+            PathEl::QuadTo(a, b) => add(a) & add(b),
+            PathEl::CubicTo(a, b, c) => add(a) & add(b) & add(c),
+            PathEl::Close => true,
+        };
+        if !finite {
+            return Err(RasterError::NonFinite);
+        }
+    }
+    let Some(bounds) = bounds else {
+        return Ok(());
+    };
+    if bounds.x0 >= width as f64 || bounds.y1 <= 0.0 || bounds.y0 >= height as f64 {
+        return Ok(());
+    }
+    let proved = proved(path, &t);
+    let band = (BAND_PIXELS / width as usize).clamp(1, height as usize) as u32;
+    with_scratch(|ras| {
+        let mut y0 = 0u32;
+        while y0 < height {
+            let bh = band.min(height - y0);
+            if bounds.y1 > y0 as f64 && bounds.y0 < (y0 + bh) as f64 {
+                let moved = Affine::translate(0.0, -(y0 as f64)) * t;
+                if proved {
+                    let mut p = Projected {
+                        sink: ras.begin_proved(width, bh),
+                        start: Point::ZERO,
+                        cur: Point::ZERO,
+                    };
+                    add_lines(path, &moved, tolerance, width, bh, &mut p);
+                    p.sink.finish_rows(&mut Band(sink, y0));
+                } else {
+                    ras.begin_with_rule(width, bh, rule);
+                    ras.give_up_when_many_rows_fail();
+                    add_lines(path, &moved, tolerance, width, bh, ras);
+                    if ras.gave_up() {
+                        // Overlaps or crossings in many rows: the row rasterizer draws the rest
+                        // of the image faster than pixel by pixel (and flattens the path once).
+                        ras.abandon();
+                        let mut rows = Rasterizer::new(width, height - y0)?;
+                        rows.add_path(path, &moved, tolerance)?;
+                        let band = &mut Band(sink, y0);
+                        rows.rasterize(rule, |y, x0, cov| band.span(y, x0, cov));
+                        return Ok(());
+                    } else {
+                        ras.finish_rows(&mut Band(sink, y0));
+                    }
+                }
+            }
+            y0 += bh;
+        }
+        Ok(())
+    })
+}
+
+/// The most pieces a path may have for [`proved`] to be tried.
+const MAX_PROOF_PIECES: usize = 256;
+
+/// Whether [`super::winding_is_zero_or_one`] holds for the path under `t` (then every pixel's
+/// coverage is its integrated winding, under both rules, and lines only accumulate). Paths of
+/// more than [`MAX_PROOF_PIECES`] pieces are not tried.
+fn proved(path: &Path, t: &Affine) -> bool {
+    let els = path.elements();
+    if els.len()
+        > MAX_PROOF_PIECES
+            + 2 * els
+                .iter()
+                .filter(|e| matches!(e, PathEl::MoveTo(_)))
+                .count()
+    {
+        return false;
+    }
+    let mut contours: Vec<Vec<BezierPiece>> = Vec::new();
+    let piece = |c: &mut Vec<BezierPiece>, pts: &[Point]| {
+        let mut q = [(0.0, 0.0); 4];
+        for (d, p) in q.iter_mut().zip(pts) {
+            *d = (p.x, p.y);
+        }
+        c.push(BezierPiece {
+            pts: q,
+            n: pts.len(),
+        });
+    };
+    let (mut start, mut cur) = (Point::ZERO, Point::ZERO);
+    let mut c = Vec::new();
+    let finish = |c: &mut Vec<BezierPiece>, cur: Point, start: Point, contours: &mut Vec<_>| {
+        if cur != start {
+            piece(c, &[cur, start]);
+        }
+        if !c.is_empty() {
+            contours.push(core::mem::take(c));
+        }
+    };
+    for el in els {
+        match *el {
+            PathEl::MoveTo(p) => {
+                finish(&mut c, cur, start, &mut contours);
+                start = *t * p;
+                cur = start;
+            }
+            PathEl::LineTo(p) => {
+                let p = *t * p;
+                piece(&mut c, &[cur, p]);
+                cur = p;
+            }
+            PathEl::QuadTo(p1, p2) => {
+                let (p1, p2) = (*t * p1, *t * p2);
+                piece(&mut c, &[cur, p1, p2]);
+                cur = p2;
+            }
+            PathEl::CubicTo(p1, p2, p3) => {
+                let (p1, p2, p3) = (*t * p1, *t * p2, *t * p3);
+                piece(&mut c, &[cur, p1, p2, p3]);
+                cur = p3;
+            }
+            PathEl::Close => {
+                finish(&mut c, cur, start, &mut contours);
+                cur = start;
+            }
+        }
+    }
+    finish(&mut c, cur, start, &mut contours);
+    super::simple::proved_at_once(&contours)
+}
+
+/// What a path is flattened into.
+trait PathSink {
+    fn move_to(&mut self, p: Point);
+    fn line_to(&mut self, p: Point);
+    fn close(&mut self);
+    /// True when no more lines are wanted.
+    fn done(&self) -> bool {
+        false
+    }
+}
+
+impl PathSink for DenseRasterizer {
+    #[inline]
+    fn move_to(&mut self, p: Point) {
+        DenseRasterizer::move_to(self, p)
+    }
+    #[inline]
+    fn line_to(&mut self, p: Point) {
+        DenseRasterizer::line_to(self, p)
+    }
+    #[inline]
+    fn close(&mut self) {
+        DenseRasterizer::close(self)
+    }
+    fn done(&self) -> bool {
+        self.gave_up()
+    }
+}
+
+/// The proved sink, with lines outside the image cut and projected onto it.
+struct Projected<'a> {
+    sink: ProvedSink<'a>,
+    start: Point,
+    cur: Point,
+}
+
+impl PathSink for Projected<'_> {
+    #[inline]
+    fn move_to(&mut self, p: Point) {
+        self.close();
+        self.sink.move_to(p);
+        self.start = p;
+        self.cur = p;
+    }
+    #[inline]
+    fn line_to(&mut self, p: Point) {
+        self.sink.line_from(self.cur, p);
+        self.cur = p;
+    }
+    #[inline]
+    fn close(&mut self) {
+        self.line_to(self.start);
+    }
+}
+
+/// Flatten the path into `ras`, whose image is `w × h`.
+fn add_lines(path: &Path, t: &Affine, tolerance: f64, w: u32, h: u32, ras: &mut impl PathSink) {
+    let image = Rect::new(0.0, 0.0, w as f64, h as f64);
+    // Curves inside this box take the uniform flattener: their chord count is bounded by the
+    // image's size.
+    let near = image.inflate(w.max(h) as f64);
+    let clip = image.inflate(1.0);
+    let mut start = Point::ZERO;
+    let mut cur = Point::ZERO;
+    let mut open = false;
+    for el in path.elements() {
+        if ras.done() {
+            return;
+        }
+        if !open && !matches!(el, PathEl::MoveTo(_) | PathEl::Close) {
+            // Drawing on after a close starts a new contour at the last start.
+            ras.move_to(cur);
+            open = true;
+        }
+        match *el {
+            PathEl::MoveTo(p) => {
+                start = *t * p;
+                cur = start;
+                ras.move_to(cur);
+                open = true;
+            }
+            PathEl::LineTo(p) => {
+                cur = *t * p;
+                ras.line_to(cur);
+            }
+            PathEl::QuadTo(p1, p2) => {
+                let (p1, p2) = (*t * p1, *t * p2);
+                let cbox = Rect::from_points([cur, p1, p2]).unwrap_or(image);
+                if !cbox.intersects(&clip) {
+                    ras.line_to(p2);
+                } else if inside(&near, &cbox) {
+                    uniform::quad(cur, p1, p2, tolerance, |p| ras.line_to(p));
+                } else {
+                    let s = Segment::Quad(QuadBez::new(cur, p1, p2));
+                    clipped(s, tolerance, clip, ras);
+                }
+                cur = p2;
+            }
+            PathEl::CubicTo(p1, p2, p3) => {
+                let (p1, p2, p3) = (*t * p1, *t * p2, *t * p3);
+                let cbox = Rect::from_points([cur, p1, p2, p3]).unwrap_or(image);
+                if !cbox.intersects(&clip) {
+                    ras.line_to(p3);
+                } else if inside(&near, &cbox) {
+                    uniform::cubic(cur, p1, p2, p3, tolerance, |p| ras.line_to(p));
+                } else {
+                    let s = Segment::Cubic(CubicBez::new(cur, p1, p2, p3));
+                    clipped(s, tolerance, clip, ras);
+                }
+                cur = p3;
+            }
+            PathEl::Close => {
+                ras.close();
+                cur = start;
+                open = false;
+            }
+        }
+    }
+}
+
+/// Whether `b` lies inside `a`.
+fn inside(a: &Rect, b: &Rect) -> bool {
+    a.x0 <= b.x0 && b.x1 <= a.x1 && a.y0 <= b.y0 && b.y1 <= a.y1
+}
+
+/// A curve reaching far outside the image, flattened finely only where it is near.
+#[inline(never)]
+fn clipped(s: Segment, tolerance: f64, clip: Rect, ras: &mut impl PathSink) {
+    flatten::flatten_clipped(core::iter::once(s), tolerance, Some(clip), |_, b| {
+        ras.line_to(b)
+    });
+}
