@@ -1,5 +1,7 @@
-//! Profiling loop: warm ASCII glyphs at one size.
-use casteljau::font::Font;
+//! Profiling loop: warm ASCII glyphs at one size (`COLD=1`: each outline decoded every time, as
+//! the glyphs bench's cold table).
+use casteljau::font::{decode_outline, Font};
+use casteljau::raster::DenseRasterizer;
 fn main() {
     let a: Vec<String> = std::env::args().collect();
     let data = std::fs::read(&a[1]).unwrap();
@@ -12,9 +14,19 @@ fn main() {
         .ok()
         .and_then(|v| v.parse().ok())
         .unwrap_or(2000);
+    let cold = std::env::var("COLD").is_ok();
+    let mut r = DenseRasterizer::new();
     for _ in 0..iters {
         for &g in &ids {
-            n += f.rasterize(g, px).unwrap().data.len();
+            n += if cold {
+                let o = decode_outline(&f, g).unwrap().unwrap();
+                f.rasterize_outline(&o, g, px, 0.0, 0.0, 0.005, &mut r)
+                    .unwrap()
+                    .data
+                    .len()
+            } else {
+                f.rasterize(g, px).unwrap().data.len()
+            };
         }
     }
     println!("{n} {:?}/glyph", t.elapsed() / (iters * ids.len() as u32));

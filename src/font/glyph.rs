@@ -141,14 +141,17 @@ fn rasterize_outline(
     // An outline never proved (decoded without the cache): proving it costs less than the
     // per-pixel proof, and at small sizes that one gives up on most rows (two contours share
     // pixels), which then go to the row rasterizer.
-    let proved_here;
-    let o = if !o.tried && dense_fits(w, h) {
-        proved_here = o.proved_copy();
-        proved_here.as_ref().unwrap_or(o)
+    let proof;
+    let (o, proved) = if !o.tried && dense_fits(w, h) {
+        proof = o.proof();
+        match &proof {
+            Some(p) => (&**p, true),
+            None => (o, false),
+        }
     } else {
-        o
+        (o, o.proved)
     };
-    if o.proved && dense_fits(w, h) {
+    if proved && dense_fits(w, h) {
         let mut sink = ras.begin_proved(w, h);
         emit(o, px, tolerance, &mut sink);
         sink.finish(&mut data);

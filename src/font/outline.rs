@@ -3,6 +3,7 @@
 use super::{Font, FontError, GlyphId};
 use crate::path::{Path, PathBuilder};
 use crate::raster::{refine_until_proved, winding_is_zero_or_one, BezierPiece};
+use std::borrow::Cow;
 
 /// Rounds of curve splitting the outline proof may use (each halves the curves that stop it).
 const PROOF_ROUNDS: usize = 4;
@@ -108,30 +109,33 @@ impl Outline {
     /// curves (the same shape) and is marked proved.
     fn prove(&mut self) {
         self.tried = true;
-        let mut pieces = self.pieces();
-        let before = pieces.iter().map(Vec::len).sum::<usize>();
-        if refine_until_proved(&mut pieces, PROOF_ROUNDS) {
-            if pieces.iter().map(Vec::len).sum::<usize>() == before {
-                // Nothing was split: the proof was on the stored points.
-                self.proved = true;
-                return;
-            }
-            // Check again on the split points as stored (f32).
-            let refined = Outline::from_pieces(&pieces);
-            if winding_is_zero_or_one(&refined.pieces()) {
-                *self = refined;
-                self.proved = true;
-                self.tried = true;
-            }
+        match self.proof() {
+            Some(Cow::Borrowed(_)) => self.proved = true,
+            Some(Cow::Owned(o)) => *self = o,
+            None => {}
         }
     }
 
-    /// A proved copy of the outline (its curves split where the proof needed it), or `None`
-    /// when the proof does not hold.
-    pub(crate) fn proved_copy(&self) -> Option<Outline> {
-        let mut o = self.clone();
-        o.prove();
-        o.proved.then_some(o)
+    /// The outline proved (as stored, or with its curves split where the proof needed it), or
+    /// `None` when the proof does not hold. The borrowed outline is proved though its flag is
+    /// not set.
+    pub(crate) fn proof(&self) -> Option<Cow<'_, Outline>> {
+        let mut pieces = self.pieces();
+        let before = pieces.iter().map(Vec::len).sum::<usize>();
+        if !refine_until_proved(&mut pieces, PROOF_ROUNDS) {
+            return None;
+        }
+        if pieces.iter().map(Vec::len).sum::<usize>() == before {
+            // Nothing was split: the proof was on the stored points.
+            return Some(Cow::Borrowed(self));
+        }
+        // Check again on the split points as stored (f32).
+        let mut refined = Outline::from_pieces(&pieces);
+        winding_is_zero_or_one(&refined.pieces()).then(|| {
+            refined.proved = true;
+            refined.tried = true;
+            Cow::Owned(refined)
+        })
     }
 
     /// Whether the outline is proved to fill with winding numbers 0 and one other value only.

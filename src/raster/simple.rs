@@ -269,12 +269,6 @@ fn turns_under_half(p: &BezierPiece) -> bool {
     arc.is_some()
 }
 
-/// `√(x² + y²)` from IEEE operations (libm's `hypot` is slower and may differ by platform).
-#[inline]
-fn norm(x: f64, y: f64) -> f64 {
-    (x * x + y * y).sqrt()
-}
-
 #[inline]
 fn cross(a: (f64, f64), b: (f64, f64)) -> f64 {
     a.0 * b.1 - a.1 * b.0
@@ -289,15 +283,18 @@ fn separated(a: &BezierPiece, b: &BezierPiece, margin: f64) -> bool {
         for i in 0..pts.len() {
             for j in i + 1..pts.len() {
                 let (dx, dy) = (pts[j].0 - pts[i].0, pts[j].1 - pts[i].1);
-                let len = norm(dx, dy);
-                if len.is_nan() || len <= 0.0 {
+                let len2 = dx * dx + dy * dy;
+                if len2.is_nan() || len2 <= 0.0 {
                     continue;
                 }
-                let nrm = (-dy / len, dx / len);
-                let proj = |q: &(f64, f64)| q.0 * nrm.0 + q.1 * nrm.1;
+                // Projections on the unnormalized normal (−dy, dx) are `len` times the true
+                // ones: a gap `g` there is apart by more than `margin` when `g > 0` and
+                // `g² > margin² · len²` (no square root or division).
+                let proj = |q: &(f64, f64)| q.0 * -dy + q.1 * dx;
                 let (amin, amax) = min_max(pa.iter().map(proj));
                 let (bmin, bmax) = min_max(pb.iter().map(proj));
-                if amax + margin < bmin || bmax + margin < amin {
+                let gap = (bmin - amax).max(amin - bmax);
+                if gap > 0.0 && gap * gap > margin * margin * len2 {
                     return true;
                 }
             }
@@ -329,19 +326,21 @@ fn meet_at_end(a: &BezierPiece, b: &BezierPiece) -> bool {
     let (rb, nb) = rel(b, 1, b.n);
     let (ra, rb) = (&ra[..na], &rb[..nb]);
     let sides = |d: (f64, f64), pts: &[(f64, f64)]| -> (bool, bool) {
-        // All strictly left of d, all strictly right of d, by a small angle.
-        let dl = norm(d.0, d.1);
+        // All strictly left of d, all strictly right of d, by a small angle: |d × q| over
+        // 1e-6 |d| |q|, compared squared (no square roots).
+        let dl2 = d.0 * d.0 + d.1 * d.1;
         let mut left = true;
         let mut right = true;
         for &q in pts {
             let c = cross(d, q);
-            let m = 1e-6 * dl * norm(q.0, q.1);
-            left &= c > m;
-            right &= c < -m;
+            let far = c * c > 1e-12 * dl2 * (q.0 * q.0 + q.1 * q.1);
+            left &= c > 0.0 && far;
+            right &= c < 0.0 && far;
         }
         (left, right)
     };
-    for &d in ra.iter().chain(rb.iter()) {
+    // The tangents at the joint first: `a`'s last control point and `b`'s first.
+    for &d in ra.iter().rev().chain(rb.iter()) {
         if d == (0.0, 0.0) {
             continue;
         }
