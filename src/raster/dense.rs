@@ -451,16 +451,14 @@ impl Grid {
     }
 
     /// Prefix sums over the written cells of row `r` into `o` (zero on entry); runs between
-    /// written cells hold one value and are filled. Clears the cells it reads. Returns the span
-    /// of `o` it wrote (empty when it wrote nothing).
+    /// written cells hold one value and are filled. Clears the cells it reads.
     #[inline(always)]
-    fn sweep_row(&mut self, r: usize, o: &mut [u8], cov: impl Fn(f32) -> u8) -> (usize, usize) {
+    fn sweep_row(&mut self, r: usize, o: &mut [u8], cov: impl Fn(f32) -> u8) {
         let (w, stride, words) = (self.width, self.stride, self.words);
         let acc = &mut self.acc[r * stride..(r + 1) * stride];
         let bits = &mut self.bits[r * words..(r + 1) * words];
         let mut sum = 0.0f32;
         let mut x = 0usize;
-        let mut first = usize::MAX;
         for (k, word) in bits.iter_mut().enumerate() {
             let mut b = *word;
             *word = 0;
@@ -473,7 +471,6 @@ impl Grid {
                         o[x..c.min(w)].fill(v);
                     }
                 }
-                first = first.min(c);
                 sum += acc[c];
                 acc[c] = 0.0;
                 if c < w {
@@ -482,17 +479,12 @@ impl Grid {
                 x = c + 1;
             }
         }
-        if first >= w {
-            return (0, 0);
-        }
         if x < w {
             let v = cov(sum);
             if v != 0 {
                 o[x..].fill(v);
-                return (first, w);
             }
         }
-        (first, x.min(w))
     }
 }
 
