@@ -126,7 +126,16 @@ pub fn fill_path_into(
     if bounds.x0 >= width as f64 || bounds.y1 <= 0.0 || bounds.y0 >= height as f64 {
         return Ok(());
     }
-    let proved = proved(path, &t);
+    let proof = proved(path, &t);
+    if proof == Err(CROSSINGS) {
+        // Crossings all over (the proof found that many pairs of pieces that meet): the row
+        // rasterizer, without a dense pass that would give up.
+        let mut rows = Rasterizer::new(width, height)?;
+        rows.add_path(path, &t, tolerance)?;
+        rows.rasterize(rule, |y, x0, cov| sink.span(y, x0, cov));
+        return Ok(());
+    }
+    let proved = proof.is_ok();
     let band = (BAND_PIXELS / width as usize).clamp(1, height as usize) as u32;
     with_scratch(|ras| {
         let mut y0 = 0u32;
@@ -169,10 +178,15 @@ pub fn fill_path_into(
 /// The most pieces a path may have for [`proved`] to be tried.
 const MAX_PROOF_PIECES: usize = 256;
 
+/// Pairs of pieces found meeting (crossing, or too close to prove apart) past which a path is
+/// taken to cross itself in most rows.
+const CROSSINGS: usize = 32;
+
 /// Whether [`super::winding_is_zero_or_one`] holds for the path under `t` (then every pixel's
-/// coverage is its integrated winding, under both rules, and lines only accumulate). Paths of
-/// more than [`MAX_PROOF_PIECES`] pieces are not tried.
-fn proved(path: &Path, t: &Affine) -> bool {
+/// coverage is its integrated winding, under both rules, and lines only accumulate); else how
+/// many pairs of pieces meet, up to [`CROSSINGS`]. Paths of more than [`MAX_PROOF_PIECES`]
+/// pieces are not tried (`Err(0)`).
+fn proved(path: &Path, t: &Affine) -> Result<(), usize> {
     let els = path.elements();
     if els.len()
         > MAX_PROOF_PIECES
@@ -181,7 +195,7 @@ fn proved(path: &Path, t: &Affine) -> bool {
                 .filter(|e| matches!(e, PathEl::MoveTo(_)))
                 .count()
     {
-        return false;
+        return Err(0);
     }
     let mut contours: Vec<Vec<BezierPiece>> = Vec::new();
     let piece = |c: &mut Vec<BezierPiece>, pts: &[Point]| {
@@ -233,7 +247,7 @@ fn proved(path: &Path, t: &Affine) -> bool {
         }
     }
     finish(&mut c, cur, start, &mut contours);
-    super::simple::proved_at_once(&contours)
+    super::simple::proved_at_once(&contours, CROSSINGS)
 }
 
 /// What a path is flattened into.

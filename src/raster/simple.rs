@@ -46,11 +46,19 @@ pub fn winding_is_zero_or_one(contours: &[Vec<BezierPiece>]) -> bool {
     pieces_apart(contours, &mut split) && nesting_is_zero_or_one(contours)
 }
 
-/// [`winding_is_zero_or_one`] without splitting, stopping at the first pair of pieces that
-/// fails: for paths, where a failure is more often a crossing than two close curves.
-pub(crate) fn proved_at_once(contours: &[Vec<BezierPiece>]) -> bool {
+/// [`winding_is_zero_or_one`] without splitting, for paths (where a failure is more often a
+/// crossing than two close curves): `Ok(())` when it holds, else `Err(n)` with `n` the pairs of
+/// pieces found too close (counting stops at `limit`).
+pub(crate) fn proved_at_once(contours: &[Vec<BezierPiece>], limit: usize) -> Result<(), usize> {
     let mut split = Vec::new();
-    pieces_apart_until(contours, &mut split, true) && nesting_is_zero_or_one(contours)
+    if !pieces_apart_until(contours, &mut split, limit) {
+        return Err(split.len() / 2);
+    }
+    if nesting_is_zero_or_one(contours) {
+        Ok(())
+    } else {
+        Err(0)
+    }
 }
 
 /// [`winding_is_zero_or_one`], splitting (at `t = ½`, by de Casteljau) the pieces that stop the
@@ -114,14 +122,14 @@ fn split_half(p: &BezierPiece) -> (BezierPiece, BezierPiece) {
 /// proof go to `split` as `(contour, index)`; false when there are any, or when the outline
 /// cannot be proved by splitting.
 fn pieces_apart(contours: &[Vec<BezierPiece>], split: &mut Vec<(usize, usize)>) -> bool {
-    pieces_apart_until(contours, split, false)
+    pieces_apart_until(contours, split, usize::MAX)
 }
 
-/// [`pieces_apart`], returning at the first failure when `first`.
+/// [`pieces_apart`], returning once `limit` pairs of pieces have failed.
 fn pieces_apart_until(
     contours: &[Vec<BezierPiece>],
     split: &mut Vec<(usize, usize)>,
-    first: bool,
+    limit: usize,
 ) -> bool {
     if contours.iter().map(Vec::len).sum::<usize>() > MAX_PIECES {
         // Pairs could take quadratic time: not worth proving.
@@ -175,7 +183,7 @@ fn pieces_apart_until(
             };
             if !ok {
                 split.extend([(ka, ia), (kb, ib)]);
-                if first {
+                if split.len() >= 2 * limit {
                     return false;
                 }
             }
