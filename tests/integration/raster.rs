@@ -502,7 +502,28 @@ fn fills_larger_than_a_band_match_the_row_rasterizer() {
         r.add_path(p, &Affine::IDENTITY, 0.005).unwrap();
         r.to_mask(rule).unwrap().data
     };
+    // Two overlapping 100-gons: the proof fails on a few pairs, so each band proves its pixels
+    // one by one and computes the few where the outlines cross.
+    let ring = |cx: f64, cy: f64, r: f64| -> Vec<Point> {
+        (0..100)
+            .map(|i| {
+                let a = i as f64 / 100.0 * std::f64::consts::TAU;
+                Point::new(cx + r * a.cos(), cy + r * a.sin())
+            })
+            .collect()
+    };
+    let mut b = PathBuilder::new();
+    for poly in [ring(600.0, 700.0, 500.0), ring(900.0, 650.0, 400.0)] {
+        b.move_to(poly[0].x, poly[0].y);
+        for q in &poly[1..] {
+            b.line_to(q.x, q.y);
+        }
+        b.close();
+    }
+    let overlap = b.finish().unwrap();
     for (name, p, rule) in [
+        ("overlap", overlap.clone(), FillRule::NonZero),
+        ("overlap", overlap, FillRule::EvenOdd),
         ("200-gon", polygon(&ngon), FillRule::NonZero),
         ("200-gon", polygon(&ngon), FillRule::EvenOdd),
         ("star", polygon(&star), FillRule::NonZero),
