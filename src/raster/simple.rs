@@ -51,7 +51,7 @@ pub fn winding_is_zero_or_one(contours: &[Vec<BezierPiece>]) -> bool {
 /// pieces found too close (counting stops at `limit`).
 pub(crate) fn proved_at_once(contours: &[Vec<BezierPiece>], limit: usize) -> Result<(), usize> {
     let mut split = Vec::new();
-    if !pieces_apart_until(contours, &mut split, limit) {
+    if !pieces_apart_until(contours, &mut split, limit, None) {
         return Err(split.len() / 2);
     }
     if nesting_is_zero_or_one(contours) {
@@ -67,9 +67,13 @@ pub(crate) fn proved_at_once(contours: &[Vec<BezierPiece>], limit: usize) -> Res
 /// the split pieces, the same curves.
 pub fn refine_until_proved(contours: &mut [Vec<BezierPiece>], rounds: usize) -> bool {
     let mut split = Vec::new();
+    // After the first round only pairs with a new half in them are tested again: a pair of
+    // pieces that passed still passes (the margin only shrinks with the outline's box).
+    let mut fresh: Vec<Vec<bool>> = Vec::new();
     for round in 0..=rounds {
         split.clear();
-        if pieces_apart(contours, &mut split) {
+        let known = (round > 0).then_some(&fresh[..]);
+        if pieces_apart_until(contours, &mut split, usize::MAX, known) {
             return nesting_is_zero_or_one(contours);
         }
         if round == rounds || split.is_empty() {
@@ -77,11 +81,15 @@ pub fn refine_until_proved(contours: &mut [Vec<BezierPiece>], rounds: usize) -> 
         }
         split.sort_unstable();
         split.dedup();
+        fresh.clear();
+        fresh.extend(contours.iter().map(|c| vec![false; c.len()]));
         // Split from the back so that indices stay valid.
         for &(k, i) in split.iter().rev() {
             let (a, b) = split_half(&contours[k][i]);
             contours[k][i] = a;
             contours[k].insert(i + 1, b);
+            fresh[k][i] = true;
+            fresh[k].insert(i + 1, true);
         }
     }
     false
@@ -122,15 +130,19 @@ fn split_half(p: &BezierPiece) -> (BezierPiece, BezierPiece) {
 /// proof go to `split` as `(contour, index)`; false when there are any, or when the outline
 /// cannot be proved by splitting.
 fn pieces_apart(contours: &[Vec<BezierPiece>], split: &mut Vec<(usize, usize)>) -> bool {
-    pieces_apart_until(contours, split, usize::MAX)
+    pieces_apart_until(contours, split, usize::MAX, None)
 }
 
-/// [`pieces_apart`], returning once `limit` pairs of pieces have failed.
+/// [`pieces_apart`], returning once `limit` pairs of pieces have failed. With `fresh`, only the
+/// pieces marked there are tested (their turn, and every pair they are in): the others passed
+/// before.
 fn pieces_apart_until(
     contours: &[Vec<BezierPiece>],
     split: &mut Vec<(usize, usize)>,
     limit: usize,
+    fresh: Option<&[Vec<bool>]>,
 ) -> bool {
+    let is_fresh = |k: usize, i: usize| fresh.is_none_or(|f| f[k][i]);
     if contours.iter().map(Vec::len).sum::<usize>() > MAX_PIECES {
         // Pairs could take quadratic time: not worth proving.
         return false;
@@ -147,7 +159,7 @@ fn pieces_apart_until(
             if p.n < 2 || p.n > 4 {
                 return false;
             }
-            if !turns_under_half(p) {
+            if is_fresh(k, i) && !turns_under_half(p) {
                 split.push((k, i));
             }
             let b = Bbox::of(p);
@@ -170,6 +182,9 @@ fn pieces_apart_until(
                 break;
             }
             if bb.y0 > ba.y1 + margin || ba.y0 > bb.y1 + margin {
+                continue;
+            }
+            if !is_fresh(ka, ia) && !is_fresh(kb, ib) {
                 continue;
             }
             let (pa, pb) = (&contours[ka][ia], &contours[kb][ib]);
@@ -333,19 +348,23 @@ fn meet_at_end(a: &BezierPiece, b: &BezierPiece) -> bool {
     let (ra, na) = rel(a, 0, a.n - 1);
     let (rb, nb) = rel(b, 1, b.n);
     let (ra, rb) = (&ra[..na], &rb[..nb]);
-    let sides = |d: (f64, f64), pts: &[(f64, f64)]| -> (bool, bool) {
-        // All strictly left of d, all strictly right of d, by a small angle: |d × q| over
-        // 1e-6 |d| |q|, compared squared (no square roots).
+    // 1 when every point is strictly left of d, −1 when every one is strictly right, by a small
+    // angle (|d × q| over 1e-6 |d| |q|, compared squared: no square roots); else 0.
+    let side = |d: (f64, f64), pts: &[(f64, f64)]| -> i32 {
         let dl2 = d.0 * d.0 + d.1 * d.1;
-        let mut left = true;
-        let mut right = true;
+        let mut side = 0;
         for &q in pts {
             let c = cross(d, q);
-            let far = c * c > 1e-12 * dl2 * (q.0 * q.0 + q.1 * q.1);
-            left &= c > 0.0 && far;
-            right &= c < 0.0 && far;
+            if c * c <= 1e-12 * dl2 * (q.0 * q.0 + q.1 * q.1) {
+                return 0;
+            }
+            let s = if c > 0.0 { 1 } else { -1 };
+            if side == -s {
+                return 0;
+            }
+            side = s;
         }
-        (left, right)
+        side
     };
     // The tangents at the joint first: `a`'s last control point and `b`'s first.
     for &d in ra.iter().rev().chain(rb.iter()) {
@@ -355,9 +374,8 @@ fn meet_at_end(a: &BezierPiece, b: &BezierPiece) -> bool {
         // The line through j along d: a on one side, b on the other; the points on d itself
         // are the edge, so test a rotated copy a hair to each side instead.
         for d in [rotate(d, 1e-4), rotate(d, -1e-4)] {
-            let (al, ar) = sides(d, ra);
-            let (bl, br) = sides(d, rb);
-            if (al && br) || (ar && bl) {
+            let sa = side(d, ra);
+            if sa != 0 && side(d, rb) == -sa {
                 return true;
             }
         }
