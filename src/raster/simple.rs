@@ -142,7 +142,7 @@ fn pieces_apart_until(
     limit: usize,
     fresh: Option<&[Vec<bool>]>,
 ) -> bool {
-    let is_fresh = |k: usize, i: usize| fresh.is_none_or(|f| f[k][i]);
+    let is_fresh = |k: usize, i: usize| fresh.map_or(true, |f| f[k][i]);
     if contours.iter().map(Vec::len).sum::<usize>() > MAX_PIECES {
         // Pairs could take quadratic time: not worth proving.
         return false;
