@@ -250,10 +250,8 @@ fn proved(path: &Path, t: &Affine) -> Result<(), usize> {
     super::simple::proved_at_once(&contours, CROSSINGS)
 }
 
-/// What a path is flattened into.
-trait PathSink {
-    fn move_to(&mut self, p: Point);
-    fn line_to(&mut self, p: Point);
+/// What a path is flattened into: lines, contours closed explicitly.
+trait PathSink: LineSink {
     fn close(&mut self);
     /// True when no more lines are wanted.
     fn done(&self) -> bool {
@@ -262,14 +260,6 @@ trait PathSink {
 }
 
 impl PathSink for DenseRasterizer {
-    #[inline]
-    fn move_to(&mut self, p: Point) {
-        DenseRasterizer::move_to(self, p)
-    }
-    #[inline]
-    fn line_to(&mut self, p: Point) {
-        DenseRasterizer::line_to(self, p)
-    }
     #[inline]
     fn close(&mut self) {
         DenseRasterizer::close(self)
@@ -286,7 +276,7 @@ struct Projected<'a> {
     cur: Point,
 }
 
-impl PathSink for Projected<'_> {
+impl LineSink for Projected<'_> {
     #[inline]
     fn move_to(&mut self, p: Point) {
         self.close();
@@ -299,6 +289,9 @@ impl PathSink for Projected<'_> {
         self.sink.line_from(self.cur, p);
         self.cur = p;
     }
+}
+
+impl PathSink for Projected<'_> {
     #[inline]
     fn close(&mut self) {
         self.line_to(self.start);
