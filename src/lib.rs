@@ -2,9 +2,11 @@
 //!
 //! Turns vector outlines into anti-aliased pixels: TrueType (quadratic) and CFF/CFF2 (cubic)
 //! glyph outlines and SVG-style paths become piecewise Bézier paths, are flattened under a
-//! strict flatness bound (adaptive de Casteljau subdivision for paths, closed-form equal steps
-//! for glyphs), and are filled with exact-area anti-aliased coverage: by a scanline rasterizer,
-//! or, for glyphs, by a dense accumulator that is exact by proof.
+//! strict flatness bound (closed-form equal steps into the rasterizer; adaptive de Casteljau
+//! subdivision for curves reaching far outside the image and for callers who want the fewest
+//! segments), and are filled with exact-area anti-aliased coverage: by a dense accumulator
+//! that is exact by proof (per outline, or per pixel, with the unproved pixels computed one
+//! by one), or, for paths that cross themselves in many rows, by a scanline rasterizer.
 //!
 //! The data flows through the modules in this order:
 //! [`font`] → outline → [`path`] → [`flatten`] → [`raster`] → [`image`], with the curve

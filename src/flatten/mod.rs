@@ -23,7 +23,8 @@
 //!
 //! [`uniform`] flattens by equal parameter steps instead, their number from a closed-form bound
 //! under the same guarantee: more chords on strongly curved cubics, far less work per chord. The
-//! glyph rasterizer uses it.
+//! glyph and path rasterizers use it (path fills keep the adaptive one, with clipping, for curves
+//! reaching far outside the image).
 //!
 //! # Limits
 //! At most [`MAX_SEGMENTS_PER_CURVE`] chords per curve and a bounded number of retries per chord,

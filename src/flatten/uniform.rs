@@ -3,7 +3,7 @@
 //! The adaptive flattener in the parent module makes the fewest chords; this one makes more
 //! (about 1.7× on strongly curved cubics, about the same on glyph curves), but decides how many
 //! with a square root or two and steps through the vertices by forward differences, so it costs a
-//! few nanoseconds per chord. The glyph rasterizer uses it, where curves are small and many.
+//! few nanoseconds per chord. The glyph and path rasterizers use it.
 //!
 //! # The guarantee
 //! For a degree-`n` Bézier cut at `k` equal parameter steps, every point of the curve is within

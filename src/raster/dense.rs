@@ -581,7 +581,8 @@ pub(crate) fn dense_fits(width: u32, height: u32) -> bool {
     (width as usize).saturating_mul(height as usize) <= DENSE_MAX_PIXELS
 }
 
-/// A rasterizer for small images under the non-zero rule. Reuse it: its buffers are kept.
+/// A rasterizer for images up to [`DENSE_MAX_PIXELS`], under either fill rule. Reuse it: its
+/// buffers are kept (and given back when a much smaller image follows a large one).
 #[derive(Clone, Debug, Default)]
 pub struct DenseRasterizer {
     grid: Grid,
@@ -637,8 +638,8 @@ impl DenseRasterizer {
         DenseRasterizer::default()
     }
 
-    /// Whether the last [`DenseRasterizer::finish`] was proved exact by the dense pass (false
-    /// when it fell back to the row rasterizer).
+    /// Whether every pixel of the last image was proved by the dense pass (false when some were
+    /// computed one by one, or drawn by the row rasterizer).
     pub fn last_proved(&self) -> bool {
         self.last_proved
     }
@@ -915,9 +916,9 @@ impl DenseRasterizer {
     }
 
     /// Finish: close the open contour and write the coverage of every pixel into `out`
-    /// (`width × height`, row-major, zero on entry). Returns true when the dense proof held for
-    /// every pixel, false when the exact row rasterizer drew some rows (or, for an image too
-    /// large for dense buffers, all of them).
+    /// (`width × height`, row-major, zero on entry). Exact either way; returns true when the
+    /// dense proof held for every pixel, false when some pixels were computed one by one (or,
+    /// for an image too large for dense buffers, the row rasterizer drew it).
     pub fn finish(&mut self, out: &mut [u8]) -> bool {
         let (w, h) = (self.width, self.height);
         assert!(out.len() >= w * h, "output buffer too small");
