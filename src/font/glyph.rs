@@ -156,7 +156,11 @@ fn rasterize_outline(
         emit(o, px, tolerance, &mut sink);
         sink.finish(&mut data);
     } else {
-        ras.begin(w, h);
+        if o.contours_proved {
+            ras.begin_by_contour(w, h);
+        } else {
+            ras.begin(w, h);
+        }
         emit(o, px, tolerance, ras);
         ras.finish(&mut data);
     }

@@ -36,6 +36,9 @@ pub struct Outline {
     /// Whether [`crate::raster::winding_is_zero_or_one`] proved the outline (set by the font's
     /// outline cache; false for a freshly decoded outline).
     pub(crate) proved: bool,
+    /// Whether, failing that, each contour alone was proved (its windings are 0 and one other
+    /// value): then only pixels that two contours share need a check of their own.
+    pub(crate) contours_proved: bool,
     /// Whether the proof was run (so that a failed one is not run again).
     pub(crate) tried: bool,
 }
@@ -112,8 +115,34 @@ impl Outline {
         match self.proof() {
             Some(Cow::Borrowed(_)) => self.proved = true,
             Some(Cow::Owned(o)) => *self = o,
-            None => {}
+            None => {
+                if let Some(o) = self.contour_proof() {
+                    *self = o;
+                }
+            }
         }
+    }
+
+    /// Each contour proved on its own (overlapping contours, as variable fonts keep them),
+    /// splitting curves where that makes it hold: the outline to keep, or `None`.
+    fn contour_proof(&self) -> Option<Outline> {
+        let mut pieces = self.pieces();
+        for c in &mut pieces {
+            if !refine_until_proved(core::slice::from_mut(c), PROOF_ROUNDS) {
+                return None;
+            }
+        }
+        // Check again on the points as stored (f32).
+        let mut refined = Outline::from_pieces(&pieces);
+        refined
+            .pieces()
+            .iter()
+            .all(|c| winding_is_zero_or_one(core::slice::from_ref(c)))
+            .then(|| {
+                refined.contours_proved = true;
+                refined.tried = true;
+                refined
+            })
     }
 
     /// The outline proved (as stored, or with its curves split where the proof needed it), or
@@ -141,6 +170,11 @@ impl Outline {
     /// Whether the outline is proved to fill with winding numbers 0 and one other value only.
     pub fn is_proved(&self) -> bool {
         self.proved
+    }
+
+    /// Whether each contour alone is proved (true too when the whole outline is).
+    pub fn contours_are_proved(&self) -> bool {
+        self.proved || self.contours_proved
     }
 
     /// The outline as a path (font units, y-up).

@@ -626,6 +626,8 @@ pub struct DenseRasterizer {
     cur: Point,
     open: bool,
     rule: FillRule,
+    /// Each contour is proved alone: pixels only record which contour is in them.
+    by_contour: bool,
     fallback: Option<Rasterizer>,
     /// The row buffer of [`DenseRasterizer::finish_rows`].
     row: Vec<u8>,
@@ -654,6 +656,7 @@ impl DenseRasterizer {
     /// checks the size.
     pub fn begin_with_rule(&mut self, width: u32, height: u32, rule: FillRule) {
         self.rule = rule;
+        self.by_contour = false;
         self.rows_only = !dense_fits(width, height);
         if !self.rows_only {
             self.grid.reset(width, height);
@@ -681,6 +684,15 @@ impl DenseRasterizer {
         self.width = width as usize;
         self.height = height as usize;
         self.open = false;
+    }
+
+    /// Start an image (non-zero rule) of an outline each contour of which alone fills with
+    /// windings 0 and one other value ([`super::winding_is_zero_or_one`] on the contour): a pixel
+    /// that one contour alone touches holds two consecutive windings, so only the pixels two
+    /// contours share are computed on their own.
+    pub(crate) fn begin_by_contour(&mut self, width: u32, height: u32) {
+        self.begin(width, height);
+        self.by_contour = true;
     }
 
     /// Give the image up (see [`DenseRasterizer::gave_up`]) once over a quarter of its rows
@@ -811,6 +823,17 @@ impl DenseRasterizer {
     #[inline]
     fn touch(&mut self, cell: usize, i: u32, d: u16) {
         let s = self.state[cell];
+        if self.by_contour {
+            // The pixel's state is the number of the one contour in it.
+            let id = self.contours.len() as u64;
+            if s == 0 {
+                self.state[cell] = id;
+                self.touched.push(cell as u32);
+            } else if s != id && s & FAILED == 0 {
+                self.fail(cell);
+            }
+            return;
+        }
         if s == 0 {
             // A chain that can be taken back to the contour's first line may later run into
             // the contour's last lines.
@@ -1333,8 +1356,22 @@ mod tests {
 
     /// Draw closed polygons with the dense rasterizer (tracked) and with the row rasterizer.
     fn both(polys: &[&[(f64, f64)]], w: u32, h: u32) -> (Vec<u8>, Vec<u8>, bool) {
+        both_in(polys, w, h, false)
+    }
+
+    /// [`both`], the dense pass by contour when `by_contour`.
+    fn both_in(
+        polys: &[&[(f64, f64)]],
+        w: u32,
+        h: u32,
+        by_contour: bool,
+    ) -> (Vec<u8>, Vec<u8>, bool) {
         let mut d = DenseRasterizer::new();
-        d.begin(w, h);
+        if by_contour {
+            d.begin_by_contour(w, h);
+        } else {
+            d.begin(w, h);
+        }
         let mut r = Rasterizer::new(w, h).unwrap();
         for poly in polys {
             let p = |i: usize| Point::new(poly[i % poly.len()].0, poly[i % poly.len()].1);
@@ -1373,6 +1410,22 @@ mod tests {
         assert_eq!(dense, exact);
         // Column 2 is covered from 2.0 to 3.0... by the union: [2.0, 2.6] ∪ [2.2, 3.0] = all.
         assert_eq!(dense[2], 255);
+    }
+
+    #[test]
+    fn by_contour_overlapping_polygons_stay_exact() {
+        // Two convex polygons (each proved alone) turning opposite ways and overlapping, and a
+        // triangle inside the first: windings from −1 to 2 where contours share pixels.
+        let a: &[(f64, f64)] = &[(0.6, 0.4), (8.3, 1.1), (7.2, 7.7), (1.1, 6.2)];
+        let b: &[(f64, f64)] = &[(4.4, 2.9), (3.3, 9.6), (10.6, 8.8), (11.2, 3.1)];
+        let c: &[(f64, f64)] = &[(2.2, 2.5), (4.9, 2.7), (3.1, 5.3)];
+        let (dense, exact, proved) = both_in(&[a, b, c], 12, 11, true);
+        assert!(!proved, "the shared pixels are computed on their own");
+        let off = dense.iter().zip(&exact).map(|(x, y)| x.abs_diff(*y)).max();
+        assert!(off <= Some(1), "off by {off:?}");
+        // Inside the first alone: covered. Inside both, which turn opposite ways: winding 0.
+        assert_eq!(dense[12 + 1], 255);
+        assert_eq!(dense[5 * 12 + 6], 0);
     }
 
     #[test]
