@@ -189,6 +189,49 @@ fn paths_far_outside_and_huge_do_not_panic_or_leak() {
 }
 
 #[test]
+fn a_huge_triangle_cuts_the_image_along_its_edge() {
+    // Its top edge is the line y = x/2 + 4, given by end points 1e9 px away: cut at the
+    // image's border and projected, it must still cut every pixel where the line does (clamping
+    // the end points instead would draw y = x).
+    let p = Path::from_svg("M -1e9 -499999996 L 1e9 500000004 L -1e9 1e9 Z").unwrap();
+    for rule in [FillRule::NonZero, FillRule::EvenOdd] {
+        let m = fill_mask(&p, &Affine::IDENTITY, rule, 16, 16).unwrap();
+        for y in 0..16u32 {
+            for x in 0..16u32 {
+                // The part of the pixel below the line, by the midpoint rule over 1000 strips
+                // (exact to 1e-6 for a straight line).
+                let area: f64 = (0..1000)
+                    .map(|k| {
+                        let u = x as f64 + (k as f64 + 0.5) / 1000.0;
+                        (y as f64 + 1.0 - (u / 2.0 + 4.0)).clamp(0.0, 1.0) / 1000.0
+                    })
+                    .sum();
+                let got = m.get(x, y) as f64;
+                assert!(
+                    (got - 255.0 * area).abs() <= 1.0,
+                    "({x}, {y}): {got}, want {:.1}",
+                    255.0 * area
+                );
+            }
+        }
+    }
+}
+
+#[test]
+fn points_that_overflow_under_the_transform_are_an_error() {
+    let p = Path::from_svg("M 0 0 L 1e300 0 L 0 1e300 Z").unwrap();
+    let t = Affine::scale(1e10, 1e10);
+    assert_eq!(
+        fill_mask(&p, &t, FillRule::NonZero, 8, 8),
+        Err(casteljau::raster::RasterError::NonFinite)
+    );
+    let mut px = casteljau::image::Pixmap::new(8, 8).unwrap();
+    assert!(px
+        .fill_path(&p, &casteljau::image::Paint::default(), &t)
+        .is_err());
+}
+
+#[test]
 fn a_huge_image_of_a_small_shape_needs_only_row_buffers() {
     // 20000 × 20000 would be 1.6 GB of f32 cells for a dense accumulator; the rasterizer only
     // holds one row, and the callback sees only the rows that are covered.
