@@ -274,8 +274,13 @@ impl ttf_parser::OutlineBuilder for Collector {
 /// Decode a glyph's outline from the font (no cache). `Ok(None)` for a glyph with no outline (a
 /// space); an error for one whose outline is malformed.
 pub fn decode_outline(font: &Font<'_>, glyph: GlyphId) -> Result<Option<Outline>, FontError> {
+    // Room for a typical glyph, so that decoding does not grow the buffers step by step.
     let mut c = Collector {
-        o: Outline::default(),
+        o: Outline {
+            verbs: Vec::with_capacity(48),
+            points: Vec::with_capacity(96),
+            ..Outline::default()
+        },
         open: false,
         bad: false,
     };
@@ -332,6 +337,9 @@ impl OutlineCache {
         let mut o = decode_outline(font, glyph)?;
         if let Some(o) = &mut o {
             o.prove();
+            // Kept for the font's life: no spare room.
+            o.verbs.shrink_to_fit();
+            o.points.shrink_to_fit();
         }
         Ok(slot.get_or_init(|| o).as_ref())
     }
