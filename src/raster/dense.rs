@@ -588,11 +588,13 @@ pub struct DenseRasterizer {
     grid: Grid,
     /// Per pixel: 0 when no line touched it; else the last line's index, the chain's direction
     /// arc, [`HEAD`] when the chain began with the contour's first line and [`WRAP`] once it ran
-    /// through the contour's start.
+    /// through the contour's start (by contour: the number of the contour in it); [`FAILED`]
+    /// once unproved.
     state: Vec<u64>,
-    /// Per line (index 0 unused): its direction's sector, and its axes in the high byte.
+    /// Per line (index 0 unused): its direction's sector, and its axes in the high byte (for
+    /// chains; not kept by contour).
     dirs: Vec<u16>,
-    /// Every line, for the fallback.
+    /// Every line (index 0 unused), for the unproved pixels and the row rasterizer.
     lines: Vec<[f32; 4]>,
     /// Index of the first line of each contour.
     contours: Vec<u32>,
@@ -732,7 +734,7 @@ impl DenseRasterizer {
         self.close();
         self.start = p;
         self.cur = p;
-        self.cstart = self.dirs.len() as u32;
+        self.cstart = self.lines.len() as u32;
         self.contours.push(self.cstart);
         self.open = true;
     }
@@ -775,7 +777,7 @@ impl DenseRasterizer {
         self.segment(a, b);
         self.open = false;
         // Chains through the start must reach the contour's last line.
-        let last = self.dirs.len() as u32 - 1;
+        let last = self.lines.len() as u32 - 1;
         for k in 0..self.wraps.len() {
             let s = self.state[self.wraps[k]];
             let from = (s & INDEX_MASK) as u32 + 1;
@@ -914,10 +916,16 @@ impl DenseRasterizer {
         if (dx == 0.0 && dy == 0.0) || self.gave_up {
             return;
         }
-        let d = sector(dx, dy) as u16 | (axes(dx, dy) as u16) << 8;
-        let i = self.dirs.len() as u32;
-        self.dirs.push(d);
+        let i = self.lines.len() as u32;
         self.lines.push([x0, y0, x1, y1]);
+        // Directions only matter to chains (not when pixels record their contour).
+        let d = if self.by_contour {
+            0
+        } else {
+            let d = sector(dx, dy) as u16 | (axes(dx, dy) as u16) << 8;
+            self.dirs.push(d);
+            d
+        };
         if self.rows_only {
             return;
         }
