@@ -123,7 +123,12 @@ pub fn fill_path_into(
     let Some(bounds) = bounds else {
         return Ok(());
     };
-    if bounds.x0 >= width as f64 || bounds.y1 <= 0.0 || bounds.y0 >= height as f64 {
+    if bounds.x0 >= width as f64
+        || bounds.x1 <= 0.0
+        || bounds.y1 <= 0.0
+        || bounds.y0 >= height as f64
+    {
+        // Closed contours wholly outside enclose no pixel.
         return Ok(());
     }
     let proof = proved(path, &t);
@@ -150,6 +155,8 @@ pub fn fill_path_into(
                         cur: Point::ZERO,
                     };
                     add_lines(path, &moved, tolerance, width, bh, &mut p);
+                    // An open last contour closes here, its closing line projected too.
+                    p.close();
                     p.sink.finish_rows(&mut Band(sink, y0));
                 } else {
                     ras.begin_with_rule(width, bh, rule);

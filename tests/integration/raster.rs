@@ -218,6 +218,27 @@ fn a_huge_triangle_cuts_the_image_along_its_edge() {
 }
 
 #[test]
+fn open_contours_leaving_the_image_close_as_the_row_rasterizer_closes_them() {
+    // No `Z`: the closing line runs outside the image from one side to another, and must be
+    // cut and projected like every other line (a chord between the clamped ends would not do).
+    for d in [
+        "M -5 3 L 12 -6 L 21 9 L 6 25",
+        "M 8 -10 L 30 8 L 8 30 L -12 8",
+        "M -5 3 L 12 -6 L 21 9 L 6 25 M 2 2 L 6 2 L 4 6",
+    ] {
+        let p = Path::from_svg(d).unwrap();
+        for rule in [FillRule::NonZero, FillRule::EvenOdd] {
+            let got = fill_mask(&p, &Affine::IDENTITY, rule, 16, 16).unwrap().data;
+            let mut r = Rasterizer::new(16, 16).unwrap();
+            r.add_path(&p, &Affine::IDENTITY, 0.005).unwrap();
+            let want = r.to_mask(rule).unwrap().data;
+            let (off, x, y) = max_diff(&got, &want, 16);
+            assert!(off <= 1, "{d} {rule:?}: off by {off} at ({x}, {y})");
+        }
+    }
+}
+
+#[test]
 fn points_that_overflow_under_the_transform_are_an_error() {
     let p = Path::from_svg("M 0 0 L 1e300 0 L 0 1e300 Z").unwrap();
     let t = Affine::scale(1e10, 1e10);
