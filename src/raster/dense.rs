@@ -704,7 +704,8 @@ impl DenseRasterizer {
     }
 
     /// Whether the image was given up: lines are no longer taken, and the caller must draw it
-    /// another way and call [`DenseRasterizer::abandon`].
+    /// another way and call [`DenseRasterizer::abandon`] (so it must close the last contour
+    /// itself before asking: the closing line can give the image up too).
     pub(crate) fn gave_up(&self) -> bool {
         self.gave_up
     }

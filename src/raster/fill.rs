@@ -162,6 +162,9 @@ pub fn fill_path_into(
                     ras.begin_with_rule(width, bh, rule);
                     ras.give_up_when_many_rows_fail();
                     add_lines(path, &moved, tolerance, width, bh, ras);
+                    // The last contour's closing line too, before the verdict: once given up,
+                    // the rasterizer takes no more lines.
+                    ras.close();
                     if ras.gave_up() {
                         // Overlaps or crossings in many rows: the row rasterizer draws the rest
                         // of the image faster than pixel by pixel (and flattens the path once).

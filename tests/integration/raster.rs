@@ -239,6 +239,17 @@ fn open_contours_leaving_the_image_close_as_the_row_rasterizer_closes_them() {
 }
 
 #[test]
+fn closing_line_that_gives_the_band_up_regression() {
+    // A line there and back (zero area): only its implicit closing line makes most rows
+    // unproved. The band was given up while that line was being added, after the path had
+    // been handed over, so its last pieces were dropped and row 13 came out 26 instead of 0.
+    let p =
+        Path::from_svg("M -1.3886489032477625 14.794792760953177 L 21.536907843975605 0").unwrap();
+    let m = fill_mask(&p, &Affine::IDENTITY, FillRule::NonZero, 7, 14).unwrap();
+    assert!(m.data.iter().all(|&v| v == 0), "{:?}", m.data);
+}
+
+#[test]
 fn points_that_overflow_under_the_transform_are_an_error() {
     let p = Path::from_svg("M 0 0 L 1e300 0 L 0 1e300 Z").unwrap();
     let t = Affine::scale(1e10, 1e10);
@@ -388,6 +399,34 @@ proptest! {
         if let Err(e) = check_dense_rule(&polys, 4, 4, rule_of(evenodd)) {
             return Err(TestCaseError::fail(e));
         }
+    }
+
+    #[test]
+    fn path_fills_match_the_row_rasterizer(
+        subpaths in prop::collection::vec((prop::collection::vec(pt(20.0), 2..8), any::<bool>()), 1..4),
+        evenodd in any::<bool>(),
+        w in 1u32..24, h in 1u32..24
+    ) {
+        // Every road of `fill_mask` (proved, per pixel, given up, crossings) against the row
+        // rasterizer on the same lines: open and closed subpaths, partly outside the image.
+        let mut b = PathBuilder::new();
+        for (pts, close) in &subpaths {
+            b.move_to(pts[0].x, pts[0].y);
+            for q in &pts[1..] {
+                b.line_to(q.x, q.y);
+            }
+            if *close {
+                b.close();
+            }
+        }
+        let p = b.finish().unwrap();
+        let rule = rule_of(evenodd);
+        let got = fill_mask(&p, &Affine::IDENTITY, rule, w, h).unwrap().data;
+        let mut r = Rasterizer::new(w, h).unwrap();
+        r.add_path(&p, &Affine::IDENTITY, 0.005).unwrap();
+        let want = r.to_mask(rule).unwrap().data;
+        let (off, x, y) = max_diff(&got, &want, w);
+        prop_assert!(off <= 1, "off by {off} at ({x}, {y})");
     }
 
     #[test]
