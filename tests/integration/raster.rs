@@ -430,6 +430,36 @@ proptest! {
     }
 
     #[test]
+    fn curved_path_fills_match_the_row_rasterizer(
+        subpaths in prop::collection::vec((pt(20.0), prop::collection::vec((pt(20.0), pt(20.0), pt(20.0)), 1..4)), 1..3),
+        evenodd in any::<bool>(),
+        w in 1u32..24, h in 1u32..24
+    ) {
+        // The same with cubics: the two flatteners' polylines differ, each within 0.0005 px of
+        // the curves, so a pixel differs by at most 2 × 0.0005 × the curve's length in it
+        // (under 0.4/255 for the few pixels of length in these curves) plus rounding.
+        let mut b = PathBuilder::new();
+        for (start, cubics) in &subpaths {
+            b.move_to(start.x, start.y);
+            for (c1, c2, e) in cubics {
+                b.cubic_to(c1.x, c1.y, c2.x, c2.y, e.x, e.y);
+            }
+            b.close();
+        }
+        let p = b.finish().unwrap();
+        let rule = rule_of(evenodd);
+        let tol = 0.0005;
+        let got = casteljau::raster::fill_mask_with_tolerance(&p, &Affine::IDENTITY, rule, w, h, tol)
+            .unwrap()
+            .data;
+        let mut r = Rasterizer::new(w, h).unwrap();
+        r.add_path(&p, &Affine::IDENTITY, tol).unwrap();
+        let want = r.to_mask(rule).unwrap().data;
+        let (off, x, y) = max_diff(&got, &want, w);
+        prop_assert!(off <= 2, "off by {off} at ({x}, {y})");
+    }
+
+    #[test]
     fn dense_rasterizer_is_exact_with_lines_outside_the_image(
         polys in prop::collection::vec(prop::collection::vec(pt(16.0), 3..9), 1..3),
         evenodd in any::<bool>()
