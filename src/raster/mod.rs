@@ -76,7 +76,8 @@ pub enum RasterError {
         /// Requested height.
         height: u64,
     },
-    /// A transform or tolerance is not finite.
+    /// A transform or tolerance is not finite, or a point is not once transformed (it
+    /// overflows).
     NonFinite,
 }
 
@@ -87,7 +88,10 @@ impl fmt::Display for RasterError {
             RasterError::TooLarge { width, height } => {
                 write!(f, "image size {width}×{height} is too large to allocate")
             }
-            RasterError::NonFinite => write!(f, "transform or tolerance is not finite"),
+            RasterError::NonFinite => write!(
+                f,
+                "transform or tolerance is not finite, or a point overflows under the transform"
+            ),
         }
     }
 }
