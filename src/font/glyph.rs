@@ -67,7 +67,8 @@ impl<'a> Font<'a> {
         let Some(outline) = self.outlines.get(self, glyph)? else {
             return Ok(GlyphBitmap::default());
         };
-        self.rasterize_outline(outline, glyph, px_per_em, dx, dy, tolerance, scratch)
+        let s = px_per_em / self.units_per_em().max(1) as f64;
+        rasterize_outline(outline, s, dx, dy, tolerance, scratch, glyph.0)
     }
 
     /// Rasterize an outline of this font (from [`super::decode_outline`], font units) as
@@ -84,9 +85,6 @@ impl<'a> Font<'a> {
         scratch: &mut DenseRasterizer,
     ) -> Result<GlyphBitmap, FontError> {
         check_placement(px_per_em, dx, dy)?;
-        if !(tolerance.is_finite() && tolerance > 0.0) {
-            return Err(FontError::InvalidSize(tolerance));
-        }
         let s = px_per_em / self.units_per_em().max(1) as f64;
         rasterize_outline(outline, s, dx, dy, tolerance, scratch, glyph.0)
     }
@@ -113,6 +111,9 @@ fn rasterize_outline(
     ras: &mut DenseRasterizer,
     gid: u16,
 ) -> Result<GlyphBitmap, FontError> {
+    if !(tolerance.is_finite() && tolerance > 0.0) {
+        return Err(FontError::InvalidSize(tolerance));
+    }
     if o.verbs.is_empty() {
         return Ok(GlyphBitmap::default());
     }
