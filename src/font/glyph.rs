@@ -90,6 +90,21 @@ impl<'a> Font<'a> {
     }
 }
 
+/// `v.floor()` without a libm call (the baseline x86-64 target has no rounding instruction):
+/// values of 2⁵² and over are integers already, and infinities and NaN pass through.
+#[inline]
+fn floor(v: f64) -> f64 {
+    if !(v.abs() < 4_503_599_627_370_496.0) {
+        return v;
+    }
+    let t = v as i64 as f64;
+    if t > v {
+        t - 1.0
+    } else {
+        t
+    }
+}
+
 fn check_placement(px_per_em: f64, dx: f64, dy: f64) -> Result<(), FontError> {
     if !(px_per_em.is_finite() && px_per_em > 0.0 && px_per_em <= MAX_PX_PER_EM) {
         return Err(FontError::InvalidSize(px_per_em));
@@ -119,8 +134,8 @@ fn rasterize_outline(
     }
     // Pixel bounds of the control box (the outline lies inside it); y flips.
     let b = o.bounds;
-    let (x0, x1) = ((b.0 as f64 * s + dx).floor(), (b.2 as f64 * s + dx).ceil());
-    let (y0, y1) = ((dy - b.3 as f64 * s).floor(), (dy - b.1 as f64 * s).ceil());
+    let (x0, x1) = (floor(b.0 as f64 * s + dx), -floor(-(b.2 as f64 * s + dx)));
+    let (y0, y1) = (floor(dy - b.3 as f64 * s), -floor(-(dy - b.1 as f64 * s)));
     if !(x0.is_finite() && y0.is_finite() && x1.is_finite() && y1.is_finite()) {
         return Err(FontError::MalformedGlyph(gid));
     }

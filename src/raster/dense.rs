@@ -488,10 +488,11 @@ impl Grid {
     }
 }
 
-/// Coverage of an integrated winding under the non-zero rule, 8 bits.
+/// Coverage of an integrated winding under the non-zero rule, 8 bits (`to_u8` of a value in
+/// `[0, 1]` already).
 #[inline(always)]
 fn nonzero_u8(s: f32) -> u8 {
-    to_u8(s.abs().min(1.0))
+    (s.abs().min(1.0) * 255.0 + 0.5) as u8
 }
 
 /// Coverage of an integrated winding under the even-odd rule, 8 bits.
