@@ -94,7 +94,7 @@ impl<'a> Font<'a> {
 /// values of 2⁵² and over are integers already, and infinities and NaN pass through.
 #[inline]
 fn floor(v: f64) -> f64 {
-    if !(v.abs() < 4_503_599_627_370_496.0) {
+    if v.is_nan() || v.abs() >= 4_503_599_627_370_496.0 {
         return v;
     }
     let t = v as i64 as f64;
