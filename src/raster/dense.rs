@@ -1410,6 +1410,33 @@ mod tests {
     }
 
     #[test]
+    fn a_refused_pixel_sends_its_row_to_the_row_rasterizer() {
+        // Two bars overlapping in column 2 (as below); the integrated winding of the unproved
+        // pixel is then spoilt by ½, which the single-pixel computation must refuse: its row is
+        // drawn by the row rasterizer, and the image is still exact.
+        let a: &[(f64, f64)] = &[(0.5, 0.0), (2.6, 0.0), (2.6, 4.0), (0.5, 4.0)];
+        let b: &[(f64, f64)] = &[(2.2, 0.0), (4.5, 0.0), (4.5, 4.0), (2.2, 4.0)];
+        let (_, exact, _) = both(&[a, b], 5, 4);
+        let mut d = DenseRasterizer::new();
+        d.begin(5, 4);
+        for poly in [a, b] {
+            d.move_to(Point::new(poly[0].0, poly[0].1));
+            for q in &poly[1..] {
+                d.line_to(Point::new(q.0, q.1));
+            }
+        }
+        d.close();
+        assert!(d.bad_cells.contains(&2), "pixel (2, 0) is unproved");
+        // Cell 2 of row 0 adds to pixel 2's sum and not to pixel 1's.
+        d.grid.acc[2] += 0.5;
+        d.grid.acc[3] -= 0.5;
+        let mut out = vec![0u8; 20];
+        assert!(!d.finish(&mut out));
+        assert!(d.redo[0], "row 0 was refused");
+        assert_eq!(out, exact);
+    }
+
+    #[test]
     fn two_contours_in_one_pixel_fall_back_and_stay_exact() {
         // Two thin bars of the same orientation overlapping in column 2: winding 2 there, where
         // raw accumulation over-covers.
