@@ -107,10 +107,11 @@ impl Pixmap {
     /// A pixmap from premultiplied RGBA data.
     pub fn from_data(width: u32, height: u32, data: Vec<u8>) -> Result<Pixmap, RasterError> {
         check_size(width, height)?;
-        if data.len() != width as usize * height as usize * 4 {
-            return Err(RasterError::TooLarge {
-                width: width as u64,
-                height: height as u64,
+        let expected = width as u64 * height as u64 * 4;
+        if data.len() as u64 != expected {
+            return Err(RasterError::WrongLength {
+                expected,
+                got: data.len() as u64,
             });
         }
         Ok(Pixmap {
@@ -454,6 +455,19 @@ mod tests {
             Pixmap::new(u32::MAX, u32::MAX),
             Err(RasterError::TooLarge { .. })
         ));
+    }
+
+    #[test]
+    fn pixel_data_of_the_wrong_length_is_refused_as_such() {
+        assert_eq!(
+            Pixmap::from_data(2, 2, vec![0; 15]),
+            Err(RasterError::WrongLength {
+                expected: 16,
+                got: 15
+            })
+        );
+        assert!(Pixmap::from_data(2, 2, vec![0; 16]).is_ok());
+        assert_eq!(Pixmap::from_data(0, 2, vec![]), Err(RasterError::ZeroSize));
     }
 
     #[test]

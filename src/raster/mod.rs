@@ -79,6 +79,13 @@ pub enum RasterError {
     /// A transform or tolerance is not finite, or a point is not once transformed (it
     /// overflows).
     NonFinite,
+    /// A pixel buffer's length does not match its size.
+    WrongLength {
+        /// Bytes needed.
+        expected: u64,
+        /// Bytes given.
+        got: u64,
+    },
 }
 
 impl fmt::Display for RasterError {
@@ -87,6 +94,12 @@ impl fmt::Display for RasterError {
             RasterError::ZeroSize => write!(f, "image size must be at least 1×1"),
             RasterError::TooLarge { width, height } => {
                 write!(f, "image size {width}×{height} is too large to allocate")
+            }
+            RasterError::WrongLength { expected, got } => {
+                write!(
+                    f,
+                    "pixel data of {got} bytes for an image that needs {expected}"
+                )
             }
             RasterError::NonFinite => write!(
                 f,
