@@ -202,18 +202,16 @@ impl<P: AffineSpace> BezierPatch<P> {
                 b[i * (self.n + 1) + j] = r[i];
             }
         }
-        Ok((
-            BezierPatch {
-                m: self.m,
-                n: self.n,
-                pts: a,
-            },
-            BezierPatch {
-                m: self.m,
-                n: self.n,
-                pts: b,
-            },
-        ))
+        Ok((self.with_points(a), self.with_points(b)))
+    }
+
+    /// A patch of this one's degrees with other control points.
+    fn with_points(&self, pts: Vec<P>) -> Self {
+        BezierPatch {
+            m: self.m,
+            n: self.n,
+            pts,
+        }
     }
 
     /// Split at `v = t`.
@@ -228,18 +226,7 @@ impl<P: AffineSpace> BezierPatch<P> {
             a.extend(l);
             b.extend(r);
         }
-        Ok((
-            BezierPatch {
-                m: self.m,
-                n: self.n,
-                pts: a,
-            },
-            BezierPatch {
-                m: self.m,
-                n: self.n,
-                pts: b,
-            },
-        ))
+        Ok((self.with_points(a), self.with_points(b)))
     }
 
     /// The four quarters at `u = v = ½`: `[P_11, P_12, P_21, P_22]` with the first index the
