@@ -1250,6 +1250,26 @@ impl<'a> ProvedSink<'a> {
             let xs = clamp_to(xs, a.0.min(b.0), a.0.max(b.0));
             self.in_pixel(r, c, a, (xs, ys));
             self.in_pixel(rb, c, (xs, ys), b);
+        } else if (c + 1 == cb || cb + 1 == c) && (r + 1 == rb || rb + 1 == r) && r.max(rb) < h {
+            // Across a vertical and a horizontal edge, into a diagonal neighbour: three pieces,
+            // through the column or the row neighbour, whichever edge comes first.
+            let (xs, ys) = (c.max(cb) as f32, r.max(rb) as f32);
+            let (dx, dy) = (b.0 - a.0, b.1 - a.1);
+            let (tx, ty) = ((xs - a.0) / dx, (ys - a.1) / dy);
+            let within = |v: f32, k: usize| clamp_to(v, k as f32, k as f32 + 1.0);
+            if tx <= ty {
+                let p = (xs, within(a.1 + tx * dy, r));
+                let q = (within(a.0 + ty * dx, cb), ys);
+                self.in_pixel(r, c, a, p);
+                self.in_pixel(r, cb, p, q);
+                self.in_pixel(rb, cb, q, b);
+            } else {
+                let p = (within(a.0 + ty * dx, c), ys);
+                let q = (xs, within(a.1 + tx * dy, rb));
+                self.in_pixel(r, c, a, p);
+                self.in_pixel(rb, c, p, q);
+                self.in_pixel(rb, cb, q, b);
+            }
         } else {
             self.grid.line(a.0, a.1, b.0, b.1, |_, _, _| {});
         }
