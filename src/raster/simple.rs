@@ -174,7 +174,7 @@ fn pieces_apart_until(
     }
     let margin = MARGIN * size;
     // Pairs, sorted by left edge so that only boxes overlapping in x are compared.
-    all.sort_by(|a, b| a.2.x0.total_cmp(&b.2.x0));
+    all.sort_unstable_by(|a, b| a.2.x0.total_cmp(&b.2.x0));
     for a in 0..all.len() {
         let (ka, ia, ba) = all[a];
         for &(kb, ib, bb) in &all[a + 1..] {
