@@ -336,7 +336,6 @@ impl Grid {
         cov: impl Fn(f32) -> u8 + Copy,
         wanted: impl Fn(usize) -> bool,
     ) {
-        self.dirty = false;
         let w = self.width;
         for r in 0..self.height {
             if wanted(r) {
@@ -345,6 +344,8 @@ impl Grid {
                 self.clear_row(r);
             }
         }
+        // Clean only now: a sweep cut short leaves the rest to clear on the next reset.
+        self.dirty = false;
     }
 
     /// Zero the written cells of row `r`.
@@ -385,7 +386,6 @@ impl Grid {
         sink: &mut impl RowSink,
         cov: impl Fn(f32) -> u8,
     ) {
-        self.dirty = false;
         let (w, stride, words) = (self.width, self.stride, self.words);
         buf.clear();
         buf.resize(w, 0);
@@ -448,6 +448,8 @@ impl Grid {
                 sink.span(y, from as u32, &buf[from..w]);
             }
         }
+        // Clean only now: a sink that panics leaves the rows after it to the next reset.
+        self.dirty = false;
     }
 
     /// Prefix sums over the written cells of row `r` into `o` (zero on entry); runs between

@@ -250,6 +250,38 @@ fn closing_line_that_gives_the_band_up_regression() {
 }
 
 #[test]
+fn a_row_callback_that_panics_leaves_no_trace_in_the_next_fill() {
+    // The per-thread dense buffers are cleared as the sweep reads them; a callback that
+    // panics halfway must not leave the rest of its image in the next one.
+    let p = Path::from_svg("M 2 1 L 30 4 L 26 29 L 3 25 Z").unwrap();
+    let first = fill_mask(&p, &Affine::IDENTITY, FillRule::NonZero, 32, 32).unwrap();
+    let caught = std::panic::catch_unwind(|| {
+        casteljau::raster::fill_path_rows(
+            &p,
+            &Affine::IDENTITY,
+            FillRule::NonZero,
+            0.005,
+            32,
+            32,
+            |y, _, _| assert!(y < 10, "stop"),
+        )
+    });
+    assert!(caught.is_err());
+    // A small triangle in the top rows: nothing may show below it.
+    let q = Path::from_svg("M 5 2 L 9 2 L 9 5 Z").unwrap();
+    let small = fill_mask(&q, &Affine::IDENTITY, FillRule::NonZero, 32, 32).unwrap();
+    assert!(
+        small.data[6 * 32..].iter().all(|&v| v == 0),
+        "stale coverage"
+    );
+    assert!(small.data[..6 * 32].iter().any(|&v| v == 255));
+    assert_eq!(
+        fill_mask(&p, &Affine::IDENTITY, FillRule::NonZero, 32, 32).unwrap(),
+        first
+    );
+}
+
+#[test]
 fn points_that_overflow_under_the_transform_are_an_error() {
     let p = Path::from_svg("M 0 0 L 1e300 0 L 0 1e300 Z").unwrap();
     let t = Affine::scale(1e10, 1e10);
