@@ -274,7 +274,7 @@ fn a_row_callback_that_panics_leaves_no_trace_in_the_next_fill() {
         small.data[6 * 32..].iter().all(|&v| v == 0),
         "stale coverage"
     );
-    assert!(small.data[..6 * 32].iter().any(|&v| v == 255));
+    assert!(small.data[..6 * 32].contains(&255));
     assert_eq!(
         fill_mask(&p, &Affine::IDENTITY, FillRule::NonZero, 32, 32).unwrap(),
         first
