@@ -50,7 +50,7 @@ pub trait RowSink {
 }
 
 /// Runs of one coverage value at least this long are given to a [`RowSink`] as runs.
-const RUN_MIN: usize = 16;
+pub(super) const RUN_MIN: usize = 16;
 
 /// Something lines go into: the dense rasterizer, tracked or proved.
 pub(crate) trait LineSink {
@@ -966,10 +966,13 @@ impl DenseRasterizer {
             self.grid.sweep(self.rule, out, |r| !bad[r]);
         }
         if self.redo.contains(&true) {
-            self.draw_exact(|y, x0, cov| {
-                let o = y as usize * w + x0 as usize;
-                out[o..o + cov.len()].copy_from_slice(cov);
-            });
+            self.draw_exact(&mut super::SpanSink(
+                |y: u32, x0: u32, cov: &[u8]| {
+                    let o = y as usize * w + x0 as usize;
+                    out[o..o + cov.len()].copy_from_slice(cov);
+                },
+                Vec::new(),
+            ));
         }
         self.proved
     }
@@ -989,7 +992,7 @@ impl DenseRasterizer {
             self.row = buf;
         }
         if self.redo.contains(&true) {
-            self.draw_exact(|y, x0, cov| sink.span(y, x0, cov));
+            self.draw_exact(sink);
         }
         self.proved
     }
@@ -1081,7 +1084,7 @@ impl DenseRasterizer {
     }
 
     /// Draw the unproved rows with the exact row rasterizer.
-    fn draw_exact(&mut self, row: impl FnMut(u32, u32, &[u8])) {
+    fn draw_exact(&mut self, row: &mut impl RowSink) {
         let (w, h) = (self.width as u32, self.height as u32);
         let ras = match &mut self.fallback {
             Some(r) if r.width() == w && r.height() == h => r,
@@ -1097,7 +1100,7 @@ impl DenseRasterizer {
                 ras.add_line(p(l[0], l[1]), p(l[2], l[3]));
             }
         }
-        ras.rasterize_rows(self.rule, Some(&self.redo[..]), row);
+        ras.rasterize_rows(self.rule, Some(&self.redo[..]), row, true);
     }
 }
 

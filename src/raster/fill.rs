@@ -52,18 +52,6 @@ pub fn fill_path_rows(
     height: u32,
     row: impl FnMut(u32, u32, &[u8]),
 ) -> Result<(), RasterError> {
-    /// Runs written out into a buffer.
-    struct Spans<F>(F, Vec<u8>);
-    impl<F: FnMut(u32, u32, &[u8])> RowSink for Spans<F> {
-        fn span(&mut self, y: u32, x0: u32, cov: &[u8]) {
-            (self.0)(y, x0, cov)
-        }
-        fn run(&mut self, y: u32, x0: u32, len: u32, cov: u8) {
-            self.1.clear();
-            self.1.resize(len as usize, cov);
-            (self.0)(y, x0, &self.1)
-        }
-    }
     fill_path_into(
         path,
         transform,
@@ -71,7 +59,7 @@ pub fn fill_path_rows(
         tolerance,
         width,
         height,
-        &mut Spans(row, Vec::new()),
+        &mut super::SpanSink(row, Vec::new()),
     )
 }
 
@@ -137,7 +125,7 @@ pub fn fill_path_into(
         // rasterizer, without a dense pass that would give up.
         let mut rows = Rasterizer::new(width, height)?;
         rows.add_path(path, &t, tolerance)?;
-        rows.rasterize(rule, |y, x0, cov| sink.span(y, x0, cov));
+        rows.rasterize_into(rule, sink);
         return Ok(());
     }
     let proved = proof.is_ok();
@@ -171,8 +159,7 @@ pub fn fill_path_into(
                         ras.abandon();
                         let mut rows = Rasterizer::new(width, height - y0)?;
                         rows.add_path(path, &moved, tolerance)?;
-                        let band = &mut Band(sink, y0);
-                        rows.rasterize(rule, |y, x0, cov| band.span(y, x0, cov));
+                        rows.rasterize_into(rule, &mut Band(sink, y0));
                         return Ok(());
                     } else {
                         ras.finish_rows(&mut Band(sink, y0));

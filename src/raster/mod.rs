@@ -211,6 +211,22 @@ struct RowBuffers {
     touched: Vec<(usize, usize)>,
     /// Edges crossing the current row.
     active: Vec<usize>,
+    /// Runs of one coverage value in the current row, given out as runs: `(from, to, value)`.
+    runs: Vec<(usize, usize, u8)>,
+}
+
+/// A [`RowSink`] from a callback taking spans: runs are written out into a buffer first.
+pub(crate) struct SpanSink<F>(pub(crate) F, pub(crate) Vec<u8>);
+
+impl<F: FnMut(u32, u32, &[u8])> RowSink for SpanSink<F> {
+    fn span(&mut self, y: u32, x0: u32, cov: &[u8]) {
+        (self.0)(y, x0, cov)
+    }
+    fn run(&mut self, y: u32, x0: u32, len: u32, cov: u8) {
+        self.1.clear();
+        self.1.resize(len as usize, cov);
+        (self.0)(y, x0, &self.1)
+    }
 }
 
 impl Rasterizer {
@@ -382,15 +398,23 @@ impl Rasterizer {
     /// has any coverage, in increasing `y`, with the coverage of pixels `x0 .. x0 + len`; pixels
     /// of the row outside that span are 0.
     pub fn rasterize(&mut self, rule: FillRule, row: impl FnMut(u32, u32, &[u8])) {
-        self.rasterize_rows(rule, None, row);
+        self.rasterize_rows(rule, None, &mut SpanSink(row, Vec::new()), false);
     }
 
-    /// [`Rasterizer::rasterize`] for the rows `y` with `rows[y]` only (all rows for `None`).
+    /// [`Rasterizer::rasterize`] into a [`RowSink`]: a row may come as several spans and runs
+    /// (long stretches of one value), in order, each pixel at most once.
+    pub fn rasterize_into(&mut self, rule: FillRule, sink: &mut impl RowSink) {
+        self.rasterize_rows(rule, None, sink, true);
+    }
+
+    /// [`Rasterizer::rasterize_into`] for the rows `y` with `rows[y]` only (all rows for
+    /// `None`); with `use_runs` false, each row is one span.
     pub(crate) fn rasterize_rows(
         &mut self,
         rule: FillRule,
         rows_wanted: Option<&[bool]>,
-        mut row: impl FnMut(u32, u32, &[u8]),
+        sink: &mut impl RowSink,
+        use_runs: bool,
     ) {
         if self.edges.is_empty() {
             return;
@@ -408,6 +432,7 @@ impl Rasterizer {
             overrides,
             touched,
             active,
+            runs,
         } = &mut rows;
         let mut next = 0usize;
         let first_row = self.edges[0].y0.floor().max(0.0) as u32;
@@ -516,10 +541,19 @@ impl Rasterizer {
             // coverage is one value filled across the gap.
             let mut sum = 0.0f32;
             let mut pos = span0;
+            runs.clear();
+            // A stretch of one value: a run when long, else written into the row.
+            let mut gap = |out: &mut [u8], a: usize, b: usize, v: u8| {
+                if use_runs && b - a >= dense::RUN_MIN {
+                    runs.push((a, b, v));
+                } else {
+                    out[a..b].fill(v);
+                }
+            };
             for &(a, b) in touched.iter() {
                 let (a, b) = (a.min(span1), b.min(span1));
                 if a > pos {
-                    out[pos..a].fill(to_u8(coverage(sum, rule)));
+                    gap(out, pos, a, to_u8(coverage(sum, rule)));
                 }
                 let cells = self.acc[a..b].iter_mut().zip(&mut out[a..b]);
                 // One loop per rule, so the rule is not matched per pixel.
@@ -542,7 +576,7 @@ impl Rasterizer {
                 pos = pos.max(b);
             }
             if span1 > pos {
-                out[pos..span1].fill(to_u8(coverage(sum, rule)));
+                gap(out, pos, span1, to_u8(coverage(sum, rule)));
             }
             for &(a, b, off) in overrides.iter() {
                 for x in a..b.min(w) {
@@ -561,10 +595,22 @@ impl Rasterizer {
             let tail = to_u8(coverage(sum, rule));
             let end = if tail == 0 { span1 } else { w };
             if end > span1 {
-                out[span1..end].fill(tail);
+                gap(out, span1, end, tail);
             }
-            if span0 < end {
-                row(y, span0 as u32, &out[span0..end]);
+            // The row, in order: spans of the buffer between the runs (overrides lie inside the
+            // touched ranges, never in a run).
+            let mut at = span0;
+            for &(a, b, v) in runs.iter() {
+                if a > at {
+                    sink.span(y, at as u32, &out[at..a]);
+                }
+                if v != 0 {
+                    sink.run(y, a as u32, (b - a) as u32, v);
+                }
+                at = b;
+            }
+            if end > at {
+                sink.span(y, at as u32, &out[at..end]);
             }
             y += 1;
         }
