@@ -54,7 +54,7 @@ impl Outline {
         let close = |out: &mut Vec<Vec<BezierPiece>>, cur, start| {
             if let Some(c) = out.last_mut() {
                 if cur != start {
-                    c.push(piece(&[cur, start]));
+                    c.push(BezierPiece::new(&[cur, start]));
                 }
             }
         };
@@ -67,9 +67,9 @@ impl Outline {
                     out.push(Vec::new());
                     continue;
                 }
-                Verb::Line => piece(&[cur, next()]),
-                Verb::Quad => piece(&[cur, next(), next()]),
-                Verb::Cubic => piece(&[cur, next(), next(), next()]),
+                Verb::Line => BezierPiece::new(&[cur, next()]),
+                Verb::Quad => BezierPiece::new(&[cur, next(), next()]),
+                Verb::Cubic => BezierPiece::new(&[cur, next(), next(), next()]),
             };
             cur = p.pts[p.n - 1];
             if p.pts[1..p.n].iter().any(|&q| q != p.pts[0]) {
@@ -172,11 +172,6 @@ impl Outline {
         self.proved
     }
 
-    /// Whether each contour alone is proved (true too when the whole outline is).
-    pub fn contours_are_proved(&self) -> bool {
-        self.proved || self.contours_proved
-    }
-
     /// The outline as a path (font units, y-up).
     pub fn to_path(&self) -> Result<Path, FontError> {
         let mut b = PathBuilder::new();
@@ -210,12 +205,6 @@ impl Outline {
         }
         b.finish().map_err(|_| FontError::MalformedGlyph(0))
     }
-}
-
-fn piece(p: &[(f64, f64)]) -> BezierPiece {
-    let mut pts = [(0.0, 0.0); 4];
-    pts[..p.len()].copy_from_slice(p);
-    BezierPiece { pts, n: p.len() }
 }
 
 /// Collects ttf-parser's outline callbacks. A drawing command before any move-to, or a point that

@@ -200,10 +200,7 @@ fn proved(path: &Path, t: &Affine) -> Result<(), usize> {
         for (d, p) in q.iter_mut().zip(pts) {
             *d = (p.x, p.y);
         }
-        c.push(BezierPiece {
-            pts: q,
-            n: pts.len(),
-        });
+        c.push(BezierPiece::new(&q[..pts.len()]));
     };
     let (mut start, mut cur) = (Point::ZERO, Point::ZERO);
     let mut c = Vec::new();
@@ -302,6 +299,18 @@ fn add_lines(path: &Path, t: &Affine, tolerance: f64, w: u32, h: u32, ras: &mut 
     // image's size.
     let near = image.inflate(w.max(h) as f64);
     let clip = image.inflate(1.0);
+    // A curve whose control points all miss the image is its chord (the region between them
+    // lies in their hull, outside).
+    let road = |pts: &[Point]| {
+        let cbox = Rect::from_points(pts.iter().copied()).unwrap_or(image);
+        if !cbox.intersects(&clip) {
+            Road::Chord
+        } else if inside(&near, &cbox) {
+            Road::Uniform
+        } else {
+            Road::Clipped
+        }
+    };
     let mut start = Point::ZERO;
     let mut cur = Point::ZERO;
     let mut open = false;
@@ -327,27 +336,25 @@ fn add_lines(path: &Path, t: &Affine, tolerance: f64, w: u32, h: u32, ras: &mut 
             }
             PathEl::QuadTo(p1, p2) => {
                 let (p1, p2) = (*t * p1, *t * p2);
-                let cbox = Rect::from_points([cur, p1, p2]).unwrap_or(image);
-                if !cbox.intersects(&clip) {
-                    ras.line_to(p2);
-                } else if inside(&near, &cbox) {
-                    uniform::quad(cur, p1, p2, tolerance, |p| ras.line_to(p));
-                } else {
-                    let s = Segment::Quad(QuadBez::new(cur, p1, p2));
-                    clipped(s, tolerance, clip, ras);
+                match road(&[cur, p1, p2]) {
+                    Road::Chord => ras.line_to(p2),
+                    Road::Uniform => uniform::quad(cur, p1, p2, tolerance, |p| ras.line_to(p)),
+                    Road::Clipped => {
+                        let s = Segment::Quad(QuadBez::new(cur, p1, p2));
+                        clipped(s, tolerance, clip, ras);
+                    }
                 }
                 cur = p2;
             }
             PathEl::CubicTo(p1, p2, p3) => {
                 let (p1, p2, p3) = (*t * p1, *t * p2, *t * p3);
-                let cbox = Rect::from_points([cur, p1, p2, p3]).unwrap_or(image);
-                if !cbox.intersects(&clip) {
-                    ras.line_to(p3);
-                } else if inside(&near, &cbox) {
-                    uniform::cubic(cur, p1, p2, p3, tolerance, |p| ras.line_to(p));
-                } else {
-                    let s = Segment::Cubic(CubicBez::new(cur, p1, p2, p3));
-                    clipped(s, tolerance, clip, ras);
+                match road(&[cur, p1, p2, p3]) {
+                    Road::Chord => ras.line_to(p3),
+                    Road::Uniform => uniform::cubic(cur, p1, p2, p3, tolerance, |p| ras.line_to(p)),
+                    Road::Clipped => {
+                        let s = Segment::Cubic(CubicBez::new(cur, p1, p2, p3));
+                        clipped(s, tolerance, clip, ras);
+                    }
                 }
                 cur = p3;
             }
@@ -358,6 +365,16 @@ fn add_lines(path: &Path, t: &Affine, tolerance: f64, w: u32, h: u32, ras: &mut 
             }
         }
     }
+}
+
+/// How a curve is flattened into a band.
+enum Road {
+    /// Its chord alone.
+    Chord,
+    /// Equal steps ([`uniform`]).
+    Uniform,
+    /// The clipping adaptive flattener, for curves reaching far outside.
+    Clipped,
 }
 
 /// Whether `b` lies inside `a`.

@@ -32,6 +32,18 @@ pub struct BezierPiece {
     pub n: usize,
 }
 
+impl BezierPiece {
+    /// The piece with control points `pts` (2 to 4 of them).
+    pub fn new(pts: &[(f64, f64)]) -> BezierPiece {
+        let mut a = [(0.0, 0.0); 4];
+        a[..pts.len()].copy_from_slice(pts);
+        BezierPiece {
+            pts: a,
+            n: pts.len(),
+        }
+    }
+}
+
 /// The most pieces an outline may have (after splitting) for the proof to be tried.
 pub const MAX_PIECES: usize = 4096;
 
@@ -99,14 +111,7 @@ pub fn refine_until_proved(contours: &mut [Vec<BezierPiece>], rounds: usize) -> 
 fn split_half(p: &BezierPiece) -> (BezierPiece, BezierPiece) {
     let mid = |a: (f64, f64), b: (f64, f64)| (0.5 * (a.0 + b.0), 0.5 * (a.1 + b.1));
     let q = &p.pts;
-    let mk = |pts: &[(f64, f64)]| {
-        let mut a = [(0.0, 0.0); 4];
-        a[..pts.len()].copy_from_slice(pts);
-        BezierPiece {
-            pts: a,
-            n: pts.len(),
-        }
-    };
+    let mk = BezierPiece::new;
     match p.n {
         2 => {
             let m = mid(q[0], q[1]);
