@@ -1,5 +1,5 @@
 //! Profiling loop: warm ASCII glyphs at one size (`COLD=1`: each outline decoded every time, as
-//! the glyphs bench's cold table).
+//! the glyphs bench's cold table; `CHARS=...`: only those glyphs; `ITERS`: rounds).
 use casteljau::font::{decode_outline, Font};
 use casteljau::raster::DenseRasterizer;
 fn main() {
@@ -7,7 +7,8 @@ fn main() {
     let data = std::fs::read(&a[1]).unwrap();
     let px: f64 = a[2].parse().unwrap();
     let f = Font::from_bytes(&data, 0).unwrap();
-    let ids: Vec<_> = ('!'..='~').map(|c| f.glyph_id(c).unwrap()).collect();
+    let chars: String = std::env::var("CHARS").unwrap_or_else(|_| ('!'..='~').collect());
+    let ids: Vec<_> = chars.chars().map(|c| f.glyph_id(c).unwrap()).collect();
     let mut n = 0;
     let t = std::time::Instant::now();
     let iters: u32 = std::env::var("ITERS")

@@ -141,13 +141,123 @@ fn quad_rec(p0: Point, p1: Point, p2: Point, tol: f64, depth: u32, line_to: &mut
     quad_steps(p0, p1, p2, k, line_to);
 }
 
+/// The square root of a quadratic's bound numerator (see [`quad`]), for curves flattened many
+/// times at different scales: the numerator grows linearly with a uniform scale and is unmoved by
+/// translation and reflection, so a curve scaled by `s` needs [`count_from_root`]`(root · √(s /
+/// tolerance))` chords, with no square root or division per curve. A hair above the exact root,
+/// for rounding.
+pub fn quad_root(p0: Point, p1: Point, p2: Point) -> f64 {
+    quad_bound(p0, p1, p2).sqrt() * (1.0 + 1e-9)
+}
+
+/// [`quad_root`] for a cubic (Wang's bound, as in [`cubic`]).
+pub fn cubic_root(p0: Point, p1: Point, p2: Point, p3: Point) -> f64 {
+    let a = len(p0.x - 2.0 * p1.x + p2.x, p0.y - 2.0 * p1.y + p2.y);
+    let b = len(p1.x - 2.0 * p2.x + p3.x, p1.y - 2.0 * p2.y + p3.y);
+    (0.75 * a.max(b)).sqrt() * (1.0 + 1e-9)
+}
+
+/// The chord count for a scaled root `r = root · √(s / tolerance)` (see [`quad_root`]): `⌈r⌉`,
+/// at least 1 (NaN too) and capped at [`MAX_SEGMENTS_PER_CURVE`].
+#[inline]
+pub fn count_from_root(r: f64) -> usize {
+    if r.is_nan() || r <= 1.0 {
+        1
+    } else if r >= MAX_SEGMENTS_PER_CURVE as f64 {
+        MAX_SEGMENTS_PER_CURVE
+    } else {
+        let t = r as usize;
+        t + ((t as f64) < r) as usize
+    }
+}
+
+/// `√(s / tolerance)` for [`count_from_root`], with the tolerance floor of [`quad`].
+#[inline]
+pub fn root_scale(s: f64, tolerance: f64) -> f64 {
+    (s / tolerance.max(MIN_TOLERANCE)).sqrt()
+}
+
+/// [`quad`] with its chord count `k` known (from [`count_from_root`]): counts that [`quad`] would
+/// try to halve take [`quad`] itself.
+#[inline]
+pub fn quad_counted(
+    p0: Point,
+    p1: Point,
+    p2: Point,
+    k: usize,
+    tolerance: f64,
+    mut line_to: impl LineTo,
+) {
+    if k >= SPLIT_FROM {
+        quad(p0, p1, p2, tolerance, line_to);
+    } else {
+        quad_steps(p0, p1, p2, k, &mut line_to);
+    }
+}
+
+/// [`cubic`] with its chord count `k` known, as [`quad_counted`].
+#[inline]
+pub fn cubic_counted(p: [Point; 4], k: usize, tolerance: f64, mut line_to: impl LineTo) {
+    if k >= SPLIT_FROM {
+        cubic(p[0], p[1], p[2], p[3], tolerance, line_to);
+    } else {
+        cubic_steps(p, k, &mut line_to);
+    }
+}
+
+/// `1 / k` for the counts that are not halved, read instead of divided: a division's latency
+/// would otherwise stand before every curve's first vertex. The same values as `1.0 / k as f64`.
+const RECIPROCALS: [f64; SPLIT_FROM] = [
+    0.0,
+    1.0,
+    1.0 / 2.0,
+    1.0 / 3.0,
+    1.0 / 4.0,
+    1.0 / 5.0,
+    1.0 / 6.0,
+    1.0 / 7.0,
+    1.0 / 8.0,
+    1.0 / 9.0,
+    1.0 / 10.0,
+    1.0 / 11.0,
+    1.0 / 12.0,
+    1.0 / 13.0,
+    1.0 / 14.0,
+    1.0 / 15.0,
+    1.0 / 16.0,
+    1.0 / 17.0,
+    1.0 / 18.0,
+    1.0 / 19.0,
+    1.0 / 20.0,
+    1.0 / 21.0,
+    1.0 / 22.0,
+    1.0 / 23.0,
+    1.0 / 24.0,
+    1.0 / 25.0,
+    1.0 / 26.0,
+    1.0 / 27.0,
+    1.0 / 28.0,
+    1.0 / 29.0,
+    1.0 / 30.0,
+    1.0 / 31.0,
+];
+
+/// `1 / k`.
+#[inline(always)]
+fn reciprocal(k: usize) -> f64 {
+    match RECIPROCALS.get(k) {
+        Some(&h) => h,
+        None => 1.0 / k as f64,
+    }
+}
+
 /// `k` equal steps of a quadratic.
 #[inline(always)]
 fn quad_steps(p0: Point, p1: Point, p2: Point, k: usize, line_to: &mut impl LineTo) {
     // Forward differences of p(t) = a t² + b t + p0 at steps h: two additions per vertex.
     let (ax, ay) = (p0.x - 2.0 * p1.x + p2.x, p0.y - 2.0 * p1.y + p2.y);
     let (bx, by) = (2.0 * (p1.x - p0.x), 2.0 * (p1.y - p0.y));
-    let h = 1.0 / k as f64;
+    let h = reciprocal(k);
     let (ddx, ddy) = (2.0 * ax * h * h, 2.0 * ay * h * h);
     let (mut dx, mut dy) = (ax * h * h + bx * h, ay * h * h + by * h);
     let (mut x, mut y) = (p0.x, p0.y);
@@ -251,7 +361,7 @@ fn cubic_steps(p: [Point; 4], k: usize, line_to: &mut impl LineTo) {
     let by = 3.0 * (p2.y - 2.0 * p1.y + p0.y);
     let ax = p3.x - 3.0 * p2.x + 3.0 * p1.x - p0.x;
     let ay = p3.y - 3.0 * p2.y + 3.0 * p1.y - p0.y;
-    let h = 1.0 / k as f64;
+    let h = reciprocal(k);
     let (h2, h3) = (h * h, h * h * h);
     let (mut d1x, mut d1y) = (ax * h3 + bx * h2 + cx * h, ay * h3 + by * h2 + cy * h);
     let (mut d2x, mut d2y) = (6.0 * ax * h3 + 2.0 * bx * h2, 6.0 * ay * h3 + 2.0 * by * h2);
@@ -311,6 +421,38 @@ mod tests {
             cubic(c.p0, c.p1, c.p2, c.p3, tol, |p| pts.push(p));
             assert_eq!(*pts.last().unwrap(), c.p3);
             check(&pts, |t| c.eval(t), tol);
+        }
+    }
+
+    proptest::proptest! {
+        #![proptest_config(proptest::prelude::ProptestConfig::with_cases(2000))]
+
+        /// Chord counts from a root taken at one scale are never below the counts the curve
+        /// scaled, moved and flipped takes from its own bound (they are equal but for rounding).
+        #[test]
+        fn counts_from_roots_never_fall_short(
+            c in proptest::collection::vec((-2000.0f64..2000.0, -2000.0f64..2000.0), 4),
+            s in 0.001f64..0.5,
+            tol in 0.001f64..0.5,
+            (dx, dy) in (-50.0f64..50.0, -50.0f64..50.0),
+        ) {
+            let p: Vec<Point> = c.iter().map(|&(x, y)| Point::new(x, y)).collect();
+            let q: Vec<Point> = p.iter().map(|v| Point::new(v.x * s + dx, dy - v.y * s)).collect();
+            let f = root_scale(s, tol);
+            let kq = count_from_root(quad_root(p[0], p[1], p[2]) * f);
+            let want = steps(quad_bound(q[0], q[1], q[2]), tol);
+            proptest::prop_assert!(kq >= want && kq <= want + 1, "quad {} vs {}", kq, want);
+            let kc = count_from_root(cubic_root(p[0], p[1], p[2], p[3]) * f);
+            let d2 = |u: Point, v: Point, w: Point| len(u.x - 2.0 * v.x + w.x, u.y - 2.0 * v.y + w.y);
+            let want = steps(0.75 * d2(q[0], q[1], q[2]).max(d2(q[1], q[2], q[3])), tol);
+            proptest::prop_assert!(kc >= want && kc <= want + 1, "cubic {} vs {}", kc, want);
+        }
+    }
+
+    #[test]
+    fn reciprocals_are_the_divisions() {
+        for k in 1..2 * SPLIT_FROM {
+            assert_eq!(reciprocal(k).to_bits(), (1.0 / k as f64).to_bits(), "1/{k}");
         }
     }
 

@@ -169,7 +169,7 @@ fn rasterize_outline(
     };
     if proved && dense_fits(w, h) {
         let mut sink = ras.begin_proved(w, h);
-        emit(o, px, tolerance, &mut sink);
+        emit(o, px, s, tolerance, &mut sink);
         sink.finish(&mut data);
     } else {
         if o.contours_proved {
@@ -177,7 +177,7 @@ fn rasterize_outline(
         } else {
             ras.begin(w, h);
         }
-        emit(o, px, tolerance, ras);
+        emit(o, px, s, tolerance, ras);
         ras.finish(&mut data);
     }
     Ok(GlyphBitmap {
@@ -189,12 +189,32 @@ fn rasterize_outline(
     })
 }
 
-/// Flatten an outline into a sink, mapping its points with `px`.
+/// Flatten an outline into a sink, mapping its points with `px`, a uniform scale by `s` (with a
+/// flip and a move, which leave chord counts alone).
 #[inline(always)]
-fn emit(o: &Outline, px: impl Fn((f32, f32)) -> Point, tolerance: f64, sink: &mut impl LineSink) {
+fn emit(
+    o: &Outline,
+    px: impl Fn((f32, f32)) -> Point,
+    s: f64,
+    tolerance: f64,
+    sink: &mut impl LineSink,
+) {
     let mut pts = o.points.iter().copied();
     let mut next = || px(pts.next().unwrap_or_default());
     let mut cur = Point::ZERO;
+    // Chord counts from the cached roots (one multiplication per curve), or from each curve's
+    // own bound in pixels for an outline decoded without the cache.
+    let (f_units, f_px) = (
+        uniform::root_scale(s, tolerance),
+        uniform::root_scale(1.0, tolerance),
+    );
+    let mut roots = o.roots.iter().copied();
+    let mut count = |root_px: &dyn Fn() -> f64| {
+        uniform::count_from_root(match roots.next() {
+            Some(r) => r * f_units,
+            None => root_px() * f_px,
+        })
+    };
     for v in &o.verbs {
         match v {
             Verb::Move => {
@@ -207,12 +227,14 @@ fn emit(o: &Outline, px: impl Fn((f32, f32)) -> Point, tolerance: f64, sink: &mu
             }
             Verb::Quad => {
                 let (c, p) = (next(), next());
-                uniform::quad(cur, c, p, tolerance, To(sink));
+                let k = count(&|| uniform::quad_root(cur, c, p));
+                uniform::quad_counted(cur, c, p, k, tolerance, To(sink));
                 cur = p;
             }
             Verb::Cubic => {
                 let (c1, c2, p) = (next(), next(), next());
-                uniform::cubic(cur, c1, c2, p, tolerance, To(sink));
+                let k = count(&|| uniform::cubic_root(cur, c1, c2, p));
+                uniform::cubic_counted([cur, c1, c2, p], k, tolerance, To(sink));
                 cur = p;
             }
         }

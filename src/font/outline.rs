@@ -41,6 +41,10 @@ pub struct Outline {
     pub(crate) contours_proved: bool,
     /// Whether the proof was run (so that a failed one is not run again).
     pub(crate) tried: bool,
+    /// Per curve, in order, the square root of its flattening bound in font units
+    /// ([`crate::flatten::uniform::quad_root`]), set by the font's outline cache: at any size the
+    /// chord count is then one multiplication away. Empty for a freshly decoded outline.
+    pub(crate) roots: Vec<f64>,
 }
 
 impl Outline {
@@ -165,6 +169,35 @@ impl Outline {
             refined.tried = true;
             Cow::Owned(refined)
         })
+    }
+
+    /// The flattening roots of its curves (see [`Outline::roots`]).
+    fn curve_roots(&self) -> Vec<f64> {
+        use crate::flatten::uniform::{cubic_root, quad_root};
+        use crate::geom::Point;
+        let mut pts = self
+            .points
+            .iter()
+            .map(|&(x, y)| Point::new(x as f64, y as f64));
+        let mut next = || pts.next().unwrap_or_default();
+        let mut cur = Point::ZERO;
+        let mut roots = Vec::new();
+        for v in &self.verbs {
+            match v {
+                Verb::Move | Verb::Line => cur = next(),
+                Verb::Quad => {
+                    let (c, p) = (next(), next());
+                    roots.push(quad_root(cur, c, p));
+                    cur = p;
+                }
+                Verb::Cubic => {
+                    let (c1, c2, p) = (next(), next(), next());
+                    roots.push(cubic_root(cur, c1, c2, p));
+                    cur = p;
+                }
+            }
+        }
+        roots
     }
 
     /// Whether the outline is proved to fill with winding numbers 0 and one other value only.
@@ -326,6 +359,7 @@ impl OutlineCache {
         let mut o = decode_outline(font, glyph)?;
         if let Some(o) = &mut o {
             o.prove();
+            o.roots = o.curve_roots();
             // Kept for the font's life: no spare room.
             o.verbs.shrink_to_fit();
             o.points.shrink_to_fit();

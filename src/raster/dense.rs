@@ -263,7 +263,7 @@ impl Grid {
         let k = (x1 - x0) / (y1 - y0);
         let (lo, hi) = if x0 < x1 { (x0, x1) } else { (x1, x0) };
         // The first row's part, whole rows, then the last row's part.
-        let mut yb = (r0 + 1) as f32;
+        let mut yb = fl(r0 + 1);
         let mut xa = x0;
         let mut xb = clamp_to(x0 + (yb - y0) * k, lo, hi);
         self.cells(r0, xa, xb, (yb - y0) * dir);
@@ -276,7 +276,7 @@ impl Grid {
             row(r, xa, xb);
         }
         let r = r1 - 1;
-        self.cells(r, xb, x1, (y1 - r as f32) * dir);
+        self.cells(r, xb, x1, (y1 - fl(r)) * dir);
         row(r, xb, x1);
     }
 
@@ -291,7 +291,7 @@ impl Grid {
         let acc = &mut self.acc[r * self.stride..(r + 1) * self.stride];
         if c1 <= c0 + 1 {
             // One cell (or a vertical line on a cell edge).
-            let xm = 0.5 * (xl + xr) - c0 as f32;
+            let xm = 0.5 * (xl + xr) - fl(c0);
             acc[c0] += d - d * xm;
             acc[c0 + 1] += d * xm;
             mark(&mut self.bits[r * self.words..], c0, c0 + 1);
@@ -299,9 +299,9 @@ impl Grid {
         }
         // A triangle in the first cell, trapezoids between, the complement in the last.
         let s = 1.0 / (xr - xl);
-        let f0 = xl - c0 as f32;
+        let f0 = xl - fl(c0);
         let a0 = 0.5 * s * (1.0 - f0) * (1.0 - f0);
-        let f1 = xr - c1 as f32 + 1.0;
+        let f1 = xr - fl(c1) + 1.0;
         let am = 0.5 * s * f1 * f1;
         acc[c0] += d * a0;
         if c1 == c0 + 2 {
@@ -312,7 +312,7 @@ impl Grid {
             for v in &mut acc[c0 + 2..c1 - 1] {
                 *v += d * s;
             }
-            let a2 = a1 + (c1 - c0 - 3) as f32 * s;
+            let a2 = a1 + fl(c1 - c0 - 3) * s;
             acc[c1 - 1] += d * (1.0 - a2 - am);
         }
         acc[c1] += d * am;
@@ -549,6 +549,13 @@ fn clamp_to(v: f32, lo: f32, hi: f32) -> f32 {
 #[inline(always)]
 fn idx(v: f32) -> usize {
     v as i32 as usize
+}
+
+/// A cell index as `f32`, through `u32`, which converts in one instruction (`usize` needs a
+/// branch on the top bit). The same value: indices stay below 2³¹.
+#[inline(always)]
+fn fl(i: usize) -> f32 {
+    i as u32 as f32
 }
 
 /// `⌈v⌉` for `0 ≤ v < 2³¹`, without a libm call.
@@ -904,7 +911,7 @@ impl DenseRasterizer {
         let c0 = idx(xl);
         let c1 = if xr > xl {
             ceil_idx(xr).min(w)
-        } else if xl == c0 as f32 {
+        } else if xl == fl(c0) {
             // On a pixel boundary: inside no pixel.
             return;
         } else {
@@ -936,7 +943,7 @@ impl DenseRasterizer {
         if dy == 0.0 {
             // No area, but it divides the pixels it runs through.
             let r = idx(y0);
-            if y0 != r as f32 && r < self.grid.height {
+            if y0 != fl(r) && r < self.grid.height {
                 self.touch_span(self.grid.width, r, x0.min(x1), x0.max(x1), i, d);
             }
             return;
@@ -1221,12 +1228,15 @@ impl<'a> ProvedSink<'a> {
     fn chord(&mut self, b: (f32, f32)) {
         let a = self.cur;
         let (r, c) = (self.cr, self.cc);
-        let (rb, cb) = (idx(b.1), idx(b.0));
         self.cur = b;
-        (self.cr, self.cc) = (rb, cb);
-        if r == rb && c == cb && r < self.grid.height {
+        // Whether `b` is in the same cell, by comparisons (the points are clamped, never
+        // negative or NaN): the same test as equal indices, without two conversions.
+        let (y, x) = (fl(r), fl(c));
+        if b.0 >= x && b.0 < x + 1.0 && b.1 >= y && b.1 < y + 1.0 && r < self.grid.height {
             self.in_pixel(r, c, a, b);
         } else {
+            let (rb, cb) = (idx(b.1), idx(b.0));
+            (self.cr, self.cc) = (rb, cb);
             self.across(a, b, (r, c), (rb, cb));
         }
     }
@@ -1243,14 +1253,14 @@ impl<'a> ProvedSink<'a> {
         let h = self.grid.height;
         if r == rb && r < h && (c + 1 == cb || cb + 1 == c) {
             // Across one vertical pixel edge: a piece on each side.
-            let xs = c.max(cb) as f32;
+            let xs = fl(c.max(cb));
             let ys = a.1 + (xs - a.0) * ((b.1 - a.1) / (b.0 - a.0));
             let ys = clamp_to(ys, a.1.min(b.1), a.1.max(b.1));
             self.in_pixel(r, c, a, (xs, ys));
             self.in_pixel(r, cb, (xs, ys), b);
         } else if c == cb && (r + 1 == rb || rb + 1 == r) && r.max(rb) < h {
             // Across one horizontal pixel edge.
-            let ys = r.max(rb) as f32;
+            let ys = fl(r.max(rb));
             let xs = a.0 + (ys - a.1) * ((b.0 - a.0) / (b.1 - a.1));
             let xs = clamp_to(xs, a.0.min(b.0), a.0.max(b.0));
             self.in_pixel(r, c, a, (xs, ys));
@@ -1258,10 +1268,10 @@ impl<'a> ProvedSink<'a> {
         } else if (c + 1 == cb || cb + 1 == c) && (r + 1 == rb || rb + 1 == r) && r.max(rb) < h {
             // Across a vertical and a horizontal edge, into a diagonal neighbour: three pieces,
             // through the column or the row neighbour, whichever edge comes first.
-            let (xs, ys) = (c.max(cb) as f32, r.max(rb) as f32);
+            let (xs, ys) = (fl(c.max(cb)), fl(r.max(rb)));
             let (dx, dy) = (b.0 - a.0, b.1 - a.1);
             let (tx, ty) = ((xs - a.0) / dx, (ys - a.1) / dy);
-            let within = |v: f32, k: usize| clamp_to(v, k as f32, k as f32 + 1.0);
+            let within = |v: f32, k: usize| clamp_to(v, fl(k), fl(k) + 1.0);
             if tx <= ty {
                 let p = (xs, within(a.1 + tx * dy, r));
                 let q = (within(a.0 + ty * dx, cb), ys);
@@ -1285,7 +1295,7 @@ impl<'a> ProvedSink<'a> {
     #[inline(always)]
     fn in_pixel(&mut self, r: usize, c: usize, a: (f32, f32), b: (f32, f32)) {
         let d = b.1 - a.1;
-        let xm = 0.5 * (a.0 + b.0) - c as f32;
+        let xm = 0.5 * (a.0 + b.0) - fl(c);
         if r == self.pr && c == self.pc {
             self.pa += d - d * xm;
             self.pb += d * xm;
