@@ -168,9 +168,14 @@ fn rasterize_outline(
         (o, o.proved)
     };
     if proved && dense_fits(w, h) {
-        let mut sink = ras.begin_proved(w, h);
-        emit(o, px, s, tolerance, &mut sink);
-        sink.finish(&mut data);
+        if let Some(mut sink) = ras.begin_proved_small(w, h) {
+            emit(o, px, s, tolerance, &mut sink);
+            sink.finish(&mut data);
+        } else {
+            let mut sink = ras.begin_proved(w, h);
+            emit(o, px, s, tolerance, &mut sink);
+            sink.finish(&mut data);
+        }
     } else {
         if o.contours_proved {
             ras.begin_by_contour(w, h);

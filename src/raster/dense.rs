@@ -243,7 +243,18 @@ impl Grid {
 
     /// Accumulate a line (inside the image); `row(r, xa, xb)` sees each row it crosses.
     #[inline(always)]
-    fn line(&mut self, x0: f32, y0: f32, x1: f32, y1: f32, mut row: impl FnMut(usize, f32, f32)) {
+    ///
+    /// With `MARK` the cells written are marked in `bits` (a sweep visits those only); without,
+    /// the image is swept cell by cell ([`Grid::sweep_unmarked`]), which costs less for small
+    /// images.
+    fn line<const MARK: bool>(
+        &mut self,
+        x0: f32,
+        y0: f32,
+        x1: f32,
+        y1: f32,
+        mut row: impl FnMut(usize, f32, f32),
+    ) {
         if y0 == y1 {
             return;
         }
@@ -256,7 +267,7 @@ impl Grid {
         let r1 = ceil_idx(y1).min(self.height);
         if r0 + 1 >= r1 {
             // Within one row: the common case for short chords.
-            self.cells(r0, x0, x1, (y1 - y0) * dir);
+            self.cells::<MARK>(r0, x0, x1, (y1 - y0) * dir);
             row(r0, x0, x1);
             return;
         }
@@ -266,17 +277,17 @@ impl Grid {
         let mut yb = fl(r0 + 1);
         let mut xa = x0;
         let mut xb = clamp_to(x0 + (yb - y0) * k, lo, hi);
-        self.cells(r0, xa, xb, (yb - y0) * dir);
+        self.cells::<MARK>(r0, xa, xb, (yb - y0) * dir);
         row(r0, xa, xb);
         for r in r0 + 1..r1 - 1 {
             xa = xb;
             yb += 1.0;
             xb = clamp_to(x0 + (yb - y0) * k, lo, hi);
-            self.cells(r, xa, xb, dir);
+            self.cells::<MARK>(r, xa, xb, dir);
             row(r, xa, xb);
         }
         let r = r1 - 1;
-        self.cells(r, xb, x1, (y1 - fl(r)) * dir);
+        self.cells::<MARK>(r, xb, x1, (y1 - fl(r)) * dir);
         row(r, xb, x1);
     }
 
@@ -284,7 +295,7 @@ impl Grid {
     /// signed height `d`): cell `c` gets the area right of the piece inside it, cell `c + 1` the
     /// rest, so that the row's prefix sum is the integrated winding. As in font-rs.
     #[inline(always)]
-    fn cells(&mut self, r: usize, xa: f32, xb: f32, d: f32) {
+    fn cells<const MARK: bool>(&mut self, r: usize, xa: f32, xb: f32, d: f32) {
         let (xl, xr) = if xa <= xb { (xa, xb) } else { (xb, xa) };
         let c0 = idx(xl);
         let c1 = ceil_idx(xr).max(c0);
@@ -294,7 +305,9 @@ impl Grid {
             let xm = 0.5 * (xl + xr) - fl(c0);
             acc[c0] += d - d * xm;
             acc[c0 + 1] += d * xm;
-            mark(&mut self.bits[r * self.words..], c0, c0 + 1);
+            if MARK {
+                mark(&mut self.bits[r * self.words..], c0, c0 + 1);
+            }
             return;
         }
         // A triangle in the first cell, trapezoids between, the complement in the last.
@@ -316,7 +329,9 @@ impl Grid {
             acc[c1 - 1] += d * (1.0 - a2 - am);
         }
         acc[c1] += d * am;
-        mark(&mut self.bits[r * self.words..], c0, c1);
+        if MARK {
+            mark(&mut self.bits[r * self.words..], c0, c1);
+        }
     }
 
     /// Prefix sums over the written cells of each row into `out` (row-major `width × height`,
@@ -345,6 +360,28 @@ impl Grid {
             }
         }
         // Clean only now: a sweep cut short leaves the rest to clear on the next reset.
+        self.dirty = false;
+    }
+
+    /// Prefix sums over every cell into `out` (row-major `width × height`) under the non-zero
+    /// rule, for an image whose cells were not marked. Clears every cell.
+    fn sweep_unmarked(&mut self, out: &mut [u8]) {
+        let (w, stride) = (self.width, self.stride);
+        for (row, o) in self
+            .acc
+            .chunks_exact_mut(stride)
+            .take(self.height)
+            .zip(out.chunks_exact_mut(w))
+        {
+            let mut sum = 0.0f32;
+            for (c, o) in row[..w].iter_mut().zip(o) {
+                sum += *c;
+                *c = 0.0;
+                *o = nonzero_u8(sum);
+            }
+            row[w] = 0.0;
+            row[w + 1] = 0.0;
+        }
         self.dirty = false;
     }
 
@@ -582,6 +619,10 @@ fn mark(bits: &mut [u64], c0: usize, c1: usize) {
     }
 }
 
+/// The most pixels a proved image may have to be swept cell by cell instead of marking the cells
+/// it writes.
+const UNMARKED_MAX_PIXELS: usize = 2048;
+
 /// The most pixels an image may have for dense buffers (16 MiB of accumulation cells); larger
 /// images go to the row rasterizer, whose memory grows with the width only.
 pub const DENSE_MAX_PIXELS: usize = 1 << 22;
@@ -738,6 +779,21 @@ impl DenseRasterizer {
         self.grid.reset(width, height);
         self.last_proved = true;
         ProvedSink::new(&mut self.grid, &mut self.row)
+    }
+
+    /// [`DenseRasterizer::begin_proved`] for an image of at most [`UNMARKED_MAX_PIXELS`] pixels
+    /// (else `None`): written cells are not marked, and the sweep visits every cell.
+    pub(crate) fn begin_proved_small(
+        &mut self,
+        width: u32,
+        height: u32,
+    ) -> Option<ProvedSink<'_, false>> {
+        if width as usize * height as usize > UNMARKED_MAX_PIXELS {
+            return None;
+        }
+        self.grid.reset(width, height);
+        self.last_proved = true;
+        Some(ProvedSink::new(&mut self.grid, &mut self.row))
     }
 
     /// Start a contour at `p` (closing the previous one).
@@ -951,7 +1007,7 @@ impl DenseRasterizer {
         // The grid is moved out while its rows call back into the pixel states.
         let mut grid = core::mem::take(&mut self.grid);
         let w = grid.width;
-        grid.line(x0, y0, x1, y1, |r, xa, xb| {
+        grid.line::<true>(x0, y0, x1, y1, |r, xa, xb| {
             self.touch_span(w, r, xa.min(xb), xa.max(xb), i, d)
         });
         self.grid = grid;
@@ -1179,7 +1235,7 @@ impl LineSink for DenseRasterizer {
 /// A chord with both ends in one pixel (most chords, at fine tolerances) adds its area and cover
 /// to a pending pixel held here, written out when a chord lands elsewhere: consecutive chords then
 /// add in registers, not through memory. Longer chords take [`Grid::line`].
-pub(crate) struct ProvedSink<'a> {
+pub(crate) struct ProvedSink<'a, const MARK: bool = true> {
     grid: &'a mut Grid,
     /// The row buffer for [`ProvedSink::finish_rows`].
     row: &'a mut Vec<u8>,
@@ -1195,8 +1251,8 @@ pub(crate) struct ProvedSink<'a> {
     pb: f32,
 }
 
-impl<'a> ProvedSink<'a> {
-    fn new(grid: &'a mut Grid, row: &'a mut Vec<u8>) -> ProvedSink<'a> {
+impl<'a, const MARK: bool> ProvedSink<'a, MARK> {
+    fn new(grid: &'a mut Grid, row: &'a mut Vec<u8>) -> ProvedSink<'a, MARK> {
         ProvedSink {
             grid,
             row,
@@ -1219,7 +1275,9 @@ impl<'a> ProvedSink<'a> {
             let at = self.pr * g.stride + self.pc;
             g.acc[at] += self.pa;
             g.acc[at + 1] += self.pb;
-            mark(&mut g.bits[self.pr * g.words..], self.pc, self.pc + 1);
+            if MARK {
+                mark(&mut g.bits[self.pr * g.words..], self.pc, self.pc + 1);
+            }
         }
     }
 
@@ -1286,7 +1344,7 @@ impl<'a> ProvedSink<'a> {
                 self.in_pixel(rb, cb, q, b);
             }
         } else {
-            self.grid.line(a.0, a.1, b.0, b.1, |_, _, _| {});
+            self.grid.line::<MARK>(a.0, a.1, b.0, b.1, |_, _, _| {});
         }
     }
 
@@ -1310,9 +1368,16 @@ impl<'a> ProvedSink<'a> {
         self.chord(self.start);
         self.flush();
         // Windings 0 and one other value: both rules give the same coverage.
-        self.grid.sweep(FillRule::NonZero, out, |_| true);
+        if MARK {
+            self.grid.sweep(FillRule::NonZero, out, |_| true);
+        } else {
+            self.grid.sweep_unmarked(out);
+        }
     }
+}
 
+/// Path fills: marked cells, swept row by row.
+impl ProvedSink<'_, true> {
     /// [`ProvedSink::finish`] row by row into `sink` (see [`DenseRasterizer::finish_rows`]).
     pub(crate) fn finish_rows(mut self, sink: &mut impl RowSink) {
         self.chord(self.start);
@@ -1334,7 +1399,7 @@ impl<'a> ProvedSink<'a> {
     }
 }
 
-impl LineSink for ProvedSink<'_> {
+impl<const MARK: bool> LineSink for ProvedSink<'_, MARK> {
     #[inline]
     fn move_to(&mut self, p: Point) {
         self.chord(self.start);
@@ -1565,6 +1630,68 @@ mod tests {
         let fresh = draw(small, 4, 4);
         draw(big, 41, 31);
         assert_eq!(draw(small, 4, 4), fresh);
+    }
+
+    /// A closed polygon into a proved sink, swept into a new buffer.
+    fn proved_into<const M: bool>(
+        mut sink: ProvedSink<'_, M>,
+        poly: &[(f64, f64)],
+        n: usize,
+    ) -> Vec<u8> {
+        sink.move_to(Point::new(poly[0].0, poly[0].1));
+        for q in &poly[1..] {
+            sink.line_to(Point::new(q.0, q.1));
+        }
+        let mut out = vec![0; n];
+        sink.finish(&mut out);
+        out
+    }
+
+    proptest::proptest! {
+        #![proptest_config(proptest::prelude::ProptestConfig::with_cases(500))]
+
+        /// Small images swept cell by cell (no marks) match the marked sweep bit for bit, on
+        /// convex polygons (proved) of any size up to the limit, drawn in turn with larger
+        /// images and abandoned ones in between.
+        #[test]
+        fn unmarked_small_images_match_marked_ones(
+            (w, h) in (1u32..70, 1u32..70),
+            angles in proptest::collection::vec(0.0f64..std::f64::consts::TAU, 3..40),
+            (fx, fy, fr) in (0.0f64..1.0, 0.0f64..1.0, 0.05f64..0.7),
+            abandon in proptest::bool::ANY,
+        ) {
+            let mut a = angles.clone();
+            a.sort_by(f64::total_cmp);
+            let (cx, cy, rad) = (fx * w as f64, fy * h as f64, fr * w.max(h) as f64);
+            let poly: Vec<(f64, f64)> = a
+                .iter()
+                .map(|t| (cx + rad * t.cos(), cy + rad * t.sin()))
+                .collect();
+            let n = (w * h) as usize;
+            let mut d = DenseRasterizer::new();
+            let marked = proved_into(d.begin_proved(w, h), &poly, n);
+            match d.begin_proved_small(w, h) {
+                None => proptest::prop_assert!(n > UNMARKED_MAX_PIXELS),
+                Some(sink) => {
+                    let unmarked = proved_into(sink, &poly, n);
+                    proptest::prop_assert_eq!(&unmarked, &marked);
+                    // A larger marked image after it, and a small one after that and after an
+                    // abandoned one: none sees a trace of the others.
+                    let (bw, bh) = (w + 30, h + 30);
+                    let big = proved_into(d.begin_proved(bw, bh), &poly, (bw * bh) as usize);
+                    let mut e = DenseRasterizer::new();
+                    let fresh = proved_into(e.begin_proved(bw, bh), &poly, (bw * bh) as usize);
+                    proptest::prop_assert_eq!(big, fresh);
+                    if abandon {
+                        let mut s = d.begin_proved_small(w, h).unwrap();
+                        s.move_to(Point::new(0.5, 0.5));
+                        s.line_to(Point::new(w as f64, h as f64 * 0.5));
+                    }
+                    let again = proved_into(d.begin_proved_small(w, h).unwrap(), &poly, n);
+                    proptest::prop_assert_eq!(&again, &marked);
+                }
+            }
+        }
     }
 
     #[test]
