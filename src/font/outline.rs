@@ -52,6 +52,19 @@ impl Outline {
     /// by a line when it does not end where it starts).
     pub fn pieces(&self) -> Vec<Vec<BezierPiece>> {
         let mut out: Vec<Vec<BezierPiece>> = Vec::new();
+        // Each contour's room: its verbs up to the next move, and one for a closing line.
+        let mut room = self
+            .verbs
+            .iter()
+            .enumerate()
+            .filter(|v| *v.1 == Verb::Move)
+            .map(|(i, _)| {
+                let n = self.verbs[i + 1..]
+                    .iter()
+                    .take_while(|v| **v != Verb::Move)
+                    .count();
+                n + 1
+            });
         let mut pts = self.points.iter().map(|&(x, y)| (x as f64, y as f64));
         let mut next = || pts.next().unwrap_or_default();
         let (mut start, mut cur) = ((0.0, 0.0), (0.0, 0.0));
@@ -68,7 +81,7 @@ impl Outline {
                     close(&mut out, cur, start);
                     start = next();
                     cur = start;
-                    out.push(Vec::new());
+                    out.push(Vec::with_capacity(room.next().unwrap_or(0)));
                     continue;
                 }
                 Verb::Line => BezierPiece::new(&[cur, next()]),
@@ -87,14 +100,22 @@ impl Outline {
         out
     }
 
-    /// The outline of contours of pieces (each contour's last piece ending at its start).
-    fn from_pieces(contours: &[Vec<BezierPiece>]) -> Outline {
+    /// The outline of contours of pieces (each contour's last piece ending at its start), and
+    /// whether every point was stored exactly (`f32` holds it). Then the outline's
+    /// [`Outline::pieces`] are `contours` again, and a proof on those holds for it; else the
+    /// proof must be run again on the rounded points.
+    fn from_pieces(contours: &[Vec<BezierPiece>]) -> (Outline, bool) {
         let mut c = Collector {
             o: Outline::default(),
             open: false,
             bad: false,
         };
-        let f = |q: (f64, f64)| (q.0 as f32, q.1 as f32);
+        let mut exact = true;
+        let mut f = |q: (f64, f64)| {
+            let r = (q.0 as f32, q.1 as f32);
+            exact &= r.0 as f64 == q.0 && r.1 as f64 == q.1;
+            r
+        };
         for contour in contours {
             let (x, y) = f(contour[0].pts[0]);
             c.o.verbs.push(Verb::Move);
@@ -108,7 +129,7 @@ impl Outline {
                 }
             }
         }
-        c.o
+        (c.o, exact)
     }
 
     /// Run the whole-outline exactness proof (see [`crate::raster::winding_is_zero_or_one`]),
@@ -136,17 +157,19 @@ impl Outline {
                 return None;
             }
         }
-        // Check again on the points as stored (f32).
-        let mut refined = Outline::from_pieces(&pieces);
-        refined
-            .pieces()
-            .iter()
-            .all(|c| winding_is_zero_or_one(core::slice::from_ref(c)))
-            .then(|| {
-                refined.contours_proved = true;
-                refined.tried = true;
-                refined
-            })
+        // Check again on the points as stored (f32), unless they are the ones proved. Halving
+        // adds a bit per round to coordinates, so integer font units up to 2¹⁵ stay exact.
+        let (mut refined, exact) = Outline::from_pieces(&pieces);
+        (exact
+            || refined
+                .pieces()
+                .iter()
+                .all(|c| winding_is_zero_or_one(core::slice::from_ref(c))))
+        .then(|| {
+            refined.contours_proved = true;
+            refined.tried = true;
+            refined
+        })
     }
 
     /// The outline proved (as stored, or with its curves split where the proof needed it), or
@@ -162,9 +185,9 @@ impl Outline {
             // Nothing was split: the proof was on the stored points.
             return Some(Cow::Borrowed(self));
         }
-        // Check again on the split points as stored (f32).
-        let mut refined = Outline::from_pieces(&pieces);
-        winding_is_zero_or_one(&refined.pieces()).then(|| {
+        // Check again on the split points as stored (f32), unless they are the ones proved.
+        let (mut refined, exact) = Outline::from_pieces(&pieces);
+        (exact || winding_is_zero_or_one(&refined.pieces())).then(|| {
             refined.proved = true;
             refined.tried = true;
             Cow::Owned(refined)
@@ -365,5 +388,59 @@ impl OutlineCache {
             o.points.shrink_to_fit();
         }
         Ok(slot.get_or_init(|| o).as_ref())
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn halved_integer_points_are_stored_exactly_and_thirds_are_not() {
+        let c = vec![
+            BezierPiece::new(&[(0.0, 0.0), (1001.0, 7.0), (2003.0, 0.0)]),
+            BezierPiece::new(&[(2003.0, 0.0), (0.0, 0.0)]),
+        ];
+        let mut halved = vec![c.clone()];
+        let (a, b) = crate::raster::split_half(&halved[0][0]);
+        halved[0].splice(0..1, [a, b]);
+        let (o, exact) = Outline::from_pieces(&halved);
+        assert!(exact);
+        let pts = |c: &[Vec<BezierPiece>]| -> Vec<Vec<(f64, f64)>> {
+            c.iter()
+                .map(|c| c.iter().flat_map(|p| p.pts[..p.n].to_vec()).collect())
+                .collect()
+        };
+        assert_eq!(pts(&o.pieces()), pts(&halved));
+        let third = vec![vec![
+            BezierPiece::new(&[(0.0, 0.0), (1.0 / 3.0, 7.0), (2.0, 0.0)]),
+            BezierPiece::new(&[(2.0, 0.0), (0.0, 0.0)]),
+        ]];
+        assert!(!Outline::from_pieces(&third).1);
+    }
+
+    /// Where the proof split curves and kept the split outline without proving it again (its
+    /// points stored exactly), a full proof on the stored outline agrees.
+    #[test]
+    fn split_outlines_kept_unchecked_pass_the_full_proof() {
+        let data = std::fs::read(concat!(
+            env!("CARGO_MANIFEST_DIR"),
+            "/fonts/Cantarell-Regular.otf"
+        ))
+        .unwrap();
+        let font = Font::from_bytes(&data, 0).unwrap();
+        let mut split = 0;
+        for c in '!'..='~' {
+            let o = decode_outline(&font, font.glyph_id(c).unwrap())
+                .unwrap()
+                .unwrap();
+            if let Some(Cow::Owned(p)) = o.proof() {
+                split += 1;
+                assert!(winding_is_zero_or_one(&p.pieces()), "{c:?}");
+                assert!(p.verbs.len() > o.verbs.len(), "{c:?}");
+            }
+        }
+        // Cantarell has outlines that need curves split (34 of 94 at the time of writing).
+        assert!(split >= 10, "{split}");
     }
 }

@@ -51,6 +51,8 @@ pub(crate) use dense::LineSink;
 pub use dense::{fill_contours, DenseRasterizer, RowSink, DENSE_MAX_PIXELS};
 pub(crate) use fill::with_scratch;
 pub use fill::{fill_path_into, fill_path_rows, BAND_PIXELS};
+#[cfg(test)]
+pub(crate) use simple::split_half;
 pub use simple::{refine_until_proved, winding_is_zero_or_one, BezierPiece};
 
 /// How winding numbers map to inside and outside.

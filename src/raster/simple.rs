@@ -108,7 +108,7 @@ pub fn refine_until_proved(contours: &mut [Vec<BezierPiece>], rounds: usize) -> 
 }
 
 /// The halves of a piece at `t = ½`.
-fn split_half(p: &BezierPiece) -> (BezierPiece, BezierPiece) {
+pub(crate) fn split_half(p: &BezierPiece) -> (BezierPiece, BezierPiece) {
     let mid = |a: (f64, f64), b: (f64, f64)| (0.5 * (a.0 + b.0), 0.5 * (a.1 + b.1));
     let q = &p.pts;
     let mk = BezierPiece::new;
@@ -152,7 +152,8 @@ fn pieces_apart_until(
         // Pairs could take quadratic time: not worth proving.
         return false;
     }
-    let mut all: Vec<(usize, usize, Bbox)> = Vec::new();
+    let mut all: Vec<(usize, usize, Bbox)> =
+        Vec::with_capacity(contours.iter().map(Vec::len).sum());
     let (mut lo, mut hi) = ((f64::MAX, f64::MAX), (f64::MIN, f64::MIN));
     for (k, c) in contours.iter().enumerate() {
         if c.len() < 3 {
