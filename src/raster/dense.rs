@@ -271,6 +271,28 @@ impl Grid {
             row(r0, x0, x1);
             return;
         }
+        if x0 == x1 {
+            // Vertical (stems): one column and one split between its two cells in every row,
+            // the values the general walk below would compute, without it.
+            let c = idx(x0);
+            let xm = x0 - fl(c);
+            let (stride, words) = (self.stride, self.words);
+            let mut put = |g: &mut Grid, r: usize, d: f32| {
+                let at = r * stride + c;
+                g.acc[at] += d - d * xm;
+                g.acc[at + 1] += d * xm;
+                if MARK {
+                    mark(&mut g.bits[r * words..], c, c + 1);
+                }
+                row(r, x0, x0);
+            };
+            put(self, r0, (fl(r0 + 1) - y0) * dir);
+            for r in r0 + 1..r1 - 1 {
+                put(self, r, dir);
+            }
+            put(self, r1 - 1, (y1 - fl(r1 - 1)) * dir);
+            return;
+        }
         let k = (x1 - x0) / (y1 - y0);
         let (lo, hi) = if x0 < x1 { (x0, x1) } else { (x1, x0) };
         // The first row's part, whole rows, then the last row's part.
