@@ -73,7 +73,8 @@ fn main() {
     for _ in 0..iters {
         let mut p = Pixmap::new(s, s).unwrap();
         p.fill_path(&path, &paint, &Affine::IDENTITY).unwrap();
-        n += p.data().iter().map(|&v| v as u64).sum::<u64>();
+        // One byte read keeps the fill; summing all of them would cost more than the fill.
+        n += p.data()[p.data().len() / 2 + 2] as u64;
     }
     println!("{n} {:?}/fill", t.elapsed() / iters);
 }
