@@ -1,4 +1,5 @@
-//! Profiling: the paths bench's shapes (`random`, `circle`, `star`) filled into an s × s pixmap.
+//! Profiling: the paths bench's shapes (`random`, `circle`, `star`) filled into an s × s pixmap
+//! (`ITERS` fills; `SUM=1` prints a hash of the pixels instead of one byte's worth).
 use casteljau::geom::{Affine, Point};
 use casteljau::image::{Color, Paint, Pixmap};
 use casteljau::path::{PathBuilder, PathEl};
@@ -68,13 +69,21 @@ fn main() {
         fill_rule: rule,
         ..Paint::default()
     };
+    let sum = std::env::var("SUM").is_ok();
     let t = std::time::Instant::now();
     let mut n = 0u64;
     for _ in 0..iters {
         let mut p = Pixmap::new(s, s).unwrap();
         p.fill_path(&path, &paint, &Affine::IDENTITY).unwrap();
-        // One byte read keeps the fill; summing all of them would cost more than the fill.
-        n += p.data()[p.data().len() / 2 + 2] as u64;
+        // One byte read keeps the fill; summing all of them would cost more than the fill
+        // (`SUM=1`: a hash of every byte, to check that a change moved no pixel).
+        n += if sum {
+            p.data()
+                .iter()
+                .fold(n, |h, &v| (h ^ v as u64).wrapping_mul(1_099_511_628_211))
+        } else {
+            p.data()[p.data().len() / 2 + 2] as u64
+        };
     }
     println!("{n} {:?}/fill", t.elapsed() / iters);
 }

@@ -1256,7 +1256,9 @@ impl LineSink for DenseRasterizer {
 ///
 /// A chord with both ends in one pixel (most chords, at fine tolerances) adds its area and cover
 /// to a pending pixel held here, written out when a chord lands elsewhere: consecutive chords then
-/// add in registers, not through memory. Longer chords take [`Grid::line`].
+/// add in registers, not through memory. Longer chords take [`Grid::line`]. The pending pixel is
+/// always the current point's cell (none only while that is the row below the image), so a
+/// chord's first piece adds to it without a test.
 pub(crate) struct ProvedSink<'a, const MARK: bool = true> {
     grid: &'a mut Grid,
     /// The row buffer for [`ProvedSink::finish_rows`].
@@ -1275,6 +1277,7 @@ pub(crate) struct ProvedSink<'a, const MARK: bool = true> {
 
 impl<'a, const MARK: bool> ProvedSink<'a, MARK> {
     fn new(grid: &'a mut Grid, row: &'a mut Vec<u8>) -> ProvedSink<'a, MARK> {
+        let grid_rows = grid.height;
         ProvedSink {
             grid,
             row,
@@ -1282,7 +1285,7 @@ impl<'a, const MARK: bool> ProvedSink<'a, MARK> {
             cur: (0.0, 0.0),
             cr: 0,
             cc: 0,
-            pr: usize::MAX,
+            pr: if grid_rows > 0 { 0 } else { usize::MAX },
             pc: 0,
             pa: 0.0,
             pb: 0.0,
@@ -1313,7 +1316,7 @@ impl<'a, const MARK: bool> ProvedSink<'a, MARK> {
         // negative or NaN): the same test as equal indices, without two conversions.
         let (y, x) = (fl(r), fl(c));
         if b.0 >= x && b.0 < x + 1.0 && b.1 >= y && b.1 < y + 1.0 && r < self.grid.height {
-            self.in_pixel(r, c, a, b);
+            self.add_pending(c, a, b);
         } else {
             let (rb, cb) = (idx(b.1), idx(b.0));
             (self.cr, self.cc) = (rb, cb);
@@ -1336,15 +1339,15 @@ impl<'a, const MARK: bool> ProvedSink<'a, MARK> {
             let xs = fl(c.max(cb));
             let ys = a.1 + (xs - a.0) * ((b.1 - a.1) / (b.0 - a.0));
             let ys = clamp_to(ys, a.1.min(b.1), a.1.max(b.1));
-            self.in_pixel(r, c, a, (xs, ys));
-            self.in_pixel(r, cb, (xs, ys), b);
+            self.add_pending(c, a, (xs, ys));
+            self.start_pending(r, cb, (xs, ys), b);
         } else if c == cb && (r + 1 == rb || rb + 1 == r) && r.max(rb) < h {
             // Across one horizontal pixel edge.
             let ys = fl(r.max(rb));
             let xs = a.0 + (ys - a.1) * ((b.0 - a.0) / (b.1 - a.1));
             let xs = clamp_to(xs, a.0.min(b.0), a.0.max(b.0));
-            self.in_pixel(r, c, a, (xs, ys));
-            self.in_pixel(rb, c, (xs, ys), b);
+            self.add_pending(c, a, (xs, ys));
+            self.start_pending(rb, c, (xs, ys), b);
         } else if (c + 1 == cb || cb + 1 == c) && (r + 1 == rb || rb + 1 == r) && r.max(rb) < h {
             // Across a vertical and a horizontal edge, into a diagonal neighbour: three pieces,
             // through the column or the row neighbour, whichever edge comes first.
@@ -1355,34 +1358,47 @@ impl<'a, const MARK: bool> ProvedSink<'a, MARK> {
             if tx <= ty {
                 let p = (xs, within(a.1 + tx * dy, r));
                 let q = (within(a.0 + ty * dx, cb), ys);
-                self.in_pixel(r, c, a, p);
-                self.in_pixel(r, cb, p, q);
-                self.in_pixel(rb, cb, q, b);
+                self.add_pending(c, a, p);
+                self.start_pending(r, cb, p, q);
+                self.start_pending(rb, cb, q, b);
             } else {
                 let p = (within(a.0 + ty * dx, c), ys);
                 let q = (xs, within(a.1 + tx * dy, rb));
-                self.in_pixel(r, c, a, p);
-                self.in_pixel(rb, c, p, q);
-                self.in_pixel(rb, cb, q, b);
+                self.add_pending(c, a, p);
+                self.start_pending(rb, c, p, q);
+                self.start_pending(rb, cb, q, b);
             }
         } else {
             self.grid.line::<MARK>(a.0, a.1, b.0, b.1, |_, _, _| {});
+            self.pend_at(rb, cb);
         }
     }
 
-    /// A chord piece from `a` to `b` inside pixel `(c, r)`: the area right of it and the rest of
-    /// its height, added to the pending pixel when it is that one.
+    /// A chord piece from `a` to `b` inside the pending pixel (column `c`): the area right of it
+    /// and the rest of its height.
     #[inline(always)]
-    fn in_pixel(&mut self, r: usize, c: usize, a: (f32, f32), b: (f32, f32)) {
+    fn add_pending(&mut self, c: usize, a: (f32, f32), b: (f32, f32)) {
         let d = b.1 - a.1;
         let xm = 0.5 * (a.0 + b.0) - fl(c);
-        if r == self.pr && c == self.pc {
-            self.pa += d - d * xm;
-            self.pb += d * xm;
-        } else {
-            self.flush();
-            (self.pr, self.pc, self.pa, self.pb) = (r, c, d - d * xm, d * xm);
-        }
+        self.pa += d - d * xm;
+        self.pb += d * xm;
+    }
+
+    /// A chord piece from `a` to `b` inside pixel `(c, r)`, which becomes the pending one.
+    #[inline(always)]
+    fn start_pending(&mut self, r: usize, c: usize, a: (f32, f32), b: (f32, f32)) {
+        self.flush();
+        let d = b.1 - a.1;
+        let xm = 0.5 * (a.0 + b.0) - fl(c);
+        (self.pr, self.pc, self.pa, self.pb) = (r, c, d - d * xm, d * xm);
+    }
+
+    /// Make cell `(c, r)` the pending pixel, empty (none below the image).
+    #[inline(always)]
+    fn pend_at(&mut self, r: usize, c: usize) {
+        self.flush();
+        self.pr = if r < self.grid.height { r } else { usize::MAX };
+        (self.pc, self.pa, self.pb) = (c, 0.0, 0.0);
     }
 
     /// Close the last contour and sweep into `out` (`width × height`, zero on entry).
@@ -1429,6 +1445,7 @@ impl<const MARK: bool> LineSink for ProvedSink<'_, MARK> {
         self.start = p;
         self.cur = p;
         (self.cr, self.cc) = (idx(p.1), idx(p.0));
+        self.pend_at(self.cr, self.cc);
     }
     #[inline(always)]
     fn line_to(&mut self, p: Point) {
