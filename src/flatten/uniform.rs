@@ -469,5 +469,11 @@ mod tests {
         let mut n = 0;
         quad(p, Point::new(f64::NAN, 0.0), p, 0.01, |_| n += 1);
         assert_eq!(n, 1);
+        // Counts from roots: NaN is one chord, overflow the cap.
+        assert_eq!(count_from_root(f64::NAN), 1);
+        assert_eq!(count_from_root(0.0), 1);
+        assert_eq!(count_from_root(f64::INFINITY), MAX_SEGMENTS_PER_CURVE);
+        assert_eq!(count_from_root(2.000001), 3);
+        assert_eq!(count_from_root(2.0), 2);
     }
 }
