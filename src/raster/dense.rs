@@ -242,11 +242,11 @@ impl Grid {
     }
 
     /// Accumulate a line (inside the image); `row(r, xa, xb)` sees each row it crosses.
-    #[inline(always)]
     ///
     /// With `MARK` the cells written are marked in `bits` (a sweep visits those only); without,
     /// the image is swept cell by cell ([`Grid::sweep_unmarked`]), which costs less for small
     /// images.
+    #[inline(always)]
     fn line<const MARK: bool>(
         &mut self,
         x0: f32,
