@@ -798,9 +798,7 @@ impl DenseRasterizer {
     /// Start an image for an outline that [`super::winding_is_zero_or_one`] proved: no pixel
     /// needs its own proof, so lines only accumulate. Finish with [`ProvedSink::finish`].
     pub(crate) fn begin_proved(&mut self, width: u32, height: u32) -> ProvedSink<'_> {
-        self.grid.reset(width, height);
-        self.last_proved = true;
-        ProvedSink::new(&mut self.grid, &mut self.row)
+        self.proved_sink(width, height)
     }
 
     /// [`DenseRasterizer::begin_proved`] for an image of at most [`UNMARKED_MAX_PIXELS`] pixels
@@ -813,9 +811,14 @@ impl DenseRasterizer {
         if width as usize * height as usize > UNMARKED_MAX_PIXELS {
             return None;
         }
+        Some(self.proved_sink(width, height))
+    }
+
+    /// A proved sink over the grid, reset to `width × height`.
+    fn proved_sink<const MARK: bool>(&mut self, width: u32, height: u32) -> ProvedSink<'_, MARK> {
         self.grid.reset(width, height);
         self.last_proved = true;
-        Some(ProvedSink::new(&mut self.grid, &mut self.row))
+        ProvedSink::new(&mut self.grid, &mut self.row)
     }
 
     /// Start a contour at `p` (closing the previous one).
