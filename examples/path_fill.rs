@@ -1,5 +1,6 @@
 //! Profiling: the paths bench's shapes (`random`, `circle`, `star`) filled into an s × s pixmap
-//! (`ITERS` fills; `SUM=1` prints a hash of the pixels instead of one byte's worth).
+//! (`ITERS` fills; `SUM=1` prints a hash of the pixels instead of one byte's worth; `OUT=F.png`
+//! saves the last fill).
 use casteljau::geom::{Affine, Point};
 use casteljau::image::{Color, Paint, Pixmap};
 use casteljau::path::{PathBuilder, PathEl};
@@ -86,4 +87,9 @@ fn main() {
         };
     }
     println!("{n} {:?}/fill", t.elapsed() / iters);
+    if let Ok(out) = std::env::var("OUT") {
+        let mut p = Pixmap::new(s, s).unwrap();
+        p.fill_path(&path, &paint, &Affine::IDENTITY).unwrap();
+        p.save_png(out).unwrap();
+    }
 }

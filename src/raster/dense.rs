@@ -1427,6 +1427,40 @@ impl ProvedSink<'_, true> {
             .sweep_spans(FillRule::NonZero, self.row, |_| true, sink);
     }
 
+    /// A line from `a` to `b`, not joined to the previous one (either may lie outside the
+    /// image: cut and projected as [`DenseRasterizer::line_to`] does). For lines that together
+    /// bound windings 0 and 1 only, in no order; finish with [`ProvedSink::finish_segments`].
+    pub(crate) fn segment(&mut self, a: Point, b: Point) {
+        let (w, h) = (self.grid.wf as f64, self.grid.hf as f64);
+        let inside = |p: Point| p.x >= 0.0 && p.x <= w && p.y >= 0.0 && p.y <= h;
+        if inside(a) && inside(b) {
+            let (a, b) = (self.grid.clamp(a), self.grid.clamp(b));
+            self.jump(a);
+            self.chord(b);
+        } else {
+            project_pieces(a, b, w, h, |p, q| {
+                self.jump(p);
+                self.chord(q)
+            });
+        }
+    }
+
+    /// Move the current point to `a` (clamped) without a line.
+    #[inline(always)]
+    fn jump(&mut self, a: (f32, f32)) {
+        if a != self.cur {
+            self.cur = a;
+            (self.cr, self.cc) = (idx(a.1), idx(a.0));
+            self.pend_at(self.cr, self.cc);
+        }
+    }
+
+    /// [`ProvedSink::finish_rows`] after [`ProvedSink::segment`]s: no contour to close.
+    pub(crate) fn finish_segments(mut self, sink: &mut impl RowSink) {
+        self.start = self.cur;
+        self.finish_rows(sink)
+    }
+
     /// A line from the current point, which was `from` before clamping, to `p`, which may lie
     /// outside the image: cut and projected as [`DenseRasterizer::line_to`] does.
     pub(crate) fn line_from(&mut self, from: Point, p: Point) {

@@ -11,6 +11,7 @@
 //! size, and by the clipping adaptive flattener ([`crate::flatten::flatten_clipped`]) when they
 //! reach far outside it, so that a huge curve refines only where it crosses the band.
 
+use super::boundary;
 use super::dense::ProvedSink;
 use super::{
     check_size, BezierPiece, DenseRasterizer, FillRule, LineSink, RasterError, Rasterizer, RowSink,
@@ -23,6 +24,20 @@ use std::cell::RefCell;
 
 /// The most pixels in one band of a path fill (4 MiB of accumulation cells).
 pub const BAND_PIXELS: usize = 1 << 20;
+
+/// A sink for one band: rows moved down by the band's top.
+struct Band<'a, S>(&'a mut S, u32);
+
+impl<S: RowSink> RowSink for Band<'_, S> {
+    #[inline]
+    fn span(&mut self, y: u32, x0: u32, cov: &[u8]) {
+        self.0.span(y + self.1, x0, cov)
+    }
+    #[inline]
+    fn run(&mut self, y: u32, x0: u32, len: u32, cov: u8) {
+        self.0.run(y + self.1, x0, len, cov)
+    }
+}
 
 thread_local! {
     /// The dense rasterizer behind glyph and path fills, kept per thread so that its buffers
@@ -74,18 +89,6 @@ pub fn fill_path_into(
     height: u32,
     sink: &mut impl RowSink,
 ) -> Result<(), RasterError> {
-    /// A sink for one band: rows moved down by the band's top.
-    struct Band<'a, S>(&'a mut S, u32);
-    impl<S: RowSink> RowSink for Band<'_, S> {
-        #[inline]
-        fn span(&mut self, y: u32, x0: u32, cov: &[u8]) {
-            self.0.span(y + self.1, x0, cov)
-        }
-        #[inline]
-        fn run(&mut self, y: u32, x0: u32, len: u32, cov: u8) {
-            self.0.run(y + self.1, x0, len, cov)
-        }
-    }
     check_size(width, height)?;
     if !transform.is_finite() || !tolerance.is_finite() {
         return Err(RasterError::NonFinite);
@@ -121,8 +124,15 @@ pub fn fill_path_into(
     }
     let proof = proved(path, &t);
     if proof == Err(CROSSINGS) {
-        // Crossings all over (the proof found that many pairs of pieces that meet): the row
-        // rasterizer, without a dense pass that would give up.
+        // Crossings all over (the proof found that many pairs of pieces that meet): the
+        // boundary of the inside, else the row rasterizer, without a dense pass that would
+        // give up.
+        let done = with_scratch(|ras| {
+            by_boundary(path, &t, rule, tolerance, (width, height), 0, ras, sink)
+        });
+        if done.is_ok() {
+            return Ok(());
+        }
         let mut rows = Rasterizer::new(width, height)?;
         rows.add_path(path, &t, tolerance)?;
         rows.rasterize_into(rule, sink);
@@ -157,6 +167,10 @@ pub fn fill_path_into(
                         // Overlaps or crossings in many rows: the row rasterizer draws the rest
                         // of the image faster than pixel by pixel (and flattens the path once).
                         ras.abandon();
+                        let size = (width, height);
+                        if by_boundary(path, &t, rule, tolerance, size, y0, ras, sink).is_ok() {
+                            return Ok(());
+                        }
                         let mut rows = Rasterizer::new(width, height - y0)?;
                         rows.add_path(path, &moved, tolerance)?;
                         rows.rasterize_into(rule, &mut Band(sink, y0));
@@ -166,6 +180,101 @@ pub fn fill_path_into(
                     }
                 }
             }
+            y0 += bh;
+        }
+        Ok(())
+    })
+}
+
+/// Lines of a path and the boundary of its inside, kept per thread.
+#[derive(Default)]
+struct Lines {
+    pts: Vec<Point>,
+    starts: Vec<usize>,
+    segments: Vec<(Point, Point)>,
+    scratch: boundary::Scratch,
+}
+
+thread_local! {
+    static LINES: RefCell<Lines> = RefCell::new(Lines::default());
+}
+
+/// The path's flattened contours, as points with the index of each contour's first.
+struct Collect<'a> {
+    pts: &'a mut Vec<Point>,
+    starts: &'a mut Vec<usize>,
+}
+
+impl LineSink for Collect<'_> {
+    #[inline]
+    fn move_to(&mut self, p: Point) {
+        self.starts.push(self.pts.len());
+        self.pts.push(p);
+    }
+    #[inline]
+    fn line_to(&mut self, p: Point) {
+        if self.starts.is_empty() {
+            self.starts.push(0);
+        }
+        self.pts.push(p);
+    }
+}
+
+impl PathSink for Collect<'_> {
+    fn close(&mut self) {}
+}
+
+/// Fill rows `y_from ..` of the image through the boundary of the path's inside
+/// ([`boundary::boundary`]): exact, with lines that only accumulate. `Err` when the boundary
+/// cannot be found exactly (contacts other than crossings); nothing is drawn then.
+#[allow(clippy::too_many_arguments)]
+fn by_boundary(
+    path: &Path,
+    t: &Affine,
+    rule: FillRule,
+    tolerance: f64,
+    (width, height): (u32, u32),
+    y_from: u32,
+    ras: &mut DenseRasterizer,
+    sink: &mut impl RowSink,
+) -> Result<(), boundary::Refused> {
+    LINES.with(|l| {
+        let Ok(mut l) = l.try_borrow_mut() else {
+            return Err(boundary::Refused);
+        };
+        let Lines {
+            pts,
+            starts,
+            segments,
+            scratch,
+        } = &mut *l;
+        pts.clear();
+        starts.clear();
+        segments.clear();
+        add_lines(
+            path,
+            t,
+            tolerance,
+            width,
+            height,
+            &mut Collect { pts, starts },
+        );
+        starts.push(pts.len());
+        boundary::boundary(pts, starts, rule, scratch, |a, b| segments.push((a, b)))?;
+        let band = (BAND_PIXELS / width as usize).clamp(1, height as usize) as u32;
+        let mut y0 = y_from;
+        while y0 < height {
+            let bh = band.min(height - y0);
+            let (top, bottom) = (y0 as f64, (y0 + bh) as f64);
+            let mut s = ras.begin_proved(width, bh);
+            for &(a, b) in segments.iter() {
+                // Lines above or below the band would be projected onto its border: no area.
+                if (a.y <= top && b.y <= top) || (a.y >= bottom && b.y >= bottom) {
+                    continue;
+                }
+                s.segment(Point::new(a.x, a.y - top), Point::new(b.x, b.y - top));
+            }
+            s.finish_segments(&mut Band(sink, y0));
             y0 += bh;
         }
         Ok(())

@@ -34,6 +34,7 @@
 //! platform (no FMA contraction, no platform-dependent paths).
 
 mod accumulate;
+mod boundary;
 mod clip;
 mod dense;
 mod exact;
