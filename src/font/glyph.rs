@@ -3,7 +3,7 @@
 use super::{Font, FontError, GlyphId, Outline, Verb, MAX_PX_PER_EM};
 use crate::flatten::{uniform, DEFAULT_TOLERANCE};
 use crate::geom::{Affine, Point};
-use crate::raster::{dense_fits, DenseRasterizer, LineSink};
+use crate::raster::{dense_fits, DenseRasterizer, FillRule, LineSink};
 
 /// A glyph's coverage bitmap, positioned relative to the pen origin (y-down).
 #[derive(Clone, Debug, Default, PartialEq, Eq)]
@@ -176,6 +176,8 @@ fn rasterize_outline(
             emit(o, px, s, tolerance, &mut sink);
             sink.finish(&mut data);
         }
+    } else if dense_fits(w, h) && by_boundary(o, px, s, tolerance, ras, w, h, &mut data) {
+        // Overlapping contours that only cross: the boundary of the inside, accumulated.
     } else {
         if o.contours_proved {
             ras.begin_by_contour(w, h);
@@ -192,6 +194,43 @@ fn rasterize_outline(
         height: h,
         data,
     })
+}
+
+/// Fill an outline through the boundary of its inside (non-zero rule) into `data`, `w × h`;
+/// false, with nothing drawn, when its contours meet other than by crossing.
+#[allow(clippy::too_many_arguments)]
+fn by_boundary(
+    o: &Outline,
+    px: impl Fn((f32, f32)) -> Point,
+    s: f64,
+    tolerance: f64,
+    ras: &mut DenseRasterizer,
+    w: u32,
+    h: u32,
+    data: &mut [u8],
+) -> bool {
+    let mut poly = core::mem::take(&mut ras.polygon);
+    poly.clear();
+    emit(o, px, s, tolerance, &mut poly);
+    let found = poly.boundary(FillRule::NonZero).map(|segments| {
+        if let Some(mut sink) = ras.begin_proved_small(w, h) {
+            for &(a, b) in segments {
+                sink.segment(a, b);
+            }
+            sink.finish(data);
+        } else {
+            let mut sink = ras.begin_proved(w, h);
+            for &(a, b) in segments {
+                sink.segment(a, b);
+            }
+            sink.finish(data);
+        }
+    });
+    ras.polygon = poly;
+    if std::env::var("BDEBUG").is_ok() {
+        eprintln!("boundary {:?}", found.is_ok());
+    }
+    found.is_ok()
 }
 
 /// Flatten an outline into a sink, mapping its points with `px`, a uniform scale by `s` (with a

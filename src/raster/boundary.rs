@@ -20,8 +20,58 @@
 //! then carries over from edge to edge (the side left of two consecutive edges is one region
 //! near their common point, when no other edge passes through it) and changes at crossings.
 
-use super::FillRule;
+use super::{FillRule, LineSink};
 use crate::geom::Point;
+
+/// A flattened polygon (pixel space, y down), collected as a [`LineSink`], and the boundary of
+/// its inside. Kept by the dense rasterizer so that its buffers are reused.
+#[derive(Clone, Debug, Default)]
+pub(crate) struct Polygon {
+    pts: Vec<Point>,
+    /// The first point of each contour.
+    starts: Vec<usize>,
+    segments: Vec<(Point, Point)>,
+    scratch: Scratch,
+}
+
+impl Polygon {
+    /// Forget every contour.
+    pub(crate) fn clear(&mut self) {
+        self.pts.clear();
+        self.starts.clear();
+    }
+
+    /// The pieces of the boundary of the polygon's inside under `rule`, each with the inside
+    /// on its right ([`boundary`]).
+    pub(crate) fn boundary(&mut self, rule: FillRule) -> Result<&[(Point, Point)], Refused> {
+        self.starts.push(self.pts.len());
+        self.segments.clear();
+        let Polygon {
+            pts,
+            starts,
+            segments,
+            scratch,
+        } = self;
+        let found = boundary(pts, starts, rule, scratch, |a, b| segments.push((a, b)));
+        starts.pop();
+        found.map(|()| &segments[..])
+    }
+}
+
+impl LineSink for Polygon {
+    #[inline]
+    fn move_to(&mut self, p: Point) {
+        self.starts.push(self.pts.len());
+        self.pts.push(p);
+    }
+    #[inline]
+    fn line_to(&mut self, p: Point) {
+        if self.starts.is_empty() {
+            self.starts.push(0);
+        }
+        self.pts.push(p);
+    }
+}
 
 /// Why [`boundary`] refused a polygon: the caller draws it another way.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -36,6 +86,17 @@ fn orient(a: P, b: P, c: P) -> i64 {
     (b.0 - a.0) * (c.1 - a.1) - (b.1 - a.1) * (c.0 - a.0)
 }
 
+/// The box `[x0, y0, x1, y1]` of the points `a` and `b`.
+#[inline(always)]
+fn span(a: P, b: P) -> [i64; 4] {
+    [a.0.min(b.0), a.1.min(b.1), a.0.max(b.0), a.1.max(b.1)]
+}
+
+#[inline(always)]
+fn meet(a: &[i64; 4], b: &[i64; 4]) -> bool {
+    a[0] <= b[2] && b[0] <= a[2] && a[1] <= b[3] && b[1] <= a[3]
+}
+
 /// The boundary pieces of the polygon whose contours are `pts[starts[i]..starts[i + 1]]`
 /// (pixel space, y down, each contour closed implicitly), under `rule`: `emit(a, b)` gets each
 /// piece, turned so that the inside is on its right (its natural accumulation adds the inside).
@@ -47,248 +108,64 @@ pub(crate) fn boundary(
     scratch: &mut Scratch,
     mut emit: impl FnMut(Point, Point),
 ) -> Result<(), Refused> {
-    let Scratch {
-        q,
-        lines,
-        next,
-        boxes,
-        ranges,
-        tiles,
-        fill_at,
-        order,
-        hits,
-        first_hit,
-        along,
-    } = scratch;
-    // The grid: the largest power of two keeping every coordinate under 2²³ (orientation terms
-    // then stay under 2⁵⁰).
-    let mut big = 0.0f64;
-    for p in pts {
-        if !p.is_finite() {
-            return Err(Refused);
-        }
-        big = big.max(p.x.abs()).max(p.y.abs());
-    }
-    let mut k = 0i32;
-    while k < 24 && big * f64::powi(2.0, k + 1) < (1 << 22) as f64 {
-        k += 1;
-    }
-    if big * f64::powi(2.0, k) >= (1 << 22) as f64 || k < 4 {
-        return Err(Refused);
-    }
-    let scale = f64::powi(2.0, k);
-    let back = 0.5 / scale;
-    let grid = |p: Point| -> P {
-        (
-            2 * (p.x * scale).round() as i64,
-            2 * (p.y * scale).round() as i64,
-        )
-    };
-    let unit = |p: P| Point::new(p.0 as f64 * back, p.1 as f64 * back);
-
-    // Contours on the grid, repeated points dropped; lines `i → next[i]`.
-    q.clear();
-    lines.clear();
-    next.clear();
-    for (ci, w) in starts.windows(2).enumerate() {
-        let first = q.len();
-        for &p in &pts[w[0]..w[1]] {
-            let g = grid(p);
-            if q.len() > first && q[q.len() - 1] == g {
-                continue;
-            }
-            q.push(g);
-        }
-        while q.len() > first + 1 && q[q.len() - 1] == q[first] {
-            q.pop();
-        }
-        let n = q.len() - first;
-        if n < 2 {
-            q.truncate(first);
-            continue;
-        }
-        for i in 0..n {
-            lines.push((first + i, first + (i + 1) % n, ci as u32));
-            next.push(if i + 1 == n {
-                lines.len() - n
-            } else {
-                lines.len()
-            });
-        }
-    }
-    let n = lines.len();
-    if n == 0 {
+    let back = scratch.quantize(pts, starts)?;
+    if scratch.contours.is_empty() {
         return Ok(());
     }
-    // An edge straight back along the previous one overlaps it.
-    for (i, &(a, b, _)) in lines.iter().enumerate() {
-        let c = q[lines[next[i]].1];
-        let (a, b) = (q[a], q[b]);
-        if orient(a, b, c) == 0 && (b.0 - a.0) * (c.0 - b.0) + (b.1 - a.1) * (c.1 - b.1) < 0 {
-            return Err(Refused);
-        }
-    }
-
-    // Candidate pairs from tiles of the lines' boxes; a pair is tested in the first tile both
-    // boxes cover.
-    boxes.clear();
-    let (mut lo, mut hi) = ((i64::MAX, i64::MAX), (i64::MIN, i64::MIN));
-    for &(a, b, _) in lines.iter() {
-        let (a, b) = (q[a], q[b]);
-        let bx = (a.0.min(b.0), a.1.min(b.1), a.0.max(b.0), a.1.max(b.1));
-        lo = (lo.0.min(bx.0), lo.1.min(bx.1));
-        hi = (hi.0.max(bx.2), hi.1.max(bx.3));
-        boxes.push(bx);
-    }
-    // Tiles of a power of two on each side, about one per line.
-    let side = ((n as f64).sqrt().ceil() as i64).clamp(1, 1024);
-    let shift = |span: i64| {
-        let mut s = 0;
-        while (span >> s) >= side {
-            s += 1;
-        }
-        s
-    };
-    let (sx, sy) = (shift(hi.0 - lo.0), shift(hi.1 - lo.1));
-    let cols = ((hi.0 - lo.0) >> sx) as usize + 1;
-    let rows = ((hi.1 - lo.1) >> sy) as usize + 1;
-    ranges.clear();
-    ranges.extend(boxes.iter().map(|b| {
-        [
-            ((b.0 - lo.0) >> sx) as u32,
-            ((b.1 - lo.1) >> sy) as u32,
-            ((b.2 - lo.0) >> sx) as u32,
-            ((b.3 - lo.1) >> sy) as u32,
-        ]
-    }));
-    tiles.clear();
-    tiles.resize(cols * rows + 1, 0);
-    for r in ranges.iter() {
-        for ty in r[1] as usize..=r[3] as usize {
-            for t in &mut tiles[ty * cols + r[0] as usize + 1..=ty * cols + r[2] as usize + 1] {
-                *t += 1;
-            }
-        }
-    }
-    for i in 1..tiles.len() {
-        tiles[i] += tiles[i - 1];
-    }
-    order.clear();
-    order.resize(tiles[cols * rows] as usize, 0);
-    fill_at.clear();
-    fill_at.extend_from_slice(tiles);
-    for (i, r) in ranges.iter().enumerate() {
-        for ty in r[1] as usize..=r[3] as usize {
-            for t in &mut fill_at[ty * cols + r[0] as usize..=ty * cols + r[2] as usize] {
-                order[*t as usize] = i as u32;
-                *t += 1;
-            }
-        }
-    }
-    hits.clear();
-    for ty in 0..rows {
-        for tx in 0..cols {
-            let t = ty * cols + tx;
-            let here = &order[tiles[t] as usize..tiles[t + 1] as usize];
-            for (k, &i) in here.iter().enumerate() {
-                let (i, bi, ri) = (i as usize, boxes[i as usize], ranges[i as usize]);
-                for &j in &here[k + 1..] {
-                    let (j, bj) = (j as usize, boxes[j as usize]);
-                    if bi.0 > bj.2 || bj.0 > bi.2 || bi.1 > bj.3 || bj.1 > bi.3 {
-                        continue;
-                    }
-                    let rj = ranges[j];
-                    if ri[0].max(rj[0]) as usize != tx || ri[1].max(rj[1]) as usize != ty {
-                        continue;
-                    }
-                    if next[i] == j || next[j] == i {
-                        // Neighbours meet at their common point only (checked above).
-                        continue;
-                    }
-                    cross(q, lines, i, j, hits, &unit)?;
-                }
-            }
-        }
-    }
-
-    // Crossings along each line, in order: counted out by line, then sorted along each.
-    first_hit.clear();
-    first_hit.resize(n + 1, 0);
-    for h in hits.iter() {
-        first_hit[h.0 as usize + 1] += 1;
-    }
-    for i in 0..n {
-        first_hit[i + 1] += first_hit[i];
-    }
-    fill_at.clear();
-    fill_at.extend_from_slice(&first_hit[..n]);
-    along.clear();
-    along.resize(hits.len(), (0.0, 0, Point::ZERO));
-    for h in hits.iter() {
-        let at = &mut fill_at[h.0 as usize];
-        along[*at as usize] = (h.1, h.2, h.3);
-        *at += 1;
-    }
-    for i in 0..n {
-        let on = &mut along[first_hit[i] as usize..first_hit[i + 1] as usize];
-        if on.len() > 1 {
-            on.sort_unstable_by(|a, b| a.0.total_cmp(&b.0));
-        }
-    }
-    let on = |i: usize| &along[first_hit[i] as usize..first_hit[i + 1] as usize];
-
+    scratch.chains();
+    scratch.crossings(back)?;
+    scratch.order_crossings();
     let fill = |w: i64| match rule {
         FillRule::NonZero => w != 0,
         FillRule::EvenOdd => w & 1 != 0,
     };
+    let Scratch {
+        q,
+        contours,
+        first_hit,
+        along,
+        ..
+    } = scratch;
+    let unit = |p: P| Point::new(p.0 as f64 * back, p.1 as f64 * back);
+    let on = |i: usize| &along[first_hit[i] as usize..first_hit[i + 1] as usize];
     // Each contour: the winding left of one line from a ray cast, then around.
-    let mut i = 0;
-    while i < n {
-        let contour = lines[i].2;
-        let mut end = i;
-        while end < n && lines[end].2 == contour {
-            end += 1;
-        }
-        let seed = (i..end)
-            .filter(|&s| q[lines[s].0].1 != q[lines[s].1].1)
-            .find_map(|s| ray(q, lines, s).map(|w| (s, w)));
+    for &(first, last) in contours.iter() {
+        let (first, last) = (first as usize, last as usize);
+        let seed = (first..last)
+            .filter(|&s| q[s].1 != q[s + 1].1)
+            .find_map(|s| ray(q, contours, s).map(|w| (s, w)));
         let Some((s, w_ray)) = seed else {
-            // Horizontal lines only, or every midpoint on another line.
-            if (i..end).all(|s| q[lines[s].0].1 == q[lines[s].1].1) {
-                i = end;
+            // Horizontal lines only (no area), or every midpoint on another line.
+            if (first..last).all(|s| q[s].1 == q[s + 1].1) {
                 continue;
             }
             return Err(Refused);
         };
-        let (a, b) = (q[lines[s].0], q[lines[s].1]);
         // The ray sees the side left of the midpoint in x: the line's left for a line going
         // down, its right for one going up.
-        let mut w = if b.1 > a.1 { w_ray } else { w_ray - 1 };
+        let mut w = if q[s + 1].1 > q[s].1 {
+            w_ray
+        } else {
+            w_ray - 1
+        };
         for h in on(s) {
             if h.0 < 0.5 {
                 w -= h.1 as i64;
             }
         }
         let start = w;
-        let mut l = s;
-        loop {
-            let (a, b) = (unit(q[lines[l].0]), unit(q[lines[l].1]));
-            let mut from = a;
+        for l in (s..last).chain(first..s) {
+            let mut from = unit(q[l]);
             for h in on(l) {
                 piece(from, h.2, w, fill, &mut emit);
                 from = h.2;
                 w += h.1 as i64;
             }
-            piece(from, b, w, fill, &mut emit);
-            l = next[l];
-            if l == s {
-                break;
-            }
+            piece(from, unit(q[l + 1]), w, fill, &mut emit);
         }
         if w != start {
             return Err(Refused);
         }
-        i = end;
     }
     Ok(())
 }
@@ -310,19 +187,395 @@ fn piece(
     }
 }
 
-/// Test lines `i` and `j` (not neighbours): a proper crossing goes into `hits` for both, as
-/// `(line, t, change of the winding beside the line there, point)`; any other contact refuses.
+/// Lines `first..end` of contour `contour`, monotone in x and in y: the box of a run of them
+/// is that of its end points.
+#[derive(Clone, Copy, Debug)]
+struct Chain {
+    first: u32,
+    end: u32,
+    contour: u32,
+}
+
+/// Whether lines `i` and `j` are neighbours (`contour`: the lines of theirs when they are of
+/// one contour).
+#[inline(always)]
+fn neighbours(i: usize, j: usize, contour: Option<(u32, u32)>) -> bool {
+    i.abs_diff(j) == 1
+        || contour.is_some_and(|(f, l)| {
+            let (f, l) = (f as usize, l as usize - 1);
+            (i == f && j == l) || (i == l && j == f)
+        })
+}
+
+/// Past this many lines, crossings are found from tiles of the lines' boxes rather than by
+/// halving chains: cheaper when crossings are everywhere.
+const MANY_LINES: usize = 4096;
+
+/// Tiles over boxes, for [`overlapping_pairs`]: their starts in `order`, and the boxes in each.
+#[derive(Clone, Debug, Default)]
+struct Tiles {
+    starts: Vec<u32>,
+    fill_at: Vec<u32>,
+    order: Vec<u32>,
+}
+
+/// `f(i, j)` for every pair `i < j` of boxes that overlap, once each: all pairs for a few
+/// boxes, else from tiles (of a power of two on each side, about one per box), each pair in the
+/// first tile both boxes cover.
+fn overlapping_pairs(
+    boxes: &[[i64; 4]],
+    t: &mut Tiles,
+    mut f: impl FnMut(usize, usize) -> Result<(), Refused>,
+) -> Result<(), Refused> {
+    let n = boxes.len();
+    if n <= 64 {
+        for k in 0..n {
+            for m in k + 1..n {
+                if meet(&boxes[k], &boxes[m]) {
+                    f(k, m)?;
+                }
+            }
+        }
+        return Ok(());
+    }
+    let (mut lo, mut hi) = ((i64::MAX, i64::MAX), (i64::MIN, i64::MIN));
+    for b in boxes {
+        lo = (lo.0.min(b[0]), lo.1.min(b[1]));
+        hi = (hi.0.max(b[2]), hi.1.max(b[3]));
+    }
+    let side = ((n as f64).sqrt().ceil() as i64).clamp(1, 1024);
+    let shift = |extent: i64| {
+        let mut s = 0;
+        while (extent >> s) >= side {
+            s += 1;
+        }
+        s
+    };
+    let (sx, sy) = (shift(hi.0 - lo.0), shift(hi.1 - lo.1));
+    let cols = ((hi.0 - lo.0) >> sx) as usize + 1;
+    let rows = ((hi.1 - lo.1) >> sy) as usize + 1;
+    let range = |b: &[i64; 4]| {
+        [
+            ((b[0] - lo.0) >> sx) as usize,
+            ((b[1] - lo.1) >> sy) as usize,
+            ((b[2] - lo.0) >> sx) as usize,
+            ((b[3] - lo.1) >> sy) as usize,
+        ]
+    };
+    let Tiles {
+        starts,
+        fill_at,
+        order,
+    } = t;
+    starts.clear();
+    starts.resize(cols * rows + 1, 0);
+    for b in boxes {
+        let r = range(b);
+        for ty in r[1]..=r[3] {
+            let row = ty * cols + 1;
+            for c in &mut starts[row + r[0]..=row + r[2]] {
+                *c += 1;
+            }
+        }
+    }
+    for i in 1..starts.len() {
+        starts[i] += starts[i - 1];
+    }
+    order.clear();
+    order.resize(starts[cols * rows] as usize, 0);
+    fill_at.clear();
+    fill_at.extend_from_slice(starts);
+    for (i, b) in boxes.iter().enumerate() {
+        let r = range(b);
+        for ty in r[1]..=r[3] {
+            let row = ty * cols;
+            for c in &mut fill_at[row + r[0]..=row + r[2]] {
+                order[*c as usize] = i as u32;
+                *c += 1;
+            }
+        }
+    }
+    for ty in 0..rows {
+        for tx in 0..cols {
+            let at = ty * cols + tx;
+            let here = &order[starts[at] as usize..starts[at + 1] as usize];
+            for (k, &i) in here.iter().enumerate() {
+                let (bi, ri) = (&boxes[i as usize], range(&boxes[i as usize]));
+                for &j in &here[k + 1..] {
+                    let bj = &boxes[j as usize];
+                    if !meet(bi, bj) {
+                        continue;
+                    }
+                    let rj = range(bj);
+                    if ri[0].max(rj[0]) != tx || ri[1].max(rj[1]) != ty {
+                        continue;
+                    }
+                    f(i as usize, j as usize)?;
+                }
+            }
+        }
+    }
+    Ok(())
+}
+
+/// Buffers of [`boundary`], kept between fills.
+#[derive(Clone, Debug, Default)]
+pub(crate) struct Scratch {
+    /// The points on the grid, each contour closed by its first point again: line `k` runs
+    /// from `q[k]` to `q[k + 1]`.
+    q: Vec<P>,
+    /// Each contour's lines, `first..last` (`q[last]` is `q[first]`).
+    contours: Vec<(u32, u32)>,
+    chains: Vec<Chain>,
+    boxes: Vec<[i64; 4]>,
+    /// Each box's line and contour (boxes of lines).
+    ids: Vec<(u32, u32)>,
+    tiles: Tiles,
+    fill_at: Vec<u32>,
+    stack: Vec<(u32, u32, u32, u32)>,
+    /// `(line, t, change of the winding beside the line, point)` per crossing and line.
+    hits: Vec<(u32, f64, i8, Point)>,
+    first_hit: Vec<u32>,
+    along: Vec<(f64, i8, Point)>,
+    /// [`MANY_LINES`] unless set (by tests, to take either road).
+    many_lines: Option<usize>,
+}
+
+impl Scratch {
+    /// Put the contours on the grid, repeated points dropped; the factor back to pixels.
+    #[inline(never)]
+    fn quantize(&mut self, pts: &[Point], starts: &[usize]) -> Result<f64, Refused> {
+        // The largest power of two keeping every coordinate under 2²² (twice it under 2²³;
+        // orientation terms then stay under 2⁵⁰).
+        let mut big = 0.0f64;
+        for p in pts {
+            if !p.is_finite() {
+                return Err(Refused);
+            }
+            big = big.max(p.x.abs()).max(p.y.abs());
+        }
+        let limit = (1u64 << 22) as f64;
+        if big * 16.0 >= limit {
+            return Err(Refused);
+        }
+        let mut scale = 16.0;
+        while scale < (1 << 24) as f64 && big * scale * 2.0 < limit {
+            scale *= 2.0;
+        }
+        // Truncation puts each point within one step of the grid: any fixed rule will do.
+        let grid = |p: Point| -> P { (2 * (p.x * scale) as i64, 2 * (p.y * scale) as i64) };
+        let Scratch { q, contours, .. } = self;
+        q.clear();
+        contours.clear();
+        for w in starts.windows(2) {
+            let first = q.len();
+            for &p in &pts[w[0]..w[1]] {
+                let g = grid(p);
+                if q.len() == first || q[q.len() - 1] != g {
+                    q.push(g);
+                }
+            }
+            while q.len() > first + 1 && q[q.len() - 1] == q[first] {
+                q.pop();
+            }
+            if q.len() - first < 2 {
+                q.truncate(first);
+                continue;
+            }
+            let last = q.len();
+            q.push(q[first]);
+            contours.push((first as u32, last as u32));
+            // An edge straight back along the previous one overlaps it.
+            let line = |k: usize| if k == last { first } else { k };
+            for k in first..last {
+                let (a, b, c) = (q[k], q[k + 1], q[line(k + 1) + 1]);
+                if orient(a, b, c) == 0 && (b.0 - a.0) * (c.0 - b.0) + (b.1 - a.1) * (c.1 - b.1) < 0
+                {
+                    return Err(Refused);
+                }
+            }
+        }
+        Ok(0.5 / scale)
+    }
+
+    /// Cut the contours' lines into chains monotone in x and in y (not across a contour's
+    /// end, so that a chain's lines are numbered in a row).
+    fn chains(&mut self) {
+        let Scratch {
+            q,
+            contours,
+            chains,
+            ..
+        } = self;
+        chains.clear();
+        for (ci, &(first, last)) in contours.iter().enumerate() {
+            let (mut k, last) = (first as usize, last as usize);
+            while k < last {
+                let sign = |k: usize| {
+                    (
+                        (q[k + 1].0 - q[k].0).signum(),
+                        (q[k + 1].1 - q[k].1).signum(),
+                    )
+                };
+                let (mut sx, mut sy) = sign(k);
+                let mut e = k + 1;
+                while e < last {
+                    let (dx, dy) = sign(e);
+                    if dx * sx < 0 || dy * sy < 0 {
+                        break;
+                    }
+                    sx = if sx == 0 { dx } else { sx };
+                    sy = if sy == 0 { dy } else { sy };
+                    e += 1;
+                }
+                chains.push(Chain {
+                    first: k as u32,
+                    end: e as u32,
+                    contour: ci as u32,
+                });
+                k = e;
+            }
+        }
+    }
+
+    /// Every crossing of two lines into `hits`.
+    ///
+    /// Up to [`MANY_LINES`] lines, by chains: no two lines of one chain meet (but neighbours,
+    /// at their common point); for each pair of chains whose boxes overlap, runs of lines are
+    /// halved until their boxes miss or single lines are left. More lines (paths crossing
+    /// themselves all over), by tiles of the lines' own boxes.
+    #[inline(never)]
+    fn crossings(&mut self, back: f64) -> Result<(), Refused> {
+        self.hits.clear();
+        if self.q.len() > self.many_lines.unwrap_or(MANY_LINES) {
+            return self.crossings_of_lines(back);
+        }
+        self.chains();
+        let Scratch {
+            q,
+            contours,
+            chains,
+            boxes,
+            tiles,
+            stack,
+            hits,
+            ..
+        } = self;
+        boxes.clear();
+        boxes.extend(
+            chains
+                .iter()
+                .map(|c| span(q[c.first as usize], q[c.end as usize])),
+        );
+        let test = |k: usize, m: usize| -> Result<(), Refused> {
+            let (ca, cb) = (&chains[k], &chains[m]);
+            stack.clear();
+            stack.push((ca.first, ca.end, cb.first, cb.end));
+            while let Some((a0, a1, b0, b1)) = stack.pop() {
+                let (a0, a1, b0, b1) = (a0 as usize, a1 as usize, b0 as usize, b1 as usize);
+                if !meet(&span(q[a0], q[a1]), &span(q[b0], q[b1])) {
+                    continue;
+                }
+                let (la, lb) = (a1 - a0, b1 - b0);
+                if la == 1 && lb == 1 {
+                    let c = (ca.contour == cb.contour).then(|| contours[ca.contour as usize]);
+                    if !neighbours(a0, b0, c) {
+                        cross((q[a0], q[a1]), (q[b0], q[b1]), a0, b0, back, hits)?;
+                    }
+                } else if la >= lb {
+                    let m = ((a0 + a1) / 2) as u32;
+                    stack.push((a0 as u32, m, b0 as u32, b1 as u32));
+                    stack.push((m, a1 as u32, b0 as u32, b1 as u32));
+                } else {
+                    let m = ((b0 + b1) / 2) as u32;
+                    stack.push((a0 as u32, a1 as u32, b0 as u32, m));
+                    stack.push((a0 as u32, a1 as u32, m, b1 as u32));
+                }
+            }
+            Ok(())
+        };
+        overlapping_pairs(boxes, tiles, test)
+    }
+
+    /// [`Scratch::crossings`] by tiles of the lines' boxes.
+    fn crossings_of_lines(&mut self, back: f64) -> Result<(), Refused> {
+        let Scratch {
+            q,
+            contours,
+            boxes,
+            ids,
+            tiles,
+            hits,
+            ..
+        } = self;
+        boxes.clear();
+        ids.clear();
+        for (c, &(first, last)) in contours.iter().enumerate() {
+            for k in first as usize..last as usize {
+                boxes.push(span(q[k], q[k + 1]));
+                ids.push((k as u32, c as u32));
+            }
+        }
+        overlapping_pairs(boxes, tiles, |a, b| {
+            let ((i, ci), (j, cj)) = (ids[a], ids[b]);
+            let (i, j) = (i as usize, j as usize);
+            if neighbours(i, j, (ci == cj).then(|| contours[ci as usize])) {
+                return Ok(());
+            }
+            cross((q[i], q[i + 1]), (q[j], q[j + 1]), i, j, back, hits)
+        })
+    }
+
+    /// The crossings along each line, in order: `along[first_hit[i]..first_hit[i + 1]]`.
+    #[inline(never)]
+    fn order_crossings(&mut self) {
+        let Scratch {
+            q,
+            hits,
+            first_hit,
+            fill_at,
+            along,
+            ..
+        } = self;
+        let n = q.len();
+        first_hit.clear();
+        first_hit.resize(n + 1, 0);
+        for h in hits.iter() {
+            first_hit[h.0 as usize + 1] += 1;
+        }
+        for i in 0..n {
+            first_hit[i + 1] += first_hit[i];
+        }
+        fill_at.clear();
+        fill_at.extend_from_slice(&first_hit[..n]);
+        along.clear();
+        along.resize(hits.len(), (0.0, 0, Point::ZERO));
+        for h in hits.iter() {
+            let at = &mut fill_at[h.0 as usize];
+            along[*at as usize] = (h.1, h.2, h.3);
+            *at += 1;
+        }
+        for i in 0..n {
+            let on = &mut along[first_hit[i] as usize..first_hit[i + 1] as usize];
+            if on.len() > 1 {
+                on.sort_unstable_by(|a, b| a.0.total_cmp(&b.0));
+            }
+        }
+    }
+}
+
+/// Test lines `a` (number `i`) and `b` (number `j`), not neighbours: a proper crossing goes
+/// into `hits` for both, as `(line, t, change of the winding beside the line there, point)`;
+/// any other contact refuses.
 #[inline(always)]
 fn cross(
-    q: &[P],
-    lines: &[(usize, usize, u32)],
+    (a0, a1): (P, P),
+    (b0, b1): (P, P),
     i: usize,
     j: usize,
+    back: f64,
     hits: &mut Vec<(u32, f64, i8, Point)>,
-    unit: &impl Fn(P) -> Point,
 ) -> Result<(), Refused> {
-    let (a0, a1) = (q[lines[i].0], q[lines[i].1]);
-    let (b0, b1) = (q[lines[j].0], q[lines[j].1]);
     let o1 = orient(a0, a1, b0);
     let o2 = orient(a0, a1, b1);
     if (o1 > 0 && o2 > 0) || (o1 < 0 && o2 < 0) {
@@ -334,8 +587,7 @@ fn cross(
         return Ok(());
     }
     if o1 == 0 && o2 == 0 {
-        // Along one line: they meet when their extents overlap (boxes do, tested by the caller
-        // with the same values).
+        // Along one line: they meet when their extents overlap.
         let (lo_a, hi_a) = (a0.min(a1), a0.max(a1));
         let (lo_b, hi_b) = (b0.min(b1), b0.max(b1));
         if lo_a <= hi_b && lo_b <= hi_a {
@@ -349,62 +601,46 @@ fn cross(
     }
     let ta = o3 as f64 / (o3 - o4) as f64;
     let tb = o1 as f64 / (o1 - o2) as f64;
-    let (pa, pb) = (unit(a0), unit(a1));
-    let p = Point::new(pa.x + (pb.x - pa.x) * ta, pa.y + (pb.y - pa.y) * ta);
-    // Along `i`, the winding beside it changes by the sign of `d_i × d_j` (= o3 − o4).
+    let (x, y) = (a0.0 as f64, a0.1 as f64);
+    let p = Point::new(
+        (x + (a1.0 as f64 - x) * ta) * back,
+        (y + (a1.1 as f64 - y) * ta) * back,
+    );
+    // Along `a`, the winding beside it changes by the sign of `d_a × d_b` (= o3 − o4).
     let d = if o3 > o4 { 1i8 } else { -1 };
     hits.push((i as u32, ta, d, p));
     hits.push((j as u32, tb, -d, p));
     Ok(())
 }
 
-/// The winding just left (in x) of line `s`'s midpoint, by a ray to the left (an edge counts
+/// The winding just left (in x) of line `s`'s midpoint, by a ray to the left (a line counts
 /// when the ray's height is in `[min y, max y)` of it); `None` when the midpoint lies on another
 /// line.
-fn ray(q: &[P], lines: &[(usize, usize, u32)], s: usize) -> Option<i64> {
-    let (a, b) = (q[lines[s].0], q[lines[s].1]);
+fn ray(q: &[P], contours: &[(u32, u32)], s: usize) -> Option<i64> {
+    let (a, b) = (q[s], q[s + 1]);
     let m = ((a.0 + b.0) / 2, (a.1 + b.1) / 2);
     let mut w = 0i64;
-    for (e, &(e0, e1, _)) in lines.iter().enumerate() {
-        if e == s {
-            continue;
-        }
-        let (e0, e1) = (q[e0], q[e1]);
-        let o = orient(e0, e1, m);
-        if o == 0
-            && m.0 >= e0.0.min(e1.0)
-            && m.0 <= e0.0.max(e1.0)
-            && m.1 >= e0.1.min(e1.1)
-            && m.1 <= e0.1.max(e1.1)
-        {
-            return None;
-        }
-        if e0.1 <= m.1 && m.1 < e1.1 {
-            // Going down: `m` is right of it when `o < 0`.
-            if o < 0 {
-                w += 1;
+    for &(first, last) in contours {
+        for e in first as usize..last as usize {
+            if e == s {
+                continue;
             }
-        } else if e1.1 <= m.1 && m.1 < e0.1 && o > 0 {
-            w -= 1;
+            let (e0, e1) = (q[e], q[e + 1]);
+            let o = orient(e0, e1, m);
+            if o == 0 && meet(&span(e0, e1), &[m.0, m.1, m.0, m.1]) {
+                return None;
+            }
+            if e0.1 <= m.1 && m.1 < e1.1 {
+                // Going down: `m` is right of it when `o < 0`.
+                if o < 0 {
+                    w += 1;
+                }
+            } else if e1.1 <= m.1 && m.1 < e0.1 && o > 0 {
+                w -= 1;
+            }
         }
     }
     Some(w)
-}
-
-/// Buffers of [`boundary`], kept between fills.
-#[derive(Clone, Debug, Default)]
-pub(crate) struct Scratch {
-    q: Vec<P>,
-    lines: Vec<(usize, usize, u32)>,
-    next: Vec<usize>,
-    boxes: Vec<(i64, i64, i64, i64)>,
-    ranges: Vec<[u32; 4]>,
-    tiles: Vec<u32>,
-    fill_at: Vec<u32>,
-    order: Vec<u32>,
-    hits: Vec<(u32, f64, i8, Point)>,
-    first_hit: Vec<u32>,
-    along: Vec<(f64, i8, Point)>,
 }
 
 #[cfg(test)]
@@ -420,6 +656,17 @@ mod tests {
         w: u32,
         h: u32,
     ) -> Result<Vec<u8>, Refused> {
+        by_boundary_with(polys, rule, w, h, None)
+    }
+
+    /// [`by_boundary`], finding crossings from tiles of lines past `many_lines` lines.
+    fn by_boundary_with(
+        polys: &[Vec<Point>],
+        rule: FillRule,
+        w: u32,
+        h: u32,
+        many_lines: Option<usize>,
+    ) -> Result<Vec<u8>, Refused> {
         let mut pts = Vec::new();
         let mut starts = vec![0];
         for p in polys {
@@ -429,9 +676,12 @@ mod tests {
         let mut ras = DenseRasterizer::new();
         let mut out = vec![0u8; (w * h) as usize];
         let mut s = ras.begin_proved(w, h);
-        let mut scratch = Scratch::default();
+        let mut scratch = Scratch {
+            many_lines,
+            ..Scratch::default()
+        };
         boundary(&pts, &starts, rule, &mut scratch, |a, b| s.segment(a, b))?;
-        s.finish_segments(&mut SpanSink(
+        s.finish_rows(&mut SpanSink(
             |y: u32, x0: u32, cov: &[u8]| {
                 let at = (y * w + x0) as usize;
                 out[at..at + cov.len()].copy_from_slice(cov);
@@ -478,6 +728,29 @@ mod tests {
                 let got = by_boundary(&p, rule, 80, 80).unwrap();
                 let want = by_rows(&p, rule, 80, 80);
                 assert!(largest_difference(&got, &want) <= 1, "{{{n}/{k}}} {rule:?}");
+            }
+        }
+    }
+
+    #[test]
+    fn many_lines_take_the_tiles_and_match_the_row_rasterizer() {
+        // A spiral of 6,000 points wound five times, closed by a chord through it: past
+        // MANY_LINES, with crossings on every turn.
+        let p: Vec<Point> = (0..6000)
+            .map(|i| {
+                let t = i as f64 / 6000.0;
+                let a = t * 5.0 * std::f64::consts::TAU;
+                let r = 4.0 + 30.0 * t;
+                Point::new(40.0 + r * a.cos(), 40.0 + r * 0.8 * a.sin())
+            })
+            .collect();
+        assert!(p.len() > MANY_LINES);
+        let p = vec![p];
+        for rule in [FillRule::NonZero, FillRule::EvenOdd] {
+            let want = by_rows(&p, rule, 80, 80);
+            for road in [None, Some(usize::MAX)] {
+                let got = by_boundary_with(&p, rule, 80, 80, road).unwrap();
+                assert!(largest_difference(&got, &want) <= 1, "{rule:?} {road:?}");
             }
         }
     }
@@ -590,9 +863,10 @@ mod tests {
         fn random_polygons_match_the_row_rasterizer(
             polys in proptest::collection::vec(polygon(24.0, 3..30), 1..4),
             evenodd in any::<bool>(),
+            by_lines in any::<bool>(),
         ) {
             let rule = if evenodd { FillRule::EvenOdd } else { FillRule::NonZero };
-            let got = by_boundary(&polys, rule, 24, 24);
+            let got = by_boundary_with(&polys, rule, 24, 24, by_lines.then_some(0));
             prop_assert!(got.is_ok());
             let d = largest_difference(&got.unwrap(), &by_rows(&polys, rule, 24, 24));
             prop_assert!(d <= 1, "{}", d);
@@ -605,13 +879,14 @@ mod tests {
             polys in proptest::collection::vec(
                 proptest::collection::vec((0i32..48, 0i32..48), 3..16), 1..3),
             evenodd in any::<bool>(),
+            by_lines in any::<bool>(),
         ) {
             let polys: Vec<Vec<Point>> = polys
                 .iter()
                 .map(|p| p.iter().map(|&(x, y)| Point::new(x as f64 * 0.25, y as f64 * 0.25)).collect())
                 .collect();
             let rule = if evenodd { FillRule::EvenOdd } else { FillRule::NonZero };
-            if let Ok(got) = by_boundary(&polys, rule, 12, 12) {
+            if let Ok(got) = by_boundary_with(&polys, rule, 12, 12, by_lines.then_some(0)) {
                 let d = largest_difference(&got, &by_rows(&polys, rule, 12, 12));
                 prop_assert!(d <= 1, "{}", d);
             }

@@ -707,6 +707,8 @@ pub struct DenseRasterizer {
     /// The row buffer of [`DenseRasterizer::finish_rows`].
     row: Vec<u8>,
     last_proved: bool,
+    /// Buffers of fills through the boundary of the inside ([`super::boundary`]).
+    pub(crate) polygon: super::boundary::Polygon,
 }
 
 impl DenseRasterizer {
@@ -1404,6 +1406,36 @@ impl<'a, const MARK: bool> ProvedSink<'a, MARK> {
         (self.pc, self.pa, self.pb) = (c, 0.0, 0.0);
     }
 
+    /// A line from `a` to `b`, not joined to the previous one (either may lie outside the
+    /// image: cut and projected as [`DenseRasterizer::line_to`] does). For lines that together
+    /// bound windings 0 and 1 only, in any order; no contour is closed after them.
+    pub(crate) fn segment(&mut self, a: Point, b: Point) {
+        let (w, h) = (self.grid.wf as f64, self.grid.hf as f64);
+        let inside = |p: Point| p.x >= 0.0 && p.x <= w && p.y >= 0.0 && p.y <= h;
+        if inside(a) && inside(b) {
+            let (a, b) = (self.grid.clamp(a), self.grid.clamp(b));
+            self.jump(a);
+            self.chord(b);
+        } else {
+            project_pieces(a, b, w, h, |p, q| {
+                self.jump(p);
+                self.chord(q)
+            });
+        }
+        // Nothing to close at the end.
+        self.start = self.cur;
+    }
+
+    /// Move the current point to `a` (clamped) without a line.
+    #[inline(always)]
+    fn jump(&mut self, a: (f32, f32)) {
+        if a != self.cur {
+            self.cur = a;
+            (self.cr, self.cc) = (idx(a.1), idx(a.0));
+            self.pend_at(self.cr, self.cc);
+        }
+    }
+
     /// Close the last contour and sweep into `out` (`width × height`, zero on entry).
     pub(crate) fn finish(mut self, out: &mut [u8]) {
         self.chord(self.start);
@@ -1425,40 +1457,6 @@ impl ProvedSink<'_, true> {
         self.flush();
         self.grid
             .sweep_spans(FillRule::NonZero, self.row, |_| true, sink);
-    }
-
-    /// A line from `a` to `b`, not joined to the previous one (either may lie outside the
-    /// image: cut and projected as [`DenseRasterizer::line_to`] does). For lines that together
-    /// bound windings 0 and 1 only, in no order; finish with [`ProvedSink::finish_segments`].
-    pub(crate) fn segment(&mut self, a: Point, b: Point) {
-        let (w, h) = (self.grid.wf as f64, self.grid.hf as f64);
-        let inside = |p: Point| p.x >= 0.0 && p.x <= w && p.y >= 0.0 && p.y <= h;
-        if inside(a) && inside(b) {
-            let (a, b) = (self.grid.clamp(a), self.grid.clamp(b));
-            self.jump(a);
-            self.chord(b);
-        } else {
-            project_pieces(a, b, w, h, |p, q| {
-                self.jump(p);
-                self.chord(q)
-            });
-        }
-    }
-
-    /// Move the current point to `a` (clamped) without a line.
-    #[inline(always)]
-    fn jump(&mut self, a: (f32, f32)) {
-        if a != self.cur {
-            self.cur = a;
-            (self.cr, self.cc) = (idx(a.1), idx(a.0));
-            self.pend_at(self.cr, self.cc);
-        }
-    }
-
-    /// [`ProvedSink::finish_rows`] after [`ProvedSink::segment`]s: no contour to close.
-    pub(crate) fn finish_segments(mut self, sink: &mut impl RowSink) {
-        self.start = self.cur;
-        self.finish_rows(sink)
     }
 
     /// A line from the current point, which was `from` before clamping, to `p`, which may lie

@@ -186,44 +186,6 @@ pub fn fill_path_into(
     })
 }
 
-/// Lines of a path and the boundary of its inside, kept per thread.
-#[derive(Default)]
-struct Lines {
-    pts: Vec<Point>,
-    starts: Vec<usize>,
-    segments: Vec<(Point, Point)>,
-    scratch: boundary::Scratch,
-}
-
-thread_local! {
-    static LINES: RefCell<Lines> = RefCell::new(Lines::default());
-}
-
-/// The path's flattened contours, as points with the index of each contour's first.
-struct Collect<'a> {
-    pts: &'a mut Vec<Point>,
-    starts: &'a mut Vec<usize>,
-}
-
-impl LineSink for Collect<'_> {
-    #[inline]
-    fn move_to(&mut self, p: Point) {
-        self.starts.push(self.pts.len());
-        self.pts.push(p);
-    }
-    #[inline]
-    fn line_to(&mut self, p: Point) {
-        if self.starts.is_empty() {
-            self.starts.push(0);
-        }
-        self.pts.push(p);
-    }
-}
-
-impl PathSink for Collect<'_> {
-    fn close(&mut self) {}
-}
-
 /// Fill rows `y_from ..` of the image through the boundary of the path's inside
 /// ([`boundary::boundary`]): exact, with lines that only accumulate. `Err` when the boundary
 /// cannot be found exactly (contacts other than crossings); nothing is drawn then.
@@ -238,47 +200,29 @@ fn by_boundary(
     ras: &mut DenseRasterizer,
     sink: &mut impl RowSink,
 ) -> Result<(), boundary::Refused> {
-    LINES.with(|l| {
-        let Ok(mut l) = l.try_borrow_mut() else {
-            return Err(boundary::Refused);
-        };
-        let Lines {
-            pts,
-            starts,
-            segments,
-            scratch,
-        } = &mut *l;
-        pts.clear();
-        starts.clear();
-        segments.clear();
-        add_lines(
-            path,
-            t,
-            tolerance,
-            width,
-            height,
-            &mut Collect { pts, starts },
-        );
-        starts.push(pts.len());
-        boundary::boundary(pts, starts, rule, scratch, |a, b| segments.push((a, b)))?;
+    let mut poly = core::mem::take(&mut ras.polygon);
+    poly.clear();
+    add_lines(path, t, tolerance, width, height, &mut poly);
+    let found = poly.boundary(rule).map(|segments| {
         let band = (BAND_PIXELS / width as usize).clamp(1, height as usize) as u32;
         let mut y0 = y_from;
         while y0 < height {
             let bh = band.min(height - y0);
             let (top, bottom) = (y0 as f64, (y0 + bh) as f64);
             let mut s = ras.begin_proved(width, bh);
-            for &(a, b) in segments.iter() {
+            for &(a, b) in segments {
                 // Lines above or below the band would be projected onto its border: no area.
                 if (a.y <= top && b.y <= top) || (a.y >= bottom && b.y >= bottom) {
                     continue;
                 }
                 s.segment(Point::new(a.x, a.y - top), Point::new(b.x, b.y - top));
             }
-            s.finish_segments(&mut Band(sink, y0));
+            s.finish_rows(&mut Band(sink, y0));
             y0 += bh;
         }
-        Ok(())
-    })
+    });
+    ras.polygon = poly;
+    found
 }
 
 /// The most pieces a path may have for [`proved`] to be tried.
@@ -360,6 +304,10 @@ trait PathSink: LineSink {
     fn done(&self) -> bool {
         false
     }
+}
+
+impl PathSink for boundary::Polygon {
+    fn close(&mut self) {}
 }
 
 impl PathSink for DenseRasterizer {

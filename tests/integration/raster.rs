@@ -71,6 +71,16 @@ proptest! {
         }
     }
 
+    /// Polygons of 24 to 48 random points cross themselves in most rows: path fills take the
+    /// boundary of the inside (or the row rasterizer), never the per-pixel proof.
+    #[test]
+    fn polygons_crossing_all_over_are_exact(poly in prop::collection::vec(pt(24.0), 24..48), evenodd in any::<bool>()) {
+        let rule = if evenodd { FillRule::EvenOdd } else { FillRule::NonZero };
+        if let Err(e) = check_exact(&poly, rule, 24, 24) {
+            return Err(TestCaseError::fail(e));
+        }
+    }
+
     #[test]
     fn small_dense_polygons_are_exact(poly in prop::collection::vec(pt(4.0), 3..14), evenodd in any::<bool>()) {
         // Many edges per pixel: crossings and overlaps inside single pixels.
@@ -149,6 +159,22 @@ fn crossing_in_one_pixel_regression() {
     ];
     for rule in [FillRule::NonZero, FillRule::EvenOdd] {
         check_exact(&poly, rule, 3, 3).unwrap();
+    }
+}
+
+#[test]
+fn a_crossing_path_reaching_far_out_is_exact() {
+    // Crossings all over, and one vertex too far out for the boundary's grid: the row
+    // rasterizer draws it, exactly.
+    let mut poly: Vec<Point> = (0..40)
+        .map(|k| {
+            let a = (k * 17 % 40) as f64 * std::f64::consts::TAU / 40.0;
+            Point::new(12.0 + 11.0 * a.cos(), 12.0 + 11.0 * a.sin())
+        })
+        .collect();
+    poly.push(Point::new(3e8, 12.5));
+    for rule in [FillRule::NonZero, FillRule::EvenOdd] {
+        check_exact(&poly, rule, 24, 24).unwrap();
     }
 }
 
