@@ -227,9 +227,6 @@ fn by_boundary(
         }
     });
     ras.polygon = poly;
-    if std::env::var("BDEBUG").is_ok() {
-        eprintln!("boundary {:?}", found.is_ok());
-    }
     found.is_ok()
 }
 

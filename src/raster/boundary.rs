@@ -112,7 +112,6 @@ pub(crate) fn boundary(
     if scratch.contours.is_empty() {
         return Ok(());
     }
-    scratch.chains();
     scratch.crossings(back)?;
     scratch.order_crossings();
     let fill = |w: i64| match rule {
@@ -216,35 +215,39 @@ const MANY_LINES: usize = 4096;
 struct Tiles {
     starts: Vec<u32>,
     fill_at: Vec<u32>,
-    order: Vec<u32>,
+    order: Vec<Entry>,
+    /// Each box's tiles, `[x0, y0, x1, y1]`.
+    ranges: Vec<[u32; 4]>,
 }
 
-/// `f(i, j)` for every pair `i < j` of boxes that overlap, once each: all pairs for a few
-/// boxes, else from tiles (of a power of two on each side, about one per box), each pair in the
-/// first tile both boxes cover.
+/// `f(i, j)` for every pair `i < j` of boxes that overlap and are of different groups
+/// (`group(i)`), once each: all pairs for a few boxes, else from tiles (of a power of two on
+/// each side, about one per box), each pair in the first tile both boxes cover.
 fn overlapping_pairs(
-    boxes: &[[i64; 4]],
+    boxes: &mut [Entry],
     t: &mut Tiles,
-    mut f: impl FnMut(usize, usize) -> Result<(), Refused>,
+    mut f: impl FnMut(&Entry, &Entry) -> Result<(), Refused>,
 ) -> Result<(), Refused> {
     let n = boxes.len();
     if n <= 64 {
         for k in 0..n {
             for m in k + 1..n {
-                if meet(&boxes[k], &boxes[m]) {
-                    f(k, m)?;
+                let (a, b) = (&boxes[k], &boxes[m]);
+                if a.group != b.group && a.meets(b) {
+                    f(a, b)?;
                 }
             }
         }
         return Ok(());
     }
-    let (mut lo, mut hi) = ((i64::MAX, i64::MAX), (i64::MIN, i64::MIN));
-    for b in boxes {
+    let (mut lo, mut hi) = ((i32::MAX, i32::MAX), (i32::MIN, i32::MIN));
+    for e in boxes.iter() {
+        let b = &e.bx;
         lo = (lo.0.min(b[0]), lo.1.min(b[1]));
         hi = (hi.0.max(b[2]), hi.1.max(b[3]));
     }
-    let side = ((n as f64).sqrt().ceil() as i64).clamp(1, 1024);
-    let shift = |extent: i64| {
+    let side = ((n as f64).sqrt().ceil() as i32).clamp(1, 4096);
+    let shift = |extent: i32| {
         let mut s = 0;
         while (extent >> s) >= side {
             s += 1;
@@ -254,26 +257,30 @@ fn overlapping_pairs(
     let (sx, sy) = (shift(hi.0 - lo.0), shift(hi.1 - lo.1));
     let cols = ((hi.0 - lo.0) >> sx) as usize + 1;
     let rows = ((hi.1 - lo.1) >> sy) as usize + 1;
-    let range = |b: &[i64; 4]| {
-        [
-            ((b[0] - lo.0) >> sx) as usize,
-            ((b[1] - lo.1) >> sy) as usize,
-            ((b[2] - lo.0) >> sx) as usize,
-            ((b[3] - lo.1) >> sy) as usize,
-        ]
-    };
     let Tiles {
         starts,
         fill_at,
         order,
+        ranges,
     } = t;
+    ranges.clear();
+    for e in boxes.iter_mut() {
+        let b = &e.bx;
+        let r = [
+            ((b[0] - lo.0) >> sx) as u32,
+            ((b[1] - lo.1) >> sy) as u32,
+            ((b[2] - lo.0) >> sx) as u32,
+            ((b[3] - lo.1) >> sy) as u32,
+        ];
+        e.first = [r[0], r[1]];
+        ranges.push(r);
+    }
     starts.clear();
     starts.resize(cols * rows + 1, 0);
-    for b in boxes {
-        let r = range(b);
-        for ty in r[1]..=r[3] {
+    for r in ranges.iter() {
+        for ty in r[1] as usize..=r[3] as usize {
             let row = ty * cols + 1;
-            for c in &mut starts[row + r[0]..=row + r[2]] {
+            for c in &mut starts[row + r[0] as usize..=row + r[2] as usize] {
                 *c += 1;
             }
         }
@@ -281,41 +288,89 @@ fn overlapping_pairs(
     for i in 1..starts.len() {
         starts[i] += starts[i - 1];
     }
+    // Each tile's entries in a row of their own: the pair loop then reads memory in order.
     order.clear();
-    order.resize(starts[cols * rows] as usize, 0);
+    order.resize(starts[cols * rows] as usize, Entry::default());
     fill_at.clear();
     fill_at.extend_from_slice(starts);
-    for (i, b) in boxes.iter().enumerate() {
-        let r = range(b);
-        for ty in r[1]..=r[3] {
+    for (r, &e) in ranges.iter().zip(boxes.iter()) {
+        for ty in r[1] as usize..=r[3] as usize {
             let row = ty * cols;
-            for c in &mut fill_at[row + r[0]..=row + r[2]] {
-                order[*c as usize] = i as u32;
+            for c in &mut fill_at[row + r[0] as usize..=row + r[2] as usize] {
+                order[*c as usize] = e;
                 *c += 1;
             }
         }
     }
-    for ty in 0..rows {
-        for tx in 0..cols {
-            let at = ty * cols + tx;
+    for ty in 0..rows as u32 {
+        for tx in 0..cols as u32 {
+            let at = ty as usize * cols + tx as usize;
             let here = &order[starts[at] as usize..starts[at + 1] as usize];
-            for (k, &i) in here.iter().enumerate() {
-                let (bi, ri) = (&boxes[i as usize], range(&boxes[i as usize]));
-                for &j in &here[k + 1..] {
-                    let bj = &boxes[j as usize];
-                    if !meet(bi, bj) {
-                        continue;
+            for (k, a) in here.iter().enumerate() {
+                for b in &here[k + 1..] {
+                    // Of different groups, tested in the first tile both cover only, boxes
+                    // overlapping: one branch (each test alone is hard to predict).
+                    let (p, q) = (&a.bx, &b.bx);
+                    let wanted = (a.group != b.group)
+                        & (a.first[0].max(b.first[0]) == tx)
+                        & (a.first[1].max(b.first[1]) == ty)
+                        & (p[0] <= q[2])
+                        & (q[0] <= p[2])
+                        & (p[1] <= q[3])
+                        & (q[1] <= p[3]);
+                    if wanted {
+                        f(a, b)?;
                     }
-                    let rj = range(bj);
-                    if ri[0].max(rj[0]) != tx || ri[1].max(rj[1]) != ty {
-                        continue;
-                    }
-                    f(i as usize, j as usize)?;
                 }
             }
         }
     }
     Ok(())
+}
+
+/// A box for [`overlapping_pairs`], on the grid (under 2²³, so in `i32`), with what its user
+/// needs to test a pair without reading elsewhere.
+#[derive(Clone, Copy, Debug, Default)]
+struct Entry {
+    bx: [i32; 4],
+    /// The first tile the box covers, `[x, y]` (set by [`overlapping_pairs`]).
+    first: [u32; 2],
+    id: u32,
+    /// Boxes of one group are not paired.
+    group: u32,
+    /// A line's box: which corners are its ends (bit 0: it runs towards lower x; bit 1: lower y).
+    tag: u32,
+    /// A line's neighbour through its contour's start, else `u32::MAX`.
+    partner: u32,
+}
+
+impl Entry {
+    fn new(bx: [i64; 4], id: u32, group: u32) -> Entry {
+        Entry {
+            bx: bx.map(|v| v as i32),
+            first: [0; 2],
+            id,
+            group,
+            tag: 0,
+            partner: u32::MAX,
+        }
+    }
+
+    #[inline(always)]
+    fn meets(&self, o: &Entry) -> bool {
+        let (p, q) = (&self.bx, &o.bx);
+        p[0] <= q[2] && q[0] <= p[2] && p[1] <= q[3] && q[1] <= p[3]
+    }
+
+    /// A line's end points.
+    #[inline(always)]
+    fn ends(&self) -> (P, P) {
+        let b = self.bx.map(i64::from);
+        let (fx, fy) = (self.tag & 1 != 0, self.tag & 2 != 0);
+        let a = (if fx { b[2] } else { b[0] }, if fy { b[3] } else { b[1] });
+        let e = (if fx { b[0] } else { b[2] }, if fy { b[1] } else { b[3] });
+        (a, e)
+    }
 }
 
 /// Buffers of [`boundary`], kept between fills.
@@ -327,9 +382,7 @@ pub(crate) struct Scratch {
     /// Each contour's lines, `first..last` (`q[last]` is `q[first]`).
     contours: Vec<(u32, u32)>,
     chains: Vec<Chain>,
-    boxes: Vec<[i64; 4]>,
-    /// Each box's line and contour (boxes of lines).
-    ids: Vec<(u32, u32)>,
+    boxes: Vec<Entry>,
     tiles: Tiles,
     fill_at: Vec<u32>,
     stack: Vec<(u32, u32, u32, u32)>,
@@ -462,13 +515,15 @@ impl Scratch {
             ..
         } = self;
         boxes.clear();
-        boxes.extend(
-            chains
-                .iter()
-                .map(|c| span(q[c.first as usize], q[c.end as usize])),
-        );
-        let test = |k: usize, m: usize| -> Result<(), Refused> {
-            let (ca, cb) = (&chains[k], &chains[m]);
+        boxes.extend(chains.iter().enumerate().map(|(k, c)| {
+            Entry::new(
+                span(q[c.first as usize], q[c.end as usize]),
+                k as u32,
+                k as u32,
+            )
+        }));
+        let test = |a: &Entry, b: &Entry| -> Result<(), Refused> {
+            let (ca, cb) = (&chains[a.id as usize], &chains[b.id as usize]);
             stack.clear();
             stack.push((ca.first, ca.end, cb.first, cb.end));
             while let Some((a0, a1, b0, b1)) = stack.pop() {
@@ -497,32 +552,44 @@ impl Scratch {
         overlapping_pairs(boxes, tiles, test)
     }
 
-    /// [`Scratch::crossings`] by tiles of the lines' boxes.
+    /// [`Scratch::crossings`] by tiles of the lines' boxes (lines of one chain not tested).
+    /// Each tile entry carries its line's end points, so that the tests read memory in order.
     fn crossings_of_lines(&mut self, back: f64) -> Result<(), Refused> {
+        self.chains();
         let Scratch {
             q,
             contours,
+            chains,
             boxes,
-            ids,
             tiles,
             hits,
             ..
         } = self;
         boxes.clear();
-        ids.clear();
-        for (c, &(first, last)) in contours.iter().enumerate() {
-            for k in first as usize..last as usize {
-                boxes.push(span(q[k], q[k + 1]));
-                ids.push((k as u32, c as u32));
+        for (c, chain) in chains.iter().enumerate() {
+            let (first, last) = contours[chain.contour as usize];
+            for k in chain.first as usize..chain.end as usize {
+                let (a, b) = (q[k], q[k + 1]);
+                let mut e = Entry::new(span(a, b), k as u32, c as u32);
+                e.tag = u32::from(a.0 > b.0) | u32::from(a.1 > b.1) << 1;
+                // The neighbour through the contour's start.
+                e.partner = if k == first as usize {
+                    last - 1
+                } else if k + 1 == last as usize {
+                    first
+                } else {
+                    u32::MAX
+                };
+                boxes.push(e);
             }
         }
         overlapping_pairs(boxes, tiles, |a, b| {
-            let ((i, ci), (j, cj)) = (ids[a], ids[b]);
-            let (i, j) = (i as usize, j as usize);
-            if neighbours(i, j, (ci == cj).then(|| contours[ci as usize])) {
+            let (i, j) = (a.id as usize, b.id as usize);
+            if i.abs_diff(j) == 1 || a.partner == b.id {
+                // Neighbours meet at their common point only (checked before).
                 return Ok(());
             }
-            cross((q[i], q[i + 1]), (q[j], q[j + 1]), i, j, back, hits)
+            cross(a.ends(), b.ends(), i, j, back, hits)
         })
     }
 
