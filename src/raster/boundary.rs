@@ -123,6 +123,7 @@ pub(crate) fn boundary(
         contours,
         first_hit,
         along,
+        reversed,
         ..
     } = scratch;
     let unit = |p: P| Point::new(p.0 as f64 * back, p.1 as f64 * back);
@@ -153,37 +154,42 @@ pub(crate) fn boundary(
             }
         }
         let start = w;
+        // Pieces turned around come out last first, so that a run of them joins end to end
+        // as given (a sink then needs no jump between them).
+        reversed.clear();
+        let mut piece = |a: Point, b: Point, w: i64| match (fill(w), fill(w + 1)) {
+            (false, true) => {
+                for &(p, q) in reversed.iter().rev() {
+                    emit(p, q);
+                }
+                reversed.clear();
+                emit(a, b)
+            }
+            (true, false) => reversed.push((b, a)),
+            _ => {
+                for &(p, q) in reversed.iter().rev() {
+                    emit(p, q);
+                }
+                reversed.clear();
+            }
+        };
         for l in (s..last).chain(first..s) {
             let mut from = unit(q[l]);
             for h in on(l) {
-                piece(from, h.2, w, fill, &mut emit);
+                piece(from, h.2, w);
                 from = h.2;
                 w += h.1 as i64;
             }
-            piece(from, unit(q[l + 1]), w, fill, &mut emit);
+            piece(from, unit(q[l + 1]), w);
+        }
+        for &(p, q) in reversed.iter().rev() {
+            emit(p, q);
         }
         if w != start {
             return Err(Refused);
         }
     }
     Ok(())
-}
-
-/// A piece from `a` to `b` with winding `w` on its left and `w + 1` on its right, when it
-/// bounds the inside.
-#[inline(always)]
-fn piece(
-    a: Point,
-    b: Point,
-    w: i64,
-    fill: impl Fn(i64) -> bool,
-    emit: &mut impl FnMut(Point, Point),
-) {
-    match (fill(w), fill(w + 1)) {
-        (false, true) => emit(a, b),
-        (true, false) => emit(b, a),
-        _ => {}
-    }
 }
 
 /// Lines `first..end` of contour `contour`, monotone in x and in y: the box of a run of them
@@ -390,6 +396,8 @@ pub(crate) struct Scratch {
     hits: Vec<(u32, f64, i8, Point)>,
     first_hit: Vec<u32>,
     along: Vec<(f64, i8, Point)>,
+    /// A run of pieces turned around, held to come out last first.
+    reversed: Vec<(Point, Point)>,
     /// [`MANY_LINES`] unless set (by tests, to take either road).
     many_lines: Option<usize>,
 }
@@ -525,7 +533,26 @@ impl Scratch {
         let test = |a: &Entry, b: &Entry| -> Result<(), Refused> {
             let (ca, cb) = (&chains[a.id as usize], &chains[b.id as usize]);
             stack.clear();
-            stack.push((ca.first, ca.end, cb.first, cb.end));
+            // Chains that follow one another meet at their common point, however far apart
+            // they are otherwise: the two lines there are tested apart from the rest.
+            let (f, l) = contours[ca.contour as usize];
+            let run = |s: &mut Vec<_>, a0: u32, a1: u32, b0: u32, b1: u32| {
+                if a0 < a1 && b0 < b1 {
+                    s.push((a0, a1, b0, b1));
+                }
+            };
+            if ca.contour != cb.contour {
+                run(stack, ca.first, ca.end, cb.first, cb.end);
+            } else if ca.end == cb.first || (cb.first == f && ca.end == l) {
+                // `a`'s last line, then `b`'s first.
+                run(stack, ca.first, ca.end - 1, cb.first, cb.end);
+                run(stack, ca.end - 1, ca.end, cb.first + 1, cb.end);
+            } else if cb.end == ca.first || (ca.first == f && cb.end == l) {
+                run(stack, ca.first, ca.end, cb.first, cb.end - 1);
+                run(stack, ca.first + 1, ca.end, cb.end - 1, cb.end);
+            } else {
+                run(stack, ca.first, ca.end, cb.first, cb.end);
+            }
             while let Some((a0, a1, b0, b1)) = stack.pop() {
                 let (a0, a1, b0, b1) = (a0 as usize, a1 as usize, b0 as usize, b1 as usize);
                 if !meet(&span(q[a0], q[a1]), &span(q[b0], q[b1])) {

@@ -1278,6 +1278,8 @@ pub(crate) struct ProvedSink<'a, const MARK: bool = true> {
     pc: usize,
     pa: f32,
     pb: f32,
+    /// The end of the last [`ProvedSink::segment`], as given (NaN: none, or projected).
+    last: Point,
 }
 
 impl<'a, const MARK: bool> ProvedSink<'a, MARK> {
@@ -1294,6 +1296,7 @@ impl<'a, const MARK: bool> ProvedSink<'a, MARK> {
             pc: 0,
             pa: 0.0,
             pb: 0.0,
+            last: Point::new(f64::NAN, f64::NAN),
         }
     }
 
@@ -1412,15 +1415,20 @@ impl<'a, const MARK: bool> ProvedSink<'a, MARK> {
     pub(crate) fn segment(&mut self, a: Point, b: Point) {
         let (w, h) = (self.grid.wf as f64, self.grid.hf as f64);
         let inside = |p: Point| p.x >= 0.0 && p.x <= w && p.y >= 0.0 && p.y <= h;
-        if inside(a) && inside(b) {
-            let (a, b) = (self.grid.clamp(a), self.grid.clamp(b));
-            self.jump(a);
-            self.chord(b);
+        // A line from the end of the last (most come so): no test or jump for `a`.
+        let joined = a == self.last;
+        if inside(b) && (joined || inside(a)) {
+            if !joined {
+                self.jump(self.grid.clamp(a));
+            }
+            self.chord(self.grid.clamp(b));
+            self.last = b;
         } else {
             project_pieces(a, b, w, h, |p, q| {
                 self.jump(p);
                 self.chord(q)
             });
+            self.last = Point::new(f64::NAN, f64::NAN);
         }
         // Nothing to close at the end.
         self.start = self.cur;
