@@ -1,4 +1,5 @@
-//! Profiling: the paths bench's shapes (`random`, `circle`, `star`) filled into an s × s pixmap
+//! Profiling: the paths bench's shapes (`random`, `circle`, `star`; `venn`, three overlapping
+//! circles) filled into an s × s pixmap
 //! (`ITERS` fills; `SUM=1` prints a hash of the pixels instead of one byte's worth; `OUT=F.png`
 //! saves the last fill).
 use casteljau::geom::{Affine, Point};
@@ -32,6 +33,21 @@ fn main() {
             for _ in 0..200 {
                 let (c1, c2, e) = (p(), p(), p());
                 b.cubic_to(c1.x, c1.y, c2.x, c2.y, e.x, e.y);
+            }
+        }
+        "venn" => {
+            // Three overlapping circles: a few crossings, not proved.
+            for (cx, cy) in [(0.38, 0.4), (0.62, 0.4), (0.5, 0.62)] {
+                let c = casteljau::image::draw::circle_path(Point::new(cx * sf, cy * sf), 0.3 * sf);
+                for e in c.elements() {
+                    match *e {
+                        PathEl::MoveTo(p) => b.move_to(p.x, p.y),
+                        PathEl::LineTo(p) => b.line_to(p.x, p.y),
+                        PathEl::QuadTo(a, p) => b.quad_to(a.x, a.y, p.x, p.y),
+                        PathEl::CubicTo(a, c, p) => b.cubic_to(a.x, a.y, c.x, c.y, p.x, p.y),
+                        PathEl::Close => b.close(),
+                    };
+                }
             }
         }
         "circle" => {

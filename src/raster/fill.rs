@@ -123,16 +123,18 @@ pub fn fill_path_into(
         return Ok(());
     }
     let proof = proved(path, &t);
-    if proof == Err(CROSSINGS) {
-        // Crossings all over (the proof found that many pairs of pieces that meet): the
-        // boundary of the inside, else the row rasterizer, without a dense pass that would
-        // give up.
-        let done = with_scratch(|ras| {
-            by_boundary(path, &t, rule, tolerance, (width, height), 0, ras, sink)
-        });
+    if proof.is_err() {
+        // Pieces that meet, or too many to prove: the boundary of the inside, when its
+        // crossings can be found exactly.
+        let done =
+            with_scratch(|ras| by_boundary(path, &t, rule, tolerance, (width, height), ras, sink));
         if done.is_ok() {
             return Ok(());
         }
+    }
+    if proof == Err(CROSSINGS) {
+        // Crossings all over (the proof found that many pairs of pieces that meet): the row
+        // rasterizer, without a dense pass that would give up.
         let mut rows = Rasterizer::new(width, height)?;
         rows.add_path(path, &t, tolerance)?;
         rows.rasterize_into(rule, sink);
@@ -167,10 +169,6 @@ pub fn fill_path_into(
                         // Overlaps or crossings in many rows: the row rasterizer draws the rest
                         // of the image faster than pixel by pixel (and flattens the path once).
                         ras.abandon();
-                        let size = (width, height);
-                        if by_boundary(path, &t, rule, tolerance, size, y0, ras, sink).is_ok() {
-                            return Ok(());
-                        }
                         let mut rows = Rasterizer::new(width, height - y0)?;
                         rows.add_path(path, &moved, tolerance)?;
                         rows.rasterize_into(rule, &mut Band(sink, y0));
@@ -186,17 +184,15 @@ pub fn fill_path_into(
     })
 }
 
-/// Fill rows `y_from ..` of the image through the boundary of the path's inside
-/// ([`boundary::boundary`]): exact, with lines that only accumulate. `Err` when the boundary
-/// cannot be found exactly (contacts other than crossings); nothing is drawn then.
-#[allow(clippy::too_many_arguments)]
+/// Fill the image through the boundary of the path's inside ([`boundary::boundary`]): exact,
+/// with lines that only accumulate, in bands. `Err` when the boundary cannot be found exactly
+/// (contacts other than crossings); nothing is drawn then.
 fn by_boundary(
     path: &Path,
     t: &Affine,
     rule: FillRule,
     tolerance: f64,
     (width, height): (u32, u32),
-    y_from: u32,
     ras: &mut DenseRasterizer,
     sink: &mut impl RowSink,
 ) -> Result<(), boundary::Refused> {
@@ -205,7 +201,7 @@ fn by_boundary(
     add_lines(path, t, tolerance, width, height, &mut poly);
     let found = poly.boundary(rule).map(|segments| {
         let band = (BAND_PIXELS / width as usize).clamp(1, height as usize) as u32;
-        let mut y0 = y_from;
+        let mut y0 = 0;
         while y0 < height {
             let bh = band.min(height - y0);
             let (top, bottom) = (y0 as f64, (y0 + bh) as f64);
