@@ -1,24 +1,32 @@
 //! Exact fills of self-intersecting polygons through their boundary.
 //!
-//! Under either fill rule, the filled set of a polygon is bounded by the parts of its edges
-//! where the rule's inside and outside differ on the two sides. Cut every edge at its crossings
-//! with the others: along each piece the winding numbers on its two sides are constant, `w` on
-//! its left and `w + 1` on its right (left and right of its direction, y down), and `w` changes
-//! only where the edge crosses another, by ±1. Keeping the pieces whose sides the rule puts on
-//! different sides of the boundary, turned so that the inside is on their right, gives a
-//! boundary of windings 0 and 1 only: accumulating those pieces (area and cover per cell, as
-//! every fill here) then gives every pixel's exact coverage, with no pixel computed on its own.
+//! Under either fill rule, the filled set of a polygon is bounded by the parts of its lines
+//! where the rule's inside and outside meet. Cut every line at its crossings with the others:
+//! along each piece the winding numbers on its two sides are constant, `w` on its left and
+//! `w + 1` on its right (left: where `(b − a) × (p − a) > 0` for the piece `a → b`, pixel
+//! space, y down), and `w` changes only where the line crosses another, by ±1. Keeping the
+//! pieces whose two sides the rule puts apart, turned so that the inside is on their right,
+//! gives a boundary of windings 0 and 1 only: accumulating those pieces (area and cover per
+//! cell, as every fill here) then gives every pixel's exact coverage under either rule, with no
+//! pixel computed on its own.
 //!
-//! The topology is decided exactly: the points are put on a grid of `2⁻ᵏ` pixels (`k` as large
-//! as keeps them under 2²³; 2⁻¹⁵ px for a 256 px image), where orientation tests are exact in
-//! integers. Any contact that is not a proper crossing (an end point on another edge, edges
-//! along one line, an edge back along the previous one) makes [`boundary`] refuse the polygon,
-//! and the caller takes the row rasterizer. So does a contour whose crossings do not sum to
-//! zero around it, which exact tests cannot give, as a last check.
+//! The topology is decided exactly. The points are put on a grid of `2⁻ᵏ` pixels, `2ᵏ` the
+//! largest power of two (from 2⁴ to 2²⁴) that keeps every coordinate times it under 2²² (so
+//! `k = 14` for a 250 px image, and each point moves by less than `2⁻ᵏ` px); there orientation
+//! tests are exact in integers. Any contact that is not a proper crossing (an end point on
+//! another line, lines along one another, a line straight back along the previous one) makes
+//! [`boundary`] refuse the polygon, and the caller draws it another way. So does a contour whose
+//! crossings do not sum to zero around it, which exact tests cannot give, as a last check.
 //!
-//! The winding on one side of one edge per contour comes from a ray cast; along the contour it
-//! then carries over from edge to edge (the side left of two consecutive edges is one region
-//! near their common point, when no other edge passes through it) and changes at crossings.
+//! Crossings are found by chains monotone in x and y (two lines of one chain never meet): for
+//! each pair of chains whose boxes overlap, runs of lines are halved until their boxes (those
+//! of their end points) miss or single lines are left. Past [`MANY_LINES`] lines (paths
+//! crossing themselves all over, where chains overlap widely), pairs come from tiles of the
+//! lines' own boxes instead.
+//!
+//! The winding on one side of one line per contour comes from a ray cast; along the contour it
+//! then carries over from line to line (the side left of two consecutive lines is one region
+//! near their common point, when no other line passes through it) and changes at crossings.
 
 use super::{FillRule, LineSink};
 use crate::geom::Point;

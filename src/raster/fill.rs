@@ -10,6 +10,12 @@
 //! Curves are flattened by [`crate::flatten::uniform`] when they are of the image's order of
 //! size, and by the clipping adaptive flattener ([`crate::flatten::flatten_clipped`]) when they
 //! reach far outside it, so that a huge curve refines only where it crosses the band.
+//!
+//! Which road a path takes: a path the whole-outline proof holds for only accumulates. Any other
+//! is first filled through the boundary of its inside ([`super::boundary`]), once for all bands.
+//! When that refuses (contacts other than crossings, points beyond its grid), pixels prove
+//! themselves as lines arrive, or, when the proof met crossings all over or a quarter of a band's
+//! rows hold unproved pixels, the row rasterizer draws the image.
 
 use super::boundary;
 use super::dense::ProvedSink;

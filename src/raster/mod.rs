@@ -23,9 +23,14 @@
 //! road, [`DenseRasterizer`]: a `width × height` accumulation buffer (in bands of rows for large
 //! images) fed straight from the flattener, with no per-row edge lists. It is exact by proof
 //! rather than by construction: once per outline ([`winding_is_zero_or_one`]: every flattening
-//! of it has winding numbers 0 and one other value only), or per pixel as lines arrive; pixels
-//! that neither proves get their exact coverage one by one from the lines of their row. Path
-//! fills whose crossings or overlaps reach many rows go to the row rasterizer above.
+//! of it has winding numbers 0 and one other value only). An outline or path the proof does not
+//! hold for (overlapping contours, crossings) is filled through the boundary of its inside: every
+//! line is cut at its crossings with the others, found exactly on an integer grid, and only the
+//! pieces where the fill rule's inside meets its outside are accumulated, turned so that they
+//! bound windings 0 and 1 only. Contacts other than proper crossings (a vertex on another line,
+//! lines along one another) make that road refuse; then pixels are proved one by one as lines
+//! arrive, those that are not get their exact coverage from the lines of their row, and path
+//! fills whose crossings reach many rows go to the row rasterizer above.
 //!
 //! # Robustness
 //! Every coordinate is clipped in `f64` before it becomes a cell index: paths partly or wholly
