@@ -660,7 +660,8 @@ impl Scratch {
         for i in 0..n {
             let on = &mut along[first_hit[i] as usize..first_hit[i + 1] as usize];
             if on.len() > 1 {
-                on.sort_unstable_by(|a, b| a.0.total_cmp(&b.0));
+                // t is in (0, 1): its bits order as its values.
+                on.sort_unstable_by_key(|h| h.0.to_bits());
             }
         }
     }
