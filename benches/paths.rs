@@ -1,6 +1,6 @@
 //! Path fills into RGBA images against tiny-skia and vello_cpu, in the same run: a random
-//! closed path of 200 cubics, a circle, and a 64-pointed star under even-odd, at 256, 1024 and
-//! 4096 px (shapes scale with the image).
+//! closed path of 200 cubics, a circle, a 64-pointed star under even-odd and three overlapping
+//! circles, at 256, 1024 and 4096 px (shapes scale with the image).
 
 mod common;
 use casteljau::geom::{Affine, Point};
@@ -39,10 +39,26 @@ fn shapes(s: f64) -> Vec<(&'static str, Path, FillRule)> {
         }
     }
     b.close();
+    let star = b.finish().unwrap();
+    // Three overlapping circles, as icons and text drawn as paths overlap: a few crossings.
+    let mut b = PathBuilder::new();
+    for (x, y) in [(0.38, 0.4), (0.62, 0.4), (0.5, 0.62)] {
+        let c = casteljau::image::draw::circle_path(Point::new(x * s, y * s), 0.3 * s);
+        for e in c.elements() {
+            match *e {
+                PathEl::MoveTo(a) => b.move_to(a.x, a.y),
+                PathEl::LineTo(a) => b.line_to(a.x, a.y),
+                PathEl::QuadTo(a, c) => b.quad_to(a.x, a.y, c.x, c.y),
+                PathEl::CubicTo(a, c, d) => b.cubic_to(a.x, a.y, c.x, c.y, d.x, d.y),
+                PathEl::Close => b.close(),
+            };
+        }
+    }
     vec![
         ("random 200 cubics", random, FillRule::NonZero),
         ("circle", circle, FillRule::NonZero),
-        ("star, even-odd", b.finish().unwrap(), FillRule::EvenOdd),
+        ("star, even-odd", star, FillRule::EvenOdd),
+        ("three circles", b.finish().unwrap(), FillRule::NonZero),
     ]
 }
 

@@ -62,6 +62,9 @@ impl Polygon {
         } = self;
         let found = boundary(pts, starts, rule, scratch, |a, b| segments.push((a, b)));
         starts.pop();
+        scratch.trim();
+        trim(pts);
+        trim(segments);
         found.map(|()| &segments[..])
     }
 }
@@ -219,6 +222,10 @@ fn neighbours(i: usize, j: usize, contour: Option<(u32, u32)>) -> bool {
             (i == f && j == l) || (i == l && j == f)
         })
 }
+
+/// The most lines a polygon may have (about 200 bytes of buffers each); the row rasterizer
+/// takes larger ones.
+const MAX_LINES: usize = 1 << 21;
 
 /// Past this many lines, crossings are found from tiles of the lines' boxes rather than by
 /// halving chains: cheaper when crossings are everywhere.
@@ -410,10 +417,35 @@ pub(crate) struct Scratch {
     many_lines: Option<usize>,
 }
 
+/// Give back the memory of a buffer over four times larger than its use and a million entries.
+fn trim<T>(v: &mut Vec<T>) {
+    if v.capacity() > 4 * v.len() && v.capacity() > 1 << 20 {
+        v.shrink_to_fit();
+    }
+}
+
 impl Scratch {
+    /// Give back buffers left large by a much larger polygon than the last one.
+    fn trim(&mut self) {
+        trim(&mut self.q);
+        trim(&mut self.chains);
+        trim(&mut self.boxes);
+        trim(&mut self.tiles.starts);
+        trim(&mut self.tiles.fill_at);
+        trim(&mut self.tiles.order);
+        trim(&mut self.tiles.ranges);
+        trim(&mut self.fill_at);
+        trim(&mut self.hits);
+        trim(&mut self.first_hit);
+        trim(&mut self.along);
+    }
+
     /// Put the contours on the grid, repeated points dropped; the factor back to pixels.
     #[inline(never)]
     fn quantize(&mut self, pts: &[Point], starts: &[usize]) -> Result<f64, Refused> {
+        if pts.len() > MAX_LINES {
+            return Err(Refused);
+        }
         // The largest power of two keeping every coordinate under 2²² (twice it under 2²³;
         // orientation terms then stay under 2⁵⁰).
         let mut big = 0.0f64;
@@ -447,7 +479,10 @@ impl Scratch {
             while q.len() > first + 1 && q[q.len() - 1] == q[first] {
                 q.pop();
             }
-            if q.len() - first < 2 {
+            // A contour along one line (two points, there and back, included) winds nowhere:
+            // dropped, as its lines would lie along one another.
+            let flat = |q: &[P]| q.iter().all(|&c| orient(q[0], q[1], c) == 0);
+            if q.len() - first < 3 || flat(&q[first..]) {
                 q.truncate(first);
                 continue;
             }
@@ -926,10 +961,26 @@ mod tests {
         ];
         // An edge straight back along the previous one.
         let spike = vec![p(&[(1.0, 1.0), (8.0, 1.0), (4.0, 1.0), (4.0, 8.0)])];
-        // A line, there and back.
-        let line = vec![p(&[(1.0, 1.0), (8.0, 8.0)])];
-        for polys in [touching, along, spike, line] {
+        for polys in [touching, along, spike] {
             assert_eq!(by_boundary(&polys, FillRule::NonZero, 10, 10), Err(Refused));
+        }
+    }
+
+    #[test]
+    fn contours_along_one_line_are_dropped() {
+        // A line there and back, and three points on one line, across a triangle: they wind
+        // nowhere, so the triangle alone is drawn (not refused for their overlapping lines).
+        let p = |v: &[(f64, f64)]| v.iter().map(|&(x, y)| Point::new(x, y)).collect::<Vec<_>>();
+        let triangle = p(&[(1.0, 1.0), (9.0, 2.0), (3.0, 9.0)]);
+        let polys = vec![
+            triangle.clone(),
+            p(&[(0.5, 5.0), (9.5, 5.5)]),
+            p(&[(5.0, 0.5), (5.5, 5.5), (6.0, 10.5)]),
+        ];
+        for rule in [FillRule::NonZero, FillRule::EvenOdd] {
+            let got = by_boundary(&polys, rule, 10, 10).unwrap();
+            let want = by_rows(&[triangle.clone()], rule, 10, 10);
+            assert!(largest_difference(&got, &want) <= 1, "{rule:?}");
         }
     }
 
