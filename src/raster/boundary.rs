@@ -979,7 +979,7 @@ mod tests {
         ];
         for rule in [FillRule::NonZero, FillRule::EvenOdd] {
             let got = by_boundary(&polys, rule, 10, 10).unwrap();
-            let want = by_rows(&[triangle.clone()], rule, 10, 10);
+            let want = by_rows(std::slice::from_ref(&triangle), rule, 10, 10);
             assert!(largest_difference(&got, &want) <= 1, "{rule:?}");
         }
     }
