@@ -4,7 +4,7 @@
 //! saves the last fill).
 use casteljau::geom::{Affine, Point};
 use casteljau::image::{Color, Paint, Pixmap};
-use casteljau::path::{PathBuilder, PathEl};
+use casteljau::path::{Path, PathBuilder, PathEl};
 use casteljau::raster::FillRule;
 fn main() {
     let mut args = std::env::args().skip(1);
@@ -38,29 +38,13 @@ fn main() {
         "venn" => {
             // Three overlapping circles: a few crossings, not proved.
             for (cx, cy) in [(0.38, 0.4), (0.62, 0.4), (0.5, 0.62)] {
-                let c = casteljau::image::draw::circle_path(Point::new(cx * sf, cy * sf), 0.3 * sf);
-                for e in c.elements() {
-                    match *e {
-                        PathEl::MoveTo(p) => b.move_to(p.x, p.y),
-                        PathEl::LineTo(p) => b.line_to(p.x, p.y),
-                        PathEl::QuadTo(a, p) => b.quad_to(a.x, a.y, p.x, p.y),
-                        PathEl::CubicTo(a, c, p) => b.cubic_to(a.x, a.y, c.x, c.y, p.x, p.y),
-                        PathEl::Close => b.close(),
-                    };
-                }
+                let c = Point::new(cx * sf, cy * sf);
+                append(&mut b, &casteljau::image::draw::circle_path(c, 0.3 * sf));
             }
         }
         "circle" => {
-            let c = casteljau::image::draw::circle_path(Point::new(0.5 * sf, 0.5 * sf), 0.45 * sf);
-            for e in c.elements() {
-                match *e {
-                    PathEl::MoveTo(p) => b.move_to(p.x, p.y),
-                    PathEl::LineTo(p) => b.line_to(p.x, p.y),
-                    PathEl::QuadTo(a, p) => b.quad_to(a.x, a.y, p.x, p.y),
-                    PathEl::CubicTo(a, c, p) => b.cubic_to(a.x, a.y, c.x, c.y, p.x, p.y),
-                    PathEl::Close => b.close(),
-                };
-            }
+            let c = Point::new(0.5 * sf, 0.5 * sf);
+            append(&mut b, &casteljau::image::draw::circle_path(c, 0.45 * sf));
         }
         _ => {
             rule = FillRule::EvenOdd;
@@ -107,5 +91,18 @@ fn main() {
         let mut p = Pixmap::new(s, s).unwrap();
         p.fill_path(&path, &paint, &Affine::IDENTITY).unwrap();
         p.save_png(out).unwrap();
+    }
+}
+
+/// Add every element of `p` to `b`.
+fn append(b: &mut PathBuilder, p: &Path) {
+    for e in p.elements() {
+        match *e {
+            PathEl::MoveTo(p) => b.move_to(p.x, p.y),
+            PathEl::LineTo(p) => b.line_to(p.x, p.y),
+            PathEl::QuadTo(a, p) => b.quad_to(a.x, a.y, p.x, p.y),
+            PathEl::CubicTo(a, c, p) => b.cubic_to(a.x, a.y, c.x, c.y, p.x, p.y),
+            PathEl::Close => b.close(),
+        };
     }
 }
