@@ -212,20 +212,22 @@ fn by_boundary(
     let mut poly = core::mem::take(&mut ras.polygon);
     poly.clear();
     emit(o, px, s, tolerance, &mut poly);
-    let found = poly.boundary(FillRule::NonZero).map(|segments| {
-        if let Some(mut sink) = ras.begin_proved_small(w, h) {
-            for &(a, b) in segments {
-                sink.segment(a, b);
-            }
-            sink.finish(data);
-        } else {
-            let mut sink = ras.begin_proved(w, h);
-            for &(a, b) in segments {
-                sink.segment(a, b);
-            }
+    // Were the boundary refused after some pieces, the image is left unswept, and the next one
+    // clears it.
+    let found = if let Some(mut sink) = ras.begin_proved_small(w, h) {
+        let found = poly.boundary_into(FillRule::NonZero, |a, b| sink.segment(a, b));
+        if found.is_ok() {
             sink.finish(data);
         }
-    });
+        found
+    } else {
+        let mut sink = ras.begin_proved(w, h);
+        let found = poly.boundary_into(FillRule::NonZero, |a, b| sink.segment(a, b));
+        if found.is_ok() {
+            sink.finish(data);
+        }
+        found
+    };
     ras.polygon = poly;
     found.is_ok()
 }

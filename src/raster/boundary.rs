@@ -52,20 +52,27 @@ impl Polygon {
     /// The pieces of the boundary of the polygon's inside under `rule`, each with the inside
     /// on its right ([`boundary`]).
     pub(crate) fn boundary(&mut self, rule: FillRule) -> Result<&[(Point, Point)], Refused> {
+        let mut segments = core::mem::take(&mut self.segments);
+        segments.clear();
+        let found = self.boundary_into(rule, |a, b| segments.push((a, b)));
+        trim(&mut segments);
+        self.segments = segments;
+        found.map(|()| &self.segments[..])
+    }
+
+    /// [`Polygon::boundary`] into `emit`, piece by piece. A refusal comes before the first
+    /// piece, but for a contour whose crossings do not add up (which exact tests cannot give).
+    pub(crate) fn boundary_into(
+        &mut self,
+        rule: FillRule,
+        emit: impl FnMut(Point, Point),
+    ) -> Result<(), Refused> {
         self.starts.push(self.pts.len());
-        self.segments.clear();
-        let Polygon {
-            pts,
-            starts,
-            segments,
-            scratch,
-        } = self;
-        let found = boundary(pts, starts, rule, scratch, |a, b| segments.push((a, b)));
-        starts.pop();
-        scratch.trim();
-        trim(pts);
-        trim(segments);
-        found.map(|()| &segments[..])
+        let found = boundary(&self.pts, &self.starts, rule, &mut self.scratch, emit);
+        self.starts.pop();
+        self.scratch.trim();
+        trim(&mut self.pts);
+        found
     }
 }
 
@@ -964,6 +971,24 @@ mod tests {
         for polys in [touching, along, spike] {
             assert_eq!(by_boundary(&polys, FillRule::NonZero, 10, 10), Err(Refused));
         }
+    }
+
+    /// A triangle, then a square every one of whose sloped lines is crossed at its midpoint
+    /// (where the ray would start), by two thin bars.
+    fn square_crossed_at_its_midpoints() -> Vec<Vec<Point>> {
+        let p = |v: &[(f64, f64)]| v.iter().map(|&(x, y)| Point::new(x, y)).collect::<Vec<_>>();
+        vec![
+            p(&[(7.0, 7.0), (9.5, 7.5), (8.0, 9.5)]),
+            p(&[(1.0, 1.0), (5.0, 1.0), (5.0, 5.0), (1.0, 5.0)]),
+            p(&[(3.0, 0.5), (3.0, 6.0), (3.5, 6.0), (3.5, 0.5)]),
+            p(&[(0.5, 3.0), (6.0, 3.0), (6.0, 3.5), (0.5, 3.5)]),
+        ]
+    }
+
+    #[test]
+    fn a_contour_with_no_ray_to_start_from_is_refused() {
+        let polys = square_crossed_at_its_midpoints();
+        assert_eq!(by_boundary(&polys, FillRule::NonZero, 10, 10), Err(Refused));
     }
 
     #[test]

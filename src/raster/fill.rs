@@ -205,8 +205,19 @@ fn by_boundary(
     let mut poly = core::mem::take(&mut ras.polygon);
     poly.clear();
     add_lines(path, t, tolerance, width, height, &mut poly);
+    let band = (BAND_PIXELS / width as usize).clamp(1, height as usize) as u32;
+    if band >= height {
+        // One band: the pieces go straight into it. Were the boundary refused after some
+        // pieces, the image is left unswept, and the next one clears it.
+        let mut s = ras.begin_proved(width, height);
+        let found = poly.boundary_into(rule, |a, b| s.segment(a, b));
+        if found.is_ok() {
+            s.finish_rows(&mut Band(sink, 0));
+        }
+        ras.polygon = poly;
+        return found;
+    }
     let found = poly.boundary(rule).map(|segments| {
-        let band = (BAND_PIXELS / width as usize).clamp(1, height as usize) as u32;
         let mut y0 = 0;
         while y0 < height {
             let bh = band.min(height - y0);

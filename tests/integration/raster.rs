@@ -163,6 +163,39 @@ fn crossing_in_one_pixel_regression() {
 }
 
 #[test]
+fn a_boundary_refused_after_its_first_pieces_is_drawn_exactly() {
+    // A triangle, then a square whose sloped lines are each crossed at their midpoints by two
+    // thin bars: the boundary road has given the triangle's pieces to the image when the square
+    // leaves it no ray to start from, so the image must be cleared and drawn another way.
+    let p = |v: &[(f64, f64)]| v.iter().map(|&(x, y)| Point::new(x, y)).collect::<Vec<_>>();
+    let polys = vec![
+        p(&[(7.0, 7.0), (9.5, 7.5), (8.0, 9.5)]),
+        p(&[(1.0, 1.0), (5.0, 1.0), (5.0, 5.0), (1.0, 5.0)]),
+        p(&[(3.0, 0.5), (3.0, 6.0), (3.5, 6.0), (3.5, 0.5)]),
+        p(&[(0.5, 3.0), (6.0, 3.0), (6.0, 3.5), (0.5, 3.5)]),
+    ];
+    let mut b = PathBuilder::new();
+    for poly in &polys {
+        b.move_to(poly[0].x, poly[0].y);
+        for q in &poly[1..] {
+            b.line_to(q.x, q.y);
+        }
+        b.close();
+    }
+    let path = b.finish().unwrap();
+    for rule in [FillRule::NonZero, FillRule::EvenOdd] {
+        for _ in 0..2 {
+            // Twice: the second fill starts from what the first left.
+            let m = fill_mask(&path, &Affine::IDENTITY, rule, 10, 10).unwrap();
+            let r = crate::exact::coverage(&polys, rule, 10, 10, 1024);
+            if let Some(e) = off_by_more_than_one(&m.data, &r, 10) {
+                panic!("{e} ({rule:?})");
+            }
+        }
+    }
+}
+
+#[test]
 fn a_crossing_path_reaching_far_out_is_exact() {
     // Crossings all over, and one vertex too far out for the boundary's grid: the row
     // rasterizer draws it, exactly.
