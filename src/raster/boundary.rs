@@ -13,8 +13,11 @@
 //! The topology is decided exactly. The points are put on a grid of `2⁻ᵏ` pixels, `2ᵏ` the
 //! largest power of two (from 2⁴ to 2²⁴) that keeps every coordinate times it under 2²² (so
 //! `k = 14` for a 250 px image, and each point moves by less than `2⁻ᵏ` px); there orientation
-//! tests are exact in integers. Any contact that is not a proper crossing (an end point on
-//! another line, lines along one another, a line straight back along the previous one) makes
+//! tests are exact in integers. A contact that is not a proper crossing (an end point on
+//! another line, lines along one another, a line straight back along the previous one: points
+//! shared by two contours, as fonts and icons have) fails the first try. The second moves every
+//! point by up to [`JITTER`] grid steps on each axis, each its own way (a fixed hash of its
+//! number), which parts such contacts into crossings or gaps; a contact that survives that makes
 //! [`boundary`] refuse the polygon, and the caller draws it another way. So does a contour whose
 //! crossings do not sum to zero around it, which exact tests cannot give, as a last check.
 //!
@@ -126,11 +129,21 @@ pub(crate) fn boundary(
     scratch: &mut Scratch,
     mut emit: impl FnMut(Point, Point),
 ) -> Result<(), Refused> {
-    let back = scratch.quantize(pts, starts)?;
+    let back = scratch.quantize(pts, starts, 0)?;
     if scratch.contours.is_empty() {
         return Ok(());
     }
-    scratch.crossings(back)?;
+    if scratch.turns_back().is_err() || scratch.crossings(back).is_err() {
+        // Contacts other than crossings (points shared by two contours, lines along one
+        // another): once more with every point moved by up to JITTER grid steps, each its own
+        // way, which parts them (almost always; else the refusal stands).
+        scratch.quantize(pts, starts, JITTER)?;
+        if scratch.contours.is_empty() {
+            return Ok(());
+        }
+        scratch.turns_back()?;
+        scratch.crossings(back)?;
+    }
     scratch.order_crossings();
     let fill = |w: i64| match rule {
         FillRule::NonZero => w != 0,
@@ -233,6 +246,10 @@ fn neighbours(i: usize, j: usize, contour: Option<(u32, u32)>) -> bool {
 /// The most lines a polygon may have (about 200 bytes of buffers each); the row rasterizer
 /// takes larger ones.
 const MAX_LINES: usize = 1 << 21;
+
+/// How many grid steps a point may move, on each axis, in the second try of a polygon whose
+/// contours meet other than by crossing (with truncation, under `4 · 2⁻ᵏ` px in all).
+const JITTER: i64 = 3;
 
 /// Past this many lines, crossings are found from tiles of the lines' boxes rather than by
 /// halving chains: cheaper when crossings are everywhere.
@@ -449,7 +466,9 @@ impl Scratch {
 
     /// Put the contours on the grid, repeated points dropped; the factor back to pixels.
     #[inline(never)]
-    fn quantize(&mut self, pts: &[Point], starts: &[usize]) -> Result<f64, Refused> {
+    /// With `jitter`, each point then moves by up to that many grid steps on each axis, by a
+    /// fixed function of its number.
+    fn quantize(&mut self, pts: &[Point], starts: &[usize], jitter: i64) -> Result<f64, Refused> {
         if pts.len() > MAX_LINES {
             return Err(Refused);
         }
@@ -475,12 +494,31 @@ impl Scratch {
         let Scratch { q, contours, .. } = self;
         q.clear();
         contours.clear();
+        // A point's own move: splitmix64 of its number, into `-jitter ..= jitter` twice.
+        let shake = |i: usize| -> P {
+            if jitter == 0 {
+                return (0, 0);
+            }
+            let mut z = (i as u64).wrapping_add(0x9e37_79b9_7f4a_7c15);
+            z = (z ^ (z >> 30)).wrapping_mul(0xbf58_476d_1ce4_e5b9);
+            z = (z ^ (z >> 27)).wrapping_mul(0x94d0_49bb_1331_11eb);
+            z ^= z >> 31;
+            let span = 2 * jitter as u64 + 1;
+            let (a, b) = ((z & 0xffff_ffff) % span, (z >> 32) % span);
+            (2 * (a as i64 - jitter), 2 * (b as i64 - jitter))
+        };
         for w in starts.windows(2) {
             let first = q.len();
-            for &p in &pts[w[0]..w[1]] {
+            let mut prev = None;
+            for (i, &p) in pts[w[0]..w[1]].iter().enumerate() {
                 let g = grid(p);
-                if q.len() == first || q[q.len() - 1] != g {
-                    q.push(g);
+                if prev != Some(g) {
+                    prev = Some(g);
+                    let d = shake(w[0] + i);
+                    let g = (g.0 + d.0, g.1 + d.1);
+                    if q.len() == first || q[q.len() - 1] != g {
+                        q.push(g);
+                    }
                 }
             }
             while q.len() > first + 1 && q[q.len() - 1] == q[first] {
@@ -496,17 +534,25 @@ impl Scratch {
             let last = q.len();
             q.push(q[first]);
             contours.push((first as u32, last as u32));
-            // An edge straight back along the previous one overlaps it.
-            let line = |k: usize| if k == last { first } else { k };
+        }
+        Ok(0.5 / scale)
+    }
+
+    /// Refuse a line straight back along the previous one (they overlap).
+    fn turns_back(&self) -> Result<(), Refused> {
+        let q = &self.q;
+        for &(first, last) in &self.contours {
+            let (first, last) = (first as usize, last as usize);
             for k in first..last {
-                let (a, b, c) = (q[k], q[k + 1], q[line(k + 1) + 1]);
+                let c = q[if k + 2 > last { first + 1 } else { k + 2 }];
+                let (a, b) = (q[k], q[k + 1]);
                 if orient(a, b, c) == 0 && (b.0 - a.0) * (c.0 - b.0) + (b.1 - a.1) * (c.1 - b.1) < 0
                 {
                     return Err(Refused);
                 }
             }
         }
-        Ok(0.5 / scale)
+        Ok(())
     }
 
     /// Cut the contours' lines into chains monotone in x and in y (not across a contour's
@@ -953,24 +999,80 @@ mod tests {
         }
     }
 
-    #[test]
-    fn contacts_other_than_crossings_are_refused() {
+    /// Contours that meet other than by crossing: a vertex of one triangle on a line of the
+    /// other; two squares sharing part of a line; a line straight back along the previous one.
+    fn contacts() -> Vec<Vec<Vec<Point>>> {
         let p = |v: &[(f64, f64)]| v.iter().map(|&(x, y)| Point::new(x, y)).collect::<Vec<_>>();
-        // A vertex of one triangle on an edge of the other.
-        let touching = vec![
-            p(&[(1.0, 1.0), (9.0, 1.0), (5.0, 5.0)]),
-            p(&[(5.0, 5.0), (9.0, 9.0), (1.0, 9.0)]),
-        ];
-        // Two squares sharing part of an edge.
-        let along = vec![
-            p(&[(1.0, 1.0), (5.0, 1.0), (5.0, 5.0), (1.0, 5.0)]),
-            p(&[(5.0, 2.0), (9.0, 2.0), (9.0, 4.0), (5.0, 4.0)]),
-        ];
-        // An edge straight back along the previous one.
-        let spike = vec![p(&[(1.0, 1.0), (8.0, 1.0), (4.0, 1.0), (4.0, 8.0)])];
-        for polys in [touching, along, spike] {
-            assert_eq!(by_boundary(&polys, FillRule::NonZero, 10, 10), Err(Refused));
+        vec![
+            vec![
+                p(&[(1.0, 1.0), (9.0, 1.0), (5.0, 5.0)]),
+                p(&[(5.0, 5.0), (9.0, 9.0), (1.0, 9.0)]),
+            ],
+            vec![
+                p(&[(1.0, 1.0), (5.0, 1.0), (5.0, 5.0), (1.0, 5.0)]),
+                p(&[(5.0, 2.0), (9.0, 2.0), (9.0, 4.0), (5.0, 4.0)]),
+            ],
+            vec![p(&[(1.0, 1.0), (8.0, 1.0), (4.0, 1.0), (4.0, 8.0)])],
+        ]
+    }
+
+    #[test]
+    fn contacts_other_than_crossings_are_found_on_the_grid() {
+        for polys in contacts() {
+            let mut pts = Vec::new();
+            let mut starts = vec![0];
+            for p in &polys {
+                pts.extend_from_slice(p);
+                starts.push(pts.len());
+            }
+            let mut s = Scratch::default();
+            let back = s.quantize(&pts, &starts, 0).unwrap();
+            let found = s.turns_back().and_then(|()| s.crossings(back));
+            assert_eq!(found, Err(Refused), "{polys:?}");
         }
+    }
+
+    #[test]
+    fn contacts_are_parted_by_moving_the_points() {
+        // The second try moves each point by a few grid steps: the contacts become crossings
+        // or gaps, and the coverage stays that of the shape.
+        for polys in contacts() {
+            for rule in [FillRule::NonZero, FillRule::EvenOdd] {
+                let got = by_boundary(&polys, rule, 10, 10).unwrap();
+                let d = largest_difference(&got, &by_rows(&polys, rule, 10, 10));
+                assert!(d <= 1, "{polys:?} {rule:?}: {d}");
+            }
+        }
+    }
+
+    #[test]
+    fn grid_snapped_polygons_are_almost_never_refused() {
+        // Quarter-pixel points, shared all over: the second try parts nearly all.
+        let mut state = 0x2545_f491_4f6c_dd1du64;
+        let mut next = |n: u64| {
+            state ^= state << 13;
+            state ^= state >> 7;
+            state ^= state << 17;
+            state % n
+        };
+        let mut refused = 0;
+        for _ in 0..200 {
+            let polys: Vec<Vec<Point>> = (0..1 + next(3))
+                .map(|_| {
+                    (0..3 + next(12))
+                        .map(|_| Point::new(next(48) as f64 * 0.25, next(48) as f64 * 0.25))
+                        .collect()
+                })
+                .collect();
+            match by_boundary(&polys, FillRule::NonZero, 12, 12) {
+                Ok(got) => {
+                    let d = largest_difference(&got, &by_rows(&polys, FillRule::NonZero, 12, 12));
+                    assert!(d <= 1, "{polys:?}: {d}");
+                }
+                Err(Refused) => refused += 1,
+            }
+        }
+        assert!(refused <= 4, "{refused} of 200 refused");
     }
 
     /// A triangle, then a square every one of whose sloped lines is crossed at its midpoint

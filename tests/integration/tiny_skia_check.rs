@@ -12,7 +12,8 @@ use proptest::prelude::*;
 /// this corpus (2026-12-13) at the default tolerance 0.005 px: worst path 7.06, average 1.99
 /// (at 0.01 px it was 5.75 and 2.38). tiny-skia's 4× vertical supersampling accounts for it:
 /// every path is also checked against the exact area below, where ours must stay within
-/// 0.5/255 on average (and 8/255 in every pixel).
+/// 0.5/255 on average (and 8/255 in every pixel). A path past it (slivers: one found on
+/// 2026-12-14 gave 8.1) is judged by the exact area: tiny-skia must be at least 4× further off.
 const MAX_MEAN_DIFF: f64 = 7.5;
 
 /// Paths of at least this many px² of coverage must match tiny-skia's total within 1 %, or else
@@ -80,9 +81,14 @@ fn exact_area(path: &Path, rule: FillRule) -> f64 {
 /// Our (mean, max) |coverage − exact| in 1/255 over the pixels either covers.
 fn error_against_exact(path: &Path, rule: FillRule) -> (f64, f64) {
     let ours = fill_mask(path, &Affine::IDENTITY, rule, 128, 128).unwrap();
+    mask_error_against_exact(&ours.data, path, rule)
+}
+
+/// A 128 × 128 mask's (mean, max) |coverage − exact| in 1/255 over the pixels either covers.
+fn mask_error_against_exact(mask: &[u8], path: &Path, rule: FillRule) -> (f64, f64) {
     let exact = exact_coverage(path, rule);
     let (mut sum, mut max, mut n) = (0.0, 0.0f64, 0usize);
-    for (&o, &e) in ours.data.iter().zip(&exact) {
+    for (&o, &e) in mask.iter().zip(&exact) {
         if o != 0 || e > 0.0 {
             let d = (o as f64 - 255.0 * e).abs();
             sum += d;
@@ -133,14 +139,45 @@ proptest! {
                 prop_assert!((ours - exact).abs() <= 0.002 * exact,
                     "ours {ours} vs tiny-skia ratio {ratio}, exact area {exact}");
             }
-            prop_assert!(mean <= MAX_MEAN_DIFF, "mean diff {mean}");
             let (exact_mean, exact_max) = error_against_exact(&path, rule);
+            if mean > MAX_MEAN_DIFF {
+                // Far from tiny-skia (slivers, which its 4× vertical supersampling gets wrong):
+                // the exact area decides, and tiny-skia must be the one that is off.
+                let theirs = tiny_skia_mask(&path, rule, 128, 128).unwrap();
+                let (their_mean, _) = mask_error_against_exact(&theirs, &path, rule);
+                prop_assert!(4.0 * exact_mean < their_mean,
+                    "mean diff {mean} from tiny-skia; against the exact area ours {exact_mean}, theirs {their_mean}");
+            }
             // Glyphs are held to 3/255 per pixel (glyphs.rs); here several chords of crossing
             // curves can share a pixel, each within the tolerance, so the per-pixel check only
             // catches gross errors (a winding or clipping bug costs tens to hundreds).
             prop_assert!(exact_mean <= 0.5 && exact_max <= 8.0, "against the exact area: mean {exact_mean}, max {exact_max}");
         }
     }
+}
+
+#[test]
+fn sliver_path_where_tiny_skia_is_off_regression() {
+    // Found by `random_curved_paths_agree`: two slivers and a curve. The mean difference from
+    // tiny-skia is 8.1/255, over MAX_MEAN_DIFF, but against the exact area ours is 0.25/255 off
+    // on average (1.4 at most) and tiny-skia's 7.5 (49 at most).
+    let path = Path::from_svg(
+        "M 102.37495136331573 48.65528224117376 L 58.793213413797744 4.0 \
+         L 113.00947939294169 59.191099795040685 \
+         Q 110.62190546318652 43.15585692072298 99.14531144908591 50.9739162667145 \
+         L 4.0 115.83910816476916 Z",
+    )
+    .unwrap();
+    let (_, mean) = compare(&path, FillRule::NonZero, 128, 128).unwrap();
+    assert!(mean > MAX_MEAN_DIFF, "{mean}");
+    let (ours, ours_max) = error_against_exact(&path, FillRule::NonZero);
+    let theirs = tiny_skia_mask(&path, FillRule::NonZero, 128, 128).unwrap();
+    let (theirs, _) = mask_error_against_exact(&theirs, &path, FillRule::NonZero);
+    assert!(
+        ours <= 0.5 && ours_max <= 2.0,
+        "ours {ours} (max {ours_max})"
+    );
+    assert!(theirs > 5.0, "tiny-skia {theirs}");
 }
 
 #[test]
