@@ -474,15 +474,17 @@ impl Scratch {
         }
         // The largest power of two keeping every coordinate under 2²² (twice it under 2²³;
         // orientation terms then stay under 2⁵⁰).
-        let mut big = 0.0f64;
+        let (mut big, mut finite) = (0.0f64, true);
         for p in pts {
-            if !p.is_finite() {
-                return Err(Refused);
+            // `v − v` is 0 but for infinities and NaN.
+            finite &= (p.x - p.x == 0.0) & (p.y - p.y == 0.0);
+            let v = p.x.abs().max(p.y.abs());
+            if v > big {
+                big = v;
             }
-            big = big.max(p.x.abs()).max(p.y.abs());
         }
         let limit = (1u64 << 22) as f64;
-        if big * 16.0 >= limit {
+        if !finite || big * 16.0 >= limit {
             return Err(Refused);
         }
         let mut scale = 16.0;
@@ -493,6 +495,7 @@ impl Scratch {
         let grid = |p: Point| -> P { (2 * (p.x * scale) as i64, 2 * (p.y * scale) as i64) };
         let Scratch { q, contours, .. } = self;
         q.clear();
+        q.reserve(pts.len() + starts.len());
         contours.clear();
         // A point's own move: splitmix64 of its number, into `-jitter ..= jitter` twice.
         let shake = |i: usize| -> P {
@@ -817,6 +820,10 @@ fn ray(q: &[P], contours: &[(u32, u32)], s: usize) -> Option<i64> {
                 continue;
             }
             let (e0, e1) = (q[e], q[e + 1]);
+            if (e0.1 < m.1 && e1.1 < m.1) || (e0.1 > m.1 && e1.1 > m.1) {
+                // Wholly above or below the ray (most lines): neither crossed nor through `m`.
+                continue;
+            }
             let o = orient(e0, e1, m);
             if o == 0 && meet(&span(e0, e1), &[m.0, m.1, m.0, m.1]) {
                 return None;
