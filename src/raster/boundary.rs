@@ -64,7 +64,8 @@ impl Polygon {
     }
 
     /// [`Polygon::boundary`] into `emit`, piece by piece. A refusal comes before the first
-    /// piece, but for a contour whose crossings do not add up (which exact tests cannot give).
+    /// piece, but for a contour with no ray to start from (every sloped line crossed at its
+    /// midpoint) or whose crossings do not add up (which exact tests cannot give).
     pub(crate) fn boundary_into(
         &mut self,
         rule: FillRule,
@@ -113,6 +114,7 @@ fn span(a: P, b: P) -> [i64; 4] {
     [a.0.min(b.0), a.1.min(b.1), a.0.max(b.0), a.1.max(b.1)]
 }
 
+/// Whether two boxes `[x0, y0, x1, y1]` meet (touching counts).
 #[inline(always)]
 fn meet(a: &[i64; 4], b: &[i64; 4]) -> bool {
     a[0] <= b[2] && b[0] <= a[2] && a[1] <= b[3] && b[1] <= a[3]
@@ -121,7 +123,8 @@ fn meet(a: &[i64; 4], b: &[i64; 4]) -> bool {
 /// The boundary pieces of the polygon whose contours are `pts[starts[i]..starts[i + 1]]`
 /// (pixel space, y down, each contour closed implicitly), under `rule`: `emit(a, b)` gets each
 /// piece, turned so that the inside is on its right (its natural accumulation adds the inside).
-/// `Err(Refused)` for contacts other than proper crossings, or points too far out for the grid.
+/// `Err(Refused)` for contacts other than proper crossings that the second try (points moved by
+/// up to [`JITTER`] grid steps) does not part, or points too far out for the grid.
 pub(crate) fn boundary(
     pts: &[Point],
     starts: &[usize],
@@ -188,20 +191,21 @@ pub(crate) fn boundary(
         // Pieces turned around come out last first, so that a run of them joins end to end
         // as given (a sink then needs no jump between them).
         reversed.clear();
-        let mut piece = |a: Point, b: Point, w: i64| match (fill(w), fill(w + 1)) {
-            (false, true) => {
-                for &(p, q) in reversed.iter().rev() {
-                    emit(p, q);
-                }
-                reversed.clear();
-                emit(a, b)
+        fn flush(reversed: &mut Vec<(Point, Point)>, emit: &mut impl FnMut(Point, Point)) {
+            for &(p, q) in reversed.iter().rev() {
+                emit(p, q);
             }
-            (true, false) => reversed.push((b, a)),
-            _ => {
-                for &(p, q) in reversed.iter().rev() {
-                    emit(p, q);
-                }
-                reversed.clear();
+            reversed.clear();
+        }
+        let mut piece = |a: Point, b: Point, w: i64| {
+            let (left, right) = (fill(w), fill(w + 1));
+            if left && !right {
+                reversed.push((b, a));
+                return;
+            }
+            flush(reversed, &mut emit);
+            if right && !left {
+                emit(a, b);
             }
         };
         for l in (s..last).chain(first..s) {
@@ -213,9 +217,7 @@ pub(crate) fn boundary(
             }
             piece(from, unit(q[l + 1]), w);
         }
-        for &(p, q) in reversed.iter().rev() {
-            emit(p, q);
-        }
+        flush(reversed, &mut emit);
         if w != start {
             return Err(Refused);
         }
