@@ -478,8 +478,7 @@ impl Scratch {
         // orientation terms then stay under 2⁵⁰).
         let (mut big, mut finite) = (0.0f64, true);
         for p in pts {
-            // `v − v` is 0 but for infinities and NaN.
-            finite &= (p.x - p.x == 0.0) & (p.y - p.y == 0.0);
+            finite &= p.x.is_finite() & p.y.is_finite();
             let v = p.x.abs().max(p.y.abs());
             if v > big {
                 big = v;
