@@ -249,6 +249,11 @@ fn neighbours(i: usize, j: usize, contour: Option<(u32, u32)>) -> bool {
 /// takes larger ones.
 const MAX_LINES: usize = 1 << 21;
 
+/// The most crossings a polygon may have, twice over (32 bytes each, and as much again to order
+/// them): 2¹⁹ crossings, 64 MB. Past them the row rasterizer, whose memory grows with the width
+/// only, draws the polygon.
+const MAX_HITS: usize = 1 << 20;
+
 /// How many grid steps a point may move, on each axis, in the second try of a polygon whose
 /// contours meet other than by crossing (with truncation, under `4 · 2⁻ᵏ` px in all).
 const JITTER: i64 = 3;
@@ -803,6 +808,10 @@ fn cross(
     );
     // Along `a`, the winding beside it changes by the sign of `d_a × d_b` (= o3 − o4).
     let d = if o3 > o4 { 1i8 } else { -1 };
+    if hits.len() >= MAX_HITS {
+        // Crossings beyond count (and memory): the row rasterizer takes them row by row.
+        return Err(Refused);
+    }
     hits.push((i as u32, ta, d, p));
     hits.push((j as u32, tb, -d, p));
     Ok(())
@@ -952,6 +961,17 @@ mod tests {
                 assert!(largest_difference(&got, &want) <= 1, "{rule:?} {road:?}");
             }
         }
+    }
+
+    #[test]
+    fn crossings_beyond_count_are_refused() {
+        // A star {n/k} has n(k − 1) crossings: {1027/513} 525,824, over MAX_HITS / 2 = 524,288;
+        // {1025/512} 523,775, under it.
+        assert!(1027 * 512 > MAX_HITS / 2 && 1025 * 511 < MAX_HITS / 2);
+        let over = vec![star(1027, 513, 500.0, 480.0)];
+        assert_eq!(by_boundary(&over, FillRule::EvenOdd, 8, 8), Err(Refused));
+        let under = vec![star(1025, 512, 500.0, 480.0)];
+        assert!(by_boundary(&under, FillRule::EvenOdd, 8, 8).is_ok());
     }
 
     #[test]
