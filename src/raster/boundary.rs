@@ -967,7 +967,7 @@ mod tests {
     fn crossings_beyond_count_are_refused() {
         // A star {n/k} has n(k − 1) crossings: {1027/513} 525,824, over MAX_HITS / 2 = 524,288;
         // {1025/512} 523,775, under it.
-        assert!(1027 * 512 > MAX_HITS / 2 && 1025 * 511 < MAX_HITS / 2);
+        const { assert!(1027 * 512 > MAX_HITS / 2 && 1025 * 511 < MAX_HITS / 2) };
         let over = vec![star(1027, 513, 500.0, 480.0)];
         assert_eq!(by_boundary(&over, FillRule::EvenOdd, 8, 8), Err(Refused));
         let under = vec![star(1025, 512, 500.0, 480.0)];
