@@ -136,6 +136,11 @@ pub(crate) fn boundary(
     if scratch.contours.is_empty() {
         return Ok(());
     }
+    if scratch.ray_tests() > RAY_TESTS_PER_LINE * scratch.q.len() + (1 << 16) {
+        // Many contours level with one another (a field of small shapes): one ray each would
+        // cost more than drawing the pixels they share one by one.
+        return Err(Refused);
+    }
     if scratch.turns_back().is_err() || scratch.crossings(back).is_err() {
         // Contacts other than crossings (points shared by two contours, lines along one
         // another): once more with every point moved by up to JITTER grid steps, each its own
@@ -148,6 +153,7 @@ pub(crate) fn boundary(
         scratch.crossings(back)?;
     }
     scratch.order_crossings();
+    scratch.seeds()?;
     let fill = |w: i64| match rule {
         FillRule::NonZero => w != 0,
         FillRule::EvenOdd => w & 1 != 0,
@@ -158,22 +164,17 @@ pub(crate) fn boundary(
         first_hit,
         along,
         reversed,
+        seeds,
         ..
     } = scratch;
     let unit = |p: P| Point::new(p.0 as f64 * back, p.1 as f64 * back);
     let on = |i: usize| &along[first_hit[i] as usize..first_hit[i + 1] as usize];
     // Each contour: the winding left of one line from a ray cast, then around.
-    for &(first, last) in contours.iter() {
+    for (&(first, last), &seed) in contours.iter().zip(seeds.iter()) {
         let (first, last) = (first as usize, last as usize);
-        let seed = (first..last)
-            .filter(|&s| q[s].1 != q[s + 1].1)
-            .find_map(|s| ray(q, contours, s).map(|w| (s, w)));
         let Some((s, w_ray)) = seed else {
-            // Horizontal lines only (no area), or every midpoint on another line.
-            if (first..last).all(|s| q[s].1 == q[s + 1].1) {
-                continue;
-            }
-            return Err(Refused);
+            // Horizontal lines only: no area.
+            continue;
         };
         // The ray sees the side left of the midpoint in x: the line's left for a line going
         // down, its right for one going up.
@@ -444,6 +445,10 @@ pub(crate) struct Scratch {
     along: Vec<(f64, i8, Point)>,
     /// A run of pieces turned around, held to come out last first.
     reversed: Vec<(Point, Point)>,
+    /// Per contour: the line the walk starts from and the winding left of its midpoint.
+    seeds: Vec<Option<(usize, i64)>>,
+    /// The midpoints of the seeds' lines, by height, with their line and contour.
+    level: Vec<(P, u32, u32)>,
     /// [`MANY_LINES`] unless set (by tests, to take either road).
     many_lines: Option<usize>,
 }
@@ -817,6 +822,142 @@ fn cross(
     Ok(())
 }
 
+impl Scratch {
+    /// Per contour, a sloped line and the winding just left (in x) of its midpoint, by rays to
+    /// the left cast all at once (`None` for a contour of horizontal lines only): each line is
+    /// tested against the midpoints level with it only (sorted by height), so that many small
+    /// contours cost little. A midpoint on another line takes the contour's next sloped line
+    /// (one ray of its own); a contour with none left, or more than [`MAX_RAY_TESTS`] tests in
+    /// all, refuses.
+    fn seeds(&mut self) -> Result<(), Refused> {
+        self.levels();
+        let Scratch {
+            q,
+            contours,
+            seeds,
+            level,
+            ..
+        } = self;
+        let mut tests = 0usize;
+        let mut lost = false;
+        for &(first, last) in contours.iter() {
+            for e in first as usize..last as usize {
+                let (e0, e1) = (q[e], q[e + 1]);
+                let (lo, hi) = (e0.1.min(e1.1), e0.1.max(e1.1));
+                let from = level.partition_point(|&(m, ..)| m.1 < lo);
+                for &(m, s, c) in level[from..].iter().take_while(|&&(m, ..)| m.1 <= hi) {
+                    tests += 1;
+                    let Some((_, w)) = &mut seeds[c as usize] else {
+                        continue;
+                    };
+                    if e == s as usize {
+                        continue;
+                    }
+                    match ray_step(e0, e1, m) {
+                        Some(d) => *w += d,
+                        None => {
+                            seeds[c as usize] = None;
+                            lost = true;
+                        }
+                    }
+                }
+            }
+            if tests > MAX_RAY_TESTS {
+                return Err(Refused);
+            }
+        }
+        if lost {
+            // A midpoint on another line: the contour's other sloped lines, one ray each.
+            for (c, &(first, last)) in contours.iter().enumerate() {
+                let (first, last) = (first as usize, last as usize);
+                if seeds[c].is_some() || (first..last).all(|s| q[s].1 == q[s + 1].1) {
+                    continue;
+                }
+                let found = (first..last)
+                    .filter(|&s| q[s].1 != q[s + 1].1)
+                    .find_map(|s| ray(q, contours, s).map(|w| (s, w)));
+                seeds[c] = Some(found.ok_or(Refused)?);
+                tests += q.len() * (last - first);
+                if tests > MAX_RAY_TESTS {
+                    return Err(Refused);
+                }
+            }
+        }
+        Ok(())
+    }
+}
+
+impl Scratch {
+    /// Each contour's first sloped line (`seeds`, windings 0) and the midpoints of those lines
+    /// by height (`level`).
+    fn levels(&mut self) {
+        let Scratch {
+            q,
+            contours,
+            seeds,
+            level,
+            ..
+        } = self;
+        seeds.clear();
+        level.clear();
+        for (c, &(first, last)) in contours.iter().enumerate() {
+            let s = (first as usize..last as usize).find(|&s| q[s].1 != q[s + 1].1);
+            seeds.push(s.map(|s| (s, 0)));
+            if let Some(s) = s {
+                let m = ((q[s].0 + q[s + 1].0) / 2, (q[s].1 + q[s + 1].1) / 2);
+                level.push((m, s as u32, c as u32));
+            }
+        }
+        level.sort_unstable_by_key(|&(m, ..)| m.1);
+    }
+
+    /// How many line-and-midpoint tests [`Scratch::seeds`] would take, counted by two binary
+    /// searches a line.
+    fn ray_tests(&mut self) -> usize {
+        self.levels();
+        let (q, level) = (&self.q, &self.level);
+        let mut tests = 0;
+        for &(first, last) in &self.contours {
+            for e in first as usize..last as usize {
+                let (lo, hi) = (q[e].1.min(q[e + 1].1), q[e].1.max(q[e + 1].1));
+                tests += level.partition_point(|&(m, ..)| m.1 <= hi)
+                    - level.partition_point(|&(m, ..)| m.1 < lo);
+            }
+        }
+        tests
+    }
+}
+
+/// What line `e0 → e1` adds to the winding just left (in x) of `m` seen by a ray to the left (a
+/// line counts when the ray's height is in `[min y, max y)` of it); `None` when `m` lies on it.
+#[inline(always)]
+fn ray_step(e0: P, e1: P, m: P) -> Option<i64> {
+    if (e0.1 < m.1 && e1.1 < m.1) || (e0.1 > m.1 && e1.1 > m.1) {
+        return Some(0);
+    }
+    let o = orient(e0, e1, m);
+    if o == 0 && meet(&span(e0, e1), &[m.0, m.1, m.0, m.1]) {
+        return None;
+    }
+    Some(if e0.1 <= m.1 && m.1 < e1.1 {
+        // Going down: `m` is right of it when `o < 0`.
+        i64::from(o < 0)
+    } else if e1.1 <= m.1 && m.1 < e0.1 {
+        -i64::from(o > 0)
+    } else {
+        0
+    })
+}
+
+/// The most line-and-midpoint tests the ray casts may take, those of contours whose first
+/// midpoint lies on another line included (each casts a ray of its own); past them the
+/// polygon is drawn another way.
+const MAX_RAY_TESTS: usize = 1 << 26;
+
+/// The most ray tests a polygon may need per line (plus 2¹⁶), counted before anything else:
+/// past them (many small contours side by side) the per-pixel road is cheaper.
+const RAY_TESTS_PER_LINE: usize = 16;
+
 /// The winding just left (in x) of line `s`'s midpoint, by a ray to the left (a line counts
 /// when the ray's height is in `[min y, max y)` of it); `None` when the midpoint lies on another
 /// line.
@@ -825,27 +966,8 @@ fn ray(q: &[P], contours: &[(u32, u32)], s: usize) -> Option<i64> {
     let m = ((a.0 + b.0) / 2, (a.1 + b.1) / 2);
     let mut w = 0i64;
     for &(first, last) in contours {
-        for e in first as usize..last as usize {
-            if e == s {
-                continue;
-            }
-            let (e0, e1) = (q[e], q[e + 1]);
-            if (e0.1 < m.1 && e1.1 < m.1) || (e0.1 > m.1 && e1.1 > m.1) {
-                // Wholly above or below the ray (most lines): neither crossed nor through `m`.
-                continue;
-            }
-            let o = orient(e0, e1, m);
-            if o == 0 && meet(&span(e0, e1), &[m.0, m.1, m.0, m.1]) {
-                return None;
-            }
-            if e0.1 <= m.1 && m.1 < e1.1 {
-                // Going down: `m` is right of it when `o < 0`.
-                if o < 0 {
-                    w += 1;
-                }
-            } else if e1.1 <= m.1 && m.1 < e0.1 && o > 0 {
-                w -= 1;
-            }
+        for e in (first as usize..last as usize).filter(|&e| e != s) {
+            w += ray_step(q[e], q[e + 1], m)?;
         }
     }
     Some(w)
@@ -961,6 +1083,71 @@ mod tests {
                 assert!(largest_difference(&got, &want) <= 1, "{rule:?} {road:?}");
             }
         }
+    }
+
+    #[test]
+    fn many_small_contours_cast_their_rays_together() {
+        // 2,048 contours: two overlapping squares in each cell of a 32 × 32 grid (crossings in
+        // every cell). One ray per contour over every line would be 2,048 × 8,192 tests.
+        let sq = |x: f64, y: f64, r: f64| {
+            vec![
+                Point::new(x - r, y - r),
+                Point::new(x + r, y - r * 0.9),
+                Point::new(x + r * 0.9, y + r),
+                Point::new(x - r, y + r * 0.95),
+            ]
+        };
+        let mut polys = Vec::new();
+        for i in 0..32 {
+            for j in 0..32 {
+                let (x, y) = (2.0 * i as f64 + 1.0, 2.0 * j as f64 + 1.0);
+                polys.push(sq(x - 0.2, y - 0.15, 0.6));
+                polys.push(sq(x + 0.25, y + 0.2, 0.55));
+            }
+        }
+        for rule in [FillRule::NonZero, FillRule::EvenOdd] {
+            let got = by_boundary(&polys, rule, 64, 64).unwrap();
+            assert!(
+                largest_difference(&got, &by_rows(&polys, rule, 64, 64)) <= 1,
+                "{rule:?}"
+            );
+        }
+    }
+
+    #[test]
+    fn fields_of_small_contours_are_left_to_the_pixels() {
+        // 128 × 128 small squares: each line is level with some 128 midpoints, past
+        // RAY_TESTS_PER_LINE, so the boundary is not tried (pixel by pixel costs less).
+        let polys: Vec<Vec<Point>> = (0..128 * 128)
+            .map(|k| {
+                let (x, y) = ((k % 128) as f64 * 0.5, (k / 128) as f64 * 0.5);
+                vec![
+                    Point::new(x, y),
+                    Point::new(x + 0.3, y + 0.01),
+                    Point::new(x + 0.31, y + 0.3),
+                    Point::new(x - 0.01, y + 0.31),
+                ]
+            })
+            .collect();
+        assert_eq!(by_boundary(&polys, FillRule::NonZero, 64, 64), Err(Refused));
+    }
+
+    #[test]
+    fn contours_stacked_in_one_band_of_heights_are_refused() {
+        // 12,000 tall thin triangles side by side: every sloped line is level with every
+        // midpoint, 24,000 × 12,000 tests, past RAY_TESTS_PER_LINE and MAX_RAY_TESTS.
+        let polys: Vec<Vec<Point>> = (0..12_000)
+            .map(|i| {
+                let x = i as f64 * 0.005;
+                vec![
+                    Point::new(x, 0.0),
+                    Point::new(x + 0.004, 0.0),
+                    Point::new(x + 0.002, 60.0),
+                ]
+            })
+            .collect();
+        const { assert!(24_000 * 12_000 > MAX_RAY_TESTS) };
+        assert_eq!(by_boundary(&polys, FillRule::NonZero, 64, 64), Err(Refused));
     }
 
     #[test]
