@@ -328,6 +328,16 @@ fn overlapping_pairs(
         e.first = [r[0], r[1]];
         ranges.push(r);
     }
+    // Long lines cover many tiles: past 2²¹ entries and a few a box, memory and time would grow
+    // with lines times tiles (a star of thousands of points), and the caller draws the polygon
+    // another way.
+    let entries: usize = ranges
+        .iter()
+        .map(|r| (r[2] - r[0] + 1) as usize * (r[3] - r[1] + 1) as usize)
+        .sum();
+    if entries > MAX_ENTRIES_PER_BOX * n + (1 << 21) {
+        return Err(Refused);
+    }
     starts.clear();
     starts.resize(cols * rows + 1, 0);
     for r in ranges.iter() {
@@ -380,6 +390,10 @@ fn overlapping_pairs(
     }
     Ok(())
 }
+
+/// The most tiles a box of [`overlapping_pairs`] may cover on average, past 2²¹ entries in all
+/// (40 bytes each).
+const MAX_ENTRIES_PER_BOX: usize = 4;
 
 /// A box for [`overlapping_pairs`], on the grid (under 2²³, so in `i32`), with what its user
 /// needs to test a pair without reading elsewhere.
@@ -1148,6 +1162,29 @@ mod tests {
             .collect();
         const { assert!(24_000 * 12_000 > MAX_RAY_TESTS) };
         assert_eq!(by_boundary(&polys, FillRule::NonZero, 64, 64), Err(Refused));
+    }
+
+    #[test]
+    fn long_lines_over_many_tiles_are_refused() {
+        // A square spiral of 8,000 lines, turned 45°: the boxes of its long lines are squares
+        // over much of the tiles, 3.6 million entries in all (4,200 lines give 0.56 million,
+        // under the limit), though the spiral crosses itself only where it closes.
+        let (mut x, mut y) = (0.0f64, 0.0f64);
+        let mut p = vec![];
+        for k in 0..8000 {
+            let l = 0.1 * (k + 1) as f64;
+            match k % 4 {
+                0 => x += l,
+                1 => y += l,
+                2 => x -= l,
+                _ => y -= l,
+            }
+            let r = std::f64::consts::FRAC_1_SQRT_2;
+            p.push(Point::new(500.0 + r * (x - y), 500.0 + r * (x + y)));
+        }
+        let p = vec![p];
+        assert!(p[0].len() > MANY_LINES);
+        assert_eq!(by_boundary(&p, FillRule::NonZero, 8, 8), Err(Refused));
     }
 
     #[test]
