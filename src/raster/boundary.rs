@@ -282,7 +282,7 @@ fn overlapping_pairs(
     mut f: impl FnMut(&Entry, &Entry) -> Result<(), Refused>,
 ) -> Result<(), Refused> {
     let n = boxes.len();
-    if n <= 64 {
+    let mut all_pairs = |boxes: &[Entry]| -> Result<(), Refused> {
         for k in 0..n {
             for m in k + 1..n {
                 let (a, b) = (&boxes[k], &boxes[m]);
@@ -291,7 +291,10 @@ fn overlapping_pairs(
                 }
             }
         }
-        return Ok(());
+        Ok(())
+    };
+    if n <= 64 {
+        return all_pairs(boxes);
     }
     let (mut lo, mut hi) = ((i32::MAX, i32::MAX), (i32::MIN, i32::MIN));
     for e in boxes.iter() {
@@ -348,6 +351,19 @@ fn overlapping_pairs(
             }
         }
     }
+    // The pairs the tiles would visit: past all pairs once (large boxes, each pair met in many
+    // tiles), all pairs it is; past MAX_VISITS either way, another road.
+    let visits: u64 = starts
+        .iter()
+        .map(|&k| k as u64 * (k as u64).saturating_sub(1) / 2)
+        .sum();
+    let every = n as u64 * (n as u64 - 1) / 2;
+    if visits.min(every) > MAX_VISITS {
+        return Err(Refused);
+    }
+    if every <= visits {
+        return all_pairs(boxes);
+    }
     for i in 1..starts.len() {
         starts[i] += starts[i - 1];
     }
@@ -390,6 +406,9 @@ fn overlapping_pairs(
     }
     Ok(())
 }
+
+/// The most pairs of boxes [`overlapping_pairs`] may look at (about 0.1 s).
+const MAX_VISITS: u64 = 1 << 26;
 
 /// The most tiles a box of [`overlapping_pairs`] may cover on average, past 2²¹ entries in all
 /// (40 bytes each).
