@@ -918,9 +918,7 @@ impl Scratch {
         }
         Ok(())
     }
-}
 
-impl Scratch {
     /// Each contour's first sloped line (`seeds`, windings 0) and the midpoints of those lines
     /// by height (`level`).
     fn levels(&mut self) {
@@ -989,7 +987,7 @@ const MAX_RAY_TESTS: usize = 1 << 26;
 
 /// The most ray tests a polygon may need per line (plus 2¹⁶), counted before anything else:
 /// past them (many small contours side by side) the per-pixel road is cheaper.
-const RAY_TESTS_PER_LINE: usize = 16;
+pub(crate) const RAY_TESTS_PER_LINE: usize = 16;
 
 /// The winding just left (in x) of line `s`'s midpoint, by a ray to the left (a line counts
 /// when the ray's height is in `[min y, max y)` of it); `None` when the midpoint lies on another

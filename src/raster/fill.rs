@@ -202,6 +202,10 @@ fn by_boundary(
     ras: &mut DenseRasterizer,
     sink: &mut impl RowSink,
 ) -> Result<(), boundary::Refused> {
+    if many_rays(path, t) {
+        // The count the boundary makes on its lines, made on the pieces before flattening.
+        return Err(boundary::Refused);
+    }
     let mut poly = core::mem::take(&mut ras.polygon);
     poly.clear();
     add_lines(path, t, tolerance, width, height, &mut poly);
@@ -236,6 +240,62 @@ fn by_boundary(
     });
     ras.polygon = poly;
     found
+}
+
+/// Whether the path's contours are so many and so level with one another (a field of small
+/// shapes) that one ray each would test more than [`boundary::RAY_TESTS_PER_LINE`] pieces a
+/// piece: counted on the pieces' heights under `t` against one height inside each contour,
+/// the first piece's start.
+fn many_rays(path: &Path, t: &Affine) -> bool {
+    let els = path.elements();
+    let mut seeds: Vec<f64> = els
+        .iter()
+        .filter_map(|e| match *e {
+            PathEl::MoveTo(p) => Some((*t * p).y),
+            _ => None,
+        })
+        .collect();
+    if seeds.len() < 64 {
+        return false;
+    }
+    seeds.sort_unstable_by(f64::total_cmp);
+    // At most one piece an element: stop as soon as the count passes the bound for them all.
+    let limit = boundary::RAY_TESTS_PER_LINE * els.len() + (1 << 16);
+    let (mut cur, mut start) = (Point::ZERO, Point::ZERO);
+    let mut tests = 0;
+    for el in els {
+        let mut span = |from: Point, pts: &[Point]| {
+            let y = (*t * from).y;
+            let (lo, hi) = pts.iter().fold((y, y), |(lo, hi), &p| {
+                let v = (*t * p).y;
+                (lo.min(v), hi.max(v))
+            });
+            tests += seeds.partition_point(|&y| y <= hi) - seeds.partition_point(|&y| y < lo);
+        };
+        match *el {
+            PathEl::MoveTo(p) => (cur, start) = (p, p),
+            PathEl::LineTo(p) => {
+                span(cur, &[p]);
+                cur = p;
+            }
+            PathEl::QuadTo(a, p) => {
+                span(cur, &[a, p]);
+                cur = p;
+            }
+            PathEl::CubicTo(a, b, p) => {
+                span(cur, &[a, b, p]);
+                cur = p;
+            }
+            PathEl::Close => {
+                span(cur, &[start]);
+                cur = start;
+            }
+        }
+        if tests > limit {
+            return true;
+        }
+    }
+    false
 }
 
 /// The most pieces a path may have for [`proved`] to be tried.
@@ -458,4 +518,41 @@ fn clipped(s: Segment, tolerance: f64, clip: Rect, ras: &mut impl PathSink) {
     flatten::flatten_clipped(core::iter::once(s), tolerance, Some(clip), |_, b| {
         ras.line_to(b)
     });
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::path::PathBuilder;
+
+    /// `n × n` small squares in a grid of pitch 1, or in one column when `column`.
+    fn squares(n: usize, column: bool) -> Path {
+        let mut b = PathBuilder::new();
+        for k in 0..n * n {
+            let (x, y) = if column {
+                (0.0, k as f64)
+            } else {
+                ((k % n) as f64, (k / n) as f64)
+            };
+            b.move_to(x, y)
+                .line_to(x + 0.5, y)
+                .line_to(x + 0.5, y + 0.5)
+                .line_to(x, y + 0.5)
+                .close();
+        }
+        b.finish().unwrap()
+    }
+
+    #[test]
+    fn fields_of_shapes_level_with_one_another_skip_the_boundary() {
+        // 150 × 150 squares: each piece is level with some 150 contours' starts, past 16.
+        assert!(many_rays(&squares(150, false), &Affine::IDENTITY));
+        // The same squares in one column: each piece is level with one or two starts.
+        assert!(!many_rays(&squares(150, true), &Affine::IDENTITY));
+        // The column turned a quarter turn under the transform is a row: all level.
+        let quarter = Affine([0.0, 1.0, -1.0, 0.0, 0.0, 0.0]);
+        assert!(many_rays(&squares(150, true), &quarter));
+        // Few contours are never counted.
+        assert!(!many_rays(&squares(7, false), &Affine::IDENTITY));
+    }
 }
