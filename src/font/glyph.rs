@@ -3,7 +3,7 @@
 use super::{Font, FontError, GlyphId, Outline, Verb, MAX_PX_PER_EM};
 use crate::flatten::{uniform, DEFAULT_TOLERANCE};
 use crate::geom::{Affine, Point};
-use crate::raster::{dense_fits, DenseRasterizer, FillRule, LineSink};
+use crate::raster::{dense_fits, DenseRasterizer, LineSink};
 
 /// A glyph's coverage bitmap, positioned relative to the pen origin (y-down).
 #[derive(Clone, Debug, Default, PartialEq, Eq)]
@@ -212,21 +212,9 @@ fn by_boundary(
     let mut poly = core::mem::take(&mut ras.polygon);
     poly.clear();
     emit(o, px, s, tolerance, &mut poly);
-    // Were the boundary refused after some pieces, the image is left unswept, and the next one
-    // clears it.
-    let found = if let Some(mut sink) = ras.begin_proved_small(w, h) {
-        let found = poly.boundary_into(FillRule::NonZero, |a, b| sink.segment(a, b));
-        if found.is_ok() {
-            sink.finish(data);
-        }
-        found
-    } else {
-        let mut sink = ras.begin_proved(w, h);
-        let found = poly.boundary_into(FillRule::NonZero, |a, b| sink.segment(a, b));
-        if found.is_ok() {
-            sink.finish(data);
-        }
-        found
+    let found = match ras.begin_proved_small(w, h) {
+        Some(sink) => sink.finish_boundary(&mut poly, data),
+        None => ras.begin_proved(w, h).finish_boundary(&mut poly, data),
     };
     ras.polygon = poly;
     found.is_ok()

@@ -149,6 +149,8 @@ pub(crate) fn boundary(
         if scratch.contours.is_empty() {
             return Ok(());
         }
+        // The points moved: the midpoints the rays start from too.
+        scratch.levels();
         scratch.turns_back()?;
         scratch.crossings(back)?;
     }
@@ -862,8 +864,8 @@ impl Scratch {
     /// contours cost little. A midpoint on another line takes the contour's next sloped line
     /// (one ray of its own); a contour with none left, or more than [`MAX_RAY_TESTS`] tests in
     /// all, refuses.
+    /// The seeds and midpoints come from [`Scratch::levels`], which must see the final grid.
     fn seeds(&mut self) -> Result<(), Refused> {
-        self.levels();
         let Scratch {
             q,
             contours,

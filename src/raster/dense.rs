@@ -1444,6 +1444,19 @@ impl<'a, const MARK: bool> ProvedSink<'a, MARK> {
         }
     }
 
+    /// Fill `poly` through the boundary of its inside (non-zero rule) and sweep into `out`, as
+    /// [`ProvedSink::finish`]. Were the boundary refused after some pieces, the image is left
+    /// unswept, and the next one clears it.
+    pub(crate) fn finish_boundary(
+        mut self,
+        poly: &mut super::boundary::Polygon,
+        out: &mut [u8],
+    ) -> Result<(), super::boundary::Refused> {
+        poly.boundary_into(FillRule::NonZero, |a, b| self.segment(a, b))?;
+        self.finish(out);
+        Ok(())
+    }
+
     /// Close the last contour and sweep into `out` (`width × height`, zero on entry).
     pub(crate) fn finish(mut self, out: &mut [u8]) {
         self.chord(self.start);
