@@ -336,18 +336,6 @@ impl RowSink for Compositor<'_> {
     }
 }
 
-/// The length of the run of 255 at the start of `c`, 16 bytes at a time where it can.
-fn full_run(c: &[u8]) -> usize {
-    let mut n = 0;
-    for block in c.chunks_exact(16) {
-        if !block.iter().all(|&v| v == 255) {
-            break;
-        }
-        n += 16;
-    }
-    n + c[n..].iter().position(|&v| v != 255).unwrap_or(c.len() - n)
-}
-
 /// Fill RGBA pixels with one value: 64-byte blocks stored from one pattern (stores only, no
 /// reads of the destination), then the rest pixel by pixel.
 fn fill_pixels(px: &mut [u8], v: [u8; 4]) {
@@ -364,41 +352,58 @@ fn fill_pixels(px: &mut [u8], v: [u8; 4]) {
     }
 }
 
+/// `x / 255` rounded, for `x` ≤ 255 · 255, in 16 bits (no step overflows: `x + 128` is at
+/// most 65,152 and the rounding term at most 254), as [`div255`].
+#[inline(always)]
+fn div255_16(x: u16) -> u16 {
+    let x = x + 128;
+    (x + (x >> 8)) >> 8
+}
+
+/// Source-over of premultiplied `src` through 16 coverages onto 16 pixels, in 16-bit lanes
+/// that vectorize on any x86-64 (no branch per pixel).
+#[inline(always)]
+fn blend16(p: &mut [u8; 64], c: &[u8; 16], src: [u16; 4]) {
+    let mut out = *p;
+    for (o, &cv) in out.chunks_exact_mut(4).zip(c) {
+        blend1(o, cv as u16, src);
+    }
+    *p = out;
+}
+
+/// [`blend16`] for one pixel `p` (4 bytes), coverage `cv`.
+#[inline(always)]
+fn blend1(p: &mut [u8], cv: u16, src: [u16; 4]) {
+    let inv = 255 - div255_16(src[3] * cv);
+    for k in 0..4 {
+        p[k] = (div255_16(src[k] * cv) + div255_16(p[k] as u16 * inv)) as u8;
+    }
+}
+
 /// Source-over of a solid colour through coverage onto premultiplied pixels.
 fn composite_span(px: &mut [u8], cov: &[u8], color: Color, blend: BlendSpace) {
     match blend {
         BlendSpace::Srgb => {
             let src = color.premultiplied();
             let opaque = src[3] == 255;
+            let src16 = src.map(u16::from);
             let n = cov.len().min(px.len() / 4);
-            let mut i = 0;
-            while i < n {
-                let c = cov[i];
-                if c == 0 {
-                    i += 1;
+            let whole = n / 16 * 16;
+            let (px, tail) = px[..n * 4].split_at_mut(whole * 4);
+            for (p, c) in px.chunks_exact_mut(64).zip(cov.chunks_exact(16)) {
+                if c.iter().all(|&v| v == 0) {
                     continue;
                 }
-                if c == 255 && opaque {
-                    // A run of full coverage of an opaque colour: the same bytes as the blend
-                    // below, filled at memory speed.
-                    let run = full_run(&cov[i..n]);
-                    fill_pixels(&mut px[i * 4..(i + run) * 4], src);
-                    i += run;
+                if opaque && c.iter().all(|&v| v == 255) {
+                    fill_pixels(p, src);
                     continue;
                 }
-                let p = &mut px[i * 4..i * 4 + 4];
-                i += 1;
-                let c = c as u32;
-                let s = [
-                    div255(src[0] as u32 * c),
-                    div255(src[1] as u32 * c),
-                    div255(src[2] as u32 * c),
-                    div255(src[3] as u32 * c),
-                ];
-                let inv = 255 - s[3] as u32;
-                for k in 0..4 {
-                    p[k] = s[k].saturating_add(div255(p[k] as u32 * inv));
-                }
+                blend16(p.try_into().unwrap(), c.try_into().unwrap(), src16);
+            }
+            // The last pixels through a block of their own, its rest clear.
+            // The last pixels one by one, as in a block.
+            for (p, &c) in tail.chunks_exact_mut(4).zip(&cov[whole..n]) {
+                blend1(p, c as u16, src16);
             }
         }
         BlendSpace::Linear => {
@@ -504,5 +509,46 @@ mod tests {
         let q = Pixmap::decode_png(&p.encode_png().unwrap()).unwrap();
         assert_eq!(p, q);
         assert!(Pixmap::decode_png(b"not a png").is_err());
+    }
+
+    /// Source-over through coverage, channel by channel in `f64`: what the packed lanes must
+    /// give, bit for bit.
+    fn over(src: [u8; 4], c: u8, d: [u8; 4]) -> [u8; 4] {
+        let r = |x: f64| (x / 255.0).round();
+        let s = src.map(|v| r(v as f64 * c as f64));
+        let inv = 255.0 - s[3];
+        [0, 1, 2, 3].map(|k| (s[k] + r(d[k] as f64 * inv)).min(255.0) as u8)
+    }
+
+    #[test]
+    fn packed_blend_is_the_blend_of_each_channel() {
+        // Every coverage, over pixels with channels above their alpha too (bytes of a user's
+        // buffer), where the sum saturates.
+        let dests = [
+            [0, 0, 0, 0],
+            [255, 255, 255, 255],
+            [255, 255, 255, 0],
+            [1, 128, 254, 200],
+            [200, 17, 90, 90],
+            [0, 0, 0, 255],
+        ];
+        for src in [
+            [20, 60, 200, 255],
+            [255, 255, 255, 255],
+            [128, 0, 77, 128],
+            [9, 250, 3, 11],
+            [0, 0, 0, 0],
+        ] {
+            for c in 0..=255u8 {
+                for d in dests {
+                    let color = Color::rgba(src[0], src[1], src[2], src[3]);
+                    let mut px = d;
+                    composite_span(&mut px, &[c], color, BlendSpace::Srgb);
+                    let pre = color.premultiplied();
+                    let want = if c == 0 { d } else { over(pre, c, d) };
+                    assert_eq!(px, want, "src {src:?} c {c} over {d:?}");
+                }
+            }
+        }
     }
 }

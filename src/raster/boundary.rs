@@ -136,7 +136,7 @@ pub(crate) fn boundary(
     if scratch.contours.is_empty() {
         return Ok(());
     }
-    if scratch.ray_tests() > RAY_TESTS_PER_LINE * scratch.q.len() + (1 << 16) {
+    if scratch.too_many_ray_tests(RAY_TESTS_PER_LINE * scratch.q.len() + (1 << 16)) {
         // Many contours level with one another (a field of small shapes): one ray each would
         // cost more than drawing the pixels they share one by one.
         return Err(Refused);
@@ -944,11 +944,15 @@ impl Scratch {
         level.sort_unstable_by_key(|&(m, ..)| m.1);
     }
 
-    /// How many line-and-midpoint tests [`Scratch::seeds`] would take, counted by two binary
-    /// searches a line.
-    fn ray_tests(&mut self) -> usize {
+    /// Whether [`Scratch::seeds`] would take more than `limit` line-and-midpoint tests: at once
+    /// when every line against every midpoint is within it (a few contours), else counted by
+    /// two binary searches a line.
+    fn too_many_ray_tests(&mut self, limit: usize) -> bool {
         self.levels();
         let (q, level) = (&self.q, &self.level);
+        if level.len().saturating_mul(q.len()) <= limit {
+            return false;
+        }
         let mut tests = 0;
         for &(first, last) in &self.contours {
             for e in first as usize..last as usize {
@@ -957,7 +961,7 @@ impl Scratch {
                     - level.partition_point(|&(m, ..)| m.1 < lo);
             }
         }
-        tests
+        tests > limit
     }
 }
 
