@@ -273,6 +273,8 @@ struct Tiles {
     order: Vec<Entry>,
     /// Each box's tiles, `[x0, y0, x1, y1]`.
     ranges: Vec<[u32; 4]>,
+    /// The partners of one box within its tile to visit.
+    wanted: Vec<u32>,
 }
 
 /// `f(i, j)` for every pair `i < j` of boxes that overlap and are of different groups
@@ -320,6 +322,7 @@ fn overlapping_pairs(
         fill_at,
         order,
         ranges,
+        wanted,
     } = t;
     ranges.clear();
     for e in boxes.iter_mut() {
@@ -383,25 +386,34 @@ fn overlapping_pairs(
             }
         }
     }
+    // The wanted partners of each box are gathered without a branch (each test is hard to
+    // predict), then visited.
+    let longest = starts.windows(2).map(|s| s[1] - s[0]).max().unwrap_or(0);
+    wanted.clear();
+    wanted.resize(longest as usize, 0);
     for ty in 0..rows as u32 {
         for tx in 0..cols as u32 {
             let at = ty as usize * cols + tx as usize;
             let here = &order[starts[at] as usize..starts[at + 1] as usize];
             for (k, a) in here.iter().enumerate() {
-                for b in &here[k + 1..] {
+                let rest = &here[k + 1..];
+                let mut n = 0;
+                for (m, b) in rest.iter().enumerate() {
                     // Of different groups, tested in the first tile both cover only, boxes
-                    // overlapping: one branch (each test alone is hard to predict).
+                    // overlapping.
                     let (p, q) = (&a.bx, &b.bx);
-                    let wanted = (a.group != b.group)
+                    let keep = (a.group != b.group)
                         & (a.first[0].max(b.first[0]) == tx)
                         & (a.first[1].max(b.first[1]) == ty)
                         & (p[0] <= q[2])
                         & (q[0] <= p[2])
                         & (p[1] <= q[3])
                         & (q[1] <= p[3]);
-                    if wanted {
-                        f(a, b)?;
-                    }
+                    wanted[n] = m as u32;
+                    n += usize::from(keep);
+                }
+                for &m in &wanted[..n] {
+                    f(a, &rest[m as usize])?;
                 }
             }
         }
@@ -505,6 +517,7 @@ impl Scratch {
         trim(&mut self.tiles.fill_at);
         trim(&mut self.tiles.order);
         trim(&mut self.tiles.ranges);
+        trim(&mut self.tiles.wanted);
         trim(&mut self.fill_at);
         trim(&mut self.hits);
         trim(&mut self.first_hit);

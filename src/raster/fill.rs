@@ -128,7 +128,9 @@ pub fn fill_path_into(
         // Closed contours wholly outside enclose no pixel.
         return Ok(());
     }
-    let proof = proved(path, &t);
+    // Stopped at the first pair of pieces that meet: how many do matters only when the
+    // boundary road refuses.
+    let mut proof = proved(path, &t, 1);
     if proof.is_err() {
         // Pieces that meet, or too many to prove: the boundary of the inside, when its
         // crossings can be found exactly.
@@ -137,6 +139,7 @@ pub fn fill_path_into(
         if done.is_ok() {
             return Ok(());
         }
+        proof = proved(path, &t, CROSSINGS);
     }
     if proof == Err(CROSSINGS) {
         // Crossings all over (the proof found that many pairs of pieces that meet): the row
@@ -307,9 +310,9 @@ const CROSSINGS: usize = 32;
 
 /// Whether [`super::winding_is_zero_or_one`] holds for the path under `t` (then every pixel's
 /// coverage is its integrated winding, under both rules, and lines only accumulate); else how
-/// many pairs of pieces meet, up to [`CROSSINGS`]. Paths of more than [`MAX_PROOF_PIECES`]
-/// pieces are not tried (`Err(0)`).
-fn proved(path: &Path, t: &Affine) -> Result<(), usize> {
+/// many pairs of pieces meet, up to `limit`. Paths of more than [`MAX_PROOF_PIECES`] pieces
+/// are not tried (`Err(0)`).
+fn proved(path: &Path, t: &Affine, limit: usize) -> Result<(), usize> {
     let els = path.elements();
     if els.len()
         > MAX_PROOF_PIECES
@@ -367,7 +370,7 @@ fn proved(path: &Path, t: &Affine) -> Result<(), usize> {
         }
     }
     finish(&mut c, cur, start, &mut contours);
-    super::simple::proved_at_once(&contours, CROSSINGS)
+    super::simple::proved_at_once(&contours, limit)
 }
 
 /// What a path is flattened into: lines, contours closed explicitly.
