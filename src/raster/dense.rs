@@ -395,12 +395,7 @@ impl Grid {
             .take(self.height)
             .zip(out.chunks_exact_mut(w))
         {
-            let mut sum = 0.0f32;
-            for (c, o) in row[..w].iter_mut().zip(o) {
-                sum += *c;
-                *c = 0.0;
-                *o = nonzero_u8(sum);
-            }
+            prefix_row(&mut row[..w], o, nonzero_u8);
             row[w] = 0.0;
             row[w + 1] = 0.0;
         }
@@ -514,46 +509,96 @@ impl Grid {
     /// Prefix sums over the written cells of row `r` into `o` (zero on entry); runs between
     /// written cells hold one value and are filled. Clears the cells it reads.
     #[inline(always)]
-    fn sweep_row(&mut self, r: usize, o: &mut [u8], cov: impl Fn(f32) -> u8) {
+    fn sweep_row(&mut self, r: usize, o: &mut [u8], cov: impl Fn(f32) -> u8 + Copy) {
         let (w, stride, words) = (self.width, self.stride, self.words);
         let acc = &mut self.acc[r * stride..(r + 1) * stride];
         let bits = &mut self.bits[r * words..(r + 1) * words];
         let mut sum = 0.0f32;
+        // By the 8 cells of each byte of marks, as [`prefix_row`] cuts the row (unmarked cells
+        // hold zero, so the sums are the same bits): the groups with a mark are summed as
+        // blocks, the cells between hold the running value.
         let mut x = 0usize;
+        let hold = |o: &mut [u8], from: usize, to: usize, v: u8| {
+            if v != 0 && from < to {
+                o[from..to].fill(v);
+            }
+        };
         for (k, word) in bits.iter_mut().enumerate() {
-            let mut b = *word;
-            *word = 0;
+            let mut b = core::mem::take(word);
             while b != 0 {
-                let c = k * 64 + b.trailing_zeros() as usize;
-                b &= b - 1;
-                if c > x {
-                    let v = cov(sum);
-                    if v != 0 {
-                        o[x..c.min(w)].fill(v);
+                let j = b.trailing_zeros() as usize / 8;
+                b &= !(0xff << (8 * j));
+                let s0 = k * 64 + 8 * j;
+                hold(o, x, s0.min(w), cov(sum));
+                if s0 + 8 <= w {
+                    let c: &mut [f32; 8] = (&mut acc[s0..s0 + 8]).try_into().unwrap();
+                    let o: &mut [u8; 8] = (&mut o[s0..s0 + 8]).try_into().unwrap();
+                    sum = prefix8(c, o, sum, cov);
+                } else {
+                    for c in s0..(s0 + 8).min(stride) {
+                        sum += acc[c];
+                        acc[c] = 0.0;
+                        if c < w {
+                            o[c] = cov(sum);
+                        }
                     }
                 }
-                sum += acc[c];
-                acc[c] = 0.0;
-                if c < w {
-                    o[c] = cov(sum);
-                }
-                x = c + 1;
+                x = s0 + 8;
             }
         }
-        if x < w {
-            let v = cov(sum);
-            if v != 0 {
-                o[x..].fill(v);
-            }
-        }
+        hold(o, x, w, cov(sum));
     }
+}
+
+/// The running sum of `acc` through `cov` into `o` (as long), `acc` cleared. By blocks of 8
+/// cells: each block's own sums first, which do not wait for the running sum, then the running
+/// sum added to each (one dependent addition per block instead of one per cell).
+#[inline(always)]
+fn prefix_row(acc: &mut [f32], o: &mut [u8], cov: impl Fn(f32) -> u8 + Copy) {
+    let mut sum = 0.0f32;
+    let mut cells = acc.chunks_exact_mut(8);
+    let mut outs = o.chunks_exact_mut(8);
+    for (c, o) in (&mut cells).zip(&mut outs) {
+        sum = prefix8(c.try_into().unwrap(), o.try_into().unwrap(), sum, cov);
+    }
+    for (c, o) in cells.into_remainder().iter_mut().zip(outs.into_remainder()) {
+        sum += *c;
+        *c = 0.0;
+        *o = cov(sum);
+    }
+}
+
+/// One block of [`prefix_row`]: the running sum `sum` on entry, returned on exit.
+#[inline(always)]
+fn prefix8(c: &mut [f32; 8], o: &mut [u8; 8], sum: f32, cov: impl Fn(f32) -> u8) -> f32 {
+    // A tree of sums, three additions deep instead of seven.
+    let a = *c;
+    *c = [0.0; 8];
+    let (s01, s23, s45, s67) = (a[0] + a[1], a[2] + a[3], a[4] + a[5], a[6] + a[7]);
+    let (s03, s47) = (s01 + s23, s45 + s67);
+    let p = [
+        a[0],
+        s01,
+        s01 + a[2],
+        s03,
+        s03 + a[4],
+        s03 + s45,
+        s03 + (s45 + a[6]),
+        s03 + s47,
+    ];
+    for (o, p) in o.iter_mut().zip(p) {
+        *o = cov(sum + p);
+    }
+    sum + p[7]
 }
 
 /// Coverage of an integrated winding under the non-zero rule, 8 bits (`to_u8` of a value in
 /// `[0, 1]` already).
 #[inline(always)]
 fn nonzero_u8(s: f32) -> u8 {
-    (s.abs().min(1.0) * 255.0 + 0.5) as u8
+    // Rounded by adding 2²³, where f32 steps are whole (ties to even: a hair from `+ 0.5` and
+    // a cut at exact halves only): no conversion, so the sweep vectorizes.
+    (s.abs().min(1.0) * 255.0 + 8_388_608.0).to_bits() as u8
 }
 
 /// Coverage of an integrated winding under the even-odd rule, 8 bits.
@@ -643,7 +688,7 @@ fn mark(bits: &mut [u64], c0: usize, c1: usize) {
 
 /// The most pixels a proved image may have to be swept cell by cell instead of marking the cells
 /// it writes.
-const UNMARKED_MAX_PIXELS: usize = 2048;
+const UNMARKED_MAX_PIXELS: usize = 1 << 13;
 
 /// The most pixels an image may have for dense buffers (16 MiB of accumulation cells); larger
 /// images go to the row rasterizer, whose memory grows with the width only.
@@ -1558,6 +1603,54 @@ pub fn fill_contours(
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn coverage_bytes_are_rounded_to_nearest() {
+        // Every float step near each byte's boundaries, and a sweep through [-2, 2] (NaN
+        // counts as full, as `min` takes the number).
+        let mut vs: Vec<f32> = (0..=400_000).map(|k| k as f32 / 100_000.0 - 2.0).collect();
+        for b in 0..=255 {
+            let t = (b as f32 + 0.5) / 255.0;
+            let mut v = t;
+            for _ in 0..8 {
+                vs.push(v);
+                v = f32::from_bits(v.to_bits() - 1);
+            }
+        }
+        for v in vs {
+            let exact = (v.abs().min(1.0) as f64) * 255.0;
+            let got = nonzero_u8(v) as f64;
+            let off = (got - exact).abs();
+            assert!(off <= 0.5 + 1e-4, "{v}: {got} for {exact}");
+        }
+        assert_eq!(nonzero_u8(f32::NAN), 255);
+        assert_eq!(nonzero_u8(-0.0), 0);
+        assert_eq!(nonzero_u8(7.0), 255);
+    }
+
+    #[test]
+    fn blocks_of_the_sweep_sum_like_the_running_sum() {
+        // A row of 8 × 5 + 3 cells through `prefix_row` gives the coverage of the plain running
+        // sum (within a rounding), and leaves the cells zero.
+        let mut acc: Vec<f32> = (0..43)
+            .map(|k| ((k * 37 % 11) as f32 - 5.0) / 13.0)
+            .collect();
+        let mut sum = 0.0f64;
+        let want: Vec<u8> = acc
+            .iter()
+            .map(|&c| {
+                sum += c as f64;
+                (sum.abs().min(1.0) * 255.0).round() as u8
+            })
+            .collect();
+        let mut out = vec![0u8; 43];
+        prefix_row(&mut acc, &mut out, nonzero_u8);
+        assert!(acc.iter().all(|&c| c == 0.0));
+        for (k, (&a, &b)) in out.iter().zip(&want).enumerate() {
+            assert!(a.abs_diff(b) <= 1, "cell {k}: {a} against {b}");
+        }
+        assert!(out.iter().zip(&want).filter(|(a, b)| a != b).count() <= 2);
+    }
 
     /// Draw closed polygons with the dense rasterizer (tracked) and with the row rasterizer.
     fn both(polys: &[&[(f64, f64)]], w: u32, h: u32) -> (Vec<u8>, Vec<u8>, bool) {
