@@ -686,6 +686,10 @@ fn mark(bits: &mut [u64], c0: usize, c1: usize) {
     }
 }
 
+/// The most pixel edges a chord may cross to be cut at each ([`ProvedSink::walk`]); longer ones
+/// are accumulated row by row.
+const WALK_MAX_EDGES: usize = 6;
+
 /// The most pixels a proved image may have to be swept cell by cell instead of marking the cells
 /// it writes.
 const UNMARKED_MAX_PIXELS: usize = 1 << 13;
@@ -1421,10 +1425,70 @@ impl<'a, const MARK: bool> ProvedSink<'a, MARK> {
                 self.start_pending(rb, c, p, q);
                 self.start_pending(rb, cb, q, b);
             }
+        } else if (MARK || r != rb)
+            && r.abs_diff(rb) + c.abs_diff(cb) <= WALK_MAX_EDGES
+            && r.max(rb) < h
+        {
+            // A few pixel edges: cut at each (in one row of an unmarked image the row's own
+            // walk below costs less).
+            self.walk(a, b, (r, c), (rb, cb));
         } else {
             self.grid.line::<MARK>(a.0, a.1, b.0, b.1, |_, _, _| {});
             self.pend_at(rb, cb);
         }
+    }
+
+    /// A short chord across several pixel edges, cut at each (the nearer of the next vertical
+    /// and the next horizontal edge first) into pieces inside one pixel each, accumulated
+    /// through the pending pixel: `|rb − r|` row steps and `|cb − c|` column steps exactly.
+    #[inline(never)]
+    fn walk(
+        &mut self,
+        a: (f32, f32),
+        b: (f32, f32),
+        (mut r, mut c): (usize, usize),
+        (rb, cb): (usize, usize),
+    ) {
+        let (dx, dy) = (b.0 - a.0, b.1 - a.1);
+        let (mut cols, mut rows) = (c.abs_diff(cb), r.abs_diff(rb));
+        let (right, down) = (cb > c, rb > r);
+        // The parameter along the chord of the next edge each way (∞ when none is crossed).
+        let (ix, iy) = (1.0 / dx, 1.0 / dy);
+        let edge_x = |c: usize| if right { fl(c + 1) } else { fl(c) };
+        let edge_y = |r: usize| if down { fl(r + 1) } else { fl(r) };
+        let within = |v: f32, k: usize| clamp_to(v, fl(k), fl(k) + 1.0);
+        let mut p = a;
+        let mut first = true;
+        while cols + rows > 0 {
+            let tx = if cols > 0 {
+                (edge_x(c) - a.0) * ix
+            } else {
+                f32::INFINITY
+            };
+            let ty = if rows > 0 {
+                (edge_y(r) - a.1) * iy
+            } else {
+                f32::INFINITY
+            };
+            let (q, next) = if tx <= ty {
+                let q = (edge_x(c), within(a.1 + tx * dy, r));
+                cols -= 1;
+                (q, (r, if right { c + 1 } else { c - 1 }))
+            } else {
+                let q = (within(a.0 + ty * dx, c), edge_y(r));
+                rows -= 1;
+                (q, (if down { r + 1 } else { r - 1 }, c))
+            };
+            if first {
+                self.add_pending(c, p, q);
+                first = false;
+            } else {
+                self.start_pending(r, c, p, q);
+            }
+            p = q;
+            (r, c) = next;
+        }
+        self.start_pending(r, c, p, b);
     }
 
     /// A chord piece from `a` to `b` inside the pending pixel (column `c`): the area right of it
