@@ -306,20 +306,24 @@ struct Cubic {
 }
 
 fn cubic_rec(c: Cubic, tol: f64, depth: u32, line_to: &mut impl LineTo) {
-    // Halves gain only where the second differences differ: with |A| ≈ |B| each half needs
-    // about half the chords.
-    let uneven = c.na > 2.0 * c.nb || c.nb > 2.0 * c.na;
+    // Halves gain where the second differences differ in length, or turn far enough from one
+    // another that the second derivative shrinks between the ends (|A + B| < max |A|, |B|:
+    // over 120° apart for equal lengths); with A ≈ B each half needs half the chords.
+    let s = (c.a.0 + c.b.0, c.a.1 + c.b.1);
+    let m = c.na.max(c.nb);
+    let uneven = c.na > 2.0 * c.nb || c.nb > 2.0 * c.na || s.0 * s.0 + s.1 * s.1 < m * m;
     if c.k >= SPLIT_FROM && depth > 0 && uneven {
         // The halves' second differences are A/4, (A+B)/8 and (A+B)/8, B/4 (de Casteljau at
         // ½), so their counts need one more length only.
-        let s = (c.a.0 + c.b.0, c.a.1 + c.b.1);
         let ns = len(s.0, s.1);
         let count = |n0: f64, n1: f64| steps(0.75 * n0.max(n1) * (1.0 + 1e-12), tol);
         let (kl, kr) = (
             count(0.25 * c.na, 0.125 * ns),
             count(0.125 * ns, 0.25 * c.nb),
         );
-        if kl + kr < c.k {
+        // Split only for three chords fewer or more: a split costs about as much as a few
+        // chords (a flattening on its own, the flatten bench, would otherwise slow down).
+        if kl + kr + 2 < c.k {
             let [p0, p1, p2, p3] = c.p;
             let (a, b, cc) = (mid(p0, p1), mid(p1, p2), mid(p2, p3));
             let (d, e) = (mid(a, b), mid(b, cc));
@@ -419,6 +423,28 @@ mod tests {
         for tol in [0.5, 0.05, 0.005] {
             let mut pts = vec![c.p0];
             cubic(c.p0, c.p1, c.p2, c.p3, tol, |p| pts.push(p));
+            assert_eq!(*pts.last().unwrap(), c.p3);
+            check(&pts, |t| c.eval(t), tol);
+        }
+    }
+
+    #[test]
+    fn turning_second_differences_are_halved_into_fewer_chords_within_tolerance() {
+        // A = p0 − 2p1 + p2 = (−200, 100) and B = p1 − 2p2 + p3 = (200, 0): of near lengths,
+        // but turned round, so that the second derivative shrinks between the ends and halves
+        // need fewer chords than the whole curve's count.
+        let c = CubicBez::new(
+            Point::new(0.0, 0.0),
+            Point::new(100.0, 0.0),
+            Point::new(0.0, 100.0),
+            Point::new(100.0, 200.0),
+        );
+        for tol in [0.005, 0.001] {
+            let whole = steps(0.75 * len(-200.0, 100.0), tol);
+            let mut pts = vec![c.p0];
+            cubic(c.p0, c.p1, c.p2, c.p3, tol, |p| pts.push(p));
+            let chords = pts.len() - 1;
+            assert!(chords + 3 <= whole, "{chords} chords of {whole}");
             assert_eq!(*pts.last().unwrap(), c.p3);
             check(&pts, |t| c.eval(t), tol);
         }
