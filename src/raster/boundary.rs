@@ -63,6 +63,35 @@ impl Polygon {
         found.map(|()| &self.segments[..])
     }
 
+    /// Give back buffers left large by a much larger polygon than this one.
+    pub(crate) fn trim(&mut self) {
+        trim(&mut self.pts);
+        trim(&mut self.segments);
+    }
+
+    /// The polygon's own lines, each contour closed, as pieces for a sink that takes lines in
+    /// any order ([`crate::raster::dense::ProvedSink::segment`]).
+    pub(crate) fn lines(&mut self) -> &[(Point, Point)] {
+        let Polygon {
+            pts,
+            starts,
+            segments,
+            ..
+        } = self;
+        segments.clear();
+        for (k, &s) in starts.iter().enumerate() {
+            let e = starts.get(k + 1).copied().unwrap_or(pts.len());
+            let c = &pts[s..e];
+            segments.extend(c.windows(2).map(|w| (w[0], w[1])));
+            if let (Some(&first), Some(&last)) = (c.first(), c.last()) {
+                if first != last {
+                    segments.push((last, first));
+                }
+            }
+        }
+        &self.segments
+    }
+
     /// [`Polygon::boundary`] into `emit`, piece by piece. A refusal comes before the first
     /// piece, but for a contour with no ray to start from (every sloped line crossed at its
     /// midpoint) or whose crossings do not add up (which exact tests cannot give).
@@ -501,7 +530,7 @@ pub(crate) struct Scratch {
 }
 
 /// Give back the memory of a buffer over four times larger than its use and a million entries.
-fn trim<T>(v: &mut Vec<T>) {
+pub(crate) fn trim<T>(v: &mut Vec<T>) {
     if v.capacity() > 4 * v.len() && v.capacity() > 1 << 20 {
         v.shrink_to_fit();
     }

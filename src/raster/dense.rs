@@ -758,6 +758,10 @@ pub struct DenseRasterizer {
     last_proved: bool,
     /// Buffers of fills through the boundary of the inside ([`super::boundary`]).
     pub(crate) polygon: super::boundary::Polygon,
+    /// Path fills given again to each band: where each band's segments start in
+    /// `band_order`, and their numbers.
+    pub(crate) band_starts: Vec<u32>,
+    pub(crate) band_order: Vec<u32>,
 }
 
 impl DenseRasterizer {

@@ -1,8 +1,11 @@
 //! Path fills: a path, under a transform, into coverage rows through the dense rasterizer.
 //!
-//! The image is cut into bands of whole rows, at most [`BAND_PIXELS`] pixels each, so that the
-//! dense buffers stay a few MiB whatever the image size. Each band takes the whole path, moved up
-//! by the band's top: lines outside the band are projected onto its border by
+//! The image is cut into bands of whole rows, so that the dense buffers stay small whatever the
+//! image size. A path whose lines only accumulate (proved, or the boundary of its inside) is
+//! flattened once and, in an image of over 2¹⁹ pixels, each band of at most 2¹⁷ (whose cells
+//! stay in cache) gets the lines that reach into it, moved up by its top; a smaller image is one
+//! band. Otherwise each band of at most [`BAND_PIXELS`]
+//! takes the whole path. Either way lines outside the band are projected onto its border by
 //! [`DenseRasterizer`], which keeps the coverage inside exact, and curves whose control points
 //! all lie outside the band become their chords (the region between a curve and its chord lies
 //! in the hull of its control points, so no pixel of the band changes).
@@ -30,6 +33,120 @@ use std::cell::RefCell;
 
 /// The most pixels in one band of a path fill (4 MiB of accumulation cells).
 pub const BAND_PIXELS: usize = 1 << 20;
+
+/// The most pixels in one band of a fill whose lines are kept and given again to every band
+/// they reach (512 KiB of accumulation cells, which stay in cache between the lines and the
+/// sweep).
+const REPLAY_BAND_PIXELS: usize = 1 << 17;
+
+/// The most pixels an image may have for a path whose lines only accumulate to go straight into
+/// one band (2 MiB of cells): past it, the small bands' cache gain outweighs giving the lines
+/// again to each band.
+const ONE_BAND_PIXELS: usize = 1 << 19;
+
+/// Fill `segments` (pixel space; they bound windings 0 and 1 only, in any order, as
+/// [`ProvedSink::segment`] takes them) in bands of [`REPLAY_BAND_PIXELS`], each band given the
+/// segments that reach into it only (binned by height first). When the bins would hold over
+/// [`MAX_BINNED_PER_SEGMENT`] entries a segment (long lines over many bands), bands of
+/// [`BAND_PIXELS`] look through every segment instead.
+fn replay(
+    segments: &[(Point, Point)],
+    size: (u32, u32),
+    ras: &mut DenseRasterizer,
+    sink: &mut impl RowSink,
+) {
+    let most = MAX_BINNED_PER_SEGMENT * segments.len() + (1 << 20);
+    replay_binning_at_most(segments, size, most, ras, sink)
+}
+
+/// [`replay`] with bins of at most `most` entries.
+fn replay_binning_at_most(
+    segments: &[(Point, Point)],
+    (width, height): (u32, u32),
+    most: usize,
+    ras: &mut DenseRasterizer,
+    sink: &mut impl RowSink,
+) {
+    let rows = (REPLAY_BAND_PIXELS / width as usize).clamp(1, height as usize);
+    let bands = (height as usize).div_ceil(rows);
+    // Each segment's bands: those its heights reach, but none it only touches at an edge (it
+    // would be projected onto the band's border: no area).
+    let reach = |&(a, b): &(Point, Point), rows: usize, bands: usize| {
+        let (lo, hi) = (a.y.min(b.y), a.y.max(b.y));
+        let r = rows as f64;
+        let first = (lo / r).floor().max(0.0);
+        let last = ((hi / r).ceil() - 1.0).min(bands as f64 - 1.0);
+        (first <= last).then_some((first as usize, last as usize))
+    };
+    let band = |ras: &mut DenseRasterizer,
+                sink: &mut _,
+                y0: u32,
+                bh: u32,
+                own: &mut dyn Iterator<Item = &(Point, Point)>| {
+        let top = y0 as f64;
+        let mut s = ras.begin_proved(width, bh);
+        for &(a, e) in own {
+            s.segment(Point::new(a.x, a.y - top), Point::new(e.x, e.y - top));
+        }
+        s.finish_rows(&mut Band(sink, y0));
+    };
+    let entries: usize = segments
+        .iter()
+        .filter_map(|s| reach(s, rows, bands))
+        .map(|(f, l)| l - f + 1)
+        .sum();
+    if entries > most {
+        let rows = (BAND_PIXELS / width as usize).clamp(1, height as usize);
+        let bands = (height as usize).div_ceil(rows);
+        for b in 0..bands {
+            let y0 = (b * rows) as u32;
+            let mut own = segments
+                .iter()
+                .filter(|s| reach(s, rows, bands).is_some_and(|(f, l)| f <= b && b <= l));
+            band(ras, sink, y0, (rows as u32).min(height - y0), &mut own);
+        }
+        return;
+    }
+    let (mut starts, mut order) = (
+        core::mem::take(&mut ras.band_starts),
+        core::mem::take(&mut ras.band_order),
+    );
+    starts.clear();
+    starts.resize(bands + 1, 0);
+    for s in segments {
+        if let Some((f, l)) = reach(s, rows, bands) {
+            for c in &mut starts[f + 1..=l + 1] {
+                *c += 1;
+            }
+        }
+    }
+    for i in 0..bands {
+        starts[i + 1] += starts[i];
+    }
+    order.clear();
+    order.resize(entries, 0);
+    let mut at = starts.clone();
+    for (i, s) in segments.iter().enumerate() {
+        if let Some((f, l)) = reach(s, rows, bands) {
+            for b in f..=l {
+                order[at[b] as usize] = i as u32;
+                at[b] += 1;
+            }
+        }
+    }
+    for b in 0..bands {
+        let y0 = (b * rows) as u32;
+        let mut own = order[starts[b] as usize..starts[b + 1] as usize]
+            .iter()
+            .map(|&i| &segments[i as usize]);
+        band(ras, sink, y0, (rows as u32).min(height - y0), &mut own);
+    }
+    boundary::trim(&mut order);
+    (ras.band_starts, ras.band_order) = (starts, order);
+}
+
+/// The most bands a segment may be binned into on average (4 bytes each) past 2²⁰ entries.
+const MAX_BINNED_PER_SEGMENT: usize = 8;
 
 /// A sink for one band: rows moved down by the band's top.
 struct Band<'a, S>(&'a mut S, u32);
@@ -150,6 +267,19 @@ pub fn fill_path_into(
         return Ok(());
     }
     let proved = proof.is_ok();
+    if proved && width as usize * height as usize > ONE_BAND_PIXELS {
+        // Flattened once, its lines given to each band they reach: bands small enough for the
+        // cells to stay in cache, without flattening the path again for each.
+        with_scratch(|ras| {
+            let mut poly = core::mem::take(&mut ras.polygon);
+            poly.clear();
+            add_lines(path, &t, tolerance, width, height, &mut poly);
+            replay(poly.lines(), (width, height), ras, sink);
+            poly.trim();
+            ras.polygon = poly;
+        });
+        return Ok(());
+    }
     let band = (BAND_PIXELS / width as usize).clamp(1, height as usize) as u32;
     with_scratch(|ras| {
         let mut y0 = 0u32;
@@ -212,8 +342,7 @@ fn by_boundary(
     let mut poly = core::mem::take(&mut ras.polygon);
     poly.clear();
     add_lines(path, t, tolerance, width, height, &mut poly);
-    let band = (BAND_PIXELS / width as usize).clamp(1, height as usize) as u32;
-    if band >= height {
+    if width as usize * height as usize <= ONE_BAND_PIXELS {
         // One band: the pieces go straight into it. Were the boundary refused after some
         // pieces, the image is left unswept, and the next one clears it.
         let mut s = ras.begin_proved(width, height);
@@ -224,23 +353,9 @@ fn by_boundary(
         ras.polygon = poly;
         return found;
     }
-    let found = poly.boundary(rule).map(|segments| {
-        let mut y0 = 0;
-        while y0 < height {
-            let bh = band.min(height - y0);
-            let (top, bottom) = (y0 as f64, (y0 + bh) as f64);
-            let mut s = ras.begin_proved(width, bh);
-            for &(a, b) in segments {
-                // Lines above or below the band would be projected onto its border: no area.
-                if (a.y <= top && b.y <= top) || (a.y >= bottom && b.y >= bottom) {
-                    continue;
-                }
-                s.segment(Point::new(a.x, a.y - top), Point::new(b.x, b.y - top));
-            }
-            s.finish_rows(&mut Band(sink, y0));
-            y0 += bh;
-        }
-    });
+    let found = poly
+        .boundary(rule)
+        .map(|segments| replay(segments, (width, height), ras, sink));
     ras.polygon = poly;
     found
 }
@@ -557,5 +672,82 @@ mod tests {
         assert!(many_rays(&squares(150, true), &quarter));
         // Few contours are never counted.
         assert!(!many_rays(&squares(7, false), &Affine::IDENTITY));
+    }
+
+    /// The coverage of `path` through [`fill_path_rows`] and through the row rasterizer.
+    fn both(path: &Path, rule: FillRule, w: u32, h: u32) -> (Vec<u8>, Vec<u8>) {
+        let mut ours = vec![0u8; (w * h) as usize];
+        fill_path_rows(path, &Affine::IDENTITY, rule, 0.005, w, h, |y, x0, cov| {
+            let at = (y * w + x0) as usize;
+            ours[at..at + cov.len()].copy_from_slice(cov);
+        })
+        .unwrap();
+        let mut r = Rasterizer::new(w, h).unwrap();
+        r.add_path(path, &Affine::IDENTITY, 0.005).unwrap();
+        (ours, r.to_mask(rule).unwrap().data)
+    }
+
+    #[test]
+    fn lines_given_again_to_each_band_miss_no_band() {
+        // 700 wide: bands of 187 rows (not a divisor of the height). Corners and horizontal
+        // lines exactly on band borders, lines through many bands, parts off every side.
+        let (w, h) = (700u32, 900u32);
+        let rows = (REPLAY_BAND_PIXELS / w as usize) as f64;
+        assert!((w * h) as usize > 4 * REPLAY_BAND_PIXELS && rows.fract() == 0.0);
+        let mut b = PathBuilder::new();
+        b.move_to(-50.0, rows)
+            .line_to(300.0, rows)
+            .line_to(310.5, 3.0 * rows)
+            .line_to(650.0, 2.0 * rows)
+            .line_to(760.0, 4.0 * rows + 0.25)
+            .line_to(120.0, 980.0)
+            .close();
+        // A proved shape (a circle, cubics) and a crossing one (a bow tie over the bands).
+        let circle = crate::image::draw::circle_path(Point::new(350.0, 450.0), 300.0);
+        let mut tie = PathBuilder::new();
+        tie.move_to(100.0, -20.0)
+            .line_to(600.0, 2.0 * rows)
+            .line_to(600.0, -20.0)
+            .line_to(100.0, 2.0 * rows)
+            .close();
+        for (path, rule) in [
+            (b.finish().unwrap(), FillRule::NonZero),
+            (circle, FillRule::NonZero),
+            (tie.finish().unwrap(), FillRule::EvenOdd),
+        ] {
+            let (ours, rows_) = both(&path, rule, w, h);
+            let worst = ours.iter().zip(&rows_).map(|(a, b)| a.abs_diff(*b)).max();
+            assert!(worst <= Some(1), "{worst:?}");
+            assert!(ours.contains(&255));
+        }
+    }
+
+    #[test]
+    fn lines_too_many_to_bin_are_looked_through_by_every_band() {
+        // The same lines binned into small bands and looked through by large ones.
+        let (w, h) = (600u32, 2000u32);
+        let mut poly = boundary::Polygon::default();
+        let circle = crate::image::draw::circle_path(Point::new(300.0, 1000.0), 900.0);
+        add_lines(&circle, &Affine::IDENTITY, 0.005, w, h, &mut poly);
+        let lines = poly.lines().to_vec();
+        let fill = |most: usize| {
+            let mut out = vec![0u8; (w * h) as usize];
+            let mut sink = |y: u32, x0: u32, cov: &[u8]| {
+                let at = (y * w + x0) as usize;
+                out[at..at + cov.len()].copy_from_slice(cov);
+            };
+            let mut ras = DenseRasterizer::new();
+            let mut rows = super::super::SpanSink(&mut sink, Vec::new());
+            replay_binning_at_most(&lines, (w, h), most, &mut ras, &mut rows);
+            out
+        };
+        let (binned, looked) = (fill(usize::MAX), fill(0));
+        assert!(binned.contains(&255));
+        let worst = binned
+            .iter()
+            .zip(&looked)
+            .map(|(a, b)| a.abs_diff(*b))
+            .max();
+        assert!(worst <= Some(1), "{worst:?}");
     }
 }
