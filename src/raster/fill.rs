@@ -55,7 +55,14 @@ fn replay(
     ras: &mut DenseRasterizer,
     sink: &mut impl RowSink,
 ) {
-    let most = MAX_BINNED_PER_SEGMENT * segments.len() + (1 << 20);
+    // Many short pieces (a path crossing itself all over): bands of many rows, looked through
+    // in order, cost less than binning them (which would read them out of order).
+    let dense = segments.len() * 16 > size.0 as usize * size.1 as usize;
+    let most = if dense {
+        0
+    } else {
+        MAX_BINNED_PER_SEGMENT * segments.len() + (1 << 20)
+    };
     replay_binning_at_most(segments, size, most, ras, sink)
 }
 
@@ -72,38 +79,38 @@ fn replay_binning_at_most(
     // Each segment's bands: those its heights reach, but none it only touches at an edge (it
     // would be projected onto the band's border: no area).
     let reach = |&(a, b): &(Point, Point), rows: usize, bands: usize| {
-        let (lo, hi) = (a.y.min(b.y), a.y.max(b.y));
-        let r = rows as f64;
-        let first = (lo / r).floor().max(0.0);
-        let last = ((hi / r).ceil() - 1.0).min(bands as f64 - 1.0);
-        (first <= last).then_some((first as usize, last as usize))
-    };
-    let band = |ras: &mut DenseRasterizer,
-                sink: &mut _,
-                y0: u32,
-                bh: u32,
-                own: &mut dyn Iterator<Item = &(Point, Point)>| {
-        let top = y0 as f64;
-        let mut s = ras.begin_proved(width, bh);
-        for &(a, e) in own {
-            s.segment(Point::new(a.x, a.y - top), Point::new(e.x, e.y - top));
+        let (lo, hi) = (a.y.min(b.y) / rows as f64, a.y.max(b.y) / rows as f64);
+        // ⌊lo⌋ (negative ones go to 0 either way) and ⌈hi⌉ − 1, by truncation (no libm call;
+        // the heights are under 2²⁰ bands, checked first).
+        if !(lo < bands as f64 && hi > 0.0) {
+            return None;
         }
-        s.finish_rows(&mut Band(sink, y0));
+        let first = (lo as i64).max(0) as usize;
+        let t = hi as i64;
+        let last = ((t - i64::from(t as f64 >= hi)) as usize).min(bands - 1);
+        (first <= last).then_some((first, last))
     };
-    let entries: usize = segments
-        .iter()
-        .filter_map(|s| reach(s, rows, bands))
-        .map(|(f, l)| l - f + 1)
-        .sum();
+    let entries: usize = if most == 0 {
+        1
+    } else {
+        segments
+            .iter()
+            .filter_map(|s| reach(s, rows, bands))
+            .map(|(f, l)| l - f + 1)
+            .sum()
+    };
     if entries > most {
-        let rows = (BAND_PIXELS / width as usize).clamp(1, height as usize);
-        let bands = (height as usize).div_ceil(rows);
-        for b in 0..bands {
-            let y0 = (b * rows) as u32;
-            let mut own = segments
+        let rows = (BAND_PIXELS / width as usize).clamp(1, height as usize) as u32;
+        let mut y0 = 0;
+        while y0 < height {
+            let bh = rows.min(height - y0);
+            let (top, bottom) = (y0 as f64, (y0 + bh) as f64);
+            // Lines above or below the band would be projected onto its border: no area.
+            let own = segments
                 .iter()
-                .filter(|s| reach(s, rows, bands).is_some_and(|(f, l)| f <= b && b <= l));
-            band(ras, sink, y0, (rows as u32).min(height - y0), &mut own);
+                .filter(|(a, b)| !((a.y <= top && b.y <= top) || (a.y >= bottom && b.y >= bottom)));
+            band(ras, sink, (width, y0, bh), own);
+            y0 += bh;
         }
         return;
     }
@@ -136,13 +143,28 @@ fn replay_binning_at_most(
     }
     for b in 0..bands {
         let y0 = (b * rows) as u32;
-        let mut own = order[starts[b] as usize..starts[b + 1] as usize]
+        let own = order[starts[b] as usize..starts[b + 1] as usize]
             .iter()
             .map(|&i| &segments[i as usize]);
-        band(ras, sink, y0, (rows as u32).min(height - y0), &mut own);
+        band(ras, sink, (width, y0, (rows as u32).min(height - y0)), own);
     }
     boundary::trim(&mut order);
     (ras.band_starts, ras.band_order) = (starts, order);
+}
+
+/// The segments `own` into the band of `bh` rows from row `y0` of an image `width` wide.
+fn band<'a>(
+    ras: &mut DenseRasterizer,
+    sink: &mut impl RowSink,
+    (width, y0, bh): (u32, u32, u32),
+    own: impl Iterator<Item = &'a (Point, Point)>,
+) {
+    let top = y0 as f64;
+    let mut s = ras.begin_proved(width, bh);
+    for &(a, e) in own {
+        s.segment(Point::new(a.x, a.y - top), Point::new(e.x, e.y - top));
+    }
+    s.finish_rows(&mut Band(sink, y0));
 }
 
 /// The most bands a segment may be binned into on average (4 bytes each) past 2²⁰ entries.
@@ -342,9 +364,11 @@ fn by_boundary(
     let mut poly = core::mem::take(&mut ras.polygon);
     poly.clear();
     add_lines(path, t, tolerance, width, height, &mut poly);
-    if width as usize * height as usize <= ONE_BAND_PIXELS {
-        // One band: the pieces go straight into it. Were the boundary refused after some
-        // pieces, the image is left unswept, and the next one clears it.
+    if width as usize * height as usize <= BAND_PIXELS {
+        // One band: the pieces go straight into it (kept for the bands, a million pieces of a
+        // path crossing itself all over would cost more than the cache gains). Were the
+        // boundary refused after some pieces, the image is left unswept, and the next one
+        // clears it.
         let mut s = ras.begin_proved(width, height);
         let found = poly.boundary_into(rule, |a, b| s.segment(a, b));
         if found.is_ok() {
