@@ -308,10 +308,13 @@ struct Cubic {
 fn cubic_rec(c: Cubic, tol: f64, depth: u32, line_to: &mut impl LineTo) {
     // Halves gain where the second differences differ in length, or turn far enough from one
     // another that the second derivative shrinks between the ends (|A + B| < max |A|, |B|:
-    // over 120° apart for equal lengths); with A ≈ B each half needs half the chords.
+    // over 120° apart for equal lengths; tried from 64 chords on, where the gain pays for the
+    // trial); with A ≈ B each half needs half the chords.
     let s = (c.a.0 + c.b.0, c.a.1 + c.b.1);
     let m = c.na.max(c.nb);
-    let uneven = c.na > 2.0 * c.nb || c.nb > 2.0 * c.na || s.0 * s.0 + s.1 * s.1 < m * m;
+    let uneven = c.na > 2.0 * c.nb
+        || c.nb > 2.0 * c.na
+        || (c.k >= 2 * SPLIT_FROM && s.0 * s.0 + s.1 * s.1 < m * m);
     if c.k >= SPLIT_FROM && depth > 0 && uneven {
         // The halves' second differences are A/4, (A+B)/8 and (A+B)/8, B/4 (de Casteljau at
         // ½), so their counts need one more length only.
