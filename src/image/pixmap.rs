@@ -400,7 +400,6 @@ fn composite_span(px: &mut [u8], cov: &[u8], color: Color, blend: BlendSpace) {
                 }
                 blend16(p.try_into().unwrap(), c.try_into().unwrap(), src16);
             }
-            // The last pixels through a block of their own, its rest clear.
             // The last pixels one by one, as in a block.
             for (p, &c) in tail.chunks_exact_mut(4).zip(&cov[whole..n]) {
                 blend1(p, c as u16, src16);
@@ -511,7 +510,7 @@ mod tests {
         assert!(Pixmap::decode_png(b"not a png").is_err());
     }
 
-    /// Source-over through coverage, channel by channel in `f64`: what the packed lanes must
+    /// Source-over through coverage, channel by channel in `f64`: what the 16-bit lanes must
     /// give, bit for bit.
     fn over(src: [u8; 4], c: u8, d: [u8; 4]) -> [u8; 4] {
         let r = |x: f64| (x / 255.0).round();
@@ -521,9 +520,9 @@ mod tests {
     }
 
     #[test]
-    fn packed_blend_is_the_blend_of_each_channel() {
+    fn lane_blend_is_the_blend_of_each_channel() {
         // Every coverage, over pixels with channels above their alpha too (bytes of a user's
-        // buffer), where the sum saturates.
+        // buffer), one pixel at a time and in spans of whole blocks and a tail.
         let dests = [
             [0, 0, 0, 0],
             [255, 255, 255, 255],
@@ -549,6 +548,33 @@ mod tests {
                     assert_eq!(px, want, "src {src:?} c {c} over {d:?}");
                 }
             }
+        }
+        // Spans of 16 + 16 + 16 + 5 pixels: a block of mixed coverage, one clear, one full,
+        // and a tail, over the pixels above in turn.
+        let covs: Vec<u8> = (0..53)
+            .map(|k| match k {
+                0..=15 => (k * 37 % 256) as u8,
+                16..=31 => 0,
+                32..=47 => 255,
+                _ => (k * 91 % 256) as u8,
+            })
+            .collect();
+        for src in [[20, 60, 200, 255], [128, 0, 77, 128]] {
+            let color = Color::rgba(src[0], src[1], src[2], src[3]);
+            let pre = color.premultiplied();
+            let mut px: Vec<u8> = (0..53).flat_map(|k| dests[k % dests.len()]).collect();
+            let want: Vec<u8> = (0..53)
+                .flat_map(|k| {
+                    let d = dests[k % dests.len()];
+                    if covs[k] == 0 {
+                        d
+                    } else {
+                        over(pre, covs[k], d)
+                    }
+                })
+                .collect();
+            composite_span(&mut px, &covs, color, BlendSpace::Srgb);
+            assert_eq!(px, want, "src {src:?}");
         }
     }
 }

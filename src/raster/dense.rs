@@ -506,8 +506,9 @@ impl Grid {
         self.dirty = false;
     }
 
-    /// Prefix sums over the written cells of row `r` into `o` (zero on entry); runs between
-    /// written cells hold one value and are filled. Clears the cells it reads.
+    /// Prefix sums over the blocks of 8 cells of row `r` that hold a written cell, into `o`
+    /// (zero on entry); the runs between hold one value and are filled. Clears the cells it
+    /// reads.
     #[inline(always)]
     fn sweep_row(&mut self, r: usize, o: &mut [u8], cov: impl Fn(f32) -> u8 + Copy) {
         let (w, stride, words) = (self.width, self.stride, self.words);

@@ -2,10 +2,10 @@
 //!
 //! The image is cut into bands of whole rows, so that the dense buffers stay small whatever the
 //! image size. A path whose lines only accumulate (proved, or the boundary of its inside) is
-//! flattened once and, in an image of over 2¹⁹ pixels, each band of at most 2¹⁷ (whose cells
-//! stay in cache) gets the lines that reach into it, moved up by its top; a smaller image is one
-//! band. Otherwise each band of at most [`BAND_PIXELS`]
-//! takes the whole path. Either way lines outside the band are projected onto its border by
+//! flattened once and, in an image of over 2¹⁹ pixels (2²⁰ for the boundary), each band of at
+//! most 2¹⁷ (whose cells stay in cache) gets the lines that reach into it, moved up by its top;
+//! a smaller image is one band. Otherwise each band of at most [`BAND_PIXELS`] takes the whole
+//! path. Either way lines outside the band are projected onto its border by
 //! [`DenseRasterizer`], which keeps the coverage inside exact, and curves whose control points
 //! all lie outside the band become their chords (the region between a curve and its chord lies
 //! in the hull of its control points, so no pixel of the band changes).
@@ -80,8 +80,8 @@ fn replay_binning_at_most(
     // would be projected onto the band's border: no area).
     let reach = |&(a, b): &(Point, Point), rows: usize, bands: usize| {
         let (lo, hi) = (a.y.min(b.y) / rows as f64, a.y.max(b.y) / rows as f64);
-        // ⌊lo⌋ (negative ones go to 0 either way) and ⌈hi⌉ − 1, by truncation (no libm call;
-        // the heights are under 2²⁰ bands, checked first).
+        // ⌊lo⌋ (negative ones go to 0 either way) and ⌈hi⌉ − 1, by truncation: no libm call
+        // (and the casts saturate).
         if !(lo < bands as f64 && hi > 0.0) {
             return None;
         }
@@ -90,16 +90,16 @@ fn replay_binning_at_most(
         let last = ((t - i64::from(t as f64 >= hi)) as usize).min(bands - 1);
         (first <= last).then_some((first, last))
     };
-    let entries: usize = if most == 0 {
-        1
-    } else {
-        segments
-            .iter()
-            .filter_map(|s| reach(s, rows, bands))
-            .map(|(f, l)| l - f + 1)
-            .sum()
-    };
-    if entries > most {
+    let binned = (most > 0)
+        .then(|| {
+            segments
+                .iter()
+                .filter_map(|s| reach(s, rows, bands))
+                .map(|(f, l)| l - f + 1)
+                .sum::<usize>()
+        })
+        .filter(|&entries| entries <= most);
+    let Some(entries) = binned else {
         let rows = (BAND_PIXELS / width as usize).clamp(1, height as usize) as u32;
         let mut y0 = 0;
         while y0 < height {
@@ -113,7 +113,7 @@ fn replay_binning_at_most(
             y0 += bh;
         }
         return;
-    }
+    };
     let (mut starts, mut order) = (
         core::mem::take(&mut ras.band_starts),
         core::mem::take(&mut ras.band_order),
