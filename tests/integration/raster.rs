@@ -248,6 +248,37 @@ fn paths_far_outside_and_huge_do_not_panic_or_leak() {
 }
 
 #[test]
+fn paths_far_outside_and_huge_in_images_of_many_bands() {
+    // As above, in images whose fills keep their lines for bands of 2^17 pixels: 800 × 800
+    // (proved paths) and 1200 × 1000 (the boundary of the inside too).
+    let cases = [
+        (
+            "M -1e30 -1e30 L 1e30 -1e30 L 1e30 1e30 L -1e30 1e30 Z",
+            Some(255),
+        ),
+        ("M -1e9 -1e9 L 1e9 -1e9 L 1e9 1e9 L -1e9 1e9 Z", Some(255)),
+        ("M 1e9 1e9 C 1e10 1e10 -1e10 1e10 1e9 -1e9 Z", None),
+        ("M -1e30 0 C 1e30 1e30 -1e30 1e30 1e30 0 Z", None),
+        ("M -1e9 -1e9 L 1e9 1e9 L 1e9 -1e9 L -1e9 1e9 Z", None),
+        ("M 5 5 L 5 5 L 5 5 Z", Some(0)),
+        ("M 0 0 L 10 10 L 0 0 Z", Some(0)),
+    ];
+    for (w, h) in [(800u32, 800u32), (1200, 1000)] {
+        for (d, all) in cases {
+            let p = Path::from_svg(d).unwrap();
+            for rule in [FillRule::NonZero, FillRule::EvenOdd] {
+                let m = fill_mask(&p, &Affine::IDENTITY, rule, w, h).unwrap();
+                assert_eq!(m.data.len(), (w * h) as usize, "{d}");
+                if let Some(v) = all {
+                    let off = m.data.iter().map(|&c| c.abs_diff(v)).max().unwrap();
+                    assert!(off <= 1, "{d} in {w} × {h}: {off} off {v}");
+                }
+            }
+        }
+    }
+}
+
+#[test]
 fn a_huge_triangle_cuts_the_image_along_its_edge() {
     // Its top edge is the line y = x/2 + 4, given by end points 1e9 px away: cut at the
     // image's border and projected, it must still cut every pixel where the line does (clamping
