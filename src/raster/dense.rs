@@ -1315,7 +1315,8 @@ impl LineSink for DenseRasterizer {
 ///
 /// A chord with both ends in one pixel (most chords, at fine tolerances) adds its area and cover
 /// to a pending pixel held here, written out when a chord lands elsewhere: consecutive chords then
-/// add in registers, not through memory. Longer chords take [`Grid::line`]. The pending pixel is
+/// add to two values of the sink, not to the grid (the sink stays in memory, as the calls that
+/// leave the pixel take it). Longer chords take [`Grid::line`]. The pending pixel is
 /// always the current point's cell (none only while that is the row below the image), so a
 /// chord's first piece adds to it without a test.
 pub(crate) struct ProvedSink<'a, const MARK: bool = true> {
