@@ -302,32 +302,43 @@ struct Tiles {
     order: Vec<Entry>,
     /// Each box's tiles, `[x0, y0, x1, y1]`.
     ranges: Vec<[u32; 4]>,
-    /// The partners of one box within its tile to visit.
-    wanted: Vec<u32>,
+    /// Pairs of positions in `order` (or the boxes) to test, gathered.
+    pairs: Vec<(u32, u32)>,
 }
 
-/// `f(i, j)` for every pair `i < j` of boxes that overlap and are of different groups
-/// (`group(i)`), once each: all pairs for a few boxes, else from tiles (of a power of two on
-/// each side, about one per box), each pair in the first tile both boxes cover.
+/// Every pair `i < j` of boxes that overlap and are of different groups (`group(i)`), once
+/// each: all pairs for a few boxes, else from tiles (of a power of two on each side, about one
+/// per box), each pair in the first tile both boxes cover. The pairs are gathered without a
+/// branch each (which box pairs overlap no branch predicts) and go to `f` in chunks of about
+/// [`PAIRS_CHUNK`], `f(entries, pairs)`, as positions `(a, b)` in `entries`, so that `f` can
+/// test them in one long loop too.
 fn overlapping_pairs(
     boxes: &mut [Entry],
     t: &mut Tiles,
-    mut f: impl FnMut(&Entry, &Entry) -> Result<(), Refused>,
+    mut f: impl FnMut(&[Entry], &[(u32, u32)]) -> Result<(), Refused>,
 ) -> Result<(), Refused> {
     let n = boxes.len();
-    let mut all_pairs = |boxes: &[Entry]| -> Result<(), Refused> {
-        for k in 0..n {
-            for m in k + 1..n {
-                let (a, b) = (&boxes[k], &boxes[m]);
-                if a.group != b.group && a.meets(b) {
-                    f(a, b)?;
-                }
+    let all_pairs = |boxes: &[Entry],
+                     pairs: &mut Vec<(u32, u32)>,
+                     f: &mut dyn FnMut(&[Entry], &[(u32, u32)]) -> Result<(), Refused>|
+     -> Result<(), Refused> {
+        pairs.clear();
+        pairs.resize(PAIRS_CHUNK + n, (0, 0));
+        let mut w = 0;
+        for (k, a) in boxes.iter().enumerate() {
+            for (m, b) in boxes.iter().enumerate().skip(k + 1) {
+                pairs[w] = (k as u32, m as u32);
+                w += usize::from((a.group != b.group) & a.meets(b));
+            }
+            if w >= PAIRS_CHUNK {
+                f(boxes, &pairs[..w])?;
+                w = 0;
             }
         }
-        Ok(())
+        f(boxes, &pairs[..w])
     };
     if n <= 64 {
-        return all_pairs(boxes);
+        return all_pairs(boxes, &mut t.pairs, &mut f);
     }
     let (mut lo, mut hi) = ((i32::MAX, i32::MAX), (i32::MIN, i32::MIN));
     for e in boxes.iter() {
@@ -351,7 +362,7 @@ fn overlapping_pairs(
         fill_at,
         order,
         ranges,
-        wanted,
+        pairs,
     } = t;
     ranges.clear();
     for e in boxes.iter_mut() {
@@ -362,7 +373,7 @@ fn overlapping_pairs(
             ((b[2] - lo.0) >> sx) as u32,
             ((b[3] - lo.1) >> sy) as u32,
         ];
-        e.first = [r[0], r[1]];
+        e.first = [r[0] as u16, r[1] as u16];
         ranges.push(r);
     }
     // Long lines cover many tiles: past 2²¹ entries and a few a box, memory and time would grow
@@ -396,7 +407,7 @@ fn overlapping_pairs(
         return Err(Refused);
     }
     if every <= visits {
-        return all_pairs(boxes);
+        return all_pairs(boxes, pairs, &mut f);
     }
     for i in 1..starts.len() {
         starts[i] += starts[i - 1];
@@ -415,87 +426,99 @@ fn overlapping_pairs(
             }
         }
     }
-    // The wanted partners of each box are gathered without a branch (each test is hard to
-    // predict), then visited.
-    let longest = starts.windows(2).map(|s| s[1] - s[0]).max().unwrap_or(0);
-    wanted.clear();
-    wanted.resize(longest as usize, 0);
-    for ty in 0..rows as u32 {
-        for tx in 0..cols as u32 {
-            let at = ty as usize * cols + tx as usize;
-            let here = &order[starts[at] as usize..starts[at + 1] as usize];
-            for (k, a) in here.iter().enumerate() {
-                let rest = &here[k + 1..];
-                let mut n = 0;
-                for (m, b) in rest.iter().enumerate() {
-                    // Of different groups, tested in the first tile both cover only, boxes
-                    // overlapping.
-                    let (p, q) = (&a.bx, &b.bx);
-                    let keep = (a.group != b.group)
-                        & (a.first[0].max(b.first[0]) == tx)
-                        & (a.first[1].max(b.first[1]) == ty)
-                        & (p[0] <= q[2])
-                        & (q[0] <= p[2])
-                        & (p[1] <= q[3])
-                        & (q[1] <= p[3]);
-                    wanted[n] = m as u32;
-                    n += usize::from(keep);
+    // Room for a chunk and the pairs of one box after it.
+    let longest = starts.windows(2).map(|s| s[1] - s[0]).max().unwrap_or(0) as usize;
+    pairs.clear();
+    pairs.resize(PAIRS_CHUNK + longest, (0, 0));
+    let mut w = 0;
+    for ty in 0..rows {
+        for tx in 0..cols {
+            let at = ty * cols + tx;
+            let (s0, s1) = (starts[at] as usize, starts[at + 1] as usize);
+            let (tx, ty) = (tx as u16, ty as u16);
+            // Of different groups, tested in the first tile both cover only, boxes
+            // overlapping.
+            let keep = |a: &Entry, b: &Entry| {
+                (a.group != b.group)
+                    & (a.first[0].max(b.first[0]) == tx)
+                    & (a.first[1].max(b.first[1]) == ty)
+                    & a.meets(b)
+            };
+            for k in s0..s1 {
+                let a = &order[k];
+                for (m, b) in order[k + 1..s1].iter().enumerate() {
+                    pairs[w] = (k as u32, (k + 1 + m) as u32);
+                    w += usize::from(keep(a, b));
                 }
-                for &m in &wanted[..n] {
-                    f(a, &rest[m as usize])?;
+                if w >= PAIRS_CHUNK {
+                    f(order, &pairs[..w])?;
+                    w = 0;
                 }
             }
         }
     }
-    Ok(())
+    f(order, &pairs[..w])
 }
+
+/// About how many pairs [`overlapping_pairs`] gives its test at a time (and holds).
+const PAIRS_CHUNK: usize = 4096;
 
 /// The most pairs of boxes [`overlapping_pairs`] may look at (about 0.1 s).
 const MAX_VISITS: u64 = 1 << 26;
 
 /// The most tiles a box of [`overlapping_pairs`] may cover on average, past 2²¹ entries in all
-/// (40 bytes each).
+/// (32 bytes each).
 const MAX_ENTRIES_PER_BOX: usize = 4;
 
 /// A box for [`overlapping_pairs`], on the grid (under 2²³, so in `i32`), with what its user
-/// needs to test a pair without reading elsewhere.
+/// needs to test a pair without reading elsewhere: 32 bytes, two to a cache line.
 #[derive(Clone, Copy, Debug, Default)]
 struct Entry {
     bx: [i32; 4],
-    /// The first tile the box covers, `[x, y]` (set by [`overlapping_pairs`]).
-    first: [u32; 2],
-    id: u32,
+    /// The first tile the box covers, `[x, y]` (set by [`overlapping_pairs`]; at most 4,096
+    /// tiles a side).
+    first: [u16; 2],
     /// Boxes of one group are not paired.
     group: u32,
-    /// A line's box: which corners are its ends (bit 0: it runs towards lower x; bit 1: lower y).
-    tag: u32,
+    /// The box's number (under [`MAX_LINES`]) in the low 30 bits; for a line's box, which
+    /// corners are its ends in the top two (bit 30: it runs towards lower x; bit 31: lower y).
+    id_tag: u32,
     /// A line's neighbour through its contour's start, else `u32::MAX`.
     partner: u32,
 }
 
+/// The bits of [`Entry::id_tag`] holding the number.
+const ID_BITS: u32 = (1 << 30) - 1;
+
 impl Entry {
     fn new(bx: [i64; 4], id: u32, group: u32) -> Entry {
+        debug_assert!(id <= ID_BITS);
         Entry {
             bx: bx.map(|v| v as i32),
             first: [0; 2],
-            id,
             group,
-            tag: 0,
+            id_tag: id,
             partner: u32::MAX,
         }
     }
 
     #[inline(always)]
+    fn id(&self) -> u32 {
+        self.id_tag & ID_BITS
+    }
+
+    /// Whether the boxes overlap (without a branch).
+    #[inline(always)]
     fn meets(&self, o: &Entry) -> bool {
         let (p, q) = (&self.bx, &o.bx);
-        p[0] <= q[2] && q[0] <= p[2] && p[1] <= q[3] && q[1] <= p[3]
+        (p[0] <= q[2]) & (q[0] <= p[2]) & (p[1] <= q[3]) & (q[1] <= p[3])
     }
 
     /// A line's end points.
     #[inline(always)]
     fn ends(&self) -> (P, P) {
         let b = self.bx.map(i64::from);
-        let (fx, fy) = (self.tag & 1 != 0, self.tag & 2 != 0);
+        let (fx, fy) = (self.id_tag & 1 << 30 != 0, self.id_tag & 1 << 31 != 0);
         let a = (if fx { b[2] } else { b[0] }, if fy { b[3] } else { b[1] });
         let e = (if fx { b[0] } else { b[2] }, if fy { b[1] } else { b[3] });
         (a, e)
@@ -525,6 +548,8 @@ pub(crate) struct Scratch {
     seeds: Vec<Option<(usize, i64)>>,
     /// The midpoints of the seeds' lines, by height, with their line and contour.
     level: Vec<(P, u32, u32)>,
+    /// The pairs of lines of one chunk of [`overlapping_pairs`] that meet.
+    meeting: Vec<(u32, u32)>,
     /// [`MANY_LINES`] unless set (by tests, to take either road).
     many_lines: Option<usize>,
 }
@@ -546,11 +571,12 @@ impl Scratch {
         trim(&mut self.tiles.fill_at);
         trim(&mut self.tiles.order);
         trim(&mut self.tiles.ranges);
-        trim(&mut self.tiles.wanted);
+        trim(&mut self.tiles.pairs);
         trim(&mut self.fill_at);
         trim(&mut self.hits);
         trim(&mut self.first_hit);
         trim(&mut self.along);
+        trim(&mut self.meeting);
     }
 
     /// Put the contours on the grid, repeated points dropped; the factor back to pixels.
@@ -717,8 +743,8 @@ impl Scratch {
                 k as u32,
             )
         }));
-        let test = |a: &Entry, b: &Entry| -> Result<(), Refused> {
-            let (ca, cb) = (&chains[a.id as usize], &chains[b.id as usize]);
+        let mut test = |a: &Entry, b: &Entry| -> Result<(), Refused> {
+            let (ca, cb) = (&chains[a.id() as usize], &chains[b.id() as usize]);
             stack.clear();
             // Chains that follow one another meet at their common point, however far apart
             // they are otherwise: the two lines there are tested apart from the rest.
@@ -763,7 +789,12 @@ impl Scratch {
             }
             Ok(())
         };
-        overlapping_pairs(boxes, tiles, test)
+        overlapping_pairs(boxes, tiles, |e, pairs| {
+            for &(a, b) in pairs {
+                test(&e[a as usize], &e[b as usize])?;
+            }
+            Ok(())
+        })
     }
 
     /// [`Scratch::crossings`] by tiles of the lines' boxes (lines of one chain not tested).
@@ -777,6 +808,7 @@ impl Scratch {
             boxes,
             tiles,
             hits,
+            meeting,
             ..
         } = self;
         boxes.clear();
@@ -785,7 +817,7 @@ impl Scratch {
             for k in chain.first as usize..chain.end as usize {
                 let (a, b) = (q[k], q[k + 1]);
                 let mut e = Entry::new(span(a, b), k as u32, c as u32);
-                e.tag = u32::from(a.0 > b.0) | u32::from(a.1 > b.1) << 1;
+                e.id_tag |= u32::from(a.0 > b.0) << 30 | u32::from(a.1 > b.1) << 31;
                 // The neighbour through the contour's start.
                 e.partner = if k == first as usize {
                     last - 1
@@ -797,13 +829,38 @@ impl Scratch {
                 boxes.push(e);
             }
         }
-        overlapping_pairs(boxes, tiles, |a, b| {
-            let (i, j) = (a.id as usize, b.id as usize);
-            if i.abs_diff(j) == 1 || a.partner == b.id {
+        overlapping_pairs(boxes, tiles, |e, pairs| {
+            // The pairs that meet or touch, without a branch each (a third or so of them
+            // cross, which no branch predicts), then each of those through `cross`.
+            meeting.clear();
+            meeting.resize(pairs.len(), (0, 0));
+            let mut n = 0;
+            for &(k, m) in pairs {
+                let (a, b) = (&e[k as usize], &e[m as usize]);
+                let ((a0, a1), (b0, b1)) = (a.ends(), b.ends());
                 // Neighbours meet at their common point only (checked before).
-                return Ok(());
+                let near = (a.id().abs_diff(b.id()) == 1) | (a.partner == b.id());
+                let (o1, o2) = (orient(a0, a1, b0), orient(a0, a1, b1));
+                let (o3, o4) = (orient(b0, b1, a0), orient(b0, b1, a1));
+                let apart = ((o1 > 0) & (o2 > 0))
+                    | ((o1 < 0) & (o2 < 0))
+                    | ((o3 > 0) & (o4 > 0))
+                    | ((o3 < 0) & (o4 < 0));
+                meeting[n] = (k, m);
+                n += usize::from(!near & !apart);
             }
-            cross(a.ends(), b.ends(), i, j, back, hits)
+            for &(k, m) in &meeting[..n] {
+                let (a, b) = (&e[k as usize], &e[m as usize]);
+                cross(
+                    a.ends(),
+                    b.ends(),
+                    a.id() as usize,
+                    b.id() as usize,
+                    back,
+                    hits,
+                )?;
+            }
+            Ok(())
         })
     }
 
@@ -1342,10 +1399,54 @@ mod tests {
                 pts.extend_from_slice(p);
                 starts.push(pts.len());
             }
-            let mut s = Scratch::default();
-            let back = s.quantize(&pts, &starts, 0).unwrap();
-            let found = s.turns_back().and_then(|()| s.crossings(back));
-            assert_eq!(found, Err(Refused), "{polys:?}");
+            // By chains, and by tiles of lines.
+            for many_lines in [None, Some(0)] {
+                let mut s = Scratch {
+                    many_lines,
+                    ..Scratch::default()
+                };
+                let back = s.quantize(&pts, &starts, 0).unwrap();
+                let found = s.turns_back().and_then(|()| s.crossings(back));
+                assert_eq!(found, Err(Refused), "{polys:?} {many_lines:?}");
+            }
+        }
+    }
+
+    #[test]
+    fn thousands_of_crossings_in_many_chunks_match_the_row_rasterizer() {
+        // A Lissajous figure of 12,000 points (frequencies 47 and 53): 2·47·53 − 47 − 53 =
+        // 4,882 self-crossings, more than a chunk of pairs, so the pairs reach the test in
+        // several chunks on either road.
+        let p: Vec<Point> = (0..12000)
+            .map(|i| {
+                let t = i as f64 / 12000.0 * std::f64::consts::TAU;
+                Point::new(
+                    40.0 + 36.0 * (47.0 * t).sin(),
+                    40.0 + 36.0 * (53.0 * t + 0.3).sin(),
+                )
+            })
+            .collect();
+        let starts = [0, p.len()];
+        for many_lines in [None, Some(usize::MAX)] {
+            let mut s = Scratch {
+                many_lines,
+                ..Scratch::default()
+            };
+            let back = s.quantize(&p, &starts, 0).unwrap();
+            s.crossings(back).unwrap();
+            // Two hits a crossing.
+            let crossings = s.hits.len() / 2;
+            assert_eq!(crossings, 4882, "{many_lines:?}");
+            assert!(crossings > PAIRS_CHUNK);
+            let p = vec![p.clone()];
+            for rule in [FillRule::NonZero, FillRule::EvenOdd] {
+                let want = by_rows(&p, rule, 80, 80);
+                let got = by_boundary_with(&p, rule, 80, 80, many_lines).unwrap();
+                assert!(
+                    largest_difference(&got, &want) <= 1,
+                    "{rule:?} {many_lines:?}"
+                );
+            }
         }
     }
 
