@@ -318,27 +318,8 @@ fn overlapping_pairs(
     mut f: impl FnMut(&[Entry], &[(u32, u32)]) -> Result<(), Refused>,
 ) -> Result<(), Refused> {
     let n = boxes.len();
-    let all_pairs = |boxes: &[Entry],
-                     pairs: &mut Vec<(u32, u32)>,
-                     f: &mut dyn FnMut(&[Entry], &[(u32, u32)]) -> Result<(), Refused>|
-     -> Result<(), Refused> {
-        pairs.clear();
-        pairs.resize(PAIRS_CHUNK + n, (0, 0));
-        let mut w = 0;
-        for (k, a) in boxes.iter().enumerate() {
-            for (m, b) in boxes.iter().enumerate().skip(k + 1) {
-                pairs[w] = (k as u32, m as u32);
-                w += usize::from((a.group != b.group) & a.meets(b));
-            }
-            if w >= PAIRS_CHUNK {
-                f(boxes, &pairs[..w])?;
-                w = 0;
-            }
-        }
-        f(boxes, &pairs[..w])
-    };
     if n <= 64 {
-        return all_pairs(boxes, &mut t.pairs, &mut f);
+        return all_pairs(boxes, &mut t.pairs, f);
     }
     let (mut lo, mut hi) = ((i32::MAX, i32::MAX), (i32::MIN, i32::MIN));
     for e in boxes.iter() {
@@ -407,7 +388,7 @@ fn overlapping_pairs(
         return Err(Refused);
     }
     if every <= visits {
-        return all_pairs(boxes, pairs, &mut f);
+        return all_pairs(boxes, pairs, f);
     }
     for i in 1..starts.len() {
         starts[i] += starts[i - 1];
@@ -458,6 +439,28 @@ fn overlapping_pairs(
         }
     }
     f(order, &pairs[..w])
+}
+
+/// [`overlapping_pairs`] over all pairs of boxes.
+fn all_pairs(
+    boxes: &[Entry],
+    pairs: &mut Vec<(u32, u32)>,
+    mut f: impl FnMut(&[Entry], &[(u32, u32)]) -> Result<(), Refused>,
+) -> Result<(), Refused> {
+    pairs.clear();
+    pairs.resize(PAIRS_CHUNK + boxes.len(), (0, 0));
+    let mut w = 0;
+    for (k, a) in boxes.iter().enumerate() {
+        for (m, b) in boxes.iter().enumerate().skip(k + 1) {
+            pairs[w] = (k as u32, m as u32);
+            w += usize::from((a.group != b.group) & a.meets(b));
+        }
+        if w >= PAIRS_CHUNK {
+            f(boxes, &pairs[..w])?;
+            w = 0;
+        }
+    }
+    f(boxes, &pairs[..w])
 }
 
 /// About how many pairs [`overlapping_pairs`] gives its test at a time (and holds).
