@@ -9,19 +9,33 @@ pub fn font_bytes(name: &str) -> Vec<u8> {
 
 pub const ASCII: std::ops::RangeInclusive<char> = '!'..='~';
 
-/// Median time of `f` over `runs` batches of `iters` calls, per call.
-pub fn time_per_call(mut f: impl FnMut(), iters: u32, runs: usize) -> Duration {
-    let mut v: Vec<Duration> = (0..runs)
-        .map(|_| {
-            let t = Instant::now();
+/// Median time per call of each of `fs`, over `runs` rounds (after one untimed) in which every
+/// one of them runs a batch of `iters` calls in turn: the peers share whatever the machine does
+/// meanwhile (a shared machine slows down in bursts), so their ratios hold better than timings
+/// made one after another.
+pub fn times_side_by_side(fs: &mut [&mut dyn FnMut()], iters: u32, runs: usize) -> Vec<Duration> {
+    let mut v: Vec<Vec<Duration>> = vec![Vec::with_capacity(runs); fs.len()];
+    // A round untimed first: buffers grown, pages faulted in, caches and predictors warm.
+    for f in fs.iter_mut() {
+        for _ in 0..iters {
+            f();
+        }
+    }
+    for _ in 0..runs {
+        for (f, t) in fs.iter_mut().zip(v.iter_mut()) {
+            let start = Instant::now();
             for _ in 0..iters {
                 f();
             }
-            t.elapsed() / iters
+            t.push(start.elapsed() / iters);
+        }
+    }
+    v.into_iter()
+        .map(|mut t| {
+            t.sort();
+            t[runs / 2]
         })
-        .collect();
-    v.sort();
-    v[runs / 2]
+        .collect()
 }
 
 pub fn fmt(d: Duration) -> String {

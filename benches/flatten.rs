@@ -183,26 +183,26 @@ fn summary() {
     );
     for tol in [0.25, 0.05] {
         let sl = lyon(&c, tol);
-        let tl = time_per_call(
-            || {
-                std::hint::black_box(lyon(&c, tol));
-            },
-            5,
-            11,
-        );
         let (eo, el, eu) = max_errors(&c, tol);
         type Flattener = fn(&Corpus, f64) -> usize;
         let methods: [(&str, Flattener, f64); 2] =
             [("adaptive", ours, eo), ("uniform", ours_uniform, eu)];
         for (name, f, e) in methods {
             let so = f(&c, tol);
-            let to = time_per_call(
-                || {
-                    std::hint::black_box(f(&c, tol));
-                },
+            // Each against lyon in the same rounds.
+            let r = times_side_by_side(
+                &mut [
+                    &mut || {
+                        std::hint::black_box(f(&c, tol));
+                    },
+                    &mut || {
+                        std::hint::black_box(lyon(&c, tol));
+                    },
+                ],
                 5,
                 11,
             );
+            let (to, tl) = (r[0], r[1]);
             println!(
                 "{tol:>6} {name:>9} | {so:>9} {sl:>9} {:>6.3} | {:>10} {:>10} {:>6.2} | {e:>8.4} {el:>8.4}",
                 so as f64 / sl as f64,

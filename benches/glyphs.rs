@@ -210,9 +210,13 @@ fn bench(c: &mut Criterion) {
     }
 }
 
-/// Time per glyph of one run over `n` glyphs (median of 9 samples of `iters` runs).
-fn per_glyph(n: u32, iters: u32, f: impl FnMut()) -> Duration {
-    time_per_call(f, iters, 9) / n
+/// Time per glyph of each of `fs`, one run over `n` glyphs each (median of 9 rounds in which
+/// each runs `iters` times in turn, see [`times_side_by_side`]).
+fn per_glyph_side_by_side(n: u32, iters: u32, fs: &mut [&mut dyn FnMut()]) -> Vec<Duration> {
+    times_side_by_side(fs, iters, 9)
+        .into_iter()
+        .map(|d| d / n)
+        .collect()
 }
 
 fn summary() {
@@ -229,21 +233,28 @@ fn summary() {
         for px in SIZES {
             let (z, t) = outlines(&font, &p.chars, px);
             let iters = if px > 60.0 { 3 } else { 20 };
-            let o = per_glyph(n, iters, || {
-                ours(&font, &p.chars, px);
-            });
-            let fd = per_glyph(n, iters, || {
-                fontdue_run(&p.fontdue, &p.chars, px);
-            });
-            let ab_t = per_glyph(n, iters, || {
-                ab_glyph_run(&ab, &p.chars, px);
-            });
-            let ze = per_glyph(n, iters, || {
-                zeno_run(&z);
-            });
-            let sk = per_glyph(n, iters, || {
-                skia_run(&t);
-            });
+            let r = per_glyph_side_by_side(
+                n,
+                iters,
+                &mut [
+                    &mut || {
+                        std::hint::black_box(ours(&font, &p.chars, px));
+                    },
+                    &mut || {
+                        std::hint::black_box(fontdue_run(&p.fontdue, &p.chars, px));
+                    },
+                    &mut || {
+                        std::hint::black_box(ab_glyph_run(&ab, &p.chars, px));
+                    },
+                    &mut || {
+                        std::hint::black_box(zeno_run(&z));
+                    },
+                    &mut || {
+                        std::hint::black_box(skia_run(&t));
+                    },
+                ],
+            );
+            let (o, fd, ab_t, ze, sk) = (r[0], r[1], r[2], r[3], r[4]);
             println!(
                 "{name:<22} {px:>5} | {:>9} {:>9} {:>9} {:>9} {:>9} | {:>8.2}",
                 fmt(o),
@@ -270,15 +281,22 @@ fn summary() {
         let mut r = DenseRasterizer::new();
         for px in SIZES {
             let iters = if px > 60.0 { 3 } else { 20 };
-            let o = per_glyph(n, iters, || {
-                ours_cold(&font, &p.chars, px, &mut r);
-            });
-            let ab_t = per_glyph(n, iters, || {
-                ab_glyph_run(&ab, &p.chars, px);
-            });
-            let ze = per_glyph(n, iters, || {
-                zeno_cold(&font, &p.chars, px);
-            });
+            let t = per_glyph_side_by_side(
+                n,
+                iters,
+                &mut [
+                    &mut || {
+                        std::hint::black_box(ours_cold(&font, &p.chars, px, &mut r));
+                    },
+                    &mut || {
+                        std::hint::black_box(ab_glyph_run(&ab, &p.chars, px));
+                    },
+                    &mut || {
+                        std::hint::black_box(zeno_cold(&font, &p.chars, px));
+                    },
+                ],
+            );
+            let (o, ab_t, ze) = (t[0], t[1], t[2]);
             println!(
                 "{name:<22} {px:>5} | {:>9} {:>9} {:>9} | {:>8.2} {:>8.2}",
                 fmt(o),

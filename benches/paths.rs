@@ -145,27 +145,22 @@ fn summary() {
         for (name, p, rule) in shapes(size as f64) {
             let (sp, kp) = (skia_path(&p).unwrap(), kurbo_path(&p));
             let it = if size >= 4096 { 1 } else { 5 };
-            let o = time_per_call(
-                || {
-                    std::hint::black_box(ours(&p, rule, size));
-                },
+            let r = times_side_by_side(
+                &mut [
+                    &mut || {
+                        std::hint::black_box(ours(&p, rule, size));
+                    },
+                    &mut || {
+                        std::hint::black_box(skia(&sp, rule, size));
+                    },
+                    &mut || {
+                        std::hint::black_box(vello(&kp, rule, size));
+                    },
+                ],
                 it,
-                5,
+                9,
             );
-            let t = time_per_call(
-                || {
-                    std::hint::black_box(skia(&sp, rule, size));
-                },
-                it,
-                5,
-            );
-            let v = time_per_call(
-                || {
-                    std::hint::black_box(vello(&kp, rule, size));
-                },
-                it,
-                5,
-            );
+            let (o, t, v) = (r[0], r[1], r[2]);
             println!(
                 "{size:>5} {name:<18} | {:>10} {:>10} {:>10} | {:>8.2} {:>8.2}",
                 fmt(o),
