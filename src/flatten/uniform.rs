@@ -386,6 +386,167 @@ fn cubic_steps(p: [Point; 4], k: usize, line_to: &mut impl LineTo) {
     line_to.line_to(p3);
 }
 
+/// Chords of a cubic, as [`cubic`], but fewer where its speed varies along it (about 0.7× on
+/// random cubics, none fewer on circular arcs), for lines that cost much more than their
+/// flattening downstream (the boundary of a path crossing itself: each line is searched for
+/// crossings, ordered and walked round).
+///
+/// Wang's bound counts the whole second derivative, whose part along the curve changes its
+/// speed and bends no chord. Here the curve is cut into [`NORMAL_PIECES`] equal parameter
+/// pieces, each cut in equal steps by the smaller of two counts that both hold the tolerance:
+/// Wang's for the piece, and one from the second derivative across the chord. For a step `h` of
+/// the piece's parameter, with over the piece `N ≥ |B′ × B″|`, `Q = |B″ × B‴|` (constant),
+/// `M ≥ |B″|` and `S ≤ |B′|`, a step's chord `c` satisfies `|c| ≥ h(S − hM/2)` and
+/// `|B″ × c| ≤ hN + h³Q/6` (`B′` is quadratic, so its expansion about any point is exact).
+/// The curve's signed distance from the chord's line vanishes at both ends and has second
+/// derivative at most `F = (N + h²Q/6) / (S − hM/2)`, so it stays within `h²F/8`; and `B′ · c >
+/// 0` along the step, so the curve's projection stays on the chord, whose distance that is.
+/// The count is the smallest `k` with `h = 1/k` and `h²F/8 ≤ tolerance`.
+///
+/// The pieces' end points come from evaluating the curve (so that neighbours share them),
+/// their control points from its derivatives there; the last vertex is `p3` exactly. When the
+/// pieces would take no fewer chords than Wang's count for the whole curve, [`cubic`] cuts it.
+pub fn cubic_fewer(
+    p0: Point,
+    p1: Point,
+    p2: Point,
+    p3: Point,
+    tolerance: f64,
+    mut line_to: impl LineTo,
+) {
+    let d2 = |u: Point, v: Point, w: Point| len(u.x - 2.0 * v.x + w.x, u.y - 2.0 * v.y + w.y);
+    let k = steps(0.75 * d2(p0, p1, p2).max(d2(p1, p2, p3)), tolerance);
+    if k < NORMAL_FROM {
+        // Few chords: the pieces would cost more than they save.
+        cubic(p0, p1, p2, p3, tolerance, line_to);
+        return;
+    }
+    let pieces = (k / 4).min(NORMAL_PIECES);
+    // B(t) = a t³ + b t² + c t + p0.
+    let c = ((p1.x - p0.x) * 3.0, (p1.y - p0.y) * 3.0);
+    let b = (
+        (p2.x - 2.0 * p1.x + p0.x) * 3.0,
+        (p2.y - 2.0 * p1.y + p0.y) * 3.0,
+    );
+    let a = (
+        p3.x - 3.0 * p2.x + 3.0 * p1.x - p0.x,
+        p3.y - 3.0 * p2.y + 3.0 * p1.y - p0.y,
+    );
+    let at = |t: f64| {
+        Point::new(
+            ((a.0 * t + b.0) * t + c.0) * t + p0.x,
+            ((a.1 * t + b.1) * t + c.1) * t + p0.y,
+        )
+    };
+    let speed = |t: f64| {
+        (
+            (3.0 * a.0 * t + 2.0 * b.0) * t + c.0,
+            (3.0 * a.1 * t + 2.0 * b.1) * t + c.1,
+        )
+    };
+    let h = 1.0 / pieces as f64;
+    let mut cut = [([Point::ZERO; 4], 0usize); NORMAL_PIECES];
+    let mut start = p0;
+    for (j, c) in cut[..pieces].iter_mut().enumerate() {
+        let (t0, t1) = (j as f64 * h, (j + 1) as f64 * h);
+        let end = if j + 1 == pieces { p3 } else { at(t1) };
+        let (v0, v1) = (speed(t0), speed(t1));
+        let piece = [
+            start,
+            Point::new(start.x + v0.0 * h / 3.0, start.y + v0.1 * h / 3.0),
+            Point::new(end.x - v1.0 * h / 3.0, end.y - v1.1 * h / 3.0),
+            end,
+        ];
+        *c = (piece, normal_count(piece, tolerance));
+        start = end;
+    }
+    if cut[..pieces].iter().map(|c| c.1).sum::<usize>() >= k {
+        // Even speed (a circular arc): the pieces save nothing.
+        cubic(p0, p1, p2, p3, tolerance, line_to);
+        return;
+    }
+    for &(piece, k) in &cut[..pieces] {
+        cubic_steps(piece, k, &mut line_to);
+    }
+}
+
+/// How many pieces [`cubic_fewer`] cuts a curve into (fewer for curves of under four times as
+/// many chords).
+const NORMAL_PIECES: usize = 16;
+
+/// Curves needing fewer chords than this take [`cubic`] in [`cubic_fewer`].
+const NORMAL_FROM: usize = 16;
+
+/// The chord count of one piece of [`cubic_fewer`] (its own parameter, `0..1`): the smaller of
+/// Wang's and the count from the second derivative across the chord.
+fn normal_count(p: [Point; 4], tolerance: f64) -> usize {
+    let tol = tolerance.max(MIN_TOLERANCE);
+    let [p0, p1, p2, p3] = p;
+    let (e0, e1) = (
+        (p0.x - 2.0 * p1.x + p2.x, p0.y - 2.0 * p1.y + p2.y),
+        (p1.x - 2.0 * p2.x + p3.x, p1.y - 2.0 * p2.y + p3.y),
+    );
+    let kw = steps(0.75 * len(e0.0, e0.1).max(len(e1.0, e1.1)), tol);
+    // B′(u) = 3a u² + 2b u + c, B″(u) = 6a u + 2b, B‴ = 6a.
+    let c = ((p1.x - p0.x) * 3.0, (p1.y - p0.y) * 3.0);
+    let b = (3.0 * e0.0, 3.0 * e0.1);
+    let a = (
+        p3.x - 3.0 * p2.x + 3.0 * p1.x - p0.x,
+        p3.y - 3.0 * p2.y + 3.0 * p1.y - p0.y,
+    );
+    let cross = |u: (f64, f64), v: (f64, f64)| u.0 * v.1 - u.1 * v.0;
+    let (la, lb, lc) = (len(a.0, a.1), len(b.0, b.1), len(c.0, c.1));
+    // B′ × B″ = α u² + β u + γ (a × a = 0); its largest size on [0, 1], plus a bound on the
+    // rounding of the products.
+    let (al, be, ga) = (-6.0 * cross(a, b), 6.0 * cross(c, a), 2.0 * cross(c, b));
+    let q = |u: f64| (al * u * u + be * u + ga).abs();
+    let mut n = q(0.0).max(q(1.0));
+    if al != 0.0 {
+        let v = -be / (2.0 * al);
+        if v > 0.0 && v < 1.0 {
+            n = n.max(q(v));
+        }
+    }
+    let slack = 1e-12 * (la * lb + la * lc + lb * lc);
+    let n = n * (1.0 + 1e-9) + 8.0 * slack;
+    let qq = 12.0 * cross(b, a).abs() * (1.0 + 1e-9) + 12.0 * slack;
+    // |B″| is largest at an end (it is linear); |B′| is at least its middle value less half
+    // the piece times that.
+    let m = 2.0 * len(e0.0, e0.1).max(len(e1.0, e1.1)) * 3.0 * (1.0 + 1e-9);
+    let mid = (0.75 * a.0 + b.0 + c.0, 0.75 * a.1 + b.1 + c.1);
+    let s = len(mid.0, mid.1) * (1.0 - 1e-9) - 0.5 * m - 1e-12 * (la + lb + lc);
+    if !(s > 0.0 && n.is_finite() && qq.is_finite()) || kw <= 1 {
+        return kw;
+    }
+    let fits = |k: usize| {
+        let h = 1.0 / k as f64;
+        let den = s - 0.5 * h * m;
+        den > 0.0 && h * h * (n + h * h * qq / 6.0) <= 8.0 * tol * den
+    };
+    // The leading term's count, then a few steps up (the bound falls as k grows).
+    let first = (n / (8.0 * tol * s)).sqrt();
+    if first.is_nan() || first >= kw as f64 {
+        return kw;
+    }
+    let mut k = (first as usize).max(1);
+    for _ in 0..4 {
+        if k >= kw {
+            return kw;
+        }
+        if fits(k) {
+            return k;
+        }
+        k += 1;
+    }
+    while k < kw {
+        if fits(k) {
+            return k;
+        }
+        k += k / 4 + 1;
+    }
+    kw
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -453,11 +614,154 @@ mod tests {
         }
     }
 
+    /// 200 cubics with control points anywhere in a square of side `s` (the paths bench's
+    /// random path).
+    fn random_cubics(s: f64) -> Vec<[Point; 4]> {
+        let mut state = 0x2545_F491_4F6C_DD1Du64;
+        let mut next = || {
+            state ^= state << 13;
+            state ^= state >> 7;
+            state ^= state << 17;
+            (state >> 11) as f64 / (1u64 << 53) as f64
+        };
+        let mut p = || Point::new(s * (0.05 + 0.9 * next()), s * (0.05 + 0.9 * next()));
+        let mut cur = p();
+        (0..200)
+            .map(|_| {
+                let c = [cur, p(), p(), p()];
+                cur = c[3];
+                c
+            })
+            .collect()
+    }
+
+    fn fewer(c: [Point; 4], tol: f64) -> Vec<Point> {
+        let mut v = vec![c[0]];
+        cubic_fewer(c[0], c[1], c[2], c[3], tol, |p| v.push(p));
+        v
+    }
+
+    #[test]
+    fn cubics_of_uneven_speed_take_fewer_chords_within_tolerance() {
+        // Measured: 22,970 chords against 32,444 from `cubic` (0.71×).
+        let cs = random_cubics(256.0);
+        let (mut n_fewer, mut n_uniform) = (0, 0);
+        for (i, &c) in cs.iter().enumerate() {
+            let v = fewer(c, 0.005);
+            assert_eq!(*v.last().unwrap(), c[3]);
+            n_fewer += v.len() - 1;
+            cubic(c[0], c[1], c[2], c[3], 0.005, |_| n_uniform += 1);
+            if i < 12 {
+                let b = CubicBez::new(c[0], c[1], c[2], c[3]);
+                check(&v, |t| b.eval(t), 0.005);
+            }
+        }
+        assert!(
+            (n_fewer as f64) < 0.75 * n_uniform as f64,
+            "{n_fewer} against {n_uniform}"
+        );
+    }
+
+    #[test]
+    fn arcs_of_even_speed_are_cut_as_by_cubic() {
+        // A quarter circle of radius 100: the pieces would save nothing.
+        let k = 0.552_284_749_8 * 100.0;
+        let c = [
+            Point::new(100.0, 0.0),
+            Point::new(100.0, k),
+            Point::new(k, 100.0),
+            Point::new(0.0, 100.0),
+        ];
+        let mut want = vec![c[0]];
+        cubic(c[0], c[1], c[2], c[3], 0.005, |p| want.push(p));
+        assert!(want.len() > NORMAL_FROM);
+        assert_eq!(fewer(c, 0.005), want);
+    }
+
+    #[test]
+    fn fewer_chords_of_degenerate_and_hostile_cubics_are_bounded() {
+        let p = Point::new(1.0, 1.0);
+        let far = Point::new(1e300, -1e300);
+        let cases = [
+            [p, p, p, p],
+            [p, far, Point::new(-1e300, 1e300), p],
+            [p, Point::new(f64::NAN, 0.0), p, Point::new(2.0, 2.0)],
+            [p, Point::new(f64::INFINITY, 0.0), p, Point::new(2.0, 2.0)],
+            // A cusp (the speed vanishes inside) and a curve doubling back on its chord.
+            [
+                Point::new(0.0, 0.0),
+                Point::new(300.0, 300.0),
+                Point::new(0.0, 300.0),
+                Point::new(300.0, 0.0),
+            ],
+            [
+                Point::new(0.0, 0.0),
+                Point::new(400.0, 0.0),
+                Point::new(-200.0, 0.0),
+                Point::new(100.0, 0.0),
+            ],
+        ];
+        for c in cases {
+            let v = fewer(c, 0.01);
+            assert!(v.len() - 1 <= MAX_SEGMENTS_PER_CURVE, "{c:?}");
+            let last = *v.last().unwrap();
+            assert!(last == c[3] || last.x.is_nan(), "{c:?}");
+        }
+        for c in &cases[4..] {
+            let b = CubicBez::new(c[0], c[1], c[2], c[3]);
+            check(&fewer(*c, 0.01), |t| b.eval(t), 0.01);
+        }
+    }
+
     proptest::proptest! {
         #![proptest_config(proptest::prelude::ProptestConfig::with_cases(2000))]
 
         /// Chord counts from a root taken at one scale are never below the counts the curve
         /// scaled, moved and flipped takes from its own bound (they are equal but for rounding).
+        /// Every point of a cubic lies within the tolerance of [`cubic_fewer`]'s chords, which
+        /// are never more than Wang's count for the whole curve.
+        #[test]
+        fn fewer_chords_stay_within_tolerance(
+            c in proptest::collection::vec((-300.0f64..300.0, -300.0f64..300.0), 4),
+            tol in 0.01f64..0.5,
+        ) {
+            let p: Vec<Point> = c.iter().map(|&(x, y)| Point::new(x, y)).collect();
+            let v = fewer([p[0], p[1], p[2], p[3]], tol);
+            proptest::prop_assert_eq!(*v.last().unwrap(), p[3]);
+            let d2 = |u: Point, w: Point, z: Point| len(u.x - 2.0 * w.x + z.x, u.y - 2.0 * w.y + z.y);
+            let k = steps(0.75 * d2(p[0], p[1], p[2]).max(d2(p[1], p[2], p[3])), tol);
+            proptest::prop_assert!(v.len() - 1 <= k, "{} chords, Wang {}", v.len() - 1, k);
+            let b = CubicBez::new(p[0], p[1], p[2], p[3]);
+            for i in 0..=1500 {
+                let d = distance_to_polyline(b.eval(i as f64 / 1500.0), &v);
+                proptest::prop_assert!(d <= tol * (1.0 + 1e-9), "distance {} > {}", d, tol);
+            }
+        }
+
+        /// One piece cut by [`normal_count`]'s count in equal steps stays within the
+        /// tolerance, for any cubic taken whole (few chords, where the count's corrections for
+        /// a step's length matter most).
+        #[test]
+        fn piece_counts_hold_the_tolerance(
+            c in proptest::collection::vec((-60.0f64..60.0, -60.0f64..60.0), 4),
+            tol in 0.02f64..2.0,
+        ) {
+            let p = [
+                Point::new(c[0].0, c[0].1),
+                Point::new(c[1].0, c[1].1),
+                Point::new(c[2].0, c[2].1),
+                Point::new(c[3].0, c[3].1),
+            ];
+            let k = normal_count(p, tol);
+            let mut v = vec![p[0]];
+            cubic_steps(p, k, &mut |q| v.push(q));
+            let b = CubicBez::new(p[0], p[1], p[2], p[3]);
+            for i in 0..=800 {
+                let d = distance_to_polyline(b.eval(i as f64 / 800.0), &v);
+                proptest::prop_assert!(d <= tol * (1.0 + 1e-9), "{} chords: {} > {}", k, d, tol);
+            }
+        }
+
         #[test]
         fn counts_from_roots_never_fall_short(
             c in proptest::collection::vec((-2000.0f64..2000.0, -2000.0f64..2000.0), 4),

@@ -363,7 +363,9 @@ fn by_boundary(
     }
     let mut poly = core::mem::take(&mut ras.polygon);
     poly.clear();
-    add_lines(path, t, tolerance, width, height, &mut poly);
+    // Each line is searched for crossings, ordered and walked round: fewer lines pay for a
+    // slower flattening.
+    add_lines_with(path, t, tolerance, (width, height), &mut poly, true);
     if width as usize * height as usize <= BAND_PIXELS {
         // One band: the pieces go straight into it (kept for the bands, a million pieces of a
         // path crossing itself all over would cost more than the cache gains). Were the
@@ -566,6 +568,19 @@ impl PathSink for Projected<'_> {
 
 /// Flatten the path into `ras`, whose image is `w × h`.
 fn add_lines(path: &Path, t: &Affine, tolerance: f64, w: u32, h: u32, ras: &mut impl PathSink) {
+    add_lines_with(path, t, tolerance, (w, h), ras, false)
+}
+
+/// [`add_lines`]; with `fewer`, cubics near the image take [`uniform::cubic_fewer`], for lines
+/// that are kept and crossed with one another (where each costs much more than its flattening).
+fn add_lines_with(
+    path: &Path,
+    t: &Affine,
+    tolerance: f64,
+    (w, h): (u32, u32),
+    ras: &mut impl PathSink,
+    fewer: bool,
+) {
     let image = Rect::new(0.0, 0.0, w as f64, h as f64);
     // Curves inside this box take the uniform flattener: their chord count is bounded by the
     // image's size.
@@ -622,6 +637,9 @@ fn add_lines(path: &Path, t: &Affine, tolerance: f64, w: u32, h: u32, ras: &mut 
                 let (p1, p2, p3) = (*t * p1, *t * p2, *t * p3);
                 match road(&[cur, p1, p2, p3]) {
                     Road::Chord => ras.line_to(p3),
+                    Road::Uniform if fewer => {
+                        uniform::cubic_fewer(cur, p1, p2, p3, tolerance, |p| ras.line_to(p))
+                    }
                     Road::Uniform => uniform::cubic(cur, p1, p2, p3, tolerance, |p| ras.line_to(p)),
                     Road::Clipped => {
                         let s = Segment::Cubic(CubicBez::new(cur, p1, p2, p3));

@@ -797,3 +797,42 @@ fn fills_larger_than_a_band_match_the_row_rasterizer() {
     assert!(d <= 4, "circle: off by {d} at ({x}, {y})");
     assert!(got.data.contains(&255) && got.data.contains(&0));
 }
+
+#[test]
+fn a_random_path_crossing_itself_everywhere_matches_the_row_rasterizer() {
+    // The paths bench's random path: 200 cubics with control points anywhere in the image,
+    // some 17,000 crossings, filled through the boundary of its inside (its cubics cut into
+    // pieces of their own chord counts) against the row rasterizer's adaptive flattening. Both
+    // polylines lie within 0.005 px of the curves; 2/255 apart at most where measured, 3/255
+    // allowed.
+    for s in [256u32, 700] {
+        let sf = s as f64;
+        let mut state = 0x2545_F491_4F6C_DD1Du64;
+        let mut next = || {
+            state ^= state << 13;
+            state ^= state >> 7;
+            state ^= state << 17;
+            (state >> 11) as f64 / (1u64 << 53) as f64
+        };
+        let mut p = || Point::new(sf * (0.05 + 0.9 * next()), sf * (0.05 + 0.9 * next()));
+        let mut b = PathBuilder::new();
+        let p0 = p();
+        b.move_to(p0.x, p0.y);
+        for _ in 0..200 {
+            let (c1, c2, e) = (p(), p(), p());
+            b.cubic_to(c1.x, c1.y, c2.x, c2.y, e.x, e.y);
+        }
+        let path = b.finish().unwrap();
+        let got = fill_mask(&path, &Affine::IDENTITY, FillRule::NonZero, s, s)
+            .unwrap()
+            .data;
+        let mut r = Rasterizer::new(s, s).unwrap();
+        r.add_path(&path, &Affine::IDENTITY, 0.005).unwrap();
+        let want = r.to_mask(FillRule::NonZero).unwrap().data;
+        let (off, x, y) = max_diff(&got, &want, s);
+        assert!(off <= 3, "{s} px: off by {off} at ({x}, {y})");
+        // Mostly covered, not empty (a fill that gave up would be far off anyway).
+        let ink: u64 = got.iter().map(|&v| v as u64).sum();
+        assert!(ink > (s as u64 * s as u64) * 255 / 2, "{s} px: {ink}");
+    }
+}
