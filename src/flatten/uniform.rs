@@ -404,8 +404,9 @@ fn cubic_steps(p: [Point; 4], k: usize, line_to: &mut impl LineTo) {
 /// The count is the smallest `k` with `h = 1/k` and `h²F/8 ≤ tolerance`.
 ///
 /// The pieces' end points come from evaluating the curve (so that neighbours share them),
-/// their control points from its derivatives there; the last vertex is `p3` exactly. When the
-/// pieces would take no fewer chords than Wang's count for the whole curve, [`cubic`] cuts it.
+/// their control points from its derivatives there; the last vertex is `p3` exactly. Curves of
+/// about even speed (at the ends and the middle), and those whose pieces would take no fewer
+/// chords than Wang's count for the whole curve, go to [`cubic`].
 pub fn cubic_fewer(
     p0: Point,
     p1: Point,
@@ -416,8 +417,13 @@ pub fn cubic_fewer(
 ) {
     let d2 = |u: Point, v: Point, w: Point| len(u.x - 2.0 * v.x + w.x, u.y - 2.0 * v.y + w.y);
     let k = steps(0.75 * d2(p0, p1, p2).max(d2(p1, p2, p3)), tolerance);
-    if k < NORMAL_FROM {
-        // Few chords: the pieces would cost more than they save.
+    // Speeds |B′| / 3 at both ends and the middle.
+    let (s0, s1) = (len(p1.x - p0.x, p1.y - p0.y), len(p3.x - p2.x, p3.y - p2.y));
+    let sm = 0.25 * len(p3.x + p2.x - p1.x - p0.x, p3.y + p2.y - p1.y - p0.y);
+    let even = s0.max(s1).max(sm) <= UNEVEN * s0.min(s1).min(sm);
+    if k < NORMAL_FROM || even {
+        // Few chords, or a speed about even (a circular arc): the pieces would cost more than
+        // they save.
         cubic(p0, p1, p2, p3, tolerance, line_to);
         return;
     }
@@ -476,6 +482,10 @@ const NORMAL_PIECES: usize = 16;
 
 /// Curves needing fewer chords than this take [`cubic`] in [`cubic_fewer`].
 const NORMAL_FROM: usize = 16;
+
+/// Curves whose speed at either end and in the middle varies by less than this factor take
+/// [`cubic`] in [`cubic_fewer`] (a quarter circle's varies by 1.08).
+const UNEVEN: f64 = 1.5;
 
 /// The chord count of one piece of [`cubic_fewer`] (its own parameter, `0..1`): the smaller of
 /// Wang's and the count from the second derivative across the chord.
