@@ -9,16 +9,20 @@ pub fn font_bytes(name: &str) -> Vec<u8> {
 
 pub const ASCII: std::ops::RangeInclusive<char> = '!'..='~';
 
-/// Median time per call of each of `fs`, over `runs` rounds (after one untimed) in which every
+/// Median time per call of each of `fs`, over `runs` rounds (after untimed ones) in which every
 /// one of them runs a batch of `iters` calls in turn: the peers share whatever the machine does
 /// meanwhile (a shared machine slows down in bursts), so their ratios hold better than timings
 /// made one after another.
 pub fn times_side_by_side(fs: &mut [&mut dyn FnMut()], iters: u32, runs: usize) -> Vec<Duration> {
     let mut v: Vec<Vec<Duration>> = vec![Vec::with_capacity(runs); fs.len()];
-    // A round untimed first: buffers grown, pages faulted in, caches and predictors warm.
-    for f in fs.iter_mut() {
-        for _ in 0..iters {
-            f();
+    // Untimed rounds first, for a quarter of a second at least: buffers grown, pages faulted
+    // in, caches and predictors warm, and the machine past its slow start.
+    let warm = Instant::now();
+    while warm.elapsed() < Duration::from_millis(250) {
+        for f in fs.iter_mut() {
+            for _ in 0..iters {
+                f();
+            }
         }
     }
     for _ in 0..runs {
