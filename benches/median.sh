@@ -16,15 +16,17 @@ while [ "$i" -lt "$runs" ]; do
     i=$((i + 1))
 done
 awk -F'|' -v runs="$runs" '
-    # Rows are keyed by their text before the first bar; headers have no digits after the last.
+    # Rows are keyed by their table (the header above them: no digits after its last bar) and
+    # their text before the first bar.
     {
-        key = $1; n = split($NF, r, " ");
+        if ($NF !~ /[0-9]/) table = $NF;
+        key = table "\t" $1; n = split($NF, r, " ");
         if (!(key in seen)) { seen[key] = 1; order[++rows] = key; cols[key] = n }
         for (j = 1; j <= n; j++) v[key, j, ++count[key, j]] = r[j]
     }
     END {
         for (k = 1; k <= rows; k++) {
-            key = order[k]; line = key "|";
+            key = order[k]; split(key, parts, "\t"); line = parts[2] "|";
             for (j = 1; j <= cols[key]; j++) {
                 m = count[key, j];
                 for (a = 1; a <= m; a++) s[a] = v[key, j, a];
