@@ -93,6 +93,22 @@ fn ours_uniform(c: &Corpus, tol: f64) -> usize {
     n
 }
 
+/// [`ours_uniform`] with the cubics through `uniform::cubic_fewer` (the boundary road's).
+fn ours_fewer(c: &Corpus, tol: f64) -> usize {
+    let mut n = 0;
+    let mut sink = |p: Point| {
+        std::hint::black_box(p);
+        n += 1;
+    };
+    for q in &c.quads {
+        uniform::quad(q.p0, q.p1, q.p2, tol, &mut sink);
+    }
+    for k in &c.cubics {
+        uniform::cubic_fewer(k.p0, k.p1, k.p2, k.p3, tol, &mut sink);
+    }
+    n
+}
+
 fn lyon(c: &Corpus, tol: f64) -> usize {
     let mut n = 0;
     let mut sink = |s: &lyon_geom::LineSegment<f64>| {
@@ -110,11 +126,11 @@ fn lyon(c: &Corpus, tol: f64) -> usize {
 
 /// Largest distance from densely sampled curve points to each polyline (curve → polyline):
 /// adaptive, lyon, uniform.
-fn max_errors(c: &Corpus, tol: f64) -> (f64, f64, f64) {
+fn max_errors(c: &Corpus, tol: f64) -> (f64, f64, f64, f64) {
     type Fill<'a> = &'a dyn Fn(&mut Vec<Point>);
-    let mut worst = [0.0f64; 3];
-    // One curve: its three polylines, each starting at `p0`, against the curve.
-    let mut check = |eval: &dyn Fn(f64) -> Point, p0: Point, fill: [Fill; 3]| {
+    let mut worst = [0.0f64; 4];
+    // One curve: its four polylines, each starting at `p0`, against the curve.
+    let mut check = |eval: &dyn Fn(f64) -> Point, p0: Point, fill: [Fill; 4]| {
         for (w, f) in worst.iter_mut().zip(fill) {
             let mut poly = vec![p0];
             f(&mut poly);
@@ -133,6 +149,7 @@ fn max_errors(c: &Corpus, tol: f64) -> (f64, f64, f64) {
                 &|v| flatten_cubic(k, tol, |p| v.push(p)),
                 &|v| lc(k).for_each_flattened(tol, &mut |s| v.push(to(s))),
                 &|v| uniform::cubic(k.p0, k.p1, k.p2, k.p3, tol, |p| v.push(p)),
+                &|v| uniform::cubic_fewer(k.p0, k.p1, k.p2, k.p3, tol, |p| v.push(p)),
             ],
         );
     }
@@ -144,10 +161,11 @@ fn max_errors(c: &Corpus, tol: f64) -> (f64, f64, f64) {
                 &|v| flatten_quad(q, tol, |p| v.push(p)),
                 &|v| lq(q).for_each_flattened(tol, &mut |s| v.push(to(s))),
                 &|v| uniform::quad(q.p0, q.p1, q.p2, tol, |p| v.push(p)),
+                &|v| uniform::quad(q.p0, q.p1, q.p2, tol, |p| v.push(p)),
             ],
         );
     }
-    (worst[0], worst[1], worst[2])
+    (worst[0], worst[1], worst[2], worst[3])
 }
 
 fn bench(cr: &mut Criterion) {
@@ -183,10 +201,13 @@ fn summary() {
     );
     for tol in [0.25, 0.05] {
         let sl = lyon(&c, tol);
-        let (eo, el, eu) = max_errors(&c, tol);
+        let (eo, el, eu, ef) = max_errors(&c, tol);
         type Flattener = fn(&Corpus, f64) -> usize;
-        let methods: [(&str, Flattener, f64); 2] =
-            [("adaptive", ours, eo), ("uniform", ours_uniform, eu)];
+        let methods: [(&str, Flattener, f64); 3] = [
+            ("adaptive", ours, eo),
+            ("uniform", ours_uniform, eu),
+            ("fewer", ours_fewer, ef),
+        ];
         for (name, f, e) in methods {
             let so = f(&c, tol);
             // Each against lyon in the same rounds.

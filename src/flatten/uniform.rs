@@ -505,7 +505,9 @@ fn normal_count(p: [Point; 4], tolerance: f64) -> usize {
         p3.y - 3.0 * p2.y + 3.0 * p1.y - p0.y,
     );
     let cross = |u: (f64, f64), v: (f64, f64)| u.0 * v.1 - u.1 * v.0;
-    let (la, lb, lc) = (len(a.0, a.1), len(b.0, b.1), len(c.0, c.1));
+    // Sizes for the rounding slack: |x| + |y| is at least the length, and needs no root.
+    let l1 = |v: (f64, f64)| v.0.abs() + v.1.abs();
+    let (la, lb, lc) = (l1(a), l1(b), l1(c));
     // B′ × B″ = α u² + β u + γ (a × a = 0); its largest size on [0, 1], plus a bound on the
     // rounding of the products.
     let (al, be, ga) = (-6.0 * cross(a, b), 6.0 * cross(c, a), 2.0 * cross(c, b));
