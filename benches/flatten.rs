@@ -77,36 +77,44 @@ fn ours(c: &Corpus, tol: f64) -> usize {
     n
 }
 
-/// The uniform flattener the glyph rasterizer uses (closed-form counts, direct evaluation).
-fn ours_uniform(c: &Corpus, tol: f64) -> usize {
-    let mut n = 0;
-    let mut sink = |p: Point| {
+/// Counts the vertices it is given (a type of its own, so that the flattening loops inline it).
+struct Count(usize);
+
+impl uniform::LineTo for &mut Count {
+    #[inline(always)]
+    fn line_to(&mut self, p: Point) {
         std::hint::black_box(p);
-        n += 1;
-    };
+        self.0 += 1;
+    }
+}
+
+/// A cubic flattener of `uniform`'s shape.
+type CubicFlattener = fn(Point, Point, Point, Point, f64, &mut Count);
+
+/// The quadratics through `uniform::quad`, the cubics through `cubic`.
+fn ours_uniform_with(c: &Corpus, tol: f64, cubic: CubicFlattener) -> usize {
+    let mut n = Count(0);
     for q in &c.quads {
-        uniform::quad(q.p0, q.p1, q.p2, tol, &mut sink);
+        uniform::quad(q.p0, q.p1, q.p2, tol, &mut n);
     }
     for k in &c.cubics {
-        uniform::cubic(k.p0, k.p1, k.p2, k.p3, tol, &mut sink);
+        cubic(k.p0, k.p1, k.p2, k.p3, tol, &mut n);
     }
-    n
+    n.0
+}
+
+/// The uniform flattener the glyph rasterizer uses (closed-form counts, direct evaluation).
+fn ours_uniform(c: &Corpus, tol: f64) -> usize {
+    ours_uniform_with(c, tol, |p0, p1, p2, p3, tol, n| {
+        uniform::cubic(p0, p1, p2, p3, tol, n)
+    })
 }
 
 /// [`ours_uniform`] with the cubics through `uniform::cubic_fewer` (the boundary road's).
 fn ours_fewer(c: &Corpus, tol: f64) -> usize {
-    let mut n = 0;
-    let mut sink = |p: Point| {
-        std::hint::black_box(p);
-        n += 1;
-    };
-    for q in &c.quads {
-        uniform::quad(q.p0, q.p1, q.p2, tol, &mut sink);
-    }
-    for k in &c.cubics {
-        uniform::cubic_fewer(k.p0, k.p1, k.p2, k.p3, tol, &mut sink);
-    }
-    n
+    ours_uniform_with(c, tol, |p0, p1, p2, p3, tol, n| {
+        uniform::cubic_fewer(p0, p1, p2, p3, tol, n)
+    })
 }
 
 fn lyon(c: &Corpus, tol: f64) -> usize {

@@ -6,6 +6,9 @@ use casteljau::geom::{Affine, Point};
 use casteljau::image::{Color, Paint, Pixmap};
 use casteljau::path::{Path, PathBuilder, PathEl};
 use casteljau::raster::FillRule;
+
+#[path = "../tests/integration/fixtures.rs"]
+mod fixtures;
 fn main() {
     let mut args = std::env::args().skip(1);
     let shape = args.next().unwrap_or_else(|| "star".into());
@@ -19,19 +22,10 @@ fn main() {
     let mut rule = FillRule::NonZero;
     match shape.as_str() {
         "random" => {
-            // The bench's generator (xorshift).
-            let mut state = 0x2545_F491_4F6C_DD1Du64;
-            let mut next = || {
-                state ^= state << 13;
-                state ^= state >> 7;
-                state ^= state << 17;
-                (state >> 11) as f64 / (1u64 << 53) as f64
-            };
-            let mut p = || Point::new(sf * (0.05 + 0.9 * next()), sf * (0.05 + 0.9 * next()));
-            let p0 = p();
-            b.move_to(p0.x, p0.y);
-            for _ in 0..200 {
-                let (c1, c2, e) = (p(), p(), p());
+            // The bench's random path (the tests' copy of its generator).
+            let cubics = fixtures::random_cubics(sf);
+            b.move_to(cubics[0][0].x, cubics[0][0].y);
+            for [_, c1, c2, e] in cubics {
                 b.cubic_to(c1.x, c1.y, c2.x, c2.y, e.x, e.y);
             }
         }

@@ -626,52 +626,10 @@ mod tests {
         }
     }
 
-    /// 200 cubics with control points anywhere in a square of side `s` (the paths bench's
-    /// random path).
-    fn random_cubics(s: f64) -> Vec<[Point; 4]> {
-        let mut state = 0x2545_F491_4F6C_DD1Du64;
-        let mut next = || {
-            state ^= state << 13;
-            state ^= state >> 7;
-            state ^= state << 17;
-            (state >> 11) as f64 / (1u64 << 53) as f64
-        };
-        let mut p = || Point::new(s * (0.05 + 0.9 * next()), s * (0.05 + 0.9 * next()));
-        let mut cur = p();
-        (0..200)
-            .map(|_| {
-                let c = [cur, p(), p(), p()];
-                cur = c[3];
-                c
-            })
-            .collect()
-    }
-
     fn fewer(c: [Point; 4], tol: f64) -> Vec<Point> {
         let mut v = vec![c[0]];
         cubic_fewer(c[0], c[1], c[2], c[3], tol, |p| v.push(p));
         v
-    }
-
-    #[test]
-    fn cubics_of_uneven_speed_take_fewer_chords_within_tolerance() {
-        // Measured: 22,970 chords against 32,444 from `cubic` (0.71×).
-        let cs = random_cubics(256.0);
-        let (mut n_fewer, mut n_uniform) = (0, 0);
-        for (i, &c) in cs.iter().enumerate() {
-            let v = fewer(c, 0.005);
-            assert_eq!(*v.last().unwrap(), c[3]);
-            n_fewer += v.len() - 1;
-            cubic(c[0], c[1], c[2], c[3], 0.005, |_| n_uniform += 1);
-            if i < 12 {
-                let b = CubicBez::new(c[0], c[1], c[2], c[3]);
-                check(&v, |t| b.eval(t), 0.005);
-            }
-        }
-        assert!(
-            (n_fewer as f64) < 0.75 * n_uniform as f64,
-            "{n_fewer} against {n_uniform}"
-        );
     }
 
     #[test]

@@ -3,6 +3,7 @@
 mod cli;
 mod curves;
 mod exact;
+mod fixtures;
 mod flatten;
 mod fonts;
 mod glyphs;

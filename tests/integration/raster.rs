@@ -806,20 +806,10 @@ fn a_random_path_crossing_itself_everywhere_matches_the_row_rasterizer() {
     // polylines lie within 0.005 px of the curves; 2/255 apart at most where measured, 3/255
     // allowed.
     for s in [256u32, 700] {
-        let sf = s as f64;
-        let mut state = 0x2545_F491_4F6C_DD1Du64;
-        let mut next = || {
-            state ^= state << 13;
-            state ^= state >> 7;
-            state ^= state << 17;
-            (state >> 11) as f64 / (1u64 << 53) as f64
-        };
-        let mut p = || Point::new(sf * (0.05 + 0.9 * next()), sf * (0.05 + 0.9 * next()));
+        let cubics = crate::fixtures::random_cubics(s as f64);
         let mut b = PathBuilder::new();
-        let p0 = p();
-        b.move_to(p0.x, p0.y);
-        for _ in 0..200 {
-            let (c1, c2, e) = (p(), p(), p());
+        b.move_to(cubics[0][0].x, cubics[0][0].y);
+        for [_, c1, c2, e] in cubics {
             b.cubic_to(c1.x, c1.y, c2.x, c2.y, e.x, e.y);
         }
         let path = b.finish().unwrap();
