@@ -453,7 +453,7 @@ pub fn cubic_fewer(
     let h = 1.0 / pieces as f64;
     let mut cut = [([Point::ZERO; 4], 0usize); NORMAL_PIECES];
     let mut start = p0;
-    for (j, c) in cut[..pieces].iter_mut().enumerate() {
+    for (j, slot) in cut[..pieces].iter_mut().enumerate() {
         let (t0, t1) = (j as f64 * h, (j + 1) as f64 * h);
         let end = if j + 1 == pieces { p3 } else { at(t1) };
         let (v0, v1) = (speed(t0), speed(t1));
@@ -463,11 +463,11 @@ pub fn cubic_fewer(
             Point::new(end.x - v1.0 * h / 3.0, end.y - v1.1 * h / 3.0),
             end,
         ];
-        *c = (piece, normal_count(piece, tolerance));
+        *slot = (piece, normal_count(piece, tolerance));
         start = end;
     }
     if cut[..pieces].iter().map(|c| c.1).sum::<usize>() >= k {
-        // Even speed (a circular arc): the pieces save nothing.
+        // The pieces save nothing after all.
         cubic(p0, p1, p2, p3, tolerance, line_to);
         return;
     }
@@ -686,8 +686,6 @@ mod tests {
     proptest::proptest! {
         #![proptest_config(proptest::prelude::ProptestConfig::with_cases(2000))]
 
-        /// Chord counts from a root taken at one scale are never below the counts the curve
-        /// scaled, moved and flipped takes from its own bound (they are equal but for rounding).
         /// Every point of a cubic lies within the tolerance of [`cubic_fewer`]'s chords, which
         /// are never more than Wang's count for the whole curve.
         #[test]
@@ -732,6 +730,8 @@ mod tests {
             }
         }
 
+        /// Chord counts from a root taken at one scale are never below the counts the curve
+        /// scaled, moved and flipped takes from its own bound (they are equal but for rounding).
         #[test]
         fn counts_from_roots_never_fall_short(
             c in proptest::collection::vec((-2000.0f64..2000.0, -2000.0f64..2000.0), 4),
