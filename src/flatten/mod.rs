@@ -150,7 +150,7 @@ impl Flattenable for QuadBez {
                 return 0.5 * v.cross(chord).abs() / l2.sqrt();
             }
         }
-        0.25 * (self.p0.to_vec2() - self.p1.to_vec2() * 2.0 + self.p2.to_vec2()).length()
+        0.25 * length(self.p0.to_vec2() - self.p1.to_vec2() * 2.0 + self.p2.to_vec2())
     }
     fn control_box(&self) -> Rect {
         Rect::from_point(self.p0)
@@ -182,7 +182,7 @@ impl Flattenable for CubicBez {
         }
         let a = self.p0.to_vec2() - self.p1.to_vec2() * 2.0 + self.p2.to_vec2();
         let b = self.p1.to_vec2() - self.p2.to_vec2() * 2.0 + self.p3.to_vec2();
-        0.75 * a.length().max(b.length())
+        0.75 * length(a).max(length(b))
     }
     fn control_box(&self) -> Rect {
         Rect::from_point(self.p0)
@@ -190,6 +190,18 @@ impl Flattenable for CubicBez {
             .union_point(self.p2)
             .union_point(self.p3)
     }
+}
+
+/// `|v|` by IEEE operations only, scaled so that the squares neither overflow nor underflow:
+/// `f64::hypot` is libm's, which may round differently from one platform to another, and a
+/// chord's error decides where the flattener cuts (so which pixels it draws).
+fn length(v: crate::geom::Vec2) -> f64 {
+    let m = v.x.abs().max(v.y.abs());
+    if m == 0.0 || m.is_infinite() {
+        return m;
+    }
+    let (x, y) = (v.x / m, v.y / m);
+    m * (x * x + y * y).sqrt()
 }
 
 /// `max_{t∈[0,1]} |3t(1−t)((1−t) h1 + t h2)|`.
@@ -308,6 +320,26 @@ mod tests {
         for i in 0..=1000 {
             let p = q.eval(i as f64 / 1000.0);
             assert!(distance_to_polyline(p, &v) <= 0.1 + 1e-9);
+        }
+    }
+
+    #[test]
+    fn lengths_take_no_libm_and_survive_extremes() {
+        let v = |x: f64, y: f64| crate::geom::Vec2::new(x, y);
+        assert_eq!(length(v(3.0, 4.0)), 5.0);
+        assert_eq!(length(v(0.0, 0.0)), 0.0);
+        assert_eq!(length(v(-2.0, 0.0)), 2.0);
+        // Squares of these would overflow or underflow.
+        assert!((length(v(3e200, 4e200)) / 5e200 - 1.0).abs() < 1e-15);
+        assert!((length(v(3e-200, 4e-200)) / 5e-200 - 1.0).abs() < 1e-15);
+        assert_eq!(length(v(f64::INFINITY, f64::NAN)), f64::INFINITY);
+        assert!(length(v(f64::NAN, 1.0)).is_nan());
+        for (x, y) in [(1.0, 1e-8), (0.1, 0.7), (123.456, -78.9), (1e-3, 1e3)] {
+            let got = length(v(x, y));
+            assert!(
+                (got - x.hypot(y)).abs() <= 2.0 * f64::EPSILON * got,
+                "{x} {y}"
+            );
         }
     }
 
