@@ -409,8 +409,7 @@ fn overlapping_pairs(
     }
     // Room for a chunk and the pairs of one box after it.
     let longest = starts.windows(2).map(|s| s[1] - s[0]).max().unwrap_or(0) as usize;
-    pairs.clear();
-    pairs.resize(PAIRS_CHUNK + longest, (0, 0));
+    room(pairs, PAIRS_CHUNK + longest);
     let mut w = 0;
     for ty in 0..rows {
         for tx in 0..cols {
@@ -447,12 +446,13 @@ fn all_pairs(
     pairs: &mut Vec<(u32, u32)>,
     mut f: impl FnMut(&[Entry], &[(u32, u32)]) -> Result<(), Refused>,
 ) -> Result<(), Refused> {
-    pairs.clear();
-    pairs.resize(PAIRS_CHUNK + boxes.len(), (0, 0));
+    // Every pair of a few boxes, or a chunk and one box's.
+    let n = boxes.len();
+    room(pairs, (n * n.saturating_sub(1) / 2).min(PAIRS_CHUNK + n));
     let mut w = 0;
     for (k, a) in boxes.iter().enumerate() {
-        for (m, b) in boxes.iter().enumerate().skip(k + 1) {
-            pairs[w] = (k as u32, m as u32);
+        for (m, b) in boxes[k + 1..].iter().enumerate() {
+            pairs[w] = (k as u32, (k + 1 + m) as u32);
             w += usize::from((a.group != b.group) & a.meets(b));
         }
         if w >= PAIRS_CHUNK {
@@ -461,6 +461,13 @@ fn all_pairs(
         }
     }
     f(boxes, &pairs[..w])
+}
+
+/// Make `v` at least `n` long, without clearing what it holds (it is written before it is read).
+fn room(v: &mut Vec<(u32, u32)>, n: usize) {
+    if v.len() < n {
+        v.resize(n, (0, 0));
+    }
 }
 
 /// About how many pairs [`overlapping_pairs`] gives its test at a time (and holds).
@@ -835,8 +842,7 @@ impl Scratch {
         overlapping_pairs(boxes, tiles, |e, pairs| {
             // The pairs that meet or touch, without a branch each (a third or so of them
             // cross, which no branch predicts), then each of those through `cross`.
-            meeting.clear();
-            meeting.resize(pairs.len(), (0, 0));
+            room(meeting, pairs.len());
             let mut n = 0;
             for &(k, m) in pairs {
                 let (a, b) = (&e[k as usize], &e[m as usize]);
