@@ -496,7 +496,11 @@ fn normal_count(p: [Point; 4], tolerance: f64) -> usize {
         (p0.x - 2.0 * p1.x + p2.x, p0.y - 2.0 * p1.y + p2.y),
         (p1.x - 2.0 * p2.x + p3.x, p1.y - 2.0 * p2.y + p3.y),
     );
-    let kw = steps(0.75 * len(e0.0, e0.1).max(len(e1.0, e1.1)), tol);
+    // The larger second difference (one square root for both).
+    let e = (e0.0 * e0.0 + e0.1 * e0.1)
+        .max(e1.0 * e1.0 + e1.1 * e1.1)
+        .sqrt();
+    let kw = steps(0.75 * e, tol);
     // B′(u) = 3a u² + 2b u + c, B″(u) = 6a u + 2b, B‴ = 6a.
     let c = ((p1.x - p0.x) * 3.0, (p1.y - p0.y) * 3.0);
     let b = (3.0 * e0.0, 3.0 * e0.1);
@@ -524,7 +528,7 @@ fn normal_count(p: [Point; 4], tolerance: f64) -> usize {
     let qq = 12.0 * cross(b, a).abs() * (1.0 + 1e-9) + 12.0 * slack;
     // |B″| is largest at an end (it is linear); |B′| is at least its middle value less half
     // the piece times that.
-    let m = 2.0 * len(e0.0, e0.1).max(len(e1.0, e1.1)) * 3.0 * (1.0 + 1e-9);
+    let m = 6.0 * e * (1.0 + 1e-9);
     let mid = (0.75 * a.0 + b.0 + c.0, 0.75 * a.1 + b.1 + c.1);
     let s = len(mid.0, mid.1) * (1.0 - 1e-9) - 0.5 * m - 1e-12 * (la + lb + lc);
     if !(s > 0.0 && n.is_finite() && qq.is_finite()) || kw <= 1 {
