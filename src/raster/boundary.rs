@@ -394,8 +394,8 @@ fn overlapping_pairs(
         starts[i] += starts[i - 1];
     }
     // Each tile's entries in a row of their own: the pair loop then reads memory in order.
-    order.clear();
-    order.resize(starts[cols * rows] as usize, Entry::default());
+    // Every slot is filled below, once.
+    unzeroed(order, starts[cols * rows] as usize);
     fill_at.clear();
     fill_at.extend_from_slice(starts);
     for (r, &e) in ranges.iter().zip(boxes.iter()) {
@@ -409,7 +409,7 @@ fn overlapping_pairs(
     }
     // Room for a chunk and the pairs of one box after it.
     let longest = starts.windows(2).map(|s| s[1] - s[0]).max().unwrap_or(0) as usize;
-    room(pairs, PAIRS_CHUNK + longest);
+    unzeroed(pairs, PAIRS_CHUNK + longest);
     let mut w = 0;
     for ty in 0..rows {
         for tx in 0..cols {
@@ -448,7 +448,7 @@ fn all_pairs(
 ) -> Result<(), Refused> {
     // Every pair of a few boxes, or a chunk and one box's.
     let n = boxes.len();
-    room(pairs, (n * n.saturating_sub(1) / 2).min(PAIRS_CHUNK + n));
+    unzeroed(pairs, (n * n.saturating_sub(1) / 2).min(PAIRS_CHUNK + n));
     let mut w = 0;
     for (k, a) in boxes.iter().enumerate() {
         for (m, b) in boxes[k + 1..].iter().enumerate() {
@@ -463,10 +463,13 @@ fn all_pairs(
     f(boxes, &pairs[..w])
 }
 
-/// Make `v` at least `n` long, without clearing what it holds (it is written before it is read).
-fn room(v: &mut Vec<(u32, u32)>, n: usize) {
+/// Make `v` `n` long without clearing what it holds (zeroing megabytes per fill costs): its
+/// users write every entry before they read it.
+fn unzeroed<T: Copy + Default>(v: &mut Vec<T>, n: usize) {
     if v.len() < n {
-        v.resize(n, (0, 0));
+        v.resize(n, T::default());
+    } else {
+        v.truncate(n);
     }
 }
 
@@ -842,7 +845,7 @@ impl Scratch {
         overlapping_pairs(boxes, tiles, |e, pairs| {
             // The pairs that meet or touch, without a branch each (a third or so of them
             // cross, which no branch predicts), then each of those through `cross`.
-            room(meeting, pairs.len());
+            unzeroed(meeting, pairs.len());
             let mut n = 0;
             for &(k, m) in pairs {
                 let (a, b) = (&e[k as usize], &e[m as usize]);
@@ -895,8 +898,8 @@ impl Scratch {
         }
         fill_at.clear();
         fill_at.extend_from_slice(&first_hit[..n]);
-        along.clear();
-        along.resize(hits.len(), (0.0, 0, Point::ZERO));
+        // Every slot is filled below, once.
+        unzeroed(along, hits.len());
         for h in hits.iter() {
             let at = &mut fill_at[h.0 as usize];
             along[*at as usize] = (h.1, h.2, h.3);
