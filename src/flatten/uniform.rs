@@ -710,26 +710,29 @@ mod tests {
             }
         }
 
-        /// One piece cut by [`normal_count`]'s count in equal steps stays within the
-        /// tolerance, for any cubic taken whole (few chords, where the count's corrections for
-        /// a step's length matter most).
+        /// A piece of a cubic, as [`cubic_fewer`] cuts them (a short stretch of the
+        /// parameter, where the count from the second derivative across the chord is the
+        /// smaller), cut by [`normal_count`]'s count in equal steps, stays within the tolerance.
         #[test]
         fn piece_counts_hold_the_tolerance(
-            c in proptest::collection::vec((-60.0f64..60.0, -60.0f64..60.0), 4),
-            tol in 0.02f64..2.0,
+            c in proptest::collection::vec((-300.0f64..300.0, -300.0f64..300.0), 4),
+            t0 in 0.0f64..0.9,
+            len in 0.02f64..0.1,
+            tol in 0.002f64..0.2,
         ) {
-            let p = [
+            let b = CubicBez::new(
                 Point::new(c[0].0, c[0].1),
                 Point::new(c[1].0, c[1].1),
                 Point::new(c[2].0, c[2].1),
                 Point::new(c[3].0, c[3].1),
-            ];
+            );
+            let s = b.subsegment(t0, t0 + len);
+            let p = [s.p0, s.p1, s.p2, s.p3];
             let k = normal_count(p, tol);
             let mut v = vec![p[0]];
             cubic_steps(p, k, &mut |q| v.push(q));
-            let b = CubicBez::new(p[0], p[1], p[2], p[3]);
             for i in 0..=800 {
-                let d = distance_to_polyline(b.eval(i as f64 / 800.0), &v);
+                let d = distance_to_polyline(s.eval(i as f64 / 800.0), &v);
                 proptest::prop_assert!(d <= tol * (1.0 + 1e-9), "{} chords: {} > {}", k, d, tol);
             }
         }
