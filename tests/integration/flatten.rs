@@ -217,7 +217,7 @@ fn named_degenerate_curves() {
 
 #[test]
 fn cubics_of_uneven_speed_take_fewer_chords_within_tolerance() {
-    // The paths bench's random cubics: `cubic_fewer` made 22,970 chords of them where
+    // The paths bench's random cubics: `cubic_fewer` makes 23,072 chords of them where
     // `uniform::cubic` makes 32,444 (0.71×), each within the tolerance.
     let (mut n_fewer, mut n_uniform) = (0, 0);
     for (i, [p0, p1, p2, p3]) in crate::fixtures::random_cubics(256.0)

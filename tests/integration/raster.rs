@@ -801,7 +801,7 @@ fn fills_larger_than_a_band_match_the_row_rasterizer() {
 #[test]
 fn a_random_path_crossing_itself_everywhere_matches_the_row_rasterizer() {
     // The paths bench's random path: 200 cubics with control points anywhere in the image,
-    // some 17,000 crossings, filled through the boundary of its inside (its cubics cut into
+    // 17,674 crossings, filled through the boundary of its inside (its cubics cut into
     // pieces of their own chord counts) against the row rasterizer's adaptive flattening. Both
     // polylines lie within 0.005 px of the curves; 2/255 apart at most where measured, 3/255
     // allowed.
