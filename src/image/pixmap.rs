@@ -88,15 +88,11 @@ impl Pixmap {
             width: width as u64,
             height: height as u64,
         })?;
-        // Probe that the memory can be had (an error, not an abort, when it cannot), then take
-        // it zeroed: the system hands out zero pages without writing them.
-        Vec::<u8>::new()
-            .try_reserve_exact(len)
-            .map_err(|_| RasterError::TooLarge {
-                width: width as u64,
-                height: height as u64,
-            })?;
-        let data = vec![0u8; len];
+        // Huge pages for large pixmaps (see `raster::memory`): the same zeros.
+        let data = crate::raster::memory::zeroed(len).map_err(|_| RasterError::TooLarge {
+            width: width as u64,
+            height: height as u64,
+        })?;
         Ok(Pixmap {
             width,
             height,

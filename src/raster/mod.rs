@@ -45,6 +45,7 @@ mod dense;
 mod exact;
 mod fill;
 mod local;
+pub(crate) mod memory;
 mod simple;
 
 use crate::flatten::{self, DEFAULT_TOLERANCE};
@@ -156,10 +157,16 @@ impl Mask {
     /// An empty (all-zero) mask; errors for zero or too-large sizes.
     pub fn new(width: u32, height: u32) -> Result<Mask, RasterError> {
         check_size(width, height)?;
+        let data = memory::zeroed(width as usize * height as usize).map_err(|_| {
+            RasterError::TooLarge {
+                width: width as u64,
+                height: height as u64,
+            }
+        })?;
         Ok(Mask {
             width,
             height,
-            data: vec![0; width as usize * height as usize],
+            data,
         })
     }
     /// Coverage at a pixel, or 0 outside.
