@@ -47,6 +47,10 @@ impl BezierPiece {
 /// The most pieces an outline may have (after splitting) for the proof to be tried.
 pub const MAX_PIECES: usize = 4096;
 
+/// Outlines of up to this many pieces compare every pair of boxes (branch-free) instead of
+/// sorting them by x first; at most 255, as positions are bytes.
+const ALL_PAIRS_MAX: usize = 64;
+
 /// Hull points closer than this to another hull, relative to the outline's size, fail the proof:
 /// room for the rounding of the pixel coordinates.
 const MARGIN: f64 = 1e-5;
@@ -179,34 +183,81 @@ fn pieces_apart_until(
         return false;
     }
     let margin = MARGIN * size;
-    // Pairs, sorted by left edge so that only boxes overlapping in x are compared.
-    all.sort_unstable_by(|a, b| a.2.x0.total_cmp(&b.2.x0));
-    for a in 0..all.len() {
-        let (ka, ia, ba) = all[a];
-        for &(kb, ib, bb) in &all[a + 1..] {
-            if bb.x0 > ba.x1 + margin {
-                break;
+    let few = all.len() <= ALL_PAIRS_MAX;
+    if !few {
+        // Sorted by left edge, so that only boxes overlapping in x are compared.
+        all.sort_unstable_by(|a, b| a.2.x0.total_cmp(&b.2.x0));
+    }
+    // The pair at positions `a`, `b` of `all`, whose boxes overlap: false once `limit` pairs
+    // have failed.
+    let test = |a: usize, b: usize, split: &mut Vec<(usize, usize)>| -> bool {
+        let ((ka, ia, _), (kb, ib, _)) = (all[a], all[b]);
+        if !is_fresh(ka, ia) && !is_fresh(kb, ib) {
+            return true;
+        }
+        let (pa, pb) = (&contours[ka][ia], &contours[kb][ib]);
+        let n = contours[ka].len();
+        let ok = if ka == kb && (ib + 1) % n == ia {
+            meet_at_end(pb, pa)
+        } else if ka == kb && (ia + 1) % n == ib {
+            meet_at_end(pa, pb)
+        } else {
+            separated(pa, pb, margin)
+        };
+        if !ok {
+            split.extend([(ka, ia), (kb, ib)]);
+        }
+        split.len() < 2 * limit
+    };
+    let apart_in_y = |a: &Bbox, b: &Bbox| (b.y0 > a.y1 + margin) | (a.y0 > b.y1 + margin);
+    if few {
+        // A glyph's few pieces: every pair's boxes compared, and the overlapping pairs gathered
+        // without a branch each (which ones overlap no branch predicts), then tested.
+        let mut pairs = [(0u8, 0u8); ALL_PAIRS_MAX * (ALL_PAIRS_MAX - 1) / 2];
+        let mut w = 0;
+        for (a, ea) in all.iter().enumerate() {
+            let ba = &ea.2;
+            for (b, eb) in all.iter().enumerate().skip(a + 1) {
+                let bb = &eb.2;
+                let apart =
+                    (bb.x0 > ba.x1 + margin) | (ba.x0 > bb.x1 + margin) | apart_in_y(ba, bb);
+                pairs[w] = (a as u8, b as u8);
+                w += usize::from(!apart);
             }
-            if bb.y0 > ba.y1 + margin || ba.y0 > bb.y1 + margin {
-                continue;
+        }
+        for &(a, b) in &pairs[..w] {
+            if !test(a as usize, b as usize, split) {
+                return false;
             }
-            if !is_fresh(ka, ia) && !is_fresh(kb, ib) {
-                continue;
-            }
-            let (pa, pb) = (&contours[ka][ia], &contours[kb][ib]);
-            let n = contours[ka].len();
-            let ok = if ka == kb && (ib + 1) % n == ia {
-                meet_at_end(pb, pa)
-            } else if ka == kb && (ia + 1) % n == ib {
-                meet_at_end(pa, pb)
-            } else {
-                separated(pa, pb, margin)
-            };
-            if !ok {
-                split.extend([(ka, ia), (kb, ib)]);
-                if split.len() >= 2 * limit {
-                    return false;
+        }
+    } else {
+        // Boxes overlapping in x, from the sorted order; of those, the pairs overlapping in y
+        // too gathered without a branch each, a chunk at a time.
+        const CHUNK: usize = 256;
+        let mut pairs = [(0u16, 0u16); CHUNK + 1];
+        let mut w = 0;
+        for a in 0..all.len() {
+            let ba = all[a].2;
+            for (b, eb) in all.iter().enumerate().skip(a + 1) {
+                let bb = &eb.2;
+                if bb.x0 > ba.x1 + margin {
+                    break;
                 }
+                pairs[w] = (a as u16, b as u16);
+                w += usize::from(!apart_in_y(&ba, bb));
+                if w == CHUNK {
+                    for &(a, b) in &pairs[..w] {
+                        if !test(a as usize, b as usize, split) {
+                            return false;
+                        }
+                    }
+                    w = 0;
+                }
+            }
+        }
+        for &(a, b) in &pairs[..w] {
+            if !test(a as usize, b as usize, split) {
+                return false;
             }
         }
     }
@@ -491,6 +542,50 @@ mod tests {
         };
         assert!(refine_until_proved(&mut [zigzag(500)], 4));
         assert!(!refine_until_proved(&mut [zigzag(MAX_PIECES + 10)], 4));
+    }
+
+    /// A circle of `n` lines about `(cx, cy)`, counter-clockwise unless `cw`.
+    fn polygon_circle(cx: f64, cy: f64, r: f64, n: usize, cw: bool) -> Vec<BezierPiece> {
+        let pt = |k: usize| {
+            let a = std::f64::consts::TAU * k as f64 / n as f64 * if cw { -1.0 } else { 1.0 };
+            (cx + r * a.cos(), cy + r * a.sin())
+        };
+        (0..n).map(|k| line(pt(k), pt((k + 1) % n))).collect()
+    }
+
+    #[test]
+    fn outlines_of_many_pieces_have_every_pair_of_boxes_tested() {
+        // Over ALL_PAIRS_MAX pieces (sorted by x, the overlapping pairs gathered in chunks) and
+        // under it (every pair compared): a ring proves, two rings crossing anywhere do not.
+        for n in [10, 30, 150, 700] {
+            let ring = [
+                polygon_circle(0.0, 0.0, 100.0, n, false),
+                polygon_circle(0.0, 0.0, 90.0, n, true),
+            ];
+            assert!(winding_is_zero_or_one(&ring), "{n}");
+            // A square about a vertex of the outer circle at each of eight places (its boxes
+            // come early, in the middle and late in the order by x), starting outside the
+            // ring: the nesting test (step 3) passes, and only its pairs with the ring's pieces
+            // fail.
+            for k in 0..8 {
+                let a = std::f64::consts::TAU * ((k * n / 8 + n / 16 + 1) % n) as f64 / n as f64;
+                let (u, v) = (a.cos(), a.sin());
+                // Corners counter-clockwise from the one farthest out.
+                let corner =
+                    |du: f64, dv: f64| (100.0 * u + du * u - dv * v, 100.0 * v + du * v + dv * u);
+                let p = [
+                    corner(3.0, -3.0),
+                    corner(3.0, 3.0),
+                    corner(-3.0, 3.0),
+                    corner(-3.0, -3.0),
+                ];
+                let sq: Vec<BezierPiece> = (0..4).map(|i| line(p[i], p[(i + 1) % 4])).collect();
+                let mut c = ring.to_vec();
+                c.push(sq);
+                assert!(nesting_is_zero_or_one(&c), "{n} pieces, crossing {k}");
+                assert!(!winding_is_zero_or_one(&c), "{n} pieces, crossing {k}");
+            }
+        }
     }
 
     #[test]
