@@ -54,10 +54,10 @@
 //! - Colours in [`image`] are sRGB-encoded, premultiplied RGBA8.
 //!
 //! ## Safety
-//! No `unsafe` code but one call, in one module: `madvise`, which asks Linux to back large
-//! masks and pixmaps with huge pages (feature `huge-pages`, on by default; it changes no byte of any
-//! picture, only how fast a fresh pixmap's pages fault in). Without the feature the crate is
-//! `#![forbid(unsafe_code)]`. Untrusted input — fonts, path data, coordinates, sizes — never
+//! No `unsafe` code but one call, in one module (`raster/memory.rs`): `madvise`, which asks
+//! Linux to back the rows a large fill covers with huge pages (feature `huge-pages`, on by
+//! default). It changes no byte of any picture, only how fast a fresh pixmap's or mask's pages
+//! fault in. Without the feature the crate is `#![forbid(unsafe_code)]`. Untrusted input — fonts, path data, coordinates, sizes — never
 //! causes a panic, a hang or an out-of-bounds write: it gives an `Err` or is clipped.
 
 #![cfg_attr(not(feature = "huge-pages"), forbid(unsafe_code))]

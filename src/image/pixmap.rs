@@ -88,7 +88,6 @@ impl Pixmap {
             width: width as u64,
             height: height as u64,
         })?;
-        // Huge pages for large pixmaps (see `raster::memory`): the same zeros.
         let data = crate::raster::memory::zeroed(len).map_err(|_| RasterError::TooLarge {
             width: width as u64,
             height: height as u64,
@@ -159,6 +158,8 @@ impl Pixmap {
         transform: &Affine,
     ) -> Result<(), RasterError> {
         let (w, h) = (self.width, self.height);
+        // Huge pages for the rows of a large shape (see `raster::memory`): the same bytes.
+        crate::raster::memory::advise_for_fill(&mut self.data, (w, h, 4), path, transform);
         let mut sink = Compositor {
             data: &mut self.data,
             width: w as usize,
@@ -396,9 +397,13 @@ fn composite_span(px: &mut [u8], cov: &[u8], color: Color, blend: BlendSpace) {
                 }
                 blend16(p.try_into().unwrap(), c.try_into().unwrap(), src16);
             }
-            // The last pixels one by one, as in a block.
+            // The last pixels one by one, as in a block. Uncovered ones are not written: a
+            // write, even of the same bytes, makes the system back a fresh page (2 MiB of
+            // them, zeroed, where the pixmap has huge pages).
             for (p, &c) in tail.chunks_exact_mut(4).zip(&cov[whole..n]) {
-                blend1(p, c as u16, src16);
+                if c != 0 {
+                    blend1(p, c as u16, src16);
+                }
             }
         }
         BlendSpace::Linear => {
@@ -443,6 +448,24 @@ fn composite_span(px: &mut [u8], cov: &[u8], color: Color, blend: BlendSpace) {
 mod tests {
     use super::*;
     use crate::path::PathBuilder;
+
+    #[test]
+    fn a_small_fill_writes_only_the_pages_it_covers() {
+        // A 4 × 4 square in a fresh 4096 × 4096 pixmap (64 MiB, mapped afresh): the pages the
+        // fill writes are the only ones backed. Each band writing an uncovered pixel (what the
+        // last pixels of a span once did) would back 128 pages and more.
+        let mut px = Pixmap::new(4096, 4096).unwrap();
+        let mid = px.data().as_ptr() as usize + px.data().len() / 2;
+        let Some(before) = crate::raster::memory::smaps_kb(mid, "Rss") else {
+            return;
+        };
+        let p = crate::path::Path::from_svg("M 2000 2000 h 4 v 4 h -4 Z").unwrap();
+        px.fill_path(&p, &Paint::default(), &Affine::IDENTITY)
+            .unwrap();
+        let after = crate::raster::memory::smaps_kb(mid, "Rss").unwrap();
+        assert!(px.pixel(2001, 2001).unwrap()[3] == 255);
+        assert!(after - before <= 64, "{before} kB → {after} kB");
+    }
 
     #[test]
     fn zero_and_huge_sizes_are_refused() {

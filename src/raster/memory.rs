@@ -1,16 +1,25 @@
-//! Zeroed pixel buffers (masks and pixmaps), backed by huge pages where the system has them.
+//! Zeroed pixel buffers, and huge pages for the rows a large fill covers.
 //!
 //! A fresh buffer of many megabytes comes from the kernel as untouched zero pages, and the
 //! first write to each 4 KiB page faults. For a 4096 × 4096 pixmap (64 MiB) those 16,384
 //! faults, not the drawing, are most of a fill's time. With the `huge-pages` feature (on by
-//! default) such a buffer is advised to the kernel as wanting transparent huge pages
-//! (`madvise(MADV_HUGEPAGE)`, Linux), so it faults 2 MiB at a time. The advice changes where the
-//! pages come from, never what they hold: the bytes, and so every picture, are the same with
-//! the feature off, where this crate has no `unsafe` at all.
+//! default), a fill whose shape spans rows worth [`ADVISE_FROM`] bytes or more first advises
+//! those rows to the kernel as wanting transparent huge pages (`madvise(MADV_HUGEPAGE)`,
+//! Linux), so that their untouched pages fault in 2 MiB at a time. Pages already in stay as
+//! they are.
+//!
+//! The advice changes where the pages come from, never what they hold: the bytes, and so every
+//! picture, are the same with the feature off, where this crate has no `unsafe` at all. Its
+//! cost: a huge page is zeroed whole at its first write, so a fill that writes a few pixels in
+//! each 2 MiB of the rows it spans (scattered dots over a large box) zeroes them all, as an
+//! eagerly zeroed buffer would have been. That is why small shapes (glyphs and the like drawn
+//! into a large canvas) are never advised, and why nothing writes uncovered pixels.
 //!
 //! This is the only module with `unsafe` code.
 #![cfg_attr(all(feature = "huge-pages", target_os = "linux"), allow(unsafe_code))]
 
+use crate::geom::{Affine, Point, Rect};
+use crate::path::{Path, PathEl};
 use std::collections::TryReserveError;
 
 /// A huge page on x86-64 and AArch64 Linux (4 KiB base pages): buffers advised start and end
@@ -21,29 +30,71 @@ use std::collections::TryReserveError;
 )]
 const HUGE: usize = 1 << 21;
 
-/// Buffers under this many bytes are not advised: at most one whole huge page would fit in
-/// them, and glibc serves them from memory it reuses.
+/// Rows holding fewer bytes than this are not advised: at most one whole huge page would fit
+/// in them.
 #[cfg_attr(
     not(all(feature = "huge-pages", target_os = "linux")),
     allow(dead_code)
 )]
 pub(crate) const ADVISE_FROM: usize = 2 * HUGE;
 
-/// `len` zero bytes; an error, not an abort, when the memory cannot be had. Large buffers are
-/// advised as wanting huge pages (see the module's documentation) before anything touches them.
+/// `len` zero bytes; an error, not an abort, when the memory cannot be had.
 pub(crate) fn zeroed(len: usize) -> Result<Vec<u8>, TryReserveError> {
     // Probe that the memory can be had, then take it zeroed: the system hands out zero pages
     // without writing them.
     Vec::<u8>::new().try_reserve_exact(len)?;
-    let mut data = vec![0u8; len];
-    advise_huge(&mut data);
-    Ok(data)
+    Ok(vec![0u8; len])
+}
+
+/// Before filling `path` (mapped by `t`) into `buf`, a `width × height` image of `bpp` bytes a
+/// pixel: when the box of its control points, clipped to the image, holds [`ADVISE_FROM`] bytes
+/// or more, advise the rows it spans as wanting huge pages (see the module's documentation).
+pub(crate) fn advise_for_fill(
+    buf: &mut [u8],
+    (width, height, bpp): (u32, u32, usize),
+    path: &Path,
+    t: &Affine,
+) {
+    if buf.len() < ADVISE_FROM {
+        return;
+    }
+    let mut b: Option<Rect> = None;
+    for el in path.elements() {
+        let pts: &[Point] = match el {
+            PathEl::MoveTo(p) | PathEl::LineTo(p) => core::slice::from_ref(p),
+            PathEl::QuadTo(c, p) => &[*c, *p],
+            PathEl::CubicTo(c1, c2, p) => &[*c1, *c2, *p],
+            PathEl::Close => &[],
+        };
+        for &p in pts {
+            let q = *t * p;
+            b = Some(b.map_or(Rect::from_point(q), |b| b.union_point(q)));
+        }
+    }
+    let Some(b) = b else { return };
+    let clip = |v: f64, hi: u32| v.clamp(0.0, hi as f64);
+    let (x0, x1) = (clip(b.x0, width), clip(b.x1, width));
+    let (y0, y1) = (clip(b.y0, height).floor(), clip(b.y1, height).ceil());
+    // NaN fails the test and advises nothing.
+    if (x1 - x0) * (y1 - y0) * bpp as f64 >= ADVISE_FROM as f64 {
+        advise_rows(buf, width as usize * bpp, y0 as usize, y1 as usize);
+    }
+}
+
+/// Advise rows `y0..y1` (clamped to the buffer) of a buffer of `row_bytes`-byte rows as wanting
+/// huge pages, when they hold [`ADVISE_FROM`] bytes or more.
+pub(crate) fn advise_rows(buf: &mut [u8], row_bytes: usize, y0: usize, y1: usize) {
+    let (a, b) = (y0.saturating_mul(row_bytes), y1.saturating_mul(row_bytes));
+    let (a, b) = (a.min(buf.len()), b.min(buf.len()));
+    if b > a && b - a >= ADVISE_FROM {
+        advise_huge(&mut buf[a..b]);
+    }
 }
 
 /// Advise the whole huge pages inside `buf` as wanting transparent huge pages. A hint: its
 /// failure (an old kernel, huge pages turned off) changes nothing.
 #[cfg(all(feature = "huge-pages", target_os = "linux"))]
-pub(crate) fn advise_huge(buf: &mut [u8]) {
+fn advise_huge(buf: &mut [u8]) {
     const MADV_HUGEPAGE: core::ffi::c_int = 14;
     extern "C" {
         /// `int madvise(void *addr, size_t length, int advice)`, from the C library that the
@@ -79,7 +130,32 @@ pub(crate) fn advise_huge(buf: &mut [u8]) {
 
 /// Without the `huge-pages` feature, or off Linux: nothing to advise.
 #[cfg(not(all(feature = "huge-pages", target_os = "linux")))]
-pub(crate) fn advise_huge(_buf: &mut [u8]) {}
+fn advise_huge(_buf: &mut [u8]) {}
+
+/// Field `field` (in kB) of the mapping of this process that holds `addr`, from
+/// /proc/self/smaps (Linux): `Rss`, `AnonHugePages`. `None` where there is no such file.
+#[cfg(test)]
+pub(crate) fn smaps_kb(addr: usize, field: &str) -> Option<u64> {
+    let s = std::fs::read_to_string("/proc/self/smaps").ok()?;
+    let mut inside = false;
+    for l in s.lines() {
+        let range = l.split(' ').next().and_then(|r| r.split_once('-'));
+        let bounds = range.and_then(|(a, b)| {
+            Some((
+                usize::from_str_radix(a, 16).ok()?,
+                usize::from_str_radix(b, 16).ok()?,
+            ))
+        });
+        if let Some((a, b)) = bounds {
+            inside = a <= addr && addr < b;
+        } else if inside {
+            if let Some(v) = l.strip_prefix(field).and_then(|v| v.strip_prefix(':')) {
+                return v.trim().trim_end_matches("kB").trim().parse().ok();
+            }
+        }
+    }
+    None
+}
 
 #[cfg(test)]
 mod tests {
@@ -100,8 +176,11 @@ mod tests {
     #[test]
     fn zeroed_buffers_are_zero_at_every_size() {
         for len in [0, 1, ADVISE_FROM - 1, ADVISE_FROM, 5 * HUGE + 3] {
-            let v = zeroed(len).unwrap();
+            let mut v = zeroed(len).unwrap();
             assert_eq!(v.len(), len);
+            assert!(v.iter().all(|&b| b == 0), "{len}");
+            // Advised rows as well, whole or in part, past the end too.
+            advise_rows(&mut v, 4096, 3, usize::MAX);
             assert!(v.iter().all(|&b| b == 0), "{len}");
         }
     }
@@ -114,29 +193,9 @@ mod tests {
             .find_map(|l| l.strip_prefix(name)?.strip_prefix(' ')?.parse().ok())
     }
 
-    /// The kilobytes of huge pages backing the mapping of this process that holds `addr`
-    /// (/proc/self/smaps).
     #[cfg(all(feature = "huge-pages", target_os = "linux"))]
     fn huge_kb_at(addr: usize) -> Option<u64> {
-        let s = std::fs::read_to_string("/proc/self/smaps").ok()?;
-        let mut inside = false;
-        for l in s.lines() {
-            let range = l.split(' ').next().and_then(|r| r.split_once('-'));
-            let bounds = range.and_then(|(a, b)| {
-                Some((
-                    usize::from_str_radix(a, 16).ok()?,
-                    usize::from_str_radix(b, 16).ok()?,
-                ))
-            });
-            if let Some((a, b)) = bounds {
-                inside = a <= addr && addr < b;
-            } else if inside {
-                if let Some(v) = l.strip_prefix("AnonHugePages:") {
-                    return v.trim().trim_end_matches("kB").trim().parse().ok();
-                }
-            }
-        }
-        None
+        smaps_kb(addr, "AnonHugePages")
     }
 
     #[test]
@@ -150,8 +209,9 @@ mod tests {
         }
         let fallbacks = vmstat("thp_fault_fallback");
         // Over 32 MiB, which glibc always maps afresh (smaller buffers may reuse memory other
-        // tests freed, whose pages are in already).
+        // tests freed, whose pages are in already); rows of 16 KiB, as a 4096 px pixmap's.
         let mut v = zeroed(20 * HUGE).unwrap();
+        advise_rows(&mut v, 1 << 14, 0, (20 * HUGE) >> 14);
         // Touch every page, as a fill does.
         for i in (0..v.len()).step_by(4096) {
             v[i] = 1;
@@ -164,6 +224,34 @@ mod tests {
             "40 MiB advised and touched, {kb} kB of it in huge pages"
         );
         assert_eq!(v.iter().map(|&b| b as usize).sum::<usize>(), v.len() / 4096);
+    }
+
+    #[test]
+    #[cfg(all(feature = "huge-pages", target_os = "linux"))]
+    fn only_fills_of_large_shapes_are_advised() {
+        let thp = std::fs::read_to_string("/sys/kernel/mm/transparent_hugepage/enabled");
+        if !thp.is_ok_and(|s| s.contains("[madvise]") || s.contains("[always]")) {
+            return;
+        }
+        // A 40 MiB mask (4096 × 10240, one byte a pixel), every page touched after the advice.
+        let (w, h) = (4096u32, 10_240u32);
+        let huge_after = |d: &str| {
+            let fallbacks = vmstat("thp_fault_fallback");
+            let mut v = zeroed(w as usize * h as usize).unwrap();
+            let p = Path::from_svg(d).unwrap();
+            advise_for_fill(&mut v, (w, h, 1), &p, &Affine::IDENTITY);
+            for i in (0..v.len()).step_by(4096) {
+                v[i] = 1;
+            }
+            let kb = huge_kb_at(v.as_ptr() as usize + v.len() / 2).expect("the mapping");
+            (kb, vmstat("thp_fault_fallback") > fallbacks)
+        };
+        // A glyph-sized square, and a tall thin line (a small box): not advised.
+        assert_eq!(huge_after("M 10 10 H 50 V 50 H 10 Z").0, 0);
+        assert_eq!(huge_after("M 2000 0 H 2001 V 10240 H 2000 Z").0, 0);
+        // A shape over most of the mask (a control point outside it too): advised.
+        let (kb, failed) = huge_after("M -500 100 C 5000 0 4000 9000 100 10000 Z");
+        assert!(kb >= 8 * (HUGE as u64 / 1024) || failed, "{kb} kB");
     }
 
     #[test]

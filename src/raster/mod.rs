@@ -731,6 +731,7 @@ pub fn fill_mask_with_tolerance(
     tolerance: f64,
 ) -> Result<Mask, RasterError> {
     let mut m = Mask::new(width, height)?;
+    memory::advise_for_fill(&mut m.data, (width, height, 1), path, transform);
     let w = width as usize;
     fill_path_rows(
         path,
