@@ -144,10 +144,10 @@ impl Pixmap {
 
     /// Fill every pixel with a colour (replacing, not blending).
     pub fn fill(&mut self, c: Color) {
-        let p = c.premultiplied();
-        for px in self.data.chunks_exact_mut(4) {
-            px.copy_from_slice(&p);
-        }
+        // Every row is written: huge pages for them all (see `raster::memory`).
+        let rows = self.height as usize;
+        crate::raster::memory::advise_rows(&mut self.data, self.width as usize * 4, 0, rows);
+        fill_pixels(&mut self.data, c.premultiplied());
     }
 
     /// Fill a path (in path units, mapped to pixels by `transform`).
@@ -448,6 +448,18 @@ fn composite_span(px: &mut [u8], cov: &[u8], color: Color, blend: BlendSpace) {
 mod tests {
     use super::*;
     use crate::path::PathBuilder;
+
+    #[test]
+    fn fill_sets_every_pixel_to_the_premultiplied_colour() {
+        // Sizes with and without a tail past the 64-byte blocks, and one of 4 MiB (advised).
+        let c = Color::rgba(200, 100, 50, 128);
+        for (w, h) in [(1, 1), (5, 3), (33, 7), (1024, 1024)] {
+            let mut p = Pixmap::new(w, h).unwrap();
+            p.fill(c);
+            let v = c.premultiplied();
+            assert!(p.data().chunks_exact(4).all(|px| px == v), "{w} × {h}");
+        }
+    }
 
     #[test]
     fn a_small_fill_writes_only_the_pages_it_covers() {
