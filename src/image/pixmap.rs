@@ -465,18 +465,26 @@ mod tests {
     fn a_small_fill_writes_only_the_pages_it_covers() {
         // A 4 × 4 square in a fresh 4096 × 4096 pixmap (64 MiB, mapped afresh): the pages the
         // fill writes are the only ones backed. Each band writing an uncovered pixel (what the
-        // last pixels of a span once did) would back 128 pages and more.
-        let mut px = Pixmap::new(4096, 4096).unwrap();
-        let mid = px.data().as_ptr() as usize + px.data().len() / 2;
-        let Some(before) = crate::raster::memory::smaps_kb(mid, "Rss") else {
-            return;
-        };
+        // last pixels of a span once did) would back 128 pages and more. Tried three times:
+        // the kernel may merge another thread's new memory into the same mapping meanwhile.
         let p = crate::path::Path::from_svg("M 2000 2000 h 4 v 4 h -4 Z").unwrap();
-        px.fill_path(&p, &Paint::default(), &Affine::IDENTITY)
-            .unwrap();
-        let after = crate::raster::memory::smaps_kb(mid, "Rss").unwrap();
-        assert!(px.pixel(2001, 2001).unwrap()[3] == 255);
-        assert!(after - before <= 64, "{before} kB → {after} kB");
+        let mut grew = Vec::new();
+        for _ in 0..3 {
+            let mut px = Pixmap::new(4096, 4096).unwrap();
+            let mid = px.data().as_ptr() as usize + px.data().len() / 2;
+            let Some(before) = crate::raster::memory::smaps_kb(mid, "Rss") else {
+                return;
+            };
+            px.fill_path(&p, &Paint::default(), &Affine::IDENTITY)
+                .unwrap();
+            let after = crate::raster::memory::smaps_kb(mid, "Rss").unwrap();
+            assert!(px.pixel(2001, 2001).unwrap()[3] == 255);
+            if after.saturating_sub(before) <= 64 {
+                return;
+            }
+            grew.push(after - before);
+        }
+        panic!("the mapping grew by {grew:?} kB");
     }
 
     #[test]
