@@ -51,7 +51,8 @@ impl Outline {
     /// The outline as Bézier pieces per contour (zero-length pieces dropped, each contour closed
     /// by a line when it does not end where it starts).
     pub fn pieces(&self) -> Vec<Vec<BezierPiece>> {
-        let mut out: Vec<Vec<BezierPiece>> = Vec::new();
+        let contours = self.verbs.iter().filter(|v| **v == Verb::Move).count();
+        let mut out: Vec<Vec<BezierPiece>> = Vec::with_capacity(contours);
         // Each contour's room: its verbs up to the next move, and one for a closing line.
         let mut room = self
             .verbs
@@ -110,6 +111,11 @@ impl Outline {
             open: false,
             bad: false,
         };
+        // Room for every verb and point at once (a move per contour, a verb per piece).
+        let pieces: usize = contours.iter().map(Vec::len).sum();
+        let points: usize = contours.iter().flatten().map(|p| p.n - 1).sum();
+        c.o.verbs.reserve_exact(contours.len() + pieces);
+        c.o.points.reserve_exact(contours.len() + points);
         let mut exact = true;
         let mut f = |q: (f64, f64)| {
             let r = (q.0 as f32, q.1 as f32);
