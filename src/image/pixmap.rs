@@ -4,6 +4,7 @@ use super::color::{div255, linear_to_srgb, srgb_to_linear, Color};
 use crate::geom::Affine;
 use crate::path::Path;
 use crate::raster::{check_size, fill_path_into, FillRule, Mask, RasterError, RowSink};
+use core::cell::{Cell, OnceCell};
 use core::fmt;
 
 /// Where source-over compositing happens.
@@ -70,11 +71,58 @@ impl From<RasterError> for ImageError {
 }
 
 /// An RGBA8 image, premultiplied, sRGB-encoded, row-major, top row first.
-#[derive(Clone, Debug, PartialEq, Eq)]
+///
+/// A new pixmap of under [`LAZY_MAX`] bytes holds no pixels yet, only their memory: its first
+/// fill writes each row as it reaches it (zeros first, in cache just before they are drawn
+/// on, rather than the whole buffer ahead); anything that reads it first finds it zeroed.
 pub struct Pixmap {
     width: u32,
     height: u32,
-    data: Vec<u8>,
+    /// The pixels, once written or read.
+    data: OnceCell<Vec<u8>>,
+    /// Until then, a new pixmap's memory: reserved, empty.
+    room: Cell<Vec<u8>>,
+}
+
+/// Pixmaps of this many bytes and more are zeroed when made: glibc maps them afresh from the
+/// system, whose zero pages cost nothing until written (huge pages, then, for the rows a
+/// large fill covers: see `raster::memory`), and writing zeros there first would only add.
+const LAZY_MAX: usize = 32 << 20;
+
+impl Clone for Pixmap {
+    fn clone(&self) -> Pixmap {
+        Pixmap {
+            width: self.width,
+            height: self.height,
+            data: OnceCell::from(self.bytes().to_vec()),
+            room: Cell::default(),
+        }
+    }
+}
+
+impl PartialEq for Pixmap {
+    fn eq(&self, o: &Pixmap) -> bool {
+        (self.width, self.height) == (o.width, o.height) && self.bytes() == o.bytes()
+    }
+}
+
+impl Eq for Pixmap {}
+
+impl fmt::Debug for Pixmap {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        f.debug_struct("Pixmap")
+            .field("width", &self.width)
+            .field("height", &self.height)
+            .field("data", &self.bytes())
+            .finish()
+    }
+}
+
+/// `v` (empty) grown to `len` zero bytes.
+fn zeros(mut v: Vec<u8>, len: usize) -> Vec<u8> {
+    v.clear();
+    v.resize(len, 0);
+    v
 }
 
 impl Pixmap {
@@ -88,15 +136,47 @@ impl Pixmap {
             width: width as u64,
             height: height as u64,
         })?;
-        let data = crate::raster::memory::zeroed(len).map_err(|_| RasterError::TooLarge {
+        let too_large = |_| RasterError::TooLarge {
             width: width as u64,
             height: height as u64,
-        })?;
+        };
+        if len >= LAZY_MAX {
+            let data = crate::raster::memory::zeroed(len).map_err(too_large)?;
+            return Ok(Pixmap::with(width, height, data));
+        }
+        let mut room = Vec::new();
+        room.try_reserve_exact(len).map_err(too_large)?;
         Ok(Pixmap {
             width,
             height,
-            data,
+            data: OnceCell::new(),
+            room: Cell::new(room),
         })
+    }
+
+    /// A pixmap holding `data` (of the right length).
+    fn with(width: u32, height: u32, data: Vec<u8>) -> Pixmap {
+        Pixmap {
+            width,
+            height,
+            data: OnceCell::from(data),
+            room: Cell::default(),
+        }
+    }
+
+    /// The bytes, zeroed first if none were written yet.
+    fn bytes(&self) -> &[u8] {
+        let len = self.width as usize * self.height as usize * 4;
+        self.data.get_or_init(|| zeros(self.room.take(), len))
+    }
+
+    /// The bytes to write, zeroed first if none were written yet.
+    fn bytes_mut(&mut self) -> &mut Vec<u8> {
+        let len = self.width as usize * self.height as usize * 4;
+        if self.data.get().is_none() {
+            let _ = self.data.set(zeros(self.room.take(), len));
+        }
+        self.data.get_mut().expect("set above")
     }
 
     /// A pixmap from premultiplied RGBA data.
@@ -109,11 +189,7 @@ impl Pixmap {
                 got: data.len() as u64,
             });
         }
-        Ok(Pixmap {
-            width,
-            height,
-            data,
-        })
+        Ok(Pixmap::with(width, height, data))
     }
 
     /// Width.
@@ -126,28 +202,36 @@ impl Pixmap {
     }
     /// The premultiplied RGBA bytes.
     pub fn data(&self) -> &[u8] {
-        &self.data
+        self.bytes()
     }
     /// The premultiplied RGBA of one pixel.
     pub fn pixel(&self, x: u32, y: u32) -> Option<[u8; 4]> {
         if x >= self.width || y >= self.height {
             return None;
         }
+        // Nothing written yet: transparent, without zeroing the rest.
+        let Some(d) = self.data.get() else {
+            return Some([0; 4]);
+        };
         let o = (y as usize * self.width as usize + x as usize) * 4;
-        Some([
-            self.data[o],
-            self.data[o + 1],
-            self.data[o + 2],
-            self.data[o + 3],
-        ])
+        Some([d[o], d[o + 1], d[o + 2], d[o + 3]])
     }
 
     /// Fill every pixel with a colour (replacing, not blending).
     pub fn fill(&mut self, c: Color) {
+        let (rows, row) = (self.height as usize, self.width as usize * 4);
+        if self.data.get().is_none() {
+            // Nothing written yet: the colour goes straight into the memory, not over zeros.
+            let mut v = self.room.take();
+            v.clear();
+            extend_pixels(&mut v, c.premultiplied(), rows * row / 4);
+            let _ = self.data.set(v);
+            return;
+        }
+        let data = self.bytes_mut();
         // Every row is written: huge pages for them all (see `raster::memory`).
-        let rows = self.height as usize;
-        crate::raster::memory::advise_rows(&mut self.data, self.width as usize * 4, 0, rows);
-        fill_pixels(&mut self.data, c.premultiplied());
+        crate::raster::memory::advise_rows(data, row, 0, rows);
+        fill_pixels(data, c.premultiplied());
     }
 
     /// Fill a path (in path units, mapped to pixels by `transform`).
@@ -158,15 +242,26 @@ impl Pixmap {
         transform: &Affine,
     ) -> Result<(), RasterError> {
         let (w, h) = (self.width, self.height);
+        let len = w as usize * h as usize * 4;
+        // Nothing written yet: the rows are zeroed as the fill reaches them (the compositor
+        // grows the buffer to each row it is given), the rest after it.
+        let mut data = match self.data.take() {
+            Some(d) => d,
+            None => {
+                let mut v = self.room.take();
+                v.clear();
+                v
+            }
+        };
         // Huge pages for the rows of a large shape (see `raster::memory`): the same bytes.
-        crate::raster::memory::advise_for_fill(&mut self.data, (w, h, 4), path, transform);
+        crate::raster::memory::advise_for_fill(&mut data, (w, h, 4), path, transform);
         let mut sink = Compositor {
-            data: &mut self.data,
+            data: &mut data,
             width: w as usize,
             color: paint.color,
             blend: paint.blend,
         };
-        fill_path_into(
+        let done = fill_path_into(
             path,
             transform,
             paint.fill_rule,
@@ -174,7 +269,10 @@ impl Pixmap {
             w,
             h,
             &mut sink,
-        )
+        );
+        data.resize(len, 0);
+        let _ = self.data.set(data);
+        done
     }
 
     /// Composite a coverage mask whose top-left pixel lands at `(left, top)` (which may be
@@ -210,13 +308,18 @@ impl Pixmap {
             let m0 = (my * mw as i64 + (x0 - left)) as usize;
             let cov = &data[m0..m0 + (x1 - x0) as usize];
             let o = ((y * w + x0) * 4) as usize;
-            composite_span(&mut self.data[o..o + cov.len() * 4], cov, color, blend);
+            composite_span(
+                &mut self.bytes_mut()[o..o + cov.len() * 4],
+                cov,
+                color,
+                blend,
+            );
         }
     }
 
     /// Straight-alpha RGBA bytes (what PNG stores).
     pub fn to_straight_rgba(&self) -> Vec<u8> {
-        let mut out = self.data.clone();
+        let mut out = self.bytes().to_vec();
         for px in out.chunks_exact_mut(4) {
             let a = px[3] as u32;
             if a != 0 && a != 255 {
@@ -239,10 +342,10 @@ impl Pixmap {
     /// (premultiplied and straight alpha agree there); others through a straight-alpha copy.
     pub fn write_png(&self, w: impl std::io::Write) -> Result<(), ImageError> {
         use image::ImageEncoder;
-        let opaque = self.data.chunks_exact(4).all(|px| px[3] == 255);
+        let opaque = self.bytes().chunks_exact(4).all(|px| px[3] == 255);
         let straight;
         let bytes = if opaque {
-            &self.data
+            self.bytes()
         } else {
             straight = self.to_straight_rgba();
             &straight
@@ -301,14 +404,27 @@ impl Mask {
 
 /// Coverage composited onto a pixmap's pixels as it comes.
 struct Compositor<'a> {
-    data: &'a mut [u8],
+    /// The pixels, as far as written: a row given beyond them grows them (with zeros) to it.
+    data: &'a mut Vec<u8>,
     width: usize,
     color: Color,
     blend: BlendSpace,
 }
 
+impl Compositor<'_> {
+    /// Grow the pixels written so far, with zeros, to the end of row `y`.
+    #[inline]
+    fn reach(&mut self, y: u32) {
+        let end = (y as usize + 1) * self.width * 4;
+        if self.data.len() < end {
+            self.data.resize(end, 0);
+        }
+    }
+}
+
 impl RowSink for Compositor<'_> {
     fn span(&mut self, y: u32, x0: u32, cov: &[u8]) {
+        self.reach(y);
         let o = (y as usize * self.width + x0 as usize) * 4;
         composite_span(
             &mut self.data[o..o + cov.len() * 4],
@@ -319,6 +435,7 @@ impl RowSink for Compositor<'_> {
     }
 
     fn run(&mut self, y: u32, x0: u32, len: u32, cov: u8) {
+        self.reach(y);
         let o = (y as usize * self.width + x0 as usize) * 4;
         let px = &mut self.data[o..o + len as usize * 4];
         if cov == 255 && self.blend == BlendSpace::Srgb && self.color.a == 255 {
@@ -331,6 +448,19 @@ impl RowSink for Compositor<'_> {
             composite_span(p, &c, self.color, self.blend);
         }
     }
+}
+
+/// Append `n` pixels of one value to `v`, 64 bytes at a time.
+fn extend_pixels(v: &mut Vec<u8>, p: [u8; 4], n: usize) {
+    let mut block = [0u8; 64];
+    for q in block.chunks_exact_mut(4) {
+        q.copy_from_slice(&p);
+    }
+    v.reserve(n * 4);
+    for _ in 0..n / 16 {
+        v.extend_from_slice(&block);
+    }
+    v.extend_from_slice(&block[..n % 16 * 4]);
 }
 
 /// Fill RGBA pixels with one value: 64-byte blocks stored from one pattern (stores only, no
@@ -448,6 +578,82 @@ fn composite_span(px: &mut [u8], cov: &[u8], color: Color, blend: BlendSpace) {
 mod tests {
     use super::*;
     use crate::path::PathBuilder;
+
+    /// The same image made a new pixmap (its rows written as the fill reaches them) and from
+    /// given zeros (written in place).
+    fn fresh_and_given(w: u32, h: u32) -> (Pixmap, Pixmap) {
+        let fresh = Pixmap::new(w, h).unwrap();
+        assert!(fresh.data.get().is_none(), "{w} × {h} is made lazily");
+        let given = Pixmap::from_data(w, h, vec![0; w as usize * h as usize * 4]).unwrap();
+        (fresh, given)
+    }
+
+    #[test]
+    fn a_new_pixmap_reads_as_zeros_however_it_is_read() {
+        let (a, b) = fresh_and_given(37, 11);
+        assert_eq!(a.pixel(36, 10), Some([0; 4]));
+        assert!(a.data.get().is_none(), "a pixel read alone zeroes nothing");
+        assert_eq!(a.clone(), b);
+        assert_eq!(a.data(), b.data());
+        assert_eq!(a.to_straight_rgba(), b.to_straight_rgba());
+        let (c, _) = fresh_and_given(5, 5);
+        assert_eq!(
+            c.encode_png().unwrap(),
+            Pixmap::new(5, 5).unwrap().encode_png().unwrap()
+        );
+    }
+
+    #[test]
+    fn a_new_pixmap_fills_as_a_zeroed_one_on_every_road() {
+        // A shape in the middle rows only (rows above and below are zeroed after), one that
+        // crosses itself (the boundary road), a many-pointed star under even-odd, a path
+        // wholly outside, and one with a point not finite (an error, nothing drawn).
+        let star: String = (0..24)
+            .map(|k| {
+                let a = (k * 11 % 24) as f64 * std::f64::consts::TAU / 24.0;
+                let c = if k == 0 { 'M' } else { 'L' };
+                format!("{c} {} {} ", 150.0 + 140.0 * a.cos(), 90.0 + 80.0 * a.sin())
+            })
+            .collect();
+        let cases = [
+            ("M 40 60 C 200 20 260 160 40 120 Z", FillRule::NonZero),
+            (
+                "M 10 10 L 290 170 L 290 10 L 10 170 Z M 100 5 L 200 175 L 60 90 Z",
+                FillRule::NonZero,
+            ),
+            (star.as_str(), FillRule::EvenOdd),
+            ("M -50 -50 L -10 -50 L -10 -10 Z", FillRule::NonZero),
+        ];
+        for (d, rule) in cases {
+            let (mut a, mut b) = fresh_and_given(300, 180);
+            let p = Path::from_svg(d).unwrap();
+            let paint = Paint {
+                fill_rule: rule,
+                ..Paint::default()
+            };
+            a.fill_path(&p, &paint, &Affine::IDENTITY).unwrap();
+            b.fill_path(&p, &paint, &Affine::IDENTITY).unwrap();
+            assert_eq!(a.data().len(), 300 * 180 * 4);
+            assert!(a.data() == b.data(), "{d}");
+        }
+        let (mut a, b) = fresh_and_given(30, 20);
+        let p = Path::from_svg("M 1 1 L 20 1 L 20 20 Z").unwrap();
+        assert!(a
+            .fill_path(&p, &Paint::default(), &Affine::scale(f64::NAN, 1.0))
+            .is_err());
+        assert_eq!(a, b);
+    }
+
+    #[test]
+    fn a_new_pixmap_filled_with_a_colour_is_that_colour_throughout() {
+        for (w, h) in [(1, 1), (7, 3), (64, 9)] {
+            let (mut a, mut b) = fresh_and_given(w, h);
+            let c = Color::rgba(9, 80, 200, 200);
+            a.fill(c);
+            b.fill(c);
+            assert_eq!(a, b, "{w} × {h}");
+        }
+    }
 
     #[test]
     fn fill_sets_every_pixel_to_the_premultiplied_colour() {

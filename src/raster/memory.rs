@@ -6,7 +6,8 @@
 //! default), a fill whose shape spans rows worth [`ADVISE_FROM`] bytes or more first advises
 //! those rows to the kernel as wanting transparent huge pages (`madvise(MADV_HUGEPAGE)`,
 //! Linux), so that their untouched pages fault in 2 MiB at a time. Pages already in stay as
-//! they are.
+//! they are. (Pixmaps under 32 MiB come from memory glibc reuses, and are written row by row as
+//! their first fill reaches them: see `image::Pixmap`. They are not advised.)
 //!
 //! The advice changes where the pages come from, never what they hold: the bytes, and so every
 //! picture, are the same with the feature off, where this crate has no `unsafe` at all. Its

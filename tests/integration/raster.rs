@@ -828,23 +828,28 @@ fn a_random_path_crossing_itself_everywhere_matches_the_row_rasterizer() {
 }
 
 #[test]
-fn a_pixmap_over_huge_pages_fills_as_one_from_plain_memory() {
-    // 2048 × 1536 RGBA is 12 MiB: `fill_path` advises the rows of a shape this large as wanting
-    // huge pages (feature `huge-pages`); a 3 MiB mask is not advised, nor is `draw_mask`. The
-    // same zeros, the same pixels.
-    let (w, h) = (2048, 1536);
-    let mut a = casteljau::image::Pixmap::new(w, h).unwrap();
-    assert!(a.data().iter().all(|&b| b == 0));
-    let plain = vec![0u8; w as usize * h as usize * 4];
-    let mut b = casteljau::image::Pixmap::from_data(w, h, plain).unwrap();
+fn pixmaps_new_given_and_over_huge_pages_fill_alike() {
+    // 2048 × 1536 RGBA (12 MiB): `Pixmap::new` writes its rows as the fill reaches them,
+    // `from_data` is filled in place, and a mask drawn onto given memory takes a third road.
+    // At 4096 × 2304 (36 MiB) `Pixmap::new` zeroes the memory when made and `fill_path`
+    // advises the rows of a shape this large as wanting huge pages (feature `huge-pages`).
+    // The same pixels on every road.
     let p = Path::from_svg("M 100 700 C 600 -300 1500 1800 1950 300 L 1000 1500 Z").unwrap();
     let paint = casteljau::image::Paint::default();
-    a.fill_path(&p, &paint, &Affine::IDENTITY).unwrap();
-    let m = fill_mask(&p, &Affine::IDENTITY, paint.fill_rule, w, h).unwrap();
-    b.draw_mask(&m, 0, 0, paint.color, paint.blend);
-    assert!(a.data() == b.data());
-    // The fill covers a good part of it, with partly covered edges.
-    let alpha: Vec<u8> = a.data().iter().skip(3).step_by(4).copied().collect();
-    assert!(alpha.iter().filter(|&&v| v == 255).count() > 500_000);
-    assert!(alpha.iter().any(|&v| v > 0 && v < 255));
+    for (w, h) in [(2048, 1536), (4096, 2304)] {
+        let mut a = casteljau::image::Pixmap::new(w, h).unwrap();
+        let plain = vec![0u8; w as usize * h as usize * 4];
+        let mut b = casteljau::image::Pixmap::from_data(w, h, plain.clone()).unwrap();
+        let mut c = casteljau::image::Pixmap::from_data(w, h, plain).unwrap();
+        a.fill_path(&p, &paint, &Affine::IDENTITY).unwrap();
+        b.fill_path(&p, &paint, &Affine::IDENTITY).unwrap();
+        let m = fill_mask(&p, &Affine::IDENTITY, paint.fill_rule, w, h).unwrap();
+        c.draw_mask(&m, 0, 0, paint.color, paint.blend);
+        assert!(a.data() == b.data(), "{w} × {h}");
+        assert!(a.data() == c.data(), "{w} × {h}");
+        // The fill covers a good part of it, with partly covered edges.
+        let alpha: Vec<u8> = a.data().iter().skip(3).step_by(4).copied().collect();
+        assert!(alpha.iter().filter(|&&v| v == 255).count() > 500_000);
+        assert!(alpha.iter().any(|&v| v > 0 && v < 255));
+    }
 }
