@@ -84,10 +84,9 @@ pub struct Pixmap {
     room: Cell<Vec<u8>>,
 }
 
-/// Pixmaps of this many bytes and more are zeroed when made: glibc maps them afresh from the
-/// system, whose zero pages cost nothing until written (huge pages, then, for the rows a
-/// large fill covers: see `raster::memory`), and writing zeros there first would only add.
-const LAZY_MAX: usize = 32 << 20;
+/// Pixmaps of this many bytes and more are zeroed when made (see
+/// `raster::memory::ZERO_AHEAD_FROM`; huge pages, then, for the rows a large fill covers).
+const LAZY_MAX: usize = crate::raster::memory::ZERO_AHEAD_FROM;
 
 impl Clone for Pixmap {
     fn clone(&self) -> Pixmap {

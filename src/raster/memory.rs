@@ -39,6 +39,12 @@ const HUGE: usize = 1 << 21;
 )]
 pub(crate) const ADVISE_FROM: usize = 2 * HUGE;
 
+/// Buffers of this many bytes and more are best zeroed when made: glibc maps them afresh from
+/// the system (32 MiB is the ceiling of its mmap threshold on 64-bit), whose zero pages cost
+/// nothing until written. Smaller ones come from memory it reuses, which `calloc` zeroes
+/// whole: better written row by row as a fill reaches them.
+pub(crate) const ZERO_AHEAD_FROM: usize = 32 << 20;
+
 /// `len` zero bytes; an error, not an abort, when the memory cannot be had.
 pub(crate) fn zeroed(len: usize) -> Result<Vec<u8>, TryReserveError> {
     // Probe that the memory can be had, then take it zeroed: the system hands out zero pages

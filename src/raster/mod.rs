@@ -730,9 +730,24 @@ pub fn fill_mask_with_tolerance(
     height: u32,
     tolerance: f64,
 ) -> Result<Mask, RasterError> {
-    let mut m = Mask::new(width, height)?;
-    memory::advise_for_fill(&mut m.data, (width, height, 1), path, transform);
-    let w = width as usize;
+    check_size(width, height)?;
+    let (w, len) = (width as usize, width as usize * height as usize);
+    let too_large = |_| RasterError::TooLarge {
+        width: width as u64,
+        height: height as u64,
+    };
+    // Under 32 MiB (memory glibc reuses) the rows are zeroed as the fill reaches them, in
+    // cache just before they are written, rather than all ahead; larger masks are zeroed when
+    // made (fresh zero pages, free until written) and advised for huge pages.
+    let mut data = if len >= memory::ZERO_AHEAD_FROM {
+        let mut d = memory::zeroed(len).map_err(too_large)?;
+        memory::advise_for_fill(&mut d, (width, height, 1), path, transform);
+        d
+    } else {
+        let mut d = Vec::new();
+        d.try_reserve_exact(len).map_err(too_large)?;
+        d
+    };
     fill_path_rows(
         path,
         transform,
@@ -741,9 +756,18 @@ pub fn fill_mask_with_tolerance(
         width,
         height,
         |y, x0, cov| {
+            let end = (y as usize + 1) * w;
+            if data.len() < end {
+                data.resize(end, 0);
+            }
             let o = y as usize * w + x0 as usize;
-            m.data[o..o + cov.len()].copy_from_slice(cov);
+            data[o..o + cov.len()].copy_from_slice(cov);
         },
     )?;
-    Ok(m)
+    data.resize(len, 0);
+    Ok(Mask {
+        width,
+        height,
+        data,
+    })
 }
