@@ -299,6 +299,7 @@ impl Pixmap {
         if x1 <= x0 || data.len() < mw as usize * mh as usize {
             return;
         }
+        let px = self.bytes_mut();
         for my in 0..mh as i64 {
             let y = top + my;
             if y < 0 || y >= h {
@@ -307,12 +308,7 @@ impl Pixmap {
             let m0 = (my * mw as i64 + (x0 - left)) as usize;
             let cov = &data[m0..m0 + (x1 - x0) as usize];
             let o = ((y * w + x0) * 4) as usize;
-            composite_span(
-                &mut self.bytes_mut()[o..o + cov.len() * 4],
-                cov,
-                color,
-                blend,
-            );
+            composite_span(&mut px[o..o + cov.len() * 4], cov, color, blend);
         }
     }
 
