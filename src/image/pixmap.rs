@@ -4,8 +4,8 @@ use super::color::{div255, linear_to_srgb, srgb_to_linear, Color};
 use crate::geom::Affine;
 use crate::path::Path;
 use crate::raster::{check_size, fill_path_into, FillRule, Mask, RasterError, RowSink};
-use core::cell::{Cell, OnceCell};
 use core::fmt;
+use std::sync::{Mutex, OnceLock};
 
 /// Where source-over compositing happens.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
@@ -78,10 +78,11 @@ impl From<RasterError> for ImageError {
 pub struct Pixmap {
     width: u32,
     height: u32,
-    /// The pixels, once written or read.
-    data: OnceCell<Vec<u8>>,
+    /// The pixels, once written or read. (`OnceLock` and `Mutex` rather than their
+    /// single-thread kin, so that a pixmap is `Sync` as a plain buffer is.)
+    data: OnceLock<Vec<u8>>,
     /// Until then, a new pixmap's memory: reserved, empty.
-    room: Cell<Vec<u8>>,
+    room: Mutex<Vec<u8>>,
 }
 
 /// Pixmaps of this many bytes and more are zeroed when made (see
@@ -93,8 +94,8 @@ impl Clone for Pixmap {
         Pixmap {
             width: self.width,
             height: self.height,
-            data: OnceCell::from(self.bytes().to_vec()),
-            room: Cell::default(),
+            data: OnceLock::from(self.bytes().to_vec()),
+            room: Mutex::default(),
         }
     }
 }
@@ -148,8 +149,8 @@ impl Pixmap {
         Ok(Pixmap {
             width,
             height,
-            data: OnceCell::new(),
-            room: Cell::new(room),
+            data: OnceLock::new(),
+            room: Mutex::new(room),
         })
     }
 
@@ -158,22 +159,29 @@ impl Pixmap {
         Pixmap {
             width,
             height,
-            data: OnceCell::from(data),
-            room: Cell::default(),
+            data: OnceLock::from(data),
+            room: Mutex::default(),
         }
+    }
+
+    /// The reserved memory of a pixmap not yet written (empty once taken).
+    fn take_room(&self) -> Vec<u8> {
+        // A panic elsewhere cannot leave the memory half-made: take it either way.
+        let mut room = self.room.lock().unwrap_or_else(|e| e.into_inner());
+        core::mem::take(&mut *room)
     }
 
     /// The bytes, zeroed first if none were written yet.
     fn bytes(&self) -> &[u8] {
         let len = self.width as usize * self.height as usize * 4;
-        self.data.get_or_init(|| zeros(self.room.take(), len))
+        self.data.get_or_init(|| zeros(self.take_room(), len))
     }
 
     /// The bytes to write, zeroed first if none were written yet.
     fn bytes_mut(&mut self) -> &mut Vec<u8> {
         let len = self.width as usize * self.height as usize * 4;
         if self.data.get().is_none() {
-            let _ = self.data.set(zeros(self.room.take(), len));
+            let _ = self.data.set(zeros(self.take_room(), len));
         }
         self.data.get_mut().expect("set above")
     }
@@ -221,7 +229,7 @@ impl Pixmap {
         let (rows, row) = (self.height as usize, self.width as usize * 4);
         if self.data.get().is_none() {
             // Nothing written yet: the colour goes straight into the memory, not over zeros.
-            let mut v = self.room.take();
+            let mut v = self.take_room();
             v.clear();
             extend_pixels(&mut v, c.premultiplied(), rows * row / 4);
             let _ = self.data.set(v);
@@ -247,7 +255,7 @@ impl Pixmap {
         let mut data = match self.data.take() {
             Some(d) => d,
             None => {
-                let mut v = self.room.take();
+                let mut v = self.take_room();
                 v.clear();
                 v
             }
@@ -581,6 +589,20 @@ mod tests {
         assert!(fresh.data.get().is_none(), "{w} × {h} is made lazily");
         let given = Pixmap::from_data(w, h, vec![0; w as usize * h as usize * 4]).unwrap();
         (fresh, given)
+    }
+
+    #[test]
+    fn pixmaps_can_be_shared_between_threads() {
+        fn shared<T: Send + Sync>() {}
+        shared::<Pixmap>();
+        // A new pixmap read from two threads at once: one of them zeroes it, both see zeros.
+        let p = Pixmap::new(64, 64).unwrap();
+        std::thread::scope(|s| {
+            let a = s.spawn(|| p.data().iter().all(|&b| b == 0));
+            let b = s.spawn(|| p.data().len());
+            assert!(a.join().unwrap());
+            assert_eq!(b.join().unwrap(), 64 * 64 * 4);
+        });
     }
 
     #[test]
