@@ -72,7 +72,7 @@ impl From<RasterError> for ImageError {
 
 /// An RGBA8 image, premultiplied, sRGB-encoded, row-major, top row first.
 ///
-/// A new pixmap of under [`LAZY_MAX`] bytes holds no pixels yet, only their memory: its first
+/// A new pixmap of under 32 MiB (`raster::memory::ZERO_AHEAD_FROM`) holds no pixels yet, only their memory: its first
 /// fill writes each row as it reaches it (zeros first, in cache just before they are drawn
 /// on, rather than the whole buffer ahead); anything that reads it first finds it zeroed.
 pub struct Pixmap {
@@ -84,10 +84,6 @@ pub struct Pixmap {
     /// Until then, a new pixmap's memory: reserved, empty.
     room: Mutex<Vec<u8>>,
 }
-
-/// Pixmaps of this many bytes and more are zeroed when made (see
-/// `raster::memory::ZERO_AHEAD_FROM`; huge pages, then, for the rows a large fill covers).
-const LAZY_MAX: usize = crate::raster::memory::ZERO_AHEAD_FROM;
 
 impl Clone for Pixmap {
     fn clone(&self) -> Pixmap {
@@ -120,7 +116,6 @@ impl fmt::Debug for Pixmap {
 
 /// `v` (empty) grown to `len` zero bytes.
 fn zeros(mut v: Vec<u8>, len: usize) -> Vec<u8> {
-    v.clear();
     v.resize(len, 0);
     v
 }
@@ -132,20 +127,12 @@ impl Pixmap {
         let len = (width as usize)
             .checked_mul(height as usize)
             .and_then(|n| n.checked_mul(4));
-        let len = len.ok_or(RasterError::TooLarge {
-            width: width as u64,
-            height: height as u64,
-        })?;
-        let too_large = |_| RasterError::TooLarge {
-            width: width as u64,
-            height: height as u64,
-        };
-        if len >= LAZY_MAX {
-            let data = crate::raster::memory::zeroed(len).map_err(too_large)?;
-            return Ok(Pixmap::with(width, height, data));
+        let len = len.ok_or(RasterError::too_large(width, height))?;
+        let room = crate::raster::memory::for_fill(len, (width, height))?;
+        if room.len() == len {
+            // Large: zeroed already.
+            return Ok(Pixmap::with(width, height, room));
         }
-        let mut room = Vec::new();
-        room.try_reserve_exact(len).map_err(too_large)?;
         Ok(Pixmap {
             width,
             height,
@@ -230,7 +217,6 @@ impl Pixmap {
         if self.data.get().is_none() {
             // Nothing written yet: the colour goes straight into the memory, not over zeros.
             let mut v = self.take_room();
-            v.clear();
             extend_pixels(&mut v, c.premultiplied(), rows * row / 4);
             let _ = self.data.set(v);
             return;
@@ -252,14 +238,7 @@ impl Pixmap {
         let len = w as usize * h as usize * 4;
         // Nothing written yet: the rows are zeroed as the fill reaches them (the compositor
         // grows the buffer to each row it is given), the rest after it.
-        let mut data = match self.data.take() {
-            Some(d) => d,
-            None => {
-                let mut v = self.take_room();
-                v.clear();
-                v
-            }
-        };
+        let mut data = self.data.take().unwrap_or_else(|| self.take_room());
         // Huge pages for the rows of a large shape (see `raster::memory`): the same bytes.
         crate::raster::memory::advise_for_fill(&mut data, (w, h, 4), path, transform);
         let mut sink = Compositor {
@@ -418,10 +397,7 @@ impl Compositor<'_> {
     /// Grow the pixels written so far, with zeros, to the end of row `y`.
     #[inline]
     fn reach(&mut self, y: u32) {
-        let end = (y as usize + 1) * self.width * 4;
-        if self.data.len() < end {
-            self.data.resize(end, 0);
-        }
+        crate::raster::memory::grow_to(self.data, (y as usize + 1) * self.width * 4);
     }
 }
 

@@ -21,6 +21,7 @@
 
 use crate::geom::{Affine, Point, Rect};
 use crate::path::{Path, PathEl};
+use crate::raster::RasterError;
 use std::collections::TryReserveError;
 
 /// A huge page on x86-64 and AArch64 Linux (4 KiB base pages): buffers advised start and end
@@ -44,6 +45,27 @@ pub(crate) const ADVISE_FROM: usize = 2 * HUGE;
 /// nothing until written. Smaller ones come from memory it reuses, which `calloc` zeroes
 /// whole: better written row by row as a fill reaches them.
 pub(crate) const ZERO_AHEAD_FROM: usize = 32 << 20;
+
+/// Memory for a fill's `width × height` image of `len` bytes: `len` zero bytes from
+/// [`ZERO_AHEAD_FROM`] on, else none yet but room for them, for the fill to grow row by row
+/// with [`grow_to`] as it reaches the rows. An error, not an abort, when it cannot be had.
+pub(crate) fn for_fill(len: usize, (width, height): (u32, u32)) -> Result<Vec<u8>, RasterError> {
+    let too_large = |_| RasterError::too_large(width, height);
+    if len >= ZERO_AHEAD_FROM {
+        return zeroed(len).map_err(too_large);
+    }
+    let mut room = Vec::new();
+    room.try_reserve_exact(len).map_err(too_large)?;
+    Ok(room)
+}
+
+/// Grow `v` with zeros to `end` bytes, if it is shorter.
+#[inline]
+pub(crate) fn grow_to(v: &mut Vec<u8>, end: usize) {
+    if v.len() < end {
+        v.resize(end, 0);
+    }
+}
 
 /// `len` zero bytes; an error, not an abort, when the memory cannot be had.
 pub(crate) fn zeroed(len: usize) -> Result<Vec<u8>, TryReserveError> {

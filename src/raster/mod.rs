@@ -120,6 +120,16 @@ impl fmt::Display for RasterError {
 
 impl std::error::Error for RasterError {}
 
+impl RasterError {
+    /// [`RasterError::TooLarge`] for a `width × height` image.
+    pub(crate) fn too_large(width: u32, height: u32) -> RasterError {
+        RasterError::TooLarge {
+            width: width as u64,
+            height: height as u64,
+        }
+    }
+}
+
 /// The largest width or height accepted.
 pub const MAX_DIMENSION: u32 = 1 << 16;
 /// The largest pixel count accepted for a whole image (a 1 GiB RGBA pixmap).
@@ -134,10 +144,7 @@ pub fn check_size(width: u32, height: u32) -> Result<(), RasterError> {
         || height > MAX_DIMENSION
         || (width as u64) * (height as u64) > MAX_PIXELS
     {
-        return Err(RasterError::TooLarge {
-            width: width as u64,
-            height: height as u64,
-        });
+        return Err(RasterError::too_large(width, height));
     }
     Ok(())
 }
@@ -157,12 +164,8 @@ impl Mask {
     /// An empty (all-zero) mask; errors for zero or too-large sizes.
     pub fn new(width: u32, height: u32) -> Result<Mask, RasterError> {
         check_size(width, height)?;
-        let data = memory::zeroed(width as usize * height as usize).map_err(|_| {
-            RasterError::TooLarge {
-                width: width as u64,
-                height: height as u64,
-            }
-        })?;
+        let data = memory::zeroed(width as usize * height as usize)
+            .map_err(|_| RasterError::too_large(width, height))?;
         Ok(Mask {
             width,
             height,
@@ -251,10 +254,7 @@ impl Rasterizer {
             return Err(RasterError::ZeroSize);
         }
         if width > MAX_DIMENSION || height > MAX_DIMENSION {
-            return Err(RasterError::TooLarge {
-                width: width as u64,
-                height: height as u64,
-            });
+            return Err(RasterError::too_large(width, height));
         }
         Ok(Rasterizer {
             width,
@@ -732,22 +732,9 @@ pub fn fill_mask_with_tolerance(
 ) -> Result<Mask, RasterError> {
     check_size(width, height)?;
     let (w, len) = (width as usize, width as usize * height as usize);
-    let too_large = |_| RasterError::TooLarge {
-        width: width as u64,
-        height: height as u64,
-    };
-    // Under 32 MiB (memory glibc reuses) the rows are zeroed as the fill reaches them, in
-    // cache just before they are written, rather than all ahead; larger masks are zeroed when
-    // made (fresh zero pages, free until written) and advised for huge pages.
-    let mut data = if len >= memory::ZERO_AHEAD_FROM {
-        let mut d = memory::zeroed(len).map_err(too_large)?;
-        memory::advise_for_fill(&mut d, (width, height, 1), path, transform);
-        d
-    } else {
-        let mut d = Vec::new();
-        d.try_reserve_exact(len).map_err(too_large)?;
-        d
-    };
+    // Zeroed ahead (and advised for huge pages) when large, else grown row by row.
+    let mut data = memory::for_fill(len, (width, height))?;
+    memory::advise_for_fill(&mut data, (width, height, 1), path, transform);
     fill_path_rows(
         path,
         transform,
@@ -756,10 +743,7 @@ pub fn fill_mask_with_tolerance(
         width,
         height,
         |y, x0, cov| {
-            let end = (y as usize + 1) * w;
-            if data.len() < end {
-                data.resize(end, 0);
-            }
+            memory::grow_to(&mut data, (y as usize + 1) * w);
             let o = y as usize * w + x0 as usize;
             data[o..o + cov.len()].copy_from_slice(cov);
         },

@@ -225,10 +225,11 @@ fn pieces_apart_until(
                 w += usize::from(!apart);
             }
         }
-        for &(a, b) in &pairs[..w] {
-            if !test(a as usize, b as usize, split) {
-                return false;
-            }
+        if !pairs[..w]
+            .iter()
+            .all(|&(a, b)| test(a.into(), b.into(), split))
+        {
+            return false;
         }
     } else {
         // Boxes overlapping in x, from the sorted order; of those, the pairs overlapping in y
@@ -246,19 +247,21 @@ fn pieces_apart_until(
                 pairs[w] = (a as u16, b as u16);
                 w += usize::from(!apart_in_y(&ba, bb));
                 if w == CHUNK {
-                    for &(a, b) in &pairs[..w] {
-                        if !test(a as usize, b as usize, split) {
-                            return false;
-                        }
+                    if !pairs[..w]
+                        .iter()
+                        .all(|&(a, b)| test(a.into(), b.into(), split))
+                    {
+                        return false;
                     }
                     w = 0;
                 }
             }
         }
-        for &(a, b) in &pairs[..w] {
-            if !test(a as usize, b as usize, split) {
-                return false;
-            }
+        if !pairs[..w]
+            .iter()
+            .all(|&(a, b)| test(a.into(), b.into(), split))
+        {
+            return false;
         }
     }
     split.is_empty()

@@ -436,13 +436,7 @@ fn rows_of_many_crossing_curves_regression() {
     // one cluster of hundreds of crossing pieces, which the exact sweep once handled in time
     // that grew with the cube of the row's pieces. Now large clusters go a column at a time;
     // the result must still be exact (against the independent reference, for the polyline).
-    let mut s = 0x9E37_79B9_7F4A_7C15u64;
-    let mut r = || {
-        s ^= s << 13;
-        s ^= s >> 7;
-        s ^= s << 17;
-        (s >> 11) as f64 / (1u64 << 53) as f64
-    };
+    let mut r = crate::fixtures::unit_floats(0x9E37_79B9_7F4A_7C15);
     let mut b = PathBuilder::new();
     b.move_to(16.0, 16.0);
     for _ in 0..60 {
