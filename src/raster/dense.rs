@@ -1431,12 +1431,10 @@ impl<'a, const MARK: bool> ProvedSink<'a, MARK> {
                 self.start_pending(rb, c, p, q);
                 self.start_pending(rb, cb, q, b);
             }
-        } else if (MARK || r != rb)
-            && r.abs_diff(rb) + c.abs_diff(cb) <= WALK_MAX_EDGES
-            && r.max(rb) < h
-        {
-            // A few pixel edges: cut at each (in one row of an unmarked image the row's own
-            // walk below costs less).
+        } else if r != rb && r.abs_diff(rb) + c.abs_diff(cb) <= WALK_MAX_EDGES && r.max(rb) < h {
+            // A few pixel edges, not all in one row: cut at each. (In one row the row's own
+            // walk below costs less; and marked and unmarked images must take the same road
+            // to the same bits, see `unmarked_small_images_match_marked_ones`.)
             self.walk(a, b, (r, c), (rb, cb));
         } else {
             self.grid.line::<MARK>(a.0, a.1, b.0, b.1, |_, _, _| {});
@@ -1903,6 +1901,35 @@ mod tests {
         let mut out = vec![0; n];
         sink.finish(&mut out);
         out
+    }
+
+    /// Found by `unmarked_small_images_match_marked_ones`: a chord in one row across 3 to 6
+    /// pixel edges was cut at each in a marked image but walked as a row in an unmarked one,
+    /// and one pixel of this triangle came out 198 in the first and 197 in the second.
+    #[test]
+    fn a_chord_along_one_row_is_cut_alike_marked_or_not() {
+        let (w, h) = (46u32, 44u32);
+        let (cx, cy, rad) = (
+            0.133_263_733_700_383_25 * 46.0,
+            0.263_597_111_570_238_63 * 44.0,
+            0.095_383_354_603_901_95 * 46.0,
+        );
+        let mut a = [
+            1.832_806_313_393_875_2f64,
+            3.907_727_457_810_823,
+            1.066_465_969_043_099_8,
+        ];
+        a.sort_by(f64::total_cmp);
+        let poly: Vec<(f64, f64)> = a
+            .iter()
+            .map(|t| (cx + rad * t.cos(), cy + rad * t.sin()))
+            .collect();
+        let n = (w * h) as usize;
+        let mut d = DenseRasterizer::new();
+        let marked = proved_into(d.begin_proved(w, h), &poly, n);
+        let unmarked = proved_into(d.begin_proved_small(w, h).unwrap(), &poly, n);
+        assert!(marked.iter().any(|&v| v > 0 && v < 255));
+        assert_eq!(unmarked, marked);
     }
 
     proptest::proptest! {
