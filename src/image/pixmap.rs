@@ -217,14 +217,14 @@ impl Pixmap {
         if self.data.get().is_none() {
             // Nothing written yet: the colour goes straight into the memory, not over zeros.
             let mut v = self.take_room();
-            extend_pixels(&mut v, c.premultiplied(), rows * row / 4);
+            extend_from(&mut v, &pattern(c.premultiplied(), row / 4), rows * row);
             let _ = self.data.set(v);
             return;
         }
         let data = self.bytes_mut();
         // Every row is written: huge pages for them all (see `raster::memory`).
         crate::raster::memory::advise_rows(data, row, 0, rows);
-        fill_pixels(data, c.premultiplied());
+        fill_from(data, &pattern(c.premultiplied(), row / 4));
     }
 
     /// Fill a path (in path units, mapped to pixels by `transform`).
@@ -246,6 +246,8 @@ impl Pixmap {
             width: w as usize,
             color: paint.color,
             blend: paint.blend,
+            pattern: Vec::new(),
+            append: len >= crate::raster::memory::APPEND_FROM,
         };
         let done = fill_path_into(
             path,
@@ -386,60 +388,122 @@ impl Mask {
 
 /// Coverage composited onto a pixmap's pixels as it comes.
 struct Compositor<'a> {
-    /// The pixels, as far as written: a row given beyond them grows them (with zeros) to it.
+    /// The pixels, as far as written: a pixel given beyond them grows them (with zeros) to it.
     data: &'a mut Vec<u8>,
     width: usize,
     color: Color,
     blend: BlendSpace,
+    /// The opaque colour's [`pattern`], made at the first run that needs it.
+    pattern: Vec<u8>,
+    /// Whether pixels beyond those written are appended as they come, rather than zeroed a
+    /// row at a time and then written: see [`crate::raster::memory::APPEND_FROM`].
+    append: bool,
 }
 
 impl Compositor<'_> {
-    /// Grow the pixels written so far, with zeros, to the end of row `y`.
+    /// The byte range of pixels `x0 .. x0 + len` of row `y`, the pixels written so far grown
+    /// with zeros to its start (appending) or to the row's end.
     #[inline]
-    fn reach(&mut self, y: u32) {
-        crate::raster::memory::grow_to(self.data, (y as usize + 1) * self.width * 4);
+    fn reach(&mut self, y: u32, x0: u32, len: usize) -> core::ops::Range<usize> {
+        let row = self.width * 4;
+        let o = y as usize * row + x0 as usize * 4;
+        crate::raster::memory::reach(self.data, o, o - x0 as usize * 4 + row, self.append);
+        o..o + len * 4
     }
 }
 
 impl RowSink for Compositor<'_> {
     fn span(&mut self, y: u32, x0: u32, cov: &[u8]) {
-        self.reach(y);
-        let o = (y as usize * self.width + x0 as usize) * 4;
-        composite_span(
-            &mut self.data[o..o + cov.len() * 4],
-            cov,
-            self.color,
-            self.blend,
-        );
+        let r = self.reach(y, x0, cov.len());
+        // Over the pixels written so far, then appended: each block composited onto zeros
+        // on the stack (the same bytes as onto zeroed memory, which a load right after the
+        // zeroing stores would wait for).
+        if self.data.len() >= r.end {
+            composite_span(&mut self.data[r], cov, self.color, self.blend);
+            return;
+        }
+        let have = self.data.len();
+        let (old, new) = cov.split_at((have - r.start) / 4);
+        composite_span(&mut self.data[r.start..have], old, self.color, self.blend);
+        extend_composited(self.data, new, self.color, self.blend);
     }
 
     fn run(&mut self, y: u32, x0: u32, len: u32, cov: u8) {
-        self.reach(y);
-        let o = (y as usize * self.width + x0 as usize) * 4;
-        let px = &mut self.data[o..o + len as usize * 4];
+        let r = self.reach(y, x0, len as usize);
         if cov == 255 && self.blend == BlendSpace::Srgb && self.color.a == 255 {
-            // Opaque over everything: the same bytes as the blend, at memory speed.
-            fill_pixels(px, self.color.premultiplied());
+            // Opaque over everything: the same bytes as the blend, at memory speed, and
+            // appended where the pixels are not written yet (not zeroed first).
+            if self.pattern.is_empty() {
+                self.pattern = pattern(self.color.premultiplied(), self.width);
+            }
+            let have = self.data.len().min(r.end);
+            fill_from(&mut self.data[r.start..have], &self.pattern);
+            extend_from(self.data, &self.pattern, r.end - have);
             return;
         }
+        crate::raster::memory::grow_to(self.data, r.end);
         let c = [cov; 64];
-        for p in px.chunks_mut(256) {
+        for p in self.data[r].chunks_mut(256) {
             composite_span(p, &c, self.color, self.blend);
         }
     }
 }
 
-/// Append `n` pixels of one value to `v`, 64 bytes at a time.
-fn extend_pixels(v: &mut Vec<u8>, p: [u8; 4], n: usize) {
-    let mut block = [0u8; 64];
-    for q in block.chunks_exact_mut(4) {
-        q.copy_from_slice(&p);
+/// `n` pixels of value `p`, but at most 1,024 (and at least one), for runs of it to be copied
+/// from: the system's `memcpy` stores with the widest registers the machine has, where a loop
+/// of ours may only use 16 bytes.
+fn pattern(p: [u8; 4], n: usize) -> Vec<u8> {
+    p.repeat(n.clamp(1, 1024))
+}
+
+/// Append the pixels [`composite_span`] makes of zeros with coverage `cov`: in sRGB each
+/// block composited onto zeros on the stack, whose reads the compiler folds away (the same
+/// bytes, without the loads right after the zeroing stores that would wait for them).
+fn extend_composited(v: &mut Vec<u8>, cov: &[u8], color: Color, blend: BlendSpace) {
+    let start = v.len();
+    if blend != BlendSpace::Srgb {
+        v.resize(start + cov.len() * 4, 0);
+        composite_span(&mut v[start..], cov, color, blend);
+        return;
     }
-    v.reserve(n * 4);
-    for _ in 0..n / 16 {
-        v.extend_from_slice(&block);
+    let src16 = color.premultiplied().map(u16::from);
+    v.reserve(cov.len() * 4);
+    let mut blocks = cov.chunks_exact(16);
+    for c in &mut blocks {
+        let mut b = [0u8; 64];
+        blend16(&mut b, c.try_into().unwrap(), src16);
+        v.extend_from_slice(&b);
     }
-    v.extend_from_slice(&block[..n % 16 * 4]);
+    for &c in blocks.remainder() {
+        let mut p = [0u8; 4];
+        blend1(&mut p, c as u16, src16);
+        v.extend_from_slice(&p);
+    }
+}
+
+/// Fill `px` with copies of `pattern` (whose length is a multiple of 4, as is that of `px`).
+fn fill_from(px: &mut [u8], pattern: &[u8]) {
+    for c in px.chunks_mut(pattern.len()) {
+        c.copy_from_slice(&pattern[..c.len()]);
+    }
+}
+
+/// Append `n` bytes of copies of `pattern` to `v`.
+fn extend_from(v: &mut Vec<u8>, pattern: &[u8], mut n: usize) {
+    v.reserve(n);
+    if false {
+        let block: &[u8; 64] = pattern[..64].try_into().unwrap();
+        for _ in 0..n / 64 {
+            v.extend_from_slice(block);
+        }
+        v.extend_from_slice(&block[..n % 64]);
+        return;
+    }
+    while n > 0 {
+        let k = n.min(pattern.len());
+        v.extend_from_slice(&pattern[..k]);
+        n -= k;
+    }
 }
 
 /// Fill RGBA pixels with one value: 64-byte blocks stored from one pattern (stores only, no
@@ -617,17 +681,41 @@ mod tests {
             (star.as_str(), FillRule::EvenOdd),
             ("M -50 -50 L -10 -50 L -10 -10 Z", FillRule::NonZero),
         ];
-        for (d, rule) in cases {
-            let (mut a, mut b) = fresh_and_given(300, 180);
-            let p = Path::from_svg(d).unwrap();
-            let paint = Paint {
-                fill_rule: rule,
-                ..Paint::default()
-            };
-            a.fill_path(&p, &paint, &Affine::IDENTITY).unwrap();
-            b.fill_path(&p, &paint, &Affine::IDENTITY).unwrap();
-            assert_eq!(a.data().len(), 300 * 180 * 4);
-            assert!(a.data() == b.data(), "{d}");
+        // Opaque (runs copied), translucent (runs blended) and in linear light; in an image
+        // whose rows are zeroed as reached and in one past `memory::APPEND_FROM`, whose new pixels
+        // are appended; each filled a second time over the first, shifted (in place).
+        let paints = [Color::rgba(20, 60, 200, 255), Color::rgba(200, 40, 10, 140)]
+            .into_iter()
+            .flat_map(|color| {
+                [BlendSpace::Srgb, BlendSpace::Linear].map(|blend| Paint {
+                    color,
+                    blend,
+                    ..Paint::default()
+                })
+            });
+        for paint in paints {
+            for (k, (d, rule)) in [1.0, 4.0].into_iter().flat_map(|k| cases.map(|c| (k, c))) {
+                let (w, h) = ((300.0 * k) as u32, (180.0 * k) as u32);
+                assert_eq!(
+                    w as usize * h as usize * 4 >= crate::raster::memory::APPEND_FROM,
+                    k > 1.0
+                );
+                let (mut a, mut b) = fresh_and_given(w, h);
+                let p = Path::from_svg(d).unwrap();
+                let paint = Paint {
+                    fill_rule: rule,
+                    ..paint
+                };
+                for t in [
+                    Affine::scale(k, k),
+                    Affine::translate(7.5, -3.25) * Affine::scale(k, k),
+                ] {
+                    a.fill_path(&p, &paint, &t).unwrap();
+                    b.fill_path(&p, &paint, &t).unwrap();
+                    assert_eq!(a.data().len(), w as usize * h as usize * 4);
+                    assert!(a.data() == b.data(), "{d} at {w} × {h}, {paint:?}");
+                }
+            }
         }
         let (mut a, b) = fresh_and_given(30, 20);
         let p = Path::from_svg("M 1 1 L 20 1 L 20 20 Z").unwrap();

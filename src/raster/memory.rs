@@ -59,6 +59,30 @@ pub(crate) fn for_fill(len: usize, (width, height): (u32, u32)) -> Result<Vec<u8
     Ok(room)
 }
 
+/// Images from this many bytes on, larger than a core's cache, have their new pixels appended
+/// as a fill gives them (each byte stored once, not zeroed first: at 1024 × 1024 RGBA the
+/// circle of the paths bench fills 13 % faster). Smaller ones stay in cache, where a row
+/// zeroed at once and then written in place costs less than appending span by span (about
+/// 5 % at 256 × 256).
+pub(crate) const APPEND_FROM: usize = 1 << 21;
+
+/// Before a write at byte `start` of a row ending at byte `row_end`: grow `v` with zeros to
+/// `start` when `append`ing ([`APPEND_FROM`]), else to `row_end`.
+#[inline]
+pub(crate) fn reach(v: &mut Vec<u8>, start: usize, row_end: usize, append: bool) {
+    grow_to(v, if append { start } else { row_end });
+}
+
+/// Write `bytes` at `start` of `v`, which reaches at least to `start`: over what `v` holds,
+/// then appended.
+#[inline]
+pub(crate) fn put(v: &mut Vec<u8>, start: usize, bytes: &[u8]) {
+    let have = v.len().min(start + bytes.len());
+    let (old, new) = bytes.split_at(have - start);
+    v[start..have].copy_from_slice(old);
+    v.extend_from_slice(new);
+}
+
 /// Grow `v` with zeros to `end` bytes, if it is shorter.
 #[inline]
 pub(crate) fn grow_to(v: &mut Vec<u8>, end: usize) {

@@ -732,9 +732,11 @@ pub fn fill_mask_with_tolerance(
 ) -> Result<Mask, RasterError> {
     check_size(width, height)?;
     let (w, len) = (width as usize, width as usize * height as usize);
-    // Zeroed ahead (and advised for huge pages) when large, else grown row by row.
+    // Zeroed ahead (and advised for huge pages) when large, else grown row by row or span by
+    // span as the fill reaches them.
     let mut data = memory::for_fill(len, (width, height))?;
     memory::advise_for_fill(&mut data, (width, height, 1), path, transform);
+    let append = len >= memory::APPEND_FROM;
     fill_path_rows(
         path,
         transform,
@@ -743,9 +745,9 @@ pub fn fill_mask_with_tolerance(
         width,
         height,
         |y, x0, cov| {
-            memory::grow_to(&mut data, (y as usize + 1) * w);
             let o = y as usize * w + x0 as usize;
-            data[o..o + cov.len()].copy_from_slice(cov);
+            memory::reach(&mut data, o, (y as usize + 1) * w, append);
+            memory::put(&mut data, o, cov);
         },
     )?;
     data.resize(len, 0);
