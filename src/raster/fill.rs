@@ -2,7 +2,7 @@
 //!
 //! The image is cut into bands of whole rows, so that the dense buffers stay small whatever the
 //! image size. A path whose lines only accumulate (proved, or the boundary of its inside) is
-//! flattened once and, in an image of over 2¹⁹ pixels (2²⁰ for the boundary), each band of at
+//! flattened once and, in an image of over 2¹⁹ pixels, each band of at
 //! most 2¹⁷ (whose cells stay in cache) gets the lines that reach into it, moved up by its top;
 //! a smaller image is one band. Otherwise each band of at most [`BAND_PIXELS`] takes the whole
 //! path. Either way lines outside the band are projected onto its border by
@@ -366,9 +366,10 @@ fn by_boundary(
     // Each line is searched for crossings, ordered and walked round: fewer lines pay for a
     // slower flattening.
     add_lines_with(path, t, tolerance, (width, height), &mut poly, true);
-    if width as usize * height as usize <= BAND_PIXELS {
-        // One band: the pieces go straight into it (kept for the bands, a million pieces of a
-        // path crossing itself all over would cost more than the cache gains). Were the
+    if width as usize * height as usize <= ONE_BAND_PIXELS {
+        // One band: the pieces go straight into it, as for a proved path (past that, the
+        // cells of one band would not stay in cache: at 1024 × 1024 the three circles of the
+        // paths bench 17 % faster in bands, the star 8 %, the random path the same). Were the
         // boundary refused after some pieces, the image is left unswept, and the next one
         // clears it.
         let mut s = ras.begin_proved(width, height);
