@@ -210,33 +210,33 @@ fn pieces_apart_until(
         split.len() < 2 * limit
     };
     let apart_in_y = |a: &Bbox, b: &Bbox| (b.y0 > a.y1 + margin) | (a.y0 > b.y1 + margin);
+    // The pairs whose boxes overlap are gathered without a branch each (which ones overlap no
+    // branch predicts) and tested a chunk at a time: a small buffer, as it is zeroed on each
+    // call (one for every pair of 64 pieces was 4 KiB: callgrind counted 13 % fewer
+    // instructions for DejaVu Sans's proofs without it, the same mispredictions).
+    let mut gathered = Gathered {
+        pairs: [(0, 0); Gathered::CHUNK],
+        w: 0,
+    };
+    let test_all = |pairs: &[(u16, u16)], split: &mut Vec<(usize, usize)>| {
+        pairs.iter().all(|&(a, b)| test(a.into(), b.into(), split))
+    };
     if few {
-        // A glyph's few pieces: every pair's boxes compared, and the overlapping pairs gathered
-        // without a branch each (which ones overlap no branch predicts), then tested.
-        let mut pairs = [(0u8, 0u8); ALL_PAIRS_MAX * (ALL_PAIRS_MAX - 1) / 2];
-        let mut w = 0;
+        // A glyph's few pieces: every pair's boxes compared.
         for (a, ea) in all.iter().enumerate() {
             let ba = &ea.2;
             for (b, eb) in all.iter().enumerate().skip(a + 1) {
                 let bb = &eb.2;
                 let apart =
                     (bb.x0 > ba.x1 + margin) | (ba.x0 > bb.x1 + margin) | apart_in_y(ba, bb);
-                pairs[w] = (a as u8, b as u8);
-                w += usize::from(!apart);
+                if gathered.put(a, b, !apart) && !test_all(gathered.take(), split) {
+                    return false;
+                }
             }
-        }
-        if !pairs[..w]
-            .iter()
-            .all(|&(a, b)| test(a.into(), b.into(), split))
-        {
-            return false;
         }
     } else {
         // Boxes overlapping in x, from the sorted order; of those, the pairs overlapping in y
-        // too gathered without a branch each, a chunk at a time.
-        const CHUNK: usize = 256;
-        let mut pairs = [(0u16, 0u16); CHUNK + 1];
-        let mut w = 0;
+        // too.
         for a in 0..all.len() {
             let ba = all[a].2;
             for (b, eb) in all.iter().enumerate().skip(a + 1) {
@@ -244,27 +244,42 @@ fn pieces_apart_until(
                 if bb.x0 > ba.x1 + margin {
                     break;
                 }
-                pairs[w] = (a as u16, b as u16);
-                w += usize::from(!apart_in_y(&ba, bb));
-                if w == CHUNK {
-                    if !pairs[..w]
-                        .iter()
-                        .all(|&(a, b)| test(a.into(), b.into(), split))
-                    {
-                        return false;
-                    }
-                    w = 0;
+                if gathered.put(a, b, !apart_in_y(&ba, bb)) && !test_all(gathered.take(), split) {
+                    return false;
                 }
             }
         }
-        if !pairs[..w]
-            .iter()
-            .all(|&(a, b)| test(a.into(), b.into(), split))
-        {
-            return false;
-        }
+    }
+    if !test_all(gathered.take(), split) {
+        return false;
     }
     split.is_empty()
+}
+
+/// Pairs of positions (under [`MAX_PIECES`]) gathered for [`pieces_apart_until`]'s tests.
+struct Gathered {
+    pairs: [(u16, u16); Gathered::CHUNK],
+    w: usize,
+}
+
+impl Gathered {
+    const CHUNK: usize = 128;
+
+    /// Write the pair `(a, b)`, kept when `keep` (the next write goes over it otherwise):
+    /// whether the buffer is full.
+    #[inline(always)]
+    fn put(&mut self, a: usize, b: usize, keep: bool) -> bool {
+        self.pairs[self.w] = (a as u16, b as u16);
+        self.w += usize::from(keep);
+        self.w == Self::CHUNK
+    }
+
+    /// The pairs kept since the last take.
+    #[inline(always)]
+    fn take(&mut self) -> &[(u16, u16)] {
+        let w = core::mem::take(&mut self.w);
+        &self.pairs[..w]
+    }
 }
 
 /// Step 3: orientations and nesting give windings `0` and `s` only.
