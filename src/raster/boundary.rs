@@ -43,6 +43,8 @@ pub(crate) struct Polygon {
     starts: Vec<usize>,
     segments: Vec<(Point, Point)>,
     scratch: Scratch,
+    /// The grid step of a boundary [`Polygon::prepare`]d and not yet given out.
+    back: Option<f64>,
 }
 
 impl Polygon {
@@ -50,17 +52,6 @@ impl Polygon {
     pub(crate) fn clear(&mut self) {
         self.pts.clear();
         self.starts.clear();
-    }
-
-    /// The pieces of the boundary of the polygon's inside under `rule`, each with the inside
-    /// on its right ([`boundary`]).
-    pub(crate) fn boundary(&mut self, rule: FillRule) -> Result<&[(Point, Point)], Refused> {
-        let mut segments = core::mem::take(&mut self.segments);
-        segments.clear();
-        let found = self.boundary_into(rule, |a, b| segments.push((a, b)));
-        trim(&mut segments);
-        self.segments = segments;
-        found.map(|()| &self.segments[..])
     }
 
     /// Give back buffers left large by a much larger polygon than this one.
@@ -92,9 +83,10 @@ impl Polygon {
         &self.segments
     }
 
-    /// [`Polygon::boundary`] into `emit`, piece by piece. A refusal comes before the first
-    /// piece, but for a contour with no ray to start from (every sloped line crossed at its
-    /// midpoint) or whose crossings do not add up (which exact tests cannot give).
+    /// The pieces of the boundary of the polygon's inside under `rule` into `emit`, piece by
+    /// piece, each with the inside on its right ([`boundary`]). A refusal comes before the
+    /// first piece, but for a contour with no ray to start from (every sloped line crossed at
+    /// its midpoint) or whose crossings do not add up (which exact tests cannot give).
     pub(crate) fn boundary_into(
         &mut self,
         rule: FillRule,
@@ -106,6 +98,43 @@ impl Polygon {
         self.scratch.trim();
         trim(&mut self.pts);
         found
+    }
+
+    /// [`Polygon::boundary_into`] in two steps: this one ([`prepare`]) the same for every fill
+    /// rule, then [`Polygon::prepared_into`] or [`Polygon::prepared`]. How many pieces there
+    /// may be at most (the lines and their crossings), for the caller to choose how to take
+    /// them.
+    pub(crate) fn prepare(&mut self) -> Result<usize, Refused> {
+        self.starts.push(self.pts.len());
+        let found = prepare(&self.pts, &self.starts, &mut self.scratch);
+        self.starts.pop();
+        self.back = found?;
+        Ok(self.scratch.q.len() + self.scratch.hits.len())
+    }
+
+    /// The pieces into `emit`, after [`Polygon::prepare`] (as [`Polygon::boundary_into`]).
+    pub(crate) fn prepared_into(
+        &mut self,
+        rule: FillRule,
+        emit: impl FnMut(Point, Point),
+    ) -> Result<(), Refused> {
+        let found = match self.back.take() {
+            Some(back) => emit_boundary(rule, &mut self.scratch, back, emit),
+            None => Ok(()),
+        };
+        self.scratch.trim();
+        trim(&mut self.pts);
+        found
+    }
+
+    /// The pieces, kept, after [`Polygon::prepare`].
+    pub(crate) fn prepared(&mut self, rule: FillRule) -> Result<&[(Point, Point)], Refused> {
+        let mut segments = core::mem::take(&mut self.segments);
+        segments.clear();
+        let found = self.prepared_into(rule, |a, b| segments.push((a, b)));
+        trim(&mut segments);
+        self.segments = segments;
+        found.map(|()| &self.segments[..])
     }
 }
 
@@ -159,11 +188,21 @@ pub(crate) fn boundary(
     starts: &[usize],
     rule: FillRule,
     scratch: &mut Scratch,
-    mut emit: impl FnMut(Point, Point),
+    emit: impl FnMut(Point, Point),
 ) -> Result<(), Refused> {
+    match prepare(pts, starts, scratch)? {
+        Some(back) => emit_boundary(rule, scratch, back, emit),
+        None => Ok(()),
+    }
+}
+
+/// The first part of [`boundary`], which every fill rule shares: the points on the grid, the
+/// crossings found and ordered along each line, the rays cast. The grid step in pixels, or
+/// `None` when no contour is left (nothing to draw).
+fn prepare(pts: &[Point], starts: &[usize], scratch: &mut Scratch) -> Result<Option<f64>, Refused> {
     let back = scratch.quantize(pts, starts, 0)?;
     if scratch.contours.is_empty() {
-        return Ok(());
+        return Ok(None);
     }
     if scratch.too_many_ray_tests(RAY_TESTS_PER_LINE * scratch.q.len() + (1 << 16)) {
         // Many contours level with one another (a field of small shapes): one ray each would
@@ -176,7 +215,7 @@ pub(crate) fn boundary(
         // way, which parts them (almost always; else the refusal stands).
         scratch.quantize(pts, starts, JITTER)?;
         if scratch.contours.is_empty() {
-            return Ok(());
+            return Ok(None);
         }
         // The points moved: the midpoints the rays start from too.
         scratch.levels();
@@ -185,6 +224,17 @@ pub(crate) fn boundary(
     }
     scratch.order_crossings();
     scratch.seeds()?;
+    Ok(Some(back))
+}
+
+/// The second part of [`boundary`], after [`prepare`] (grid step `back`): the pieces under
+/// `rule`, walking round each contour.
+fn emit_boundary(
+    rule: FillRule,
+    scratch: &mut Scratch,
+    back: f64,
+    mut emit: impl FnMut(Point, Point),
+) -> Result<(), Refused> {
     let fill = |w: i64| match rule {
         FillRule::NonZero => w != 0,
         FillRule::EvenOdd => w & 1 != 0,
@@ -1126,6 +1176,57 @@ mod tests {
     use super::*;
     use crate::raster::{DenseRasterizer, Rasterizer, SpanSink};
     use proptest::prelude::*;
+
+    #[test]
+    fn a_boundary_prepared_first_gives_the_same_pieces_and_counts_them_at_most() {
+        // A star {7/3} (crossings everywhere), two overlapping squares, a polygon that gives
+        // no piece (along one line), under both rules; reusing the polygon between them.
+        let star: Vec<Point> = (0..7)
+            .map(|i| {
+                let a = (i * 3 % 7) as f64 / 7.0 * std::f64::consts::TAU;
+                Point::new(20.0 + 15.0 * a.cos(), 20.0 + 15.0 * a.sin())
+            })
+            .collect();
+        let square = |x: f64, y: f64| {
+            [(0.0, 0.0), (10.0, 0.0), (10.0, 10.0), (0.0, 10.0)]
+                .map(|(a, b)| Point::new(x + a, y + b))
+        };
+        let cases: [Vec<Vec<Point>>; 3] = [
+            vec![star],
+            vec![square(2.0, 2.0).to_vec(), square(7.0, 6.0).to_vec()],
+            vec![vec![Point::new(1.0, 1.0), Point::new(5.0, 1.0)]],
+        ];
+        let mut poly = Polygon::default();
+        for polys in &cases {
+            for rule in [FillRule::NonZero, FillRule::EvenOdd] {
+                let fill = |poly: &mut Polygon| {
+                    poly.clear();
+                    for c in polys {
+                        poly.move_to(c[0]);
+                        c[1..].iter().for_each(|&p| poly.line_to(p));
+                    }
+                };
+                fill(&mut poly);
+                let mut whole = Vec::new();
+                poly.boundary_into(rule, |a, b| whole.push((a, b))).unwrap();
+                fill(&mut poly);
+                let at_most = poly.prepare().unwrap();
+                let kept = poly.prepared(rule).unwrap().to_vec();
+                fill(&mut poly);
+                poly.prepare().unwrap();
+                let mut given = Vec::new();
+                poly.prepared_into(rule, |a, b| given.push((a, b))).unwrap();
+                assert_eq!(kept, whole, "{rule:?}");
+                assert_eq!(given, whole, "{rule:?}");
+                assert!(whole.len() <= at_most, "{} > {at_most}", whole.len());
+            }
+        }
+        // The star's 7 lines cross 14 times: both lines of each crossing are cut there.
+        let mut poly = Polygon::default();
+        poly.move_to(cases[0][0][0]);
+        cases[0][0][1..].iter().for_each(|&p| poly.line_to(p));
+        assert_eq!(poly.prepare().unwrap(), 7 + 1 + 2 * 14);
+    }
 
     /// Polygons filled through their boundary, into a `w × h` mask.
     fn by_boundary(

@@ -57,8 +57,7 @@ fn replay(
 ) {
     // Many short pieces (a path crossing itself all over): bands of many rows, looked through
     // in order, cost less than binning them (which would read them out of order).
-    let dense = segments.len() * 16 > size.0 as usize * size.1 as usize;
-    let most = if dense {
+    let most = if dense(segments.len(), size.0 as usize * size.1 as usize) {
         0
     } else {
         MAX_BINNED_PER_SEGMENT * segments.len() + (1 << 20)
@@ -366,25 +365,34 @@ fn by_boundary(
     // Each line is searched for crossings, ordered and walked round: fewer lines pay for a
     // slower flattening.
     add_lines_with(path, t, tolerance, (width, height), &mut poly, true);
-    if width as usize * height as usize <= ONE_BAND_PIXELS {
-        // One band: the pieces go straight into it, as for a proved path (past that, the
-        // cells of one band would not stay in cache: at 1024 × 1024 the three circles of the
-        // paths bench 17 % faster in bands, the star 8 %, the random path the same). Were the
-        // boundary refused after some pieces, the image is left unswept, and the next one
-        // clears it.
-        let mut s = ras.begin_proved(width, height);
-        let found = poly.boundary_into(rule, |a, b| s.segment(a, b));
-        if found.is_ok() {
-            s.finish_rows(&mut Band(sink, 0));
+    let found = poly.prepare().and_then(|pieces| {
+        let pixels = width as usize * height as usize;
+        if pixels <= ONE_BAND_PIXELS || (pixels <= BAND_PIXELS && dense(pieces, pixels)) {
+            // One band: the pieces go straight into it, as for a proved path. Past 2¹⁹ pixels
+            // the cells of one band would not stay in cache, and the pieces are kept for bands
+            // of 2¹⁷ (at 1024 × 1024 the three circles and the star of the paths bench 6–10 %
+            // faster), unless they are so many that bands would look through all of them
+            // anyway (`replay`; keeping a million pieces of a star {1001/500} cost 14 %).
+            // Were the boundary refused after some pieces, the image is left unswept, and the
+            // next one clears it.
+            let mut s = ras.begin_proved(width, height);
+            let found = poly.prepared_into(rule, |a, b| s.segment(a, b));
+            if found.is_ok() {
+                s.finish_rows(&mut Band(sink, 0));
+            }
+            return found;
         }
-        ras.polygon = poly;
-        return found;
-    }
-    let found = poly
-        .boundary(rule)
-        .map(|segments| replay(segments, (width, height), ras, sink));
+        poly.prepared(rule)
+            .map(|segments| replay(segments, (width, height), ras, sink))
+    });
     ras.polygon = poly;
     found
+}
+
+/// Whether `pieces` in an image of `pixels` are so many that binning them by band would cost
+/// more than looking through all of them for each band ([`replay`]).
+fn dense(pieces: usize, pixels: usize) -> bool {
+    pieces * 16 > pixels
 }
 
 /// Whether the path's contours are so many and so level with one another (a field of small
