@@ -847,3 +847,43 @@ fn pixmaps_new_given_and_over_huge_pages_fill_alike() {
         assert!(alpha.iter().any(|&v| v > 0 && v < 255));
     }
 }
+
+proptest! {
+    #![proptest_config(ProptestConfig::with_cases(24))]
+
+    /// A new pixmap (its pixels written as fills reach them: row by row in small images,
+    /// appended from 2 MiB on) ends up with the same bytes as one given zeros and filled in
+    /// place, after one to three fills of random polygons (crossing themselves or not, parts
+    /// outside) in random colours, opaque or not, under either rule and in either blend space.
+    #[test]
+    fn new_pixmaps_fill_as_given_zeros_do(
+        (w, h) in prop_oneof![(16u32..300, 16u32..300), (740u32..1100, 720u32..760)],
+        shapes in prop::collection::vec(
+            (
+                prop::collection::vec((-0.2f64..1.2, -0.2f64..1.2), 3..12),
+                any::<bool>(),
+                any::<bool>(),
+                (any::<u8>(), 1u8..=255),
+            ),
+            1..4,
+        ),
+    ) {
+        use casteljau::image::{BlendSpace, Color, Paint, Pixmap};
+        let mut a = Pixmap::new(w, h).unwrap();
+        let mut b = Pixmap::from_data(w, h, vec![0; w as usize * h as usize * 4]).unwrap();
+        for (pts, evenodd, linear, (c, alpha)) in &shapes {
+            let poly: Vec<Point> =
+                pts.iter().map(|&(x, y)| Point::new(x * w as f64, y * h as f64)).collect();
+            let paint = Paint {
+                color: Color::rgba(*c, c.wrapping_mul(7), 200, if *alpha > 128 { 255 } else { *alpha }),
+                fill_rule: if *evenodd { FillRule::EvenOdd } else { FillRule::NonZero },
+                blend: if *linear { BlendSpace::Linear } else { BlendSpace::Srgb },
+                ..Paint::default()
+            };
+            let p = polygon_path(&poly);
+            a.fill_path(&p, &paint, &Affine::IDENTITY).unwrap();
+            b.fill_path(&p, &paint, &Affine::IDENTITY).unwrap();
+        }
+        prop_assert!(a.data() == b.data(), "{} × {}", w, h);
+    }
+}
