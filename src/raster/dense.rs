@@ -1909,27 +1909,40 @@ mod tests {
     #[test]
     fn a_chord_along_one_row_is_cut_alike_marked_or_not() {
         let (w, h) = (46u32, 44u32);
-        let (cx, cy, rad) = (
-            0.133_263_733_700_383_25 * 46.0,
-            0.263_597_111_570_238_63 * 44.0,
-            0.095_383_354_603_901_95 * 46.0,
+        let poly = on_circle(
+            &[
+                1.832_806_313_393_875_2,
+                3.907_727_457_810_823,
+                1.066_465_969_043_099_8,
+            ],
+            (
+                0.133_263_733_700_383_25,
+                0.263_597_111_570_238_63,
+                0.095_383_354_603_901_95,
+            ),
+            (w, h),
         );
-        let mut a = [
-            1.832_806_313_393_875_2f64,
-            3.907_727_457_810_823,
-            1.066_465_969_043_099_8,
-        ];
-        a.sort_by(f64::total_cmp);
-        let poly: Vec<(f64, f64)> = a
-            .iter()
-            .map(|t| (cx + rad * t.cos(), cy + rad * t.sin()))
-            .collect();
         let n = (w * h) as usize;
         let mut d = DenseRasterizer::new();
         let marked = proved_into(d.begin_proved(w, h), &poly, n);
         let unmarked = proved_into(d.begin_proved_small(w, h).unwrap(), &poly, n);
         assert!(marked.iter().any(|&v| v > 0 && v < 255));
         assert_eq!(unmarked, marked);
+    }
+
+    /// The convex polygon of the points at `angles` (in order) on the circle of centre
+    /// `(fx · w, fy · h)` and radius `fr · max(w, h)`.
+    fn on_circle(
+        angles: &[f64],
+        (fx, fy, fr): (f64, f64, f64),
+        (w, h): (u32, u32),
+    ) -> Vec<(f64, f64)> {
+        let mut a = angles.to_vec();
+        a.sort_by(f64::total_cmp);
+        let (cx, cy, rad) = (fx * w as f64, fy * h as f64, fr * w.max(h) as f64);
+        a.iter()
+            .map(|t| (cx + rad * t.cos(), cy + rad * t.sin()))
+            .collect()
     }
 
     proptest::proptest! {
@@ -1945,13 +1958,7 @@ mod tests {
             (fx, fy, fr) in (0.0f64..1.0, 0.0f64..1.0, 0.05f64..0.7),
             abandon in proptest::bool::ANY,
         ) {
-            let mut a = angles.clone();
-            a.sort_by(f64::total_cmp);
-            let (cx, cy, rad) = (fx * w as f64, fy * h as f64, fr * w.max(h) as f64);
-            let poly: Vec<(f64, f64)> = a
-                .iter()
-                .map(|t| (cx + rad * t.cos(), cy + rad * t.sin()))
-                .collect();
+            let poly = on_circle(&angles, (fx, fy, fr), (w, h));
             let n = (w * h) as usize;
             let mut d = DenseRasterizer::new();
             let marked = proved_into(d.begin_proved(w, h), &poly, n);
