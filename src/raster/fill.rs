@@ -370,8 +370,8 @@ fn by_boundary(
         if pixels <= ONE_BAND_PIXELS || (pixels <= BAND_PIXELS && dense(pieces, pixels)) {
             // One band: the pieces go straight into it, as for a proved path. Past 2¹⁹ pixels
             // the cells of one band would not stay in cache, and the pieces are kept for bands
-            // of 2¹⁷ (at 1024 × 1024 the three circles and the star of the paths bench 6–10 %
-            // faster), unless they are so many that bands would look through all of them
+            // of 2¹⁷ (at 1024 × 1024 the three circles of the paths bench 12 % faster and the
+            // star 5 %, best of 21), unless they are so many that bands would look through all of them
             // anyway (`replay`; keeping a million pieces of a star {1001/500} cost 14 %).
             // Were the boundary refused after some pieces, the image is left unswept, and the
             // next one clears it.
