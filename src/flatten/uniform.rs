@@ -392,8 +392,8 @@ fn cubic_steps(p: [Point; 4], k: usize, line_to: &mut impl LineTo) {
 /// crossings, ordered and walked round).
 ///
 /// Wang's bound counts the whole second derivative, whose part along the curve changes its
-/// speed and bends no chord. Here the curve is cut into [`NORMAL_PIECES`] equal parameter
-/// pieces, each cut in equal steps by the smaller of two counts that both hold the tolerance:
+/// speed and bends no chord. Here the curve is cut into 16 equal parameter pieces (fewer for a
+/// curve of under 64 chords), each cut in equal steps by the smaller of two counts that both hold the tolerance:
 /// Wang's for the piece, and one from the second derivative across the chord. For a step `h` of
 /// the piece's parameter, with over the piece `N ≥ |B′ × B″|`, `Q = |B″ × B‴|` (constant),
 /// `M ≥ |B″|` and `S ≤ |B′|`, a step's chord `c` satisfies `|c| ≥ h(S − hM/2)` and
