@@ -415,13 +415,11 @@ impl Compositor<'_> {
 impl RowSink for Compositor<'_> {
     fn span(&mut self, y: u32, x0: u32, cov: &[u8]) {
         let r = self.reach(y, x0, cov.len());
-        // Over the pixels written so far, then appended: each block composited onto zeros
-        // on the stack (the same bytes as onto zeroed memory, which a load right after the
-        // zeroing stores would wait for).
         if self.data.len() >= r.end {
             composite_span(&mut self.data[r], cov, self.color, self.blend);
             return;
         }
+        // Over the pixels written so far, then appended (see `extend_composited`).
         let have = self.data.len();
         let (old, new) = cov.split_at((have - r.start) / 4);
         composite_span(&mut self.data[r.start..have], old, self.color, self.blend);
@@ -491,14 +489,6 @@ fn fill_from(px: &mut [u8], pattern: &[u8]) {
 /// Append `n` bytes of copies of `pattern` to `v`.
 fn extend_from(v: &mut Vec<u8>, pattern: &[u8], mut n: usize) {
     v.reserve(n);
-    if false {
-        let block: &[u8; 64] = pattern[..64].try_into().unwrap();
-        for _ in 0..n / 64 {
-            v.extend_from_slice(block);
-        }
-        v.extend_from_slice(&block[..n % 64]);
-        return;
-    }
     while n > 0 {
         let k = n.min(pattern.len());
         v.extend_from_slice(&pattern[..k]);
