@@ -108,8 +108,20 @@ impl Polygon {
         self.starts.push(self.pts.len());
         let found = prepare(&self.pts, &self.starts, &mut self.scratch);
         self.starts.pop();
-        self.back = found?;
-        Ok(self.scratch.q.len() + self.scratch.hits.len())
+        // Nothing to give out after a refusal (and its buffers given back, as
+        // [`Polygon::prepared_into`] gives them back after the pieces).
+        self.back = None;
+        match found {
+            Ok(back) => {
+                self.back = back;
+                Ok(self.scratch.q.len() + self.scratch.hits.len())
+            }
+            Err(refused) => {
+                self.scratch.trim();
+                trim(&mut self.pts);
+                Err(refused)
+            }
+        }
     }
 
     /// The pieces into `emit`, after [`Polygon::prepare`] (as [`Polygon::boundary_into`]).

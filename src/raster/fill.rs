@@ -57,7 +57,7 @@ fn replay(
 ) {
     // Many short pieces (a path crossing itself all over): bands of many rows, looked through
     // in order, cost less than binning them (which would read them out of order).
-    let most = if dense(segments.len(), size.0 as usize * size.1 as usize) {
+    let most = if too_many_to_bin(segments.len(), size.0 as usize * size.1 as usize) {
         0
     } else {
         MAX_BINNED_PER_SEGMENT * segments.len() + (1 << 20)
@@ -367,7 +367,7 @@ fn by_boundary(
     add_lines_with(path, t, tolerance, (width, height), &mut poly, true);
     let found = poly.prepare().and_then(|pieces| {
         let pixels = width as usize * height as usize;
-        if pixels <= ONE_BAND_PIXELS || (pixels <= BAND_PIXELS && dense(pieces, pixels)) {
+        if pixels <= ONE_BAND_PIXELS || (pixels <= BAND_PIXELS && too_many_to_bin(pieces, pixels)) {
             // One band: the pieces go straight into it, as for a proved path. Past 2¹⁹ pixels
             // the cells of one band would not stay in cache, and the pieces are kept for bands
             // of 2¹⁷ (at 1024 × 1024 the three circles of the paths bench 12 % faster and the
@@ -391,7 +391,7 @@ fn by_boundary(
 
 /// Whether `pieces` in an image of `pixels` are so many that binning them by band would cost
 /// more than looking through all of them for each band ([`replay`]).
-fn dense(pieces: usize, pixels: usize) -> bool {
+fn too_many_to_bin(pieces: usize, pixels: usize) -> bool {
     pieces * 16 > pixels
 }
 
