@@ -222,14 +222,29 @@ fn pieces_apart_until(
         pairs.iter().all(|&(a, b)| test(a.into(), b.into(), split))
     };
     if few {
-        // A glyph's few pieces: every pair's boxes compared.
-        for (a, ea) in all.iter().enumerate() {
-            let ba = &ea.2;
-            for (b, eb) in all.iter().enumerate().skip(a + 1) {
-                let bb = &eb.2;
+        // A glyph's few pieces: every pair's boxes compared, one piece's box against those of
+        // all the pieces after it into a mask (a loop the compiler vectorizes, two boxes at a
+        // time), whose set bits are the pairs kept. Against a pair buffer written for every
+        // pair: 13 % fewer instructions for DejaVu Sans's and Cantarell's proofs (callgrind),
+        // as many mispredictions.
+        let n = all.len();
+        let (mut lo, mut hi) = ([[0.0; ALL_PAIRS_MAX]; 2], [[0.0; ALL_PAIRS_MAX]; 2]);
+        for (i, e) in all.iter().enumerate() {
+            (lo[0][i], lo[1][i]) = (e.2.x0, e.2.y0);
+            (hi[0][i], hi[1][i]) = (e.2.x1 + margin, e.2.y1 + margin);
+        }
+        for a in 0..n {
+            let (ax0, ay0, ax1, ay1) = (lo[0][a], lo[1][a], hi[0][a], hi[1][a]);
+            let mut near = 0u64;
+            for b in a + 1..n {
                 let apart =
-                    (bb.x0 > ba.x1 + margin) | (ba.x0 > bb.x1 + margin) | apart_in_y(ba, bb);
-                if gathered.put(a, b, !apart) && !test_all(gathered.take(), split) {
+                    (lo[0][b] > ax1) | (ax0 > hi[0][b]) | (lo[1][b] > ay1) | (ay0 > hi[1][b]);
+                near |= u64::from(!apart) << b;
+            }
+            while near != 0 {
+                let b = near.trailing_zeros() as usize;
+                near &= near - 1;
+                if gathered.put(a, b, true) && !test_all(gathered.take(), split) {
                     return false;
                 }
             }
@@ -441,6 +456,21 @@ fn meet_at_end(a: &BezierPiece, b: &BezierPiece) -> bool {
         }
         side
     };
+    // Most joints of an outline are smooth, or nearly, with each piece turning well under a
+    // quarter turn: the line through `j` square to the tangent there (into `j` along `a`, or
+    // out of it along `b`) has `a` behind it and `b` ahead. Tried first, as it is one test.
+    let tangent_in = ra.iter().rev().find(|&&q| q != (0.0, 0.0));
+    let tangent_out = rb.iter().find(|&&q| q != (0.0, 0.0));
+    for t in [tangent_in.map(|&(x, y)| (-x, -y)), tangent_out.copied()]
+        .into_iter()
+        .flatten()
+    {
+        // Along (−t.y, t.x): `d × q = −(t · q)`, so points behind `j` are on its left.
+        let d = (-t.1, t.0);
+        if side(d, ra) == 1 && side(d, rb) == -1 {
+            return true;
+        }
+    }
     // The tangents at the joint first: `a`'s last control point and `b`'s first.
     for &d in ra.iter().rev().chain(rb.iter()) {
         if d == (0.0, 0.0) {
@@ -534,6 +564,63 @@ mod tests {
         assert!(!winding_is_zero_or_one(&[outer.clone(), apart.clone()]));
         let apart = square(20.0, 0.0, 4.0, true);
         assert!(winding_is_zero_or_one(&[outer.clone(), apart.clone()]));
+    }
+
+    #[test]
+    fn joints_pass_only_where_the_hulls_meet_at_the_joint_alone() {
+        let piece = |p: &[(f64, f64)]| BezierPiece::new(p);
+        // Smooth, through a corner, and an inflection at the joint: the hulls meet at the
+        // joint only.
+        let a = piece(&[(0.0, 0.0), (1.0, 1.0), (2.0, 1.0)]);
+        assert!(meet_at_end(
+            &a,
+            &piece(&[(2.0, 1.0), (3.0, 1.0), (4.0, 0.0)])
+        ));
+        assert!(meet_at_end(
+            &a,
+            &piece(&[(2.0, 1.0), (3.0, 1.0), (4.0, 2.0)])
+        ));
+        let l = line((0.0, 0.0), (1.0, 0.0));
+        assert!(meet_at_end(&l, &line((1.0, 0.0), (1.0, 1.0))));
+        // A sharp turn (under a degree) still parts them.
+        assert!(meet_at_end(&l, &line((1.0, 0.0), (0.0, 0.01))));
+        // Folding back: straight along itself, or into the other's hull.
+        assert!(!meet_at_end(&l, &line((1.0, 0.0), (0.5, 0.0))));
+        let a = piece(&[(0.0, 0.0), (2.0, 2.0), (4.0, 0.0)]);
+        assert!(!meet_at_end(
+            &a,
+            &piece(&[(4.0, 0.0), (3.0, 0.5), (1.0, 0.5)])
+        ));
+        // Tangent at the joint but curling back past it.
+        let b = piece(&[(2.0, 1.0), (3.0, 1.0), (1.0, 0.8)]);
+        assert!(!meet_at_end(
+            &piece(&[(0.0, 0.0), (1.0, 1.0), (2.0, 1.0)]),
+            &b
+        ));
+        // Not joined at all.
+        assert!(!meet_at_end(&l, &line((1.5, 0.0), (2.0, 1.0))));
+    }
+
+    #[test]
+    fn a_piece_crossing_the_one_before_it_fails() {
+        // `b` leaves the joint inside `a`'s arch and comes out through `a`: only the pair
+        // `(a, b)` can tell, as every other pair of pieces is apart.
+        let a = BezierPiece::new(&[(0.0, 0.0), (5.0, 5.0), (10.0, 0.0)]);
+        let b = BezierPiece::new(&[(10.0, 0.0), (8.0, 1.0), (8.0, 2.0), (10.5, 1.0)]);
+        let rest = [
+            (10.5, 1.0),
+            (12.0, 1.0),
+            (12.0, -3.0),
+            (0.0, -3.0),
+            (0.0, 0.0),
+        ];
+        let mut c = vec![a, b];
+        c.extend(rest.windows(2).map(|w| line(w[0], w[1])));
+        assert!(turns_under_half(&b));
+        assert!(!winding_is_zero_or_one(&[c.clone()]));
+        // The same contour with `b` kept outside the arch holds.
+        c[1] = BezierPiece::new(&[(10.0, 0.0), (11.0, 0.0), (11.0, 0.5), (10.5, 1.0)]);
+        assert!(winding_is_zero_or_one(&[c]));
     }
 
     #[test]
