@@ -59,7 +59,7 @@ const MARGIN: f64 = 1e-5;
 /// piece ending where its first begins) has winding numbers `0` and one other value only.
 pub fn winding_is_zero_or_one(contours: &[Vec<BezierPiece>]) -> bool {
     let mut split = Vec::new();
-    pieces_apart(contours, &mut split) && nesting_is_zero_or_one(contours)
+    pieces_apart(contours, &mut split).is_some_and(|largest| nesting_with(contours, largest))
 }
 
 /// [`winding_is_zero_or_one`] without splitting, for paths (where a failure is more often a
@@ -67,10 +67,10 @@ pub fn winding_is_zero_or_one(contours: &[Vec<BezierPiece>]) -> bool {
 /// pieces found too close (counting stops at `limit`).
 pub(crate) fn proved_at_once(contours: &[Vec<BezierPiece>], limit: usize) -> Result<(), usize> {
     let mut split = Vec::new();
-    if !pieces_apart_until(contours, &mut split, limit, None) {
+    let Some(largest) = pieces_apart_until(contours, &mut split, limit, None) else {
         return Err(split.len() / 2);
-    }
-    if nesting_is_zero_or_one(contours) {
+    };
+    if nesting_with(contours, largest) {
         Ok(())
     } else {
         Err(0)
@@ -89,8 +89,8 @@ pub fn refine_until_proved(contours: &mut [Vec<BezierPiece>], rounds: usize) -> 
     for round in 0..=rounds {
         split.clear();
         let known = (round > 0).then_some(&fresh[..]);
-        if pieces_apart_until(contours, &mut split, usize::MAX, known) {
-            return nesting_is_zero_or_one(contours);
+        if let Some(largest) = pieces_apart_until(contours, &mut split, usize::MAX, known) {
+            return nesting_with(contours, largest);
         }
         if round == rounds || split.is_empty() {
             break;
@@ -136,9 +136,10 @@ pub(crate) fn split_half(p: &BezierPiece) -> (BezierPiece, BezierPiece) {
 }
 
 /// Steps 1 and 2: every piece turns under a half turn, and hulls are apart. Pieces that stop the
-/// proof go to `split` as `(contour, index)`; false when there are any, or when the outline
-/// cannot be proved by splitting.
-fn pieces_apart(contours: &[Vec<BezierPiece>], split: &mut Vec<(usize, usize)>) -> bool {
+/// proof go to `split` as `(contour, index)`; `None` when there are any, or when the outline
+/// cannot be proved by splitting, else the largest side of a piece's box (for step 3's margin,
+/// [`nesting_with`]).
+fn pieces_apart(contours: &[Vec<BezierPiece>], split: &mut Vec<(usize, usize)>) -> Option<f64> {
     pieces_apart_until(contours, split, usize::MAX, None)
 }
 
@@ -150,15 +151,16 @@ fn pieces_apart_until(
     split: &mut Vec<(usize, usize)>,
     limit: usize,
     fresh: Option<&[Vec<bool>]>,
-) -> bool {
+) -> Option<f64> {
     let is_fresh = |k: usize, i: usize| fresh.map_or(true, |f| f[k][i]);
     if contours.iter().map(Vec::len).sum::<usize>() > MAX_PIECES {
         // Pairs could take quadratic time: not worth proving.
-        return false;
+        return None;
     }
     let mut all: Vec<(usize, usize, Bbox)> =
         Vec::with_capacity(contours.iter().map(Vec::len).sum());
     let (mut lo, mut hi) = ((f64::MAX, f64::MAX), (f64::MIN, f64::MIN));
+    let mut largest = 0.0f64;
     for (k, c) in contours.iter().enumerate() {
         if c.len() < 3 {
             // Two pieces meet at both ends; one piece closes on itself.
@@ -167,7 +169,7 @@ fn pieces_apart_until(
         }
         for (i, p) in c.iter().enumerate() {
             if p.n < 2 || p.n > 4 {
-                return false;
+                return None;
             }
             if is_fresh(k, i) && !turns_under_half(p) {
                 split.push((k, i));
@@ -175,12 +177,13 @@ fn pieces_apart_until(
             let b = Bbox::of(p);
             lo = (lo.0.min(b.x0), lo.1.min(b.y0));
             hi = (hi.0.max(b.x1), hi.1.max(b.y1));
+            largest = largest.max((b.x1 - b.x0).max(b.y1 - b.y0));
             all.push((k, i, b));
         }
     }
     let size = (hi.0 - lo.0).max(hi.1 - lo.1);
     if !(size.is_finite() && size > 0.0) {
-        return false;
+        return None;
     }
     let margin = MARGIN * size;
     let few = all.len() <= ALL_PAIRS_MAX;
@@ -245,7 +248,7 @@ fn pieces_apart_until(
                 let b = near.trailing_zeros() as usize;
                 near &= near - 1;
                 if gathered.put(a, b, true) && !test_all(gathered.take(), split) {
-                    return false;
+                    return None;
                 }
             }
         }
@@ -260,15 +263,15 @@ fn pieces_apart_until(
                     break;
                 }
                 if gathered.put(a, b, !apart_in_y(&ba, bb)) && !test_all(gathered.take(), split) {
-                    return false;
+                    return None;
                 }
             }
         }
     }
     if !test_all(gathered.take(), split) {
-        return false;
+        return None;
     }
-    split.is_empty()
+    split.is_empty().then_some(largest)
 }
 
 /// Pairs of positions (under [`MAX_PIECES`]) gathered for [`pieces_apart_until`]'s tests.
@@ -298,8 +301,9 @@ impl Gathered {
 }
 
 /// Step 3: orientations and nesting give windings `0` and `s` only.
+#[cfg(test)]
 fn nesting_is_zero_or_one(contours: &[Vec<BezierPiece>]) -> bool {
-    let size = contours
+    let largest = contours
         .iter()
         .flatten()
         .map(|p| {
@@ -307,7 +311,12 @@ fn nesting_is_zero_or_one(contours: &[Vec<BezierPiece>]) -> bool {
             (b.x1 - b.x0).max(b.y1 - b.y0)
         })
         .fold(0.0, f64::max);
-    let margin = MARGIN * size;
+    nesting_with(contours, largest)
+}
+
+/// [`nesting_is_zero_or_one`] given the largest side of a piece's box (which step 2 finds).
+fn nesting_with(contours: &[Vec<BezierPiece>], largest: f64) -> bool {
+    let margin = MARGIN * largest;
     let mut sign = 0i32;
     for (k, c) in contours.iter().enumerate() {
         let area: f64 = c.iter().map(piece_area).sum();
@@ -599,6 +608,21 @@ mod tests {
         ));
         // Not joined at all.
         assert!(!meet_at_end(&l, &line((1.5, 0.0), (2.0, 1.0))));
+    }
+
+    #[test]
+    fn nesting_takes_its_margin_from_the_largest_piece() {
+        // Step 2 hands step 3 the largest side of a piece's box: 10 for the square, 3 for the
+        // hole (the outline's size, 10, would be no piece's).
+        let mut split = Vec::new();
+        let hole = square(3.0, 3.0, 3.0, false);
+        assert_eq!(pieces_apart(&[hole.clone()], &mut split), Some(3.0));
+        let both = [square(0.0, 0.0, 10.0, true), hole];
+        assert_eq!(pieces_apart(&both, &mut split), Some(10.0));
+        // A contour of area at most the margin squared has no orientation to trust.
+        let sliver = vec![square(0.0, 0.0, 1e-4, true)];
+        assert!(nesting_with(&sliver, 1e-4));
+        assert!(!nesting_with(&sliver, 1e2));
     }
 
     #[test]
