@@ -200,9 +200,11 @@ fn pieces_apart_until(
         }
         let (pa, pb) = (&contours[ka][ia], &contours[kb][ib]);
         let n = contours[ka].len();
-        let ok = if ka == kb && (ib + 1) % n == ia {
+        // `j` follows `i` round the contour (no division: `i < n`).
+        let follows = |i: usize, j: usize| if i + 1 == n { j == 0 } else { j == i + 1 };
+        let ok = if ka == kb && follows(ib, ia) {
             meet_at_end(pb, pa)
-        } else if ka == kb && (ia + 1) % n == ib {
+        } else if ka == kb && follows(ia, ib) {
             meet_at_end(pa, pb)
         } else {
             separated(pa, pb, margin)
@@ -444,9 +446,9 @@ fn meet_at_end(a: &BezierPiece, b: &BezierPiece) -> bool {
         }
         (r, to - from)
     };
-    let (ra, na) = rel(a, 0, a.n - 1);
-    let (rb, nb) = rel(b, 1, b.n);
-    let (ra, rb) = (&ra[..na], &rb[..nb]);
+    let (ra3, na) = rel(a, 0, a.n - 1);
+    let (rb3, nb) = rel(b, 1, b.n);
+    let (ra, rb) = (&ra3[..na], &rb3[..nb]);
     // 1 when every point is strictly left of d, −1 when every one is strictly right, by a small
     // angle (|d × q| over 1e-6 |d| |q|, compared squared: no square roots); else 0.
     let side = |d: (f64, f64), pts: &[(f64, f64)]| -> i32 {
@@ -467,18 +469,35 @@ fn meet_at_end(a: &BezierPiece, b: &BezierPiece) -> bool {
     };
     // Most joints of an outline are smooth, or nearly, with each piece turning well under a
     // quarter turn: the line through `j` square to the tangent there (into `j` along `a`, or
-    // out of it along `b`) has `a` behind it and `b` ahead. Tried first, as it is one test.
-    let tangent_in = ra.iter().rev().find(|&&q| q != (0.0, 0.0));
-    let tangent_out = rb.iter().find(|&&q| q != (0.0, 0.0));
-    for t in [tangent_in.map(|&(x, y)| (-x, -y)), tangent_out.copied()]
-        .into_iter()
-        .flatten()
-    {
-        // Along (−t.y, t.x): `d × q = −(t · q)`, so points behind `j` are on its left.
-        let d = (-t.1, t.0);
-        if side(d, ra) == 1 && side(d, rb) == -1 {
-            return true;
+    // out of it along `b`) has `a` behind it and `b` ahead. Tried first, without a branch per
+    // point: whether the first `n` of `pts` are all strictly left of `d` (or all right), by the
+    // angle of `side` (a point at `j` is on no side, as there).
+    let all_on = |d: (f64, f64), pts: &[(f64, f64); 3], n: usize, left: bool| -> bool {
+        let k = 1e-12 * (d.0 * d.0 + d.1 * d.1);
+        let mut ok = true;
+        for (i, &q) in pts.iter().enumerate() {
+            let c = cross(d, q);
+            ok &= (i >= n) | (((c > 0.0) == left) & (c * c > k * (q.0 * q.0 + q.1 * q.1)));
         }
+        ok
+    };
+    // Along (−t.y, t.x): `d × q = −(t · q)`, so points behind `j` are on its left.
+    let square_to = |t: (f64, f64)| {
+        let d = (-t.1, t.0);
+        all_on(d, &ra3, na, true) & all_on(d, &rb3, nb, false)
+    };
+    let (t_in, t_out) = ((-ra3[na - 1].0, -ra3[na - 1].1), rb3[0]);
+    // And halfway between them, for corners.
+    let unit = |t: (f64, f64)| {
+        let l = (t.0 * t.0 + t.1 * t.1).sqrt();
+        (t.0 / l, t.1 / l)
+    };
+    let halfway = || {
+        let (u, v) = (unit(t_in), unit(t_out));
+        (u.0 + v.0, u.1 + v.1)
+    };
+    if square_to(t_in) || square_to(t_out) || square_to(halfway()) {
+        return true;
     }
     // The tangents at the joint first: `a`'s last control point and `b`'s first.
     for &d in ra.iter().rev().chain(rb.iter()) {
