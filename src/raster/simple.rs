@@ -635,7 +635,10 @@ mod tests {
         // hole (the outline's size, 10, would be no piece's).
         let mut split = Vec::new();
         let hole = square(3.0, 3.0, 3.0, false);
-        assert_eq!(pieces_apart(std::slice::from_ref(&hole), &mut split), Some(3.0));
+        assert_eq!(
+            pieces_apart(std::slice::from_ref(&hole), &mut split),
+            Some(3.0)
+        );
         let both = [square(0.0, 0.0, 10.0, true), hole];
         assert_eq!(pieces_apart(&both, &mut split), Some(10.0));
         // A contour of area at most the margin squared has no orientation to trust.
