@@ -432,23 +432,35 @@ fn min_max(it: impl Iterator<Item = f64>) -> (f64, f64) {
 }
 
 /// Piece `a` ends where `b` starts, at `j`; true when their hulls meet only there: some line
-/// through `j` along a hull edge at `j` has every other point of `a` strictly on one side and
-/// every other point of `b` strictly on the other, by an angle.
+/// through `j` (square to the tangent into `j` or out of it, or halfway between those, or along
+/// a hull edge at `j` turned a hair either way) has every other point of `a` strictly on one
+/// side and every other point of `b` strictly on the other, by an angle.
 fn meet_at_end(a: &BezierPiece, b: &BezierPiece) -> bool {
-    let j = a.pts[a.n - 1];
-    if b.pts[0] != j {
+    if b.pts[0] != a.pts[a.n - 1] {
         return false;
     }
-    let rel = |p: &BezierPiece, from: usize, to: usize| {
-        let mut r = [(0.0, 0.0); 3];
-        for (k, q) in p.pts[from..to].iter().enumerate() {
-            r[k] = (q.0 - j.0, q.1 - j.1);
-        }
-        (r, to - from)
-    };
-    let (ra3, na) = rel(a, 0, a.n - 1);
-    let (rb3, nb) = rel(b, 1, b.n);
-    let (ra, rb) = (&ra3[..na], &rb3[..nb]);
+    // Each pair of piece sizes its own code, with the points in arrays of their own length.
+    match (a.n, b.n) {
+        (2, 2) => meet::<1, 1>(a, b),
+        (2, 3) => meet::<1, 2>(a, b),
+        (2, 4) => meet::<1, 3>(a, b),
+        (3, 2) => meet::<2, 1>(a, b),
+        (3, 3) => meet::<2, 2>(a, b),
+        (3, 4) => meet::<2, 3>(a, b),
+        (4, 2) => meet::<3, 1>(a, b),
+        (4, 3) => meet::<3, 2>(a, b),
+        (4, 4) => meet::<3, 3>(a, b),
+        _ => false,
+    }
+}
+
+/// [`meet_at_end`] for pieces of `NA + 1` and `NB + 1` control points.
+#[inline(always)]
+fn meet<const NA: usize, const NB: usize>(a: &BezierPiece, b: &BezierPiece) -> bool {
+    let j = a.pts[NA];
+    let ra: [(f64, f64); NA] = core::array::from_fn(|k| (a.pts[k].0 - j.0, a.pts[k].1 - j.1));
+    let rb: [(f64, f64); NB] =
+        core::array::from_fn(|k| (b.pts[k + 1].0 - j.0, b.pts[k + 1].1 - j.1));
     // 1 when every point is strictly left of d, −1 when every one is strictly right, by a small
     // angle (|d × q| over 1e-6 |d| |q|, compared squared: no square roots); else 0.
     let side = |d: (f64, f64), pts: &[(f64, f64)]| -> i32 {
@@ -470,23 +482,23 @@ fn meet_at_end(a: &BezierPiece, b: &BezierPiece) -> bool {
     // Most joints of an outline are smooth, or nearly, with each piece turning well under a
     // quarter turn: the line through `j` square to the tangent there (into `j` along `a`, or
     // out of it along `b`) has `a` behind it and `b` ahead. Tried first, without a branch per
-    // point: whether the first `n` of `pts` are all strictly left of `d` (or all right), by the
-    // angle of `side` (a point at `j` is on no side, as there).
-    let all_on = |d: (f64, f64), pts: &[(f64, f64); 3], n: usize, left: bool| -> bool {
+    // point: whether `pts` are all strictly left of `d` (or all right), by the angle of `side`
+    // (a point at `j` is on no side, as there).
+    let all_on = |d: (f64, f64), pts: &[(f64, f64)], left: bool| -> bool {
         let k = 1e-12 * (d.0 * d.0 + d.1 * d.1);
         let mut ok = true;
-        for (i, &q) in pts.iter().enumerate() {
+        for &q in pts {
             let c = cross(d, q);
-            ok &= (i >= n) | (((c > 0.0) == left) & (c * c > k * (q.0 * q.0 + q.1 * q.1)));
+            ok &= ((c > 0.0) == left) & (c * c > k * (q.0 * q.0 + q.1 * q.1));
         }
         ok
     };
     // Along (−t.y, t.x): `d × q = −(t · q)`, so points behind `j` are on its left.
     let square_to = |t: (f64, f64)| {
         let d = (-t.1, t.0);
-        all_on(d, &ra3, na, true) & all_on(d, &rb3, nb, false)
+        all_on(d, &ra, true) & all_on(d, &rb, false)
     };
-    let (t_in, t_out) = ((-ra3[na - 1].0, -ra3[na - 1].1), rb3[0]);
+    let (t_in, t_out) = ((-ra[NA - 1].0, -ra[NA - 1].1), rb[0]);
     // And halfway between them, for corners.
     let unit = |t: (f64, f64)| {
         let l = (t.0 * t.0 + t.1 * t.1).sqrt();
@@ -507,8 +519,8 @@ fn meet_at_end(a: &BezierPiece, b: &BezierPiece) -> bool {
         // The line through j along d: a on one side, b on the other; the points on d itself
         // are the edge, so test a rotated copy a hair to each side instead.
         for d in [rotate(d, 1e-4), rotate(d, -1e-4)] {
-            let sa = side(d, ra);
-            if sa != 0 && side(d, rb) == -sa {
+            let sa = side(d, &ra);
+            if sa != 0 && side(d, &rb) == -sa {
                 return true;
             }
         }
