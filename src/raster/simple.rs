@@ -215,8 +215,9 @@ fn pieces_apart_until(
         split.len() < 2 * limit
     };
     let apart_in_y = |a: &Bbox, b: &Bbox| (b.y0 > a.y1 + margin) | (a.y0 > b.y1 + margin);
-    // The pairs whose boxes overlap are gathered without a branch each (which ones overlap no
-    // branch predicts) and tested a chunk at a time: a small buffer, as it is zeroed on each
+    // The pairs whose boxes overlap are gathered without a branch for each pair looked at
+    // (which ones overlap no branch predicts) and tested a chunk at a time: a small buffer, as
+    // it is zeroed on each
     // call (one for every pair of 64 pieces was 4 KiB: callgrind counted 13 % fewer
     // instructions for DejaVu Sans's proofs without it, the same mispredictions).
     let mut gathered = Gathered {
@@ -230,8 +231,8 @@ fn pieces_apart_until(
         // A glyph's few pieces: every pair's boxes compared, one piece's box against those of
         // all the pieces after it into a mask (a loop the compiler vectorizes, two boxes at a
         // time), whose set bits are the pairs kept. Against a pair buffer written for every
-        // pair: 13 % fewer instructions for DejaVu Sans's and Cantarell's proofs (callgrind),
-        // as many mispredictions.
+        // pair looked at, 20 rounds of DejaVu Sans's proofs took 32.5 instead of 36.7 M
+        // instructions, Cantarell's 47.3 instead of 50.1 M (callgrind).
         let n = all.len();
         let (mut lo, mut hi) = ([[0.0; ALL_PAIRS_MAX]; 2], [[0.0; ALL_PAIRS_MAX]; 2]);
         for (i, e) in all.iter().enumerate() {
