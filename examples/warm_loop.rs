@@ -1,5 +1,6 @@
 //! Profiling loop: warm ASCII glyphs at one size (`COLD=1`: each outline decoded every time, as
-//! the glyphs bench's cold table; `CHARS=...`: only those glyphs; `ITERS`: rounds).
+//! the glyphs bench's cold table; `INTO=1`: into one reused bitmap, `Font::rasterize_into`;
+//! `CHARS=...`: only those glyphs; `ITERS`: rounds).
 use casteljau::font::{decode_outline, Font};
 use casteljau::raster::DenseRasterizer;
 fn main() {
@@ -16,7 +17,9 @@ fn main() {
         .and_then(|v| v.parse().ok())
         .unwrap_or(2000);
     let cold = std::env::var("COLD").is_ok();
+    let into = std::env::var("INTO").is_ok();
     let mut r = DenseRasterizer::new();
+    let mut out = casteljau::font::GlyphBitmap::default();
     for _ in 0..iters {
         for &g in &ids {
             n += if cold {
@@ -25,6 +28,9 @@ fn main() {
                     .unwrap()
                     .data
                     .len()
+            } else if into {
+                f.rasterize_into(g, px, 0.0, 0.0, &mut out).unwrap();
+                out.data.len()
             } else {
                 f.rasterize(g, px).unwrap().data.len()
             };

@@ -51,6 +51,22 @@ impl<'a> Font<'a> {
         })
     }
 
+    /// [`Font::rasterize_subpixel`] into `out`, whose buffer is reused: once it has grown to
+    /// the largest glyph drawn into it, rasterizing allocates nothing (for a glyph cache or an
+    /// atlas that copies each bitmap out). After an error `out` is empty.
+    pub fn rasterize_into(
+        &self,
+        glyph: GlyphId,
+        px_per_em: f64,
+        dx: f64,
+        dy: f64,
+        out: &mut GlyphBitmap,
+    ) -> Result<(), FontError> {
+        crate::raster::with_scratch(|r| {
+            self.rasterize_with_into(glyph, px_per_em, dx, dy, DEFAULT_TOLERANCE, r, out)
+        })
+    }
+
     /// [`Font::rasterize_subpixel`] with a flattening tolerance (pixels) and a rasterizer to
     /// reuse.
     pub fn rasterize_with(
@@ -62,13 +78,31 @@ impl<'a> Font<'a> {
         tolerance: f64,
         scratch: &mut DenseRasterizer,
     ) -> Result<GlyphBitmap, FontError> {
+        let mut out = GlyphBitmap::default();
+        self.rasterize_with_into(glyph, px_per_em, dx, dy, tolerance, scratch, &mut out)?;
+        Ok(out)
+    }
+
+    /// [`Font::rasterize_with`] into `out`, as [`Font::rasterize_into`].
+    #[allow(clippy::too_many_arguments)]
+    pub fn rasterize_with_into(
+        &self,
+        glyph: GlyphId,
+        px_per_em: f64,
+        dx: f64,
+        dy: f64,
+        tolerance: f64,
+        scratch: &mut DenseRasterizer,
+        out: &mut GlyphBitmap,
+    ) -> Result<(), FontError> {
+        out.clear();
         // A bad size is an error even for a glyph with no outline.
         check_placement(px_per_em, dx, dy)?;
         let Some(outline) = self.outlines.get(self, glyph)? else {
-            return Ok(GlyphBitmap::default());
+            return Ok(());
         };
         let s = px_per_em / self.units_per_em().max(1) as f64;
-        rasterize_outline(outline, s, dx, dy, tolerance, scratch, glyph.0)
+        rasterize_outline(outline, s, dx, dy, tolerance, scratch, glyph.0, out)
     }
 
     /// Rasterize an outline of this font (from [`super::decode_outline`], font units) as
@@ -86,7 +120,17 @@ impl<'a> Font<'a> {
     ) -> Result<GlyphBitmap, FontError> {
         check_placement(px_per_em, dx, dy)?;
         let s = px_per_em / self.units_per_em().max(1) as f64;
-        rasterize_outline(outline, s, dx, dy, tolerance, scratch, glyph.0)
+        let mut out = GlyphBitmap::default();
+        rasterize_outline(outline, s, dx, dy, tolerance, scratch, glyph.0, &mut out)?;
+        Ok(out)
+    }
+}
+
+impl GlyphBitmap {
+    /// Empty it (no pixels, at the origin), keeping the buffer's memory.
+    fn clear(&mut self) {
+        (self.left, self.top, self.width, self.height) = (0, 0, 0, 0);
+        self.data.clear();
     }
 }
 
@@ -116,7 +160,9 @@ fn check_placement(px_per_em: f64, dx: f64, dy: f64) -> Result<(), FontError> {
 }
 
 /// Rasterize an outline (font units, y-up) at scale `s` (pixels per font unit) with the pen
-/// origin at `(dx, dy)` into a tight bitmap.
+/// origin at `(dx, dy)` into a tight bitmap, `out`, whose buffer is reused (empty after an
+/// error).
+#[allow(clippy::too_many_arguments)]
 fn rasterize_outline(
     o: &Outline,
     s: f64,
@@ -125,12 +171,14 @@ fn rasterize_outline(
     tolerance: f64,
     ras: &mut DenseRasterizer,
     gid: u16,
-) -> Result<GlyphBitmap, FontError> {
+    out: &mut GlyphBitmap,
+) -> Result<(), FontError> {
+    out.clear();
     if !(tolerance.is_finite() && tolerance > 0.0) {
         return Err(FontError::InvalidSize(tolerance));
     }
     if o.verbs.is_empty() {
-        return Ok(GlyphBitmap::default());
+        return Ok(());
     }
     // Pixel bounds of the control box (the outline lies inside it); y flips.
     let b = o.bounds;
@@ -141,7 +189,7 @@ fn rasterize_outline(
     }
     let (w, h) = (x1 - x0, y1 - y0);
     if w <= 0.0 || h <= 0.0 {
-        return Ok(GlyphBitmap::default());
+        return Ok(());
     }
     if w > crate::raster::MAX_DIMENSION as f64
         || h > crate::raster::MAX_DIMENSION as f64
@@ -153,7 +201,8 @@ fn rasterize_outline(
     // Font units to bitmap pixels.
     let (ox, oy) = (dx - x0, dy - y0);
     let px = move |p: (f32, f32)| Point::new(p.0 as f64 * s + ox, oy - p.1 as f64 * s);
-    let mut data = vec![0u8; w as usize * h as usize];
+    out.data.resize(w as usize * h as usize, 0);
+    let data = &mut out.data[..];
     // An outline never proved (decoded without the cache): proving it costs less than the
     // per-pixel proof, and at small sizes that one gives up on most rows (two contours share
     // pixels), which then go to the row rasterizer.
@@ -170,13 +219,13 @@ fn rasterize_outline(
     if proved && dense_fits(w, h) {
         if let Some(mut sink) = ras.begin_proved_small(w, h) {
             emit(o, px, s, tolerance, &mut sink);
-            sink.finish(&mut data);
+            sink.finish(data);
         } else {
             let mut sink = ras.begin_proved(w, h);
             emit(o, px, s, tolerance, &mut sink);
-            sink.finish(&mut data);
+            sink.finish(data);
         }
-    } else if dense_fits(w, h) && by_boundary(o, px, s, tolerance, ras, w, h, &mut data) {
+    } else if dense_fits(w, h) && by_boundary(o, px, s, tolerance, ras, w, h, data) {
         // Overlapping contours that only cross: the boundary of the inside, accumulated.
     } else {
         if o.contours_proved {
@@ -185,15 +234,10 @@ fn rasterize_outline(
             ras.begin(w, h);
         }
         emit(o, px, s, tolerance, ras);
-        ras.finish(&mut data);
+        ras.finish(data);
     }
-    Ok(GlyphBitmap {
-        left: x0 as i32,
-        top: y0 as i32,
-        width: w,
-        height: h,
-        data,
-    })
+    (out.left, out.top, out.width, out.height) = (x0 as i32, y0 as i32, w, h);
+    Ok(())
 }
 
 /// Fill an outline through the boundary of its inside (non-zero rule) into `data`, `w × h`;

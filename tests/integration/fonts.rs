@@ -151,3 +151,77 @@ fn metrics_and_subpixel_offsets() {
     let sum = |v: &[u8]| v.iter().map(|&x| x as i64).sum::<i64>();
     assert!((sum(&a.data) - sum(&b.data)).abs() <= 2 * a.height as i64);
 }
+
+#[test]
+fn rasterizing_into_a_bitmap_reuses_it_and_draws_the_same() {
+    let d = read("Cantarell-Regular.otf");
+    let f = Font::from_bytes(&d, 0).unwrap();
+    let mut out = casteljau::font::GlyphBitmap::default();
+    // The largest glyph first: every later one fits in its buffer.
+    let big = f.glyph_id('W').unwrap();
+    f.rasterize_into(big, 64.0, 0.25, 0.0, &mut out).unwrap();
+    assert_eq!(out, f.rasterize_subpixel(big, 64.0, 0.25, 0.0).unwrap());
+    let (at, room) = (out.data.as_ptr(), out.data.capacity());
+    for (c, px) in [
+        ('a', 12.0),
+        ('W', 40.0),
+        (' ', 24.0),
+        ('.', 8.0),
+        ('g', 63.0),
+    ] {
+        let g = f.glyph_id(c).unwrap();
+        f.rasterize_into(g, px, 0.25, 0.0, &mut out).unwrap();
+        assert_eq!(
+            out,
+            f.rasterize_subpixel(g, px, 0.25, 0.0).unwrap(),
+            "{c} {px}"
+        );
+        assert_eq!(
+            (out.data.as_ptr(), out.data.capacity()),
+            (at, room),
+            "{c} {px}"
+        );
+        // The space has no pixels.
+        assert_eq!(out.data.is_empty(), c == ' ', "{c} {px}");
+    }
+    // A bad size is an error and leaves the bitmap empty, its buffer kept.
+    f.rasterize_into(big, 64.0, 0.0, 0.0, &mut out).unwrap();
+    assert!(f.rasterize_into(big, f64::NAN, 0.0, 0.0, &mut out).is_err());
+    assert_eq!(out, casteljau::font::GlyphBitmap::default());
+    assert_eq!(out.data.capacity(), room);
+}
+
+#[test]
+fn warm_glyphs_allocate_their_bitmap_only_and_nothing_into_a_reused_one() {
+    let chars: Vec<char> = ('!'..='~').collect();
+    for file in ["DejaVuSans.ttf", "Cantarell-Regular.otf"] {
+        let d = read(file);
+        let f = Font::from_bytes(&d, 0).unwrap();
+        let ids: Vec<_> = chars.iter().map(|&c| f.glyph_id(c).unwrap()).collect();
+        let sizes = [8.0, 24.0, 100.0, 200.0];
+        let mut out = casteljau::font::GlyphBitmap::default();
+        // Warm: the outlines decoded and proved, the buffers grown.
+        for &px in &sizes {
+            for &g in &ids {
+                f.rasterize_into(g, px, 0.0, 0.0, &mut out).unwrap();
+            }
+        }
+        let into = allocation_counter::measure(|| {
+            for &px in &sizes {
+                for &g in &ids {
+                    f.rasterize_into(g, px, 0.0, 0.0, &mut out).unwrap();
+                }
+            }
+        });
+        assert_eq!(into.count_total, 0, "{file}");
+        let mut drawn = 0;
+        let own = allocation_counter::measure(|| {
+            for &px in &sizes {
+                for &g in &ids {
+                    drawn += usize::from(!f.rasterize(g, px).unwrap().data.is_empty());
+                }
+            }
+        });
+        assert_eq!(own.count_total, drawn as u64, "{file}");
+    }
+}
