@@ -160,8 +160,8 @@ fn check_placement(px_per_em: f64, dx: f64, dy: f64) -> Result<(), FontError> {
 }
 
 /// Rasterize an outline (font units, y-up) at scale `s` (pixels per font unit) with the pen
-/// origin at `(dx, dy)` into a tight bitmap, `out`, whose buffer is reused (empty after an
-/// error).
+/// origin at `(dx, dy)` into a tight bitmap, `out`, empty on entry (its buffer is reused; it
+/// stays empty after an error).
 #[allow(clippy::too_many_arguments)]
 fn rasterize_outline(
     o: &Outline,
@@ -173,7 +173,6 @@ fn rasterize_outline(
     gid: u16,
     out: &mut GlyphBitmap,
 ) -> Result<(), FontError> {
-    out.clear();
     if !(tolerance.is_finite() && tolerance > 0.0) {
         return Err(FontError::InvalidSize(tolerance));
     }
