@@ -248,6 +248,7 @@ impl Pixmap {
             blend: paint.blend,
             pattern: Vec::new(),
             append: len >= crate::raster::memory::APPEND_FROM,
+            len,
         };
         let done = fill_path_into(
             path,
@@ -398,6 +399,8 @@ struct Compositor<'a> {
     /// Whether pixels beyond those written are appended as they come, rather than zeroed a
     /// row at a time and then written: see [`crate::raster::memory::APPEND_FROM`].
     append: bool,
+    /// The whole image's bytes.
+    len: usize,
 }
 
 impl Compositor<'_> {
@@ -412,7 +415,26 @@ impl Compositor<'_> {
     }
 }
 
+/// The shortest run a [`Compositor`] that appends takes as a run: below it, appending the
+/// run's pixels with the span around it (blocks composited onto zeros on the stack) costs less
+/// than a call to copy them on their own. Callgrind, the paths bench's star at 1024 px: 16 %
+/// fewer instructions and 21 % fewer mispredicted branches than with 16. Written in place
+/// (over pixels already there, or a pixmap zeroed ahead), a span's pixels are each blended, and
+/// the default stays (the star at 4096 px: 11 % more instructions with 64).
+const APPENDED_RUN_MIN: usize = 64;
+
 impl RowSink for Compositor<'_> {
+    #[inline]
+    fn run_min(&self) -> usize {
+        // Rows still to come are appended unless the pixels are all there (zeroed ahead, or
+        // filled before).
+        if self.append && self.data.len() < self.len {
+            APPENDED_RUN_MIN
+        } else {
+            crate::raster::RUN_MIN
+        }
+    }
+
     fn span(&mut self, y: u32, x0: u32, cov: &[u8]) {
         let r = self.reach(y, x0, cov.len());
         if self.data.len() >= r.end {

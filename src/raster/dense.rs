@@ -47,10 +47,18 @@ pub trait RowSink {
     fn span(&mut self, y: u32, x0: u32, cov: &[u8]);
     /// Coverage `cov` (not 0) for each of pixels `x0 .. x0 + len` of row `y`.
     fn run(&mut self, y: u32, x0: u32, len: u32, cov: u8);
+    /// The shortest stretch of one coverage value that is given as a run; shorter ones are
+    /// written into the spans around them. A sink whose runs cost more than that many pixels
+    /// of a span asks for longer ones (default 16).
+    #[inline]
+    fn run_min(&self) -> usize {
+        RUN_MIN
+    }
 }
 
-/// Runs of one coverage value at least this long are given to a [`RowSink`] as runs.
-pub(super) const RUN_MIN: usize = 16;
+/// Runs of one coverage value at least this long are given to a [`RowSink`] as runs, unless
+/// it asks otherwise ([`RowSink::run_min`]).
+pub(crate) const RUN_MIN: usize = 16;
 
 /// Something lines go into: the dense rasterizer, tracked or proved.
 pub(crate) trait LineSink {
@@ -417,8 +425,8 @@ impl Grid {
     }
 
     /// The sweep one row at a time, into `sink`, for the rows `r` where `wanted(r)` holds.
-    /// Runs of one value longer than [`RUN_MIN`] go out as runs, the rest as spans through
-    /// `buf`. Every row is cleared.
+    /// Runs of one value of at least [`RowSink::run_min`] pixels go out as runs, the rest as
+    /// spans through `buf`. Every row is cleared.
     fn sweep_spans(
         &mut self,
         rule: FillRule,
@@ -441,6 +449,7 @@ impl Grid {
         cov: impl Fn(f32) -> u8,
     ) {
         let (w, stride, words) = (self.width, self.stride, self.words);
+        let run_min = sink.run_min().max(1);
         buf.clear();
         buf.resize(w, 0);
         for r in 0..self.height {
@@ -474,7 +483,7 @@ impl Grid {
                     } else if c > x {
                         // Pixels `x .. c` hold one value.
                         let v = cov(before);
-                        if c - x >= RUN_MIN {
+                        if c - x >= run_min {
                             sink.span(y, from as u32, &buf[from..x]);
                             if v != 0 {
                                 sink.run(y, x as u32, (c - x) as u32, v);
@@ -494,7 +503,7 @@ impl Grid {
             let v = cov(sum);
             if v == 0 || x == w {
                 sink.span(y, from as u32, &buf[from..x]);
-            } else if w - x >= RUN_MIN {
+            } else if w - x >= run_min {
                 sink.span(y, from as u32, &buf[from..x]);
                 sink.run(y, x as u32, (w - x) as u32, v);
             } else {

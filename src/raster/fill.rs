@@ -181,6 +181,10 @@ impl<S: RowSink> RowSink for Band<'_, S> {
     fn run(&mut self, y: u32, x0: u32, len: u32, cov: u8) {
         self.0.run(y + self.1, x0, len, cov)
     }
+    #[inline]
+    fn run_min(&self) -> usize {
+        self.0.run_min()
+    }
 }
 
 thread_local! {

@@ -55,6 +55,7 @@ use accumulate::{accumulate, Piece};
 use core::fmt;
 pub(crate) use dense::dense_fits;
 pub(crate) use dense::LineSink;
+pub(crate) use dense::RUN_MIN;
 pub use dense::{fill_contours, DenseRasterizer, RowSink, DENSE_MAX_PIXELS};
 pub(crate) use fill::with_scratch;
 pub use fill::{fill_path_into, fill_path_rows, BAND_PIXELS};
@@ -558,8 +559,9 @@ impl Rasterizer {
             let mut pos = span0;
             runs.clear();
             // A stretch of one value: a run when long, else written into the row.
+            let run_min = sink.run_min().max(1);
             let mut gap = |out: &mut [u8], a: usize, b: usize, v: u8| {
-                if use_runs && b - a >= dense::RUN_MIN {
+                if use_runs && b - a >= run_min {
                     runs.push((a, b, v));
                 } else {
                     out[a..b].fill(v);

@@ -887,3 +887,131 @@ proptest! {
         prop_assert!(a.data() == b.data(), "{} × {}", w, h);
     }
 }
+
+/// A sink that asks for runs of at least `run_min` pixels and assembles what it is given,
+/// counting runs shorter than that and pixels given twice.
+struct RunRecorder {
+    w: usize,
+    img: Vec<u8>,
+    given: Vec<bool>,
+    run_min: usize,
+    runs: usize,
+    short_runs: usize,
+    twice: usize,
+}
+
+impl RunRecorder {
+    fn new(w: u32, h: u32, run_min: usize) -> RunRecorder {
+        let n = w as usize * h as usize;
+        RunRecorder {
+            w: w as usize,
+            img: vec![0; n],
+            given: vec![false; n],
+            run_min,
+            runs: 0,
+            short_runs: 0,
+            twice: 0,
+        }
+    }
+    fn put(&mut self, y: u32, x: usize, v: u8) {
+        let i = y as usize * self.w + x;
+        self.twice += self.given[i] as usize;
+        self.given[i] = true;
+        self.img[i] = v;
+    }
+}
+
+impl casteljau::raster::RowSink for RunRecorder {
+    fn span(&mut self, y: u32, x0: u32, cov: &[u8]) {
+        for (k, &v) in cov.iter().enumerate() {
+            self.put(y, x0 as usize + k, v);
+        }
+    }
+    fn run(&mut self, y: u32, x0: u32, len: u32, cov: u8) {
+        self.runs += 1;
+        self.short_runs += ((len as usize) < self.run_min) as usize;
+        for k in 0..len as usize {
+            self.put(y, x0 as usize + k, cov);
+        }
+    }
+    fn run_min(&self) -> usize {
+        self.run_min
+    }
+}
+
+/// Whatever run length a sink asks for, it gets the same pixels, each once, and no run shorter
+/// than it asked for: on the proved road (a circle), the boundary road (the paths bench's star
+/// under even-odd and its random path), in bands (1,100 px) and through the row rasterizer.
+#[test]
+fn a_sink_gets_the_same_pixels_whatever_run_length_it_asks_for() {
+    let star = |s: f64| {
+        let mut b = PathBuilder::new();
+        for k in 0..64 {
+            let a = (k * 27 % 64) as f64 * std::f64::consts::TAU / 64.0;
+            let (x, y) = (0.5 * s + 0.45 * s * a.cos(), 0.5 * s + 0.45 * s * a.sin());
+            if k == 0 {
+                b.move_to(x, y)
+            } else {
+                b.line_to(x, y)
+            };
+        }
+        b.close();
+        b.finish().unwrap()
+    };
+    let random = |s: f64| {
+        let cubics = crate::fixtures::random_cubics(s);
+        let mut b = PathBuilder::new();
+        b.move_to(cubics[0][0].x, cubics[0][0].y);
+        for [_, c1, c2, e] in cubics {
+            b.cubic_to(c1.x, c1.y, c2.x, c2.y, e.x, e.y);
+        }
+        b.close();
+        b.finish().unwrap()
+    };
+    let circle =
+        |s: f64| casteljau::image::draw::circle_path(Point::new(0.5 * s, 0.5 * s), 0.4 * s);
+    let t = Affine::IDENTITY;
+    for s in [256u32, 1100] {
+        let sf = s as f64;
+        let shapes = [
+            ("circle", circle(sf), FillRule::NonZero),
+            ("star", star(sf), FillRule::EvenOdd),
+            ("random", random(sf), FillRule::NonZero),
+        ];
+        for (name, path, rule) in &shapes {
+            let draw = |run_min: usize, rows: bool| {
+                let mut rec = RunRecorder::new(s, s, run_min);
+                if rows {
+                    let mut r = Rasterizer::new(s, s).unwrap();
+                    r.add_path(path, &t, 0.005).unwrap();
+                    r.rasterize_into(*rule, &mut rec);
+                } else {
+                    casteljau::raster::fill_path_into(path, &t, *rule, 0.005, s, s, &mut rec)
+                        .unwrap();
+                }
+                rec
+            };
+            for rows in [false, true] {
+                if rows && s > 256 {
+                    continue;
+                }
+                let base = draw(16, rows);
+                assert!(base.runs > 0, "{name} at {s} px gives runs");
+                for run_min in [1, 64, 1 << 20] {
+                    let got = draw(run_min, rows);
+                    let at = format!("{name} at {s} px, rows {rows}, runs of {run_min}");
+                    assert_eq!(got.twice, 0, "{at}: a pixel given twice");
+                    assert_eq!(got.short_runs, 0, "{at}: a run shorter than asked for");
+                    assert!(got.img == base.img, "{at}: other pixels");
+                    // The stretches of one value are the same whatever is asked; the longer
+                    // the runs asked for, the fewer of them are runs.
+                    match run_min {
+                        1 => assert!(got.runs >= base.runs, "{at}: no fewer runs"),
+                        64 => assert!(got.runs <= base.runs, "{at}: no more runs"),
+                        _ => assert_eq!(got.runs, 0, "{at}: no stretch is that long"),
+                    }
+                }
+            }
+        }
+    }
+}
