@@ -41,7 +41,7 @@ pub(crate) struct Polygon {
     pts: Vec<Point>,
     /// The first point of each contour.
     starts: Vec<usize>,
-    segments: Vec<(Point, Point)>,
+    segments: Vec<Signed>,
     scratch: Scratch,
     /// The grid step of a boundary [`Polygon::prepare`]d and not yet given out.
     back: Option<f64>,
@@ -61,8 +61,8 @@ impl Polygon {
     }
 
     /// The polygon's own lines, each contour closed, as pieces for a sink that takes lines in
-    /// any order ([`crate::raster::dense::ProvedSink::segment`]).
-    pub(crate) fn lines(&mut self) -> &[(Point, Point)] {
+    /// any order ([`crate::raster::dense::ProvedSink::signed_segment`]), each counted as given.
+    pub(crate) fn lines(&mut self) -> &[Signed] {
         let Polygon {
             pts,
             starts,
@@ -73,10 +73,10 @@ impl Polygon {
         for (k, &s) in starts.iter().enumerate() {
             let e = starts.get(k + 1).copied().unwrap_or(pts.len());
             let c = &pts[s..e];
-            segments.extend(c.windows(2).map(|w| (w[0], w[1])));
+            segments.extend(c.windows(2).map(|w| (w[0], w[1], true)));
             if let (Some(&first), Some(&last)) = (c.first(), c.last()) {
                 if first != last {
-                    segments.push((last, first));
+                    segments.push((last, first, true));
                 }
             }
         }
@@ -84,13 +84,13 @@ impl Polygon {
     }
 
     /// The pieces of the boundary of the polygon's inside under `rule` into `emit`, piece by
-    /// piece, each with the inside on its right ([`boundary`]). A refusal comes before the
+    /// piece, each with the side the inside is on ([`boundary`]). A refusal comes before the
     /// first piece, but for a contour with no ray to start from (every sloped line crossed at
     /// its midpoint) or whose crossings do not add up (which exact tests cannot give).
     pub(crate) fn boundary_into(
         &mut self,
         rule: FillRule,
-        emit: impl FnMut(Point, Point),
+        emit: impl FnMut(Point, Point, bool),
     ) -> Result<(), Refused> {
         self.starts.push(self.pts.len());
         let found = boundary(&self.pts, &self.starts, rule, &mut self.scratch, emit);
@@ -128,7 +128,7 @@ impl Polygon {
     pub(crate) fn prepared_into(
         &mut self,
         rule: FillRule,
-        emit: impl FnMut(Point, Point),
+        emit: impl FnMut(Point, Point, bool),
     ) -> Result<(), Refused> {
         let found = match self.back.take() {
             Some(back) => emit_boundary(rule, &mut self.scratch, back, emit),
@@ -140,10 +140,10 @@ impl Polygon {
     }
 
     /// The pieces, kept, after [`Polygon::prepare`].
-    pub(crate) fn prepared(&mut self, rule: FillRule) -> Result<&[(Point, Point)], Refused> {
+    pub(crate) fn prepared(&mut self, rule: FillRule) -> Result<&[Signed], Refused> {
         let mut segments = core::mem::take(&mut self.segments);
         segments.clear();
-        let found = self.prepared_into(rule, |a, b| segments.push((a, b)));
+        let found = self.prepared_into(rule, |a, b, right| segments.push((a, b, right)));
         trim(&mut segments);
         self.segments = segments;
         found.map(|()| &self.segments[..])
@@ -169,6 +169,10 @@ impl LineSink for Polygon {
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub(crate) struct Refused;
 
+/// A boundary piece `(a, b, right)`: from `a` to `b`, `right` when the inside is on its right
+/// (see [`boundary`]).
+pub(crate) type Signed = (Point, Point, bool);
+
 /// A point on the integer grid, coordinates times `2 · 2ᵏ` (even, so midpoints are points too).
 type P = (i64, i64);
 
@@ -191,8 +195,10 @@ fn meet(a: &[i64; 4], b: &[i64; 4]) -> bool {
 }
 
 /// The boundary pieces of the polygon whose contours are `pts[starts[i]..starts[i + 1]]`
-/// (pixel space, y down, each contour closed implicitly), under `rule`: `emit(a, b)` gets each
-/// piece, turned so that the inside is on its right (its natural accumulation adds the inside).
+/// (pixel space, y down, each contour closed implicitly), under `rule`: `emit(a, b, right)` gets
+/// each piece in its line's direction, in order round each contour (consecutive pieces join),
+/// with `right` true when the inside is on its right (its natural accumulation adds the
+/// inside), false when on its left (it adds the inside counted negatively, as if turned round).
 /// `Err(Refused)` for contacts other than proper crossings that the second try (points moved by
 /// up to [`JITTER`] grid steps) does not part, or points too far out for the grid.
 pub(crate) fn boundary(
@@ -200,7 +206,7 @@ pub(crate) fn boundary(
     starts: &[usize],
     rule: FillRule,
     scratch: &mut Scratch,
-    emit: impl FnMut(Point, Point),
+    emit: impl FnMut(Point, Point, bool),
 ) -> Result<(), Refused> {
     match prepare(pts, starts, scratch)? {
         Some(back) => emit_boundary(rule, scratch, back, emit),
@@ -245,7 +251,7 @@ fn emit_boundary(
     rule: FillRule,
     scratch: &mut Scratch,
     back: f64,
-    mut emit: impl FnMut(Point, Point),
+    mut emit: impl FnMut(Point, Point, bool),
 ) -> Result<(), Refused> {
     let fill = |w: i64| match rule {
         FillRule::NonZero => w != 0,
@@ -256,7 +262,6 @@ fn emit_boundary(
         contours,
         first_hit,
         along,
-        reversed,
         seeds,
         ..
     } = scratch;
@@ -282,24 +287,13 @@ fn emit_boundary(
             }
         }
         let start = w;
-        // Pieces turned around come out last first, so that a run of them joins end to end
-        // as given (a sink then needs no jump between them).
-        reversed.clear();
-        fn flush(reversed: &mut Vec<(Point, Point)>, emit: &mut impl FnMut(Point, Point)) {
-            for &(p, q) in reversed.iter().rev() {
-                emit(p, q);
-            }
-            reversed.clear();
-        }
+        // Every piece in its line's direction, with the side the inside is on: consecutive
+        // ones join end to end, whichever side they bound (a sink then needs no jump between
+        // them).
         let mut piece = |a: Point, b: Point, w: i64| {
             let (left, right) = (fill(w), fill(w + 1));
-            if left && !right {
-                reversed.push((b, a));
-                return;
-            }
-            flush(reversed, &mut emit);
-            if right && !left {
-                emit(a, b);
+            if left != right {
+                emit(a, b, right);
             }
         };
         for l in (s..last).chain(first..s) {
@@ -311,7 +305,6 @@ fn emit_boundary(
             }
             piece(from, unit(q[l + 1]), w);
         }
-        flush(reversed, &mut emit);
         if w != start {
             return Err(Refused);
         }
@@ -617,8 +610,6 @@ pub(crate) struct Scratch {
     hits: Vec<(u32, f64, i8, Point)>,
     first_hit: Vec<u32>,
     along: Vec<(f64, i8, Point)>,
-    /// A run of pieces turned around, held to come out last first.
-    reversed: Vec<(Point, Point)>,
     /// Per contour: the line the walk starts from and the winding left of its midpoint.
     seeds: Vec<Option<(usize, i64)>>,
     /// The midpoints of the seeds' lines, by height, with their line and contour.
@@ -1220,14 +1211,16 @@ mod tests {
                 };
                 fill(&mut poly);
                 let mut whole = Vec::new();
-                poly.boundary_into(rule, |a, b| whole.push((a, b))).unwrap();
+                poly.boundary_into(rule, |a, b, r| whole.push((a, b, r)))
+                    .unwrap();
                 fill(&mut poly);
                 let at_most = poly.prepare().unwrap();
                 let kept = poly.prepared(rule).unwrap().to_vec();
                 fill(&mut poly);
                 poly.prepare().unwrap();
                 let mut given = Vec::new();
-                poly.prepared_into(rule, |a, b| given.push((a, b))).unwrap();
+                poly.prepared_into(rule, |a, b, r| given.push((a, b, r)))
+                    .unwrap();
                 assert_eq!(kept, whole, "{rule:?}");
                 assert_eq!(given, whole, "{rule:?}");
                 assert!(whole.len() <= at_most, "{} > {at_most}", whole.len());
@@ -1238,6 +1231,16 @@ mod tests {
         poly.move_to(cases[0][0][0]);
         cases[0][0][1..].iter().for_each(|&p| poly.line_to(p));
         assert_eq!(poly.prepare().unwrap(), 7 + 1 + 2 * 14);
+        // Under even-odd every one of the 7 + 2 · 14 pieces bounds the inside, on either side:
+        // given in their lines' direction, each starts where the one before it ends.
+        let mut pieces = Vec::new();
+        poly.prepared_into(FillRule::EvenOdd, |a, b, r| pieces.push((a, b, r)))
+            .unwrap();
+        assert_eq!(pieces.len(), 7 + 2 * 14);
+        assert!(pieces.iter().any(|p| p.2) && pieces.iter().any(|p| !p.2));
+        for (k, w) in pieces.windows(2).enumerate() {
+            assert_eq!(w[0].1, w[1].0, "piece {} joins the one before it", k + 1);
+        }
     }
 
     /// Polygons filled through their boundary, into a `w × h` mask.
@@ -1271,7 +1274,9 @@ mod tests {
             many_lines,
             ..Scratch::default()
         };
-        boundary(&pts, &starts, rule, &mut scratch, |a, b| s.segment(a, b))?;
+        boundary(&pts, &starts, rule, &mut scratch, |a, b, right| {
+            s.signed_segment(a, b, right)
+        })?;
         s.finish_rows(&mut SpanSink(
             |y: u32, x0: u32, cov: &[u8]| {
                 let at = (y * w + x0) as usize;

@@ -249,7 +249,8 @@ impl Grid {
         clamp_point(p, self.wf, self.hf)
     }
 
-    /// Accumulate a line (inside the image); `row(r, xa, xb)` sees each row it crosses.
+    /// Accumulate a line (inside the image), counted `sign` times (1, or −1 for a line counted
+    /// as if turned round); `row(r, xa, xb)` sees each row it crosses.
     ///
     /// With `MARK` the cells written are marked in `bits` (a sweep visits those only); without,
     /// the image is swept cell by cell ([`Grid::sweep_unmarked`]), which costs less for small
@@ -257,19 +258,17 @@ impl Grid {
     #[inline(always)]
     fn line<const MARK: bool>(
         &mut self,
-        x0: f32,
-        y0: f32,
-        x1: f32,
-        y1: f32,
+        (x0, y0, x1, y1): (f32, f32, f32, f32),
+        sign: f32,
         mut row: impl FnMut(usize, f32, f32),
     ) {
         if y0 == y1 {
             return;
         }
         let (dir, x0, y0, x1, y1) = if y0 < y1 {
-            (1.0f32, x0, y0, x1, y1)
+            (sign, x0, y0, x1, y1)
         } else {
-            (-1.0f32, x1, y1, x0, y0)
+            (-sign, x1, y1, x0, y0)
         };
         let r0 = idx(y0);
         let r1 = ceil_idx(y1).min(self.height);
@@ -1097,7 +1096,7 @@ impl DenseRasterizer {
         // The grid is moved out while its rows call back into the pixel states.
         let mut grid = core::mem::take(&mut self.grid);
         let w = grid.width;
-        grid.line::<true>(x0, y0, x1, y1, |r, xa, xb| {
+        grid.line::<true>((x0, y0, x1, y1), 1.0, |r, xa, xb| {
             self.touch_span(w, r, xa.min(xb), xa.max(xb), i, d)
         });
         self.grid = grid;
@@ -1344,6 +1343,10 @@ pub(crate) struct ProvedSink<'a, const MARK: bool = true> {
     pb: f32,
     /// The end of the last [`ProvedSink::segment`], as given (NaN: none, or projected).
     last: Point,
+    /// What the lines count: 1, or −1 for pieces with the inside on their left
+    /// ([`ProvedSink::signed_segment`]). The pending pixel's deltas are kept in this sign:
+    /// multiplied by it when written out.
+    sign: f32,
 }
 
 impl<'a, const MARK: bool> ProvedSink<'a, MARK> {
@@ -1361,6 +1364,7 @@ impl<'a, const MARK: bool> ProvedSink<'a, MARK> {
             pa: 0.0,
             pb: 0.0,
             last: Point::new(f64::NAN, f64::NAN),
+            sign: 1.0,
         }
     }
 
@@ -1370,8 +1374,8 @@ impl<'a, const MARK: bool> ProvedSink<'a, MARK> {
         if self.pr != usize::MAX {
             let g = &mut *self.grid;
             let at = self.pr * g.stride + self.pc;
-            g.acc[at] += self.pa;
-            g.acc[at + 1] += self.pb;
+            g.acc[at] += self.sign * self.pa;
+            g.acc[at + 1] += self.sign * self.pb;
             if MARK {
                 mark(&mut g.bits[self.pr * g.words..], self.pc, self.pc + 1);
             }
@@ -1446,7 +1450,8 @@ impl<'a, const MARK: bool> ProvedSink<'a, MARK> {
             // to the same bits, see `unmarked_small_images_match_marked_ones`.)
             self.walk(a, b, (r, c), (rb, cb));
         } else {
-            self.grid.line::<MARK>(a.0, a.1, b.0, b.1, |_, _, _| {});
+            self.grid
+                .line::<MARK>((a.0, a.1, b.0, b.1), self.sign, |_, _, _| {});
             self.pend_at(rb, cb);
         }
     }
@@ -1556,6 +1561,18 @@ impl<'a, const MARK: bool> ProvedSink<'a, MARK> {
         self.start = self.cur;
     }
 
+    /// [`ProvedSink::segment`] for a boundary piece: `right` when the inside is on its right
+    /// (it adds as given), else on its left (it counts negatively, as if turned round). Pieces
+    /// given in their lines' own direction then join end to end whichever side they bound.
+    pub(crate) fn signed_segment(&mut self, a: Point, b: Point, right: bool) {
+        let sign = if right { 1.0 } else { -1.0 };
+        if sign != self.sign {
+            // The pending pixel's deltas into the new sign.
+            (self.pa, self.pb, self.sign) = (-self.pa, -self.pb, sign);
+        }
+        self.segment(a, b);
+    }
+
     /// Move the current point to `a` (clamped) without a line.
     #[inline(always)]
     fn jump(&mut self, a: (f32, f32)) {
@@ -1574,7 +1591,9 @@ impl<'a, const MARK: bool> ProvedSink<'a, MARK> {
         poly: &mut super::boundary::Polygon,
         out: &mut [u8],
     ) -> Result<(), super::boundary::Refused> {
-        poly.boundary_into(FillRule::NonZero, |a, b| self.segment(a, b))?;
+        poly.boundary_into(FillRule::NonZero, |a, b, right| {
+            self.signed_segment(a, b, right)
+        })?;
         self.finish(out);
         Ok(())
     }

@@ -20,7 +20,7 @@
 //! themselves as lines arrive, or, when the proof met crossings all over or a quarter of a band's
 //! rows hold unproved pixels, the row rasterizer draws the image.
 
-use super::boundary;
+use super::boundary::{self, Signed};
 use super::dense::ProvedSink;
 use super::{
     check_size, BezierPiece, DenseRasterizer, FillRule, LineSink, RasterError, Rasterizer, RowSink,
@@ -45,12 +45,12 @@ const REPLAY_BAND_PIXELS: usize = 1 << 17;
 const ONE_BAND_PIXELS: usize = 1 << 19;
 
 /// Fill `segments` (pixel space; they bound windings 0 and 1 only, in any order, as
-/// [`ProvedSink::segment`] takes them) in bands of [`REPLAY_BAND_PIXELS`], each band given the
+/// [`ProvedSink::signed_segment`] takes them) in bands of [`REPLAY_BAND_PIXELS`], each band given the
 /// segments that reach into it only (binned by height first). When the bins would hold over
 /// [`MAX_BINNED_PER_SEGMENT`] entries a segment (long lines over many bands), bands of
 /// [`BAND_PIXELS`] look through every segment instead.
 fn replay(
-    segments: &[(Point, Point)],
+    segments: &[Signed],
     size: (u32, u32),
     ras: &mut DenseRasterizer,
     sink: &mut impl RowSink,
@@ -67,7 +67,7 @@ fn replay(
 
 /// [`replay`] with bins of at most `most` entries.
 fn replay_binning_at_most(
-    segments: &[(Point, Point)],
+    segments: &[Signed],
     (width, height): (u32, u32),
     most: usize,
     ras: &mut DenseRasterizer,
@@ -77,7 +77,7 @@ fn replay_binning_at_most(
     let bands = (height as usize).div_ceil(rows);
     // Each segment's bands: those its heights reach, but none it only touches at an edge (it
     // would be projected onto the band's border: no area).
-    let reach = |&(a, b): &(Point, Point), rows: usize, bands: usize| {
+    let reach = |&(a, b, _): &Signed, rows: usize, bands: usize| {
         let (lo, hi) = (a.y.min(b.y) / rows as f64, a.y.max(b.y) / rows as f64);
         // ⌊lo⌋ (negative ones go to 0 either way) and ⌈hi⌉ − 1, by truncation: no libm call
         // (and the casts saturate).
@@ -105,9 +105,9 @@ fn replay_binning_at_most(
             let bh = rows.min(height - y0);
             let (top, bottom) = (y0 as f64, (y0 + bh) as f64);
             // Lines above or below the band would be projected onto its border: no area.
-            let own = segments
-                .iter()
-                .filter(|(a, b)| !((a.y <= top && b.y <= top) || (a.y >= bottom && b.y >= bottom)));
+            let own = segments.iter().filter(|(a, b, _)| {
+                !((a.y <= top && b.y <= top) || (a.y >= bottom && b.y >= bottom))
+            });
             band(ras, sink, (width, y0, bh), own);
             y0 += bh;
         }
@@ -156,12 +156,16 @@ fn band<'a>(
     ras: &mut DenseRasterizer,
     sink: &mut impl RowSink,
     (width, y0, bh): (u32, u32, u32),
-    own: impl Iterator<Item = &'a (Point, Point)>,
+    own: impl Iterator<Item = &'a Signed>,
 ) {
     let top = y0 as f64;
     let mut s = ras.begin_proved(width, bh);
-    for &(a, e) in own {
-        s.segment(Point::new(a.x, a.y - top), Point::new(e.x, e.y - top));
+    for &(a, e, right) in own {
+        s.signed_segment(
+            Point::new(a.x, a.y - top),
+            Point::new(e.x, e.y - top),
+            right,
+        );
     }
     s.finish_rows(&mut Band(sink, y0));
 }
@@ -380,7 +384,7 @@ fn by_boundary(
             // Were the boundary refused after some pieces, the image is left unswept, and the
             // next one clears it.
             let mut s = ras.begin_proved(width, height);
-            let found = poly.prepared_into(rule, |a, b| s.segment(a, b));
+            let found = poly.prepared_into(rule, |a, b, right| s.signed_segment(a, b, right));
             if found.is_ok() {
                 s.finish_rows(&mut Band(sink, 0));
             }
