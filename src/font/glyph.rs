@@ -207,7 +207,7 @@ fn rasterize_outline(
     // pixels), which then go to the row rasterizer.
     let proof;
     let (o, proved) = if !o.tried && dense_fits(w, h) {
-        proof = o.proof();
+        proof = o.proof_with(&mut ras.pieces);
         match &proof {
             Some(p) => (&**p, true),
             None => (o, false),

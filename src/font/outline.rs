@@ -51,38 +51,48 @@ impl Outline {
     /// The outline as Bézier pieces per contour (zero-length pieces dropped, each contour closed
     /// by a line when it does not end where it starts).
     pub fn pieces(&self) -> Vec<Vec<BezierPiece>> {
-        let contours = self.verbs.iter().filter(|v| **v == Verb::Move).count();
-        let mut out: Vec<Vec<BezierPiece>> = Vec::with_capacity(contours);
-        // Each contour's room: its verbs up to the next move, and one for a closing line.
-        let mut room = self
-            .verbs
-            .iter()
-            .enumerate()
-            .filter(|v| *v.1 == Verb::Move)
-            .map(|(i, _)| {
-                let n = self.verbs[i + 1..]
-                    .iter()
-                    .take_while(|v| **v != Verb::Move)
-                    .count();
-                n + 1
-            });
+        let mut out = Vec::new();
+        let n = self.pieces_into(&mut out);
+        out.truncate(n);
+        out
+    }
+
+    /// [`Outline::pieces`] into the first contours of `out`, whose buffers are reused (those
+    /// past them are left as they are, to be reused later): how many contours there are.
+    pub(crate) fn pieces_into(&self, out: &mut Vec<Vec<BezierPiece>>) -> usize {
+        let mut used = 0;
         let mut pts = self.points.iter().map(|&(x, y)| (x as f64, y as f64));
         let mut next = || pts.next().unwrap_or_default();
         let (mut start, mut cur) = ((0.0, 0.0), (0.0, 0.0));
-        let close = |out: &mut Vec<Vec<BezierPiece>>, cur, start| {
-            if let Some(c) = out.last_mut() {
+        // Close the contour being built, and take back its place when it has no piece.
+        let close = |out: &mut Vec<Vec<BezierPiece>>, used: &mut usize, cur, start| {
+            if let Some(c) = out[..*used].last_mut() {
                 if cur != start {
                     c.push(BezierPiece::new(&[cur, start]));
                 }
+                if c.is_empty() {
+                    *used -= 1;
+                }
             }
         };
-        for v in &self.verbs {
+        for (i, v) in self.verbs.iter().enumerate() {
             let p = match v {
                 Verb::Move => {
-                    close(&mut out, cur, start);
+                    close(out, &mut used, cur, start);
                     start = next();
                     cur = start;
-                    out.push(Vec::with_capacity(room.next().unwrap_or(0)));
+                    if used == out.len() {
+                        out.push(Vec::new());
+                    }
+                    let c = &mut out[used];
+                    used += 1;
+                    c.clear();
+                    // Room for its verbs up to the next move, and one for a closing line.
+                    let n = self.verbs[i + 1..]
+                        .iter()
+                        .take_while(|v| **v != Verb::Move)
+                        .count();
+                    c.reserve(n + 1);
                     continue;
                 }
                 Verb::Line => BezierPiece::new(&[cur, next()]),
@@ -91,14 +101,13 @@ impl Outline {
             };
             cur = p.pts[p.n - 1];
             if p.pts[1..p.n].iter().any(|&q| q != p.pts[0]) {
-                if let Some(c) = out.last_mut() {
+                if let Some(c) = out[..used].last_mut() {
                     c.push(p);
                 }
             }
         }
-        close(&mut out, cur, start);
-        out.retain(|c| !c.is_empty());
-        out
+        close(out, &mut used, cur, start);
+        used
     }
 
     /// The outline of contours of pieces (each contour's last piece ending at its start), and
@@ -182,9 +191,18 @@ impl Outline {
     /// `None` when the proof does not hold. The borrowed outline is proved though its flag is
     /// not set.
     pub(crate) fn proof(&self) -> Option<Cow<'_, Outline>> {
-        let mut pieces = self.pieces();
+        self.proof_with(&mut Vec::new())
+    }
+
+    /// [`Outline::proof`] with the pieces in `scratch`, whose buffers are reused.
+    pub(crate) fn proof_with(
+        &self,
+        scratch: &mut Vec<Vec<BezierPiece>>,
+    ) -> Option<Cow<'_, Outline>> {
+        let n = self.pieces_into(scratch);
+        let pieces = &mut scratch[..n];
         let before = pieces.iter().map(Vec::len).sum::<usize>();
-        if !refine_until_proved(&mut pieces, PROOF_ROUNDS) {
+        if !refine_until_proved(pieces, PROOF_ROUNDS) {
             return None;
         }
         if pieces.iter().map(Vec::len).sum::<usize>() == before {
@@ -192,7 +210,7 @@ impl Outline {
             return Some(Cow::Borrowed(self));
         }
         // Check again on the split points as stored (f32), unless they are the ones proved.
-        let (mut refined, exact) = Outline::from_pieces(&pieces);
+        let (mut refined, exact) = Outline::from_pieces(pieces);
         (exact || winding_is_zero_or_one(&refined.pieces())).then(|| {
             refined.proved = true;
             refined.tried = true;
@@ -448,5 +466,65 @@ mod tests {
         }
         // Cantarell has outlines that need curves split (34 of 94 at the time of writing).
         assert!(split >= 10, "{split}");
+    }
+
+    /// Pieces put into a buffer that held other outlines' (more contours, fewer, longer ones,
+    /// contours with no piece) are those put into a new one, and a proof with reused pieces
+    /// gives what one with new pieces gives.
+    #[test]
+    fn pieces_into_a_reused_buffer_are_those_into_a_new_one() {
+        let o = {
+            // Contours: a triangle, a point (no piece), a quadratic's, and an open one.
+            let mut c = Collector {
+                o: Outline::default(),
+                open: false,
+                bad: false,
+            };
+            use ttf_parser::OutlineBuilder;
+            c.move_to(0.0, 0.0);
+            c.line_to(10.0, 0.0);
+            c.line_to(0.0, 10.0);
+            c.close();
+            c.move_to(3.0, 3.0);
+            c.close();
+            c.move_to(20.0, 0.0);
+            c.quad_to(30.0, 10.0, 40.0, 0.0);
+            c.close();
+            c.move_to(50.0, 0.0);
+            c.line_to(60.0, 5.0);
+            c.o
+        };
+        let data =
+            std::fs::read(concat!(env!("CARGO_MANIFEST_DIR"), "/fonts/DejaVuSans.ttf")).unwrap();
+        let font = Font::from_bytes(&data, 0).unwrap();
+        let mut outlines = vec![o];
+        for c in "%i@B.&:o".chars() {
+            outlines.push(
+                decode_outline(&font, font.glyph_id(c).unwrap())
+                    .unwrap()
+                    .unwrap(),
+            );
+        }
+        let pts = |c: &[Vec<BezierPiece>]| -> Vec<Vec<Vec<(f64, f64)>>> {
+            c.iter()
+                .map(|c| c.iter().map(|p| p.pts[..p.n].to_vec()).collect())
+                .collect()
+        };
+        let mut reused = Vec::new();
+        for o in outlines.iter().chain(outlines.iter().rev()) {
+            let mut new = Vec::new();
+            let n = o.pieces_into(&mut new);
+            let m = o.pieces_into(&mut reused);
+            assert_eq!(pts(&reused[..m]), pts(&new[..n]));
+            assert!(reused[..m].iter().all(|c| !c.is_empty()));
+            let fresh = o.proof().map(|p| p.into_owned().points);
+            assert_eq!(
+                o.proof_with(&mut reused).map(|p| p.into_owned().points),
+                fresh
+            );
+        }
+        // The point's contour is dropped, the open one closed.
+        assert_eq!(outlines[0].pieces_into(&mut reused), 3);
+        assert_eq!(reused[2].len(), 2);
     }
 }

@@ -767,6 +767,9 @@ pub struct DenseRasterizer {
     last_proved: bool,
     /// Buffers of fills through the boundary of the inside ([`super::boundary`]).
     pub(crate) polygon: super::boundary::Polygon,
+    /// The pieces of outlines proved on the spot (decoded without the font's cache), per
+    /// contour.
+    pub(crate) pieces: Vec<Vec<BezierPiece>>,
     /// Path fills given again to each band: where each band's segments start in
     /// `band_order`, and their numbers.
     pub(crate) band_starts: Vec<u32>,
