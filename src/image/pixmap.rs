@@ -238,10 +238,12 @@ impl Pixmap {
         let len = w as usize * h as usize * 4;
         // Nothing written yet: the rows are zeroed as the fill reaches them (the compositor
         // grows the buffer to each row it is given), the rest after it.
+        let zero = self.data.get().is_none();
         let mut data = self.data.take().unwrap_or_else(|| self.take_room());
         // Huge pages for the rows of a large shape (see `raster::memory`): the same bytes.
         crate::raster::memory::advise_for_fill(&mut data, (w, h, 4), path, transform);
         let mut sink = Compositor {
+            zero,
             data: &mut data,
             width: w as usize,
             color: paint.color,
@@ -401,6 +403,9 @@ struct Compositor<'a> {
     append: bool,
     /// The whole image's bytes.
     len: usize,
+    /// Whether every pixel is zero before the fill (a new pixmap's rows, grown as the fill
+    /// reaches them): each pixel is given once at most, so each is composited onto zero.
+    zero: bool,
 }
 
 impl Compositor<'_> {
@@ -437,15 +442,19 @@ impl RowSink for Compositor<'_> {
 
     fn span(&mut self, y: u32, x0: u32, cov: &[u8]) {
         let r = self.reach(y, x0, cov.len());
-        if self.data.len() >= r.end {
-            composite_span(&mut self.data[r], cov, self.color, self.blend);
-            return;
-        }
-        // Over the pixels written so far, then appended (see `extend_composited`).
-        let have = self.data.len();
+        // Over the pixels written so far (zeros of a new pixmap, or pixels already there),
+        // then appended (see `extend_composited`).
+        let have = self.data.len().min(r.end);
         let (old, new) = cov.split_at((have - r.start) / 4);
-        composite_span(&mut self.data[r.start..have], old, self.color, self.blend);
-        extend_composited(self.data, new, self.color, self.blend);
+        let px = &mut self.data[r.start..have];
+        if self.zero && self.blend == BlendSpace::Srgb {
+            composite_onto_zeros(px, old, self.color);
+        } else {
+            composite_span(px, old, self.color, self.blend);
+        }
+        if !new.is_empty() {
+            extend_composited(self.data, new, self.color, self.blend);
+        }
     }
 
     fn run(&mut self, y: u32, x0: u32, len: u32, cov: u8) {
@@ -462,6 +471,17 @@ impl RowSink for Compositor<'_> {
             return;
         }
         crate::raster::memory::grow_to(self.data, r.end);
+        if self.zero && self.blend == BlendSpace::Srgb {
+            // One value over zeros: one pixel blended, the rest copies of it.
+            let mut v = [0u8; 4];
+            blend1(
+                &mut v,
+                cov as u16,
+                self.color.premultiplied().map(u16::from),
+            );
+            fill_pixels(&mut self.data[r], v);
+            return;
+        }
         let c = [cov; 64];
         for p in self.data[r].chunks_mut(256) {
             composite_span(p, &c, self.color, self.blend);
@@ -559,6 +579,36 @@ fn blend1(p: &mut [u8], cv: u16, src: [u16; 4]) {
     let inv = 255 - div255_16(src[3] * cv);
     for k in 0..4 {
         p[k] = (div255_16(src[k] * cv) + div255_16(p[k] as u16 * inv)) as u8;
+    }
+}
+
+/// [`composite_span`] in sRGB onto pixels that are all zero (transparent): the same bytes,
+/// without reading them (a block of coverage 0 stays zero, unwritten).
+fn composite_onto_zeros(px: &mut [u8], cov: &[u8], color: Color) {
+    let src = color.premultiplied();
+    let opaque = src[3] == 255;
+    let src16 = src.map(u16::from);
+    let n = cov.len().min(px.len() / 4);
+    let whole = n / 16 * 16;
+    let (px, tail) = px[..n * 4].split_at_mut(whole * 4);
+    for (p, c) in px.chunks_exact_mut(64).zip(cov.chunks_exact(16)) {
+        if c.iter().all(|&v| v == 0) {
+            continue;
+        }
+        if opaque && c.iter().all(|&v| v == 255) {
+            fill_pixels(p, src);
+            continue;
+        }
+        let mut b = [0u8; 64];
+        blend16(&mut b, c.try_into().unwrap(), src16);
+        p.copy_from_slice(&b);
+    }
+    for (p, &c) in tail.chunks_exact_mut(4).zip(&cov[whole..n]) {
+        if c != 0 {
+            let mut b = [0u8; 4];
+            blend1(&mut b, c as u16, src16);
+            p.copy_from_slice(&b);
+        }
     }
 }
 
