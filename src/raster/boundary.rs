@@ -5,8 +5,9 @@
 //! along each piece the winding numbers on its two sides are constant, `w` on its left and
 //! `w + 1` on its right (left: where `(b − a) × (p − a) > 0` for the piece `a → b`, pixel
 //! space, y down), and `w` changes only where the line crosses another, by ±1. Keeping the
-//! pieces whose two sides the rule puts apart, turned so that the inside is on their right,
-//! gives a boundary of windings 0 and 1 only: accumulating those pieces (area and cover per
+//! pieces whose two sides the rule puts apart, each counted so that the inside is on its right
+//! (one with the inside on its left negatively, as if turned round), gives a boundary of
+//! windings 0 and 1 only: accumulating those pieces (area and cover per
 //! cell, as every fill here) then gives every pixel's exact coverage under either rule, with no
 //! pixel computed on its own.
 //!
