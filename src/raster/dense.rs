@@ -1568,11 +1568,11 @@ impl<'a, const MARK: bool> ProvedSink<'a, MARK> {
     /// (it adds as given), else on its left (it counts negatively, as if turned round). Pieces
     /// given in their lines' own direction then join end to end whichever side they bound.
     pub(crate) fn signed_segment(&mut self, a: Point, b: Point, right: bool) {
-        let sign = if right { 1.0 } else { -1.0 };
-        if sign != self.sign {
-            // The pending pixel's deltas into the new sign.
-            (self.pa, self.pb, self.sign) = (-self.pa, -self.pb, sign);
-        }
+        // ±1 from the bit, and the pending pixel's deltas into the new sign (times ±1, exact),
+        // without a branch: under even-odd the sides alternate at every crossing.
+        let sign = f32::from_bits(0x3f80_0000 | (u32::from(!right) << 31));
+        let flip = sign * self.sign;
+        (self.pa, self.pb, self.sign) = (self.pa * flip, self.pb * flip, sign);
         self.segment(a, b);
     }
 
