@@ -585,6 +585,13 @@ fn blend1(p: &mut [u8], cv: u16, src: [u16; 4]) {
 /// [`composite_span`] in sRGB onto pixels that are all zero (transparent): the same bytes,
 /// without reading them (a block of coverage 0 stays zero, unwritten).
 fn composite_onto_zeros(px: &mut [u8], cov: &[u8], color: Color) {
+    composite_srgb::<true>(px, cov, color);
+}
+
+/// Source-over in sRGB, by blocks of 16 pixels; with `ZERO`, onto pixels known to be zero,
+/// which are then not read (each block blended onto zeros on the stack).
+#[inline(always)]
+fn composite_srgb<const ZERO: bool>(px: &mut [u8], cov: &[u8], color: Color) {
     let src = color.premultiplied();
     let opaque = src[3] == 255;
     let src16 = src.map(u16::from);
@@ -599,15 +606,27 @@ fn composite_onto_zeros(px: &mut [u8], cov: &[u8], color: Color) {
             fill_pixels(p, src);
             continue;
         }
-        let mut b = [0u8; 64];
-        blend16(&mut b, c.try_into().unwrap(), src16);
-        p.copy_from_slice(&b);
+        let p: &mut [u8; 64] = p.try_into().unwrap();
+        if ZERO {
+            let mut b = [0u8; 64];
+            blend16(&mut b, c.try_into().unwrap(), src16);
+            *p = b;
+        } else {
+            blend16(p, c.try_into().unwrap(), src16);
+        }
     }
+    // The last pixels one by one, as in a block. Uncovered ones are not written: a write, even
+    // of the same bytes, makes the system back a fresh page (2 MiB of them, zeroed, where the
+    // pixmap has huge pages).
     for (p, &c) in tail.chunks_exact_mut(4).zip(&cov[whole..n]) {
         if c != 0 {
-            let mut b = [0u8; 4];
-            blend1(&mut b, c as u16, src16);
-            p.copy_from_slice(&b);
+            if ZERO {
+                let mut b = [0u8; 4];
+                blend1(&mut b, c as u16, src16);
+                p.copy_from_slice(&b);
+            } else {
+                blend1(p, c as u16, src16);
+            }
         }
     }
 }
@@ -615,32 +634,7 @@ fn composite_onto_zeros(px: &mut [u8], cov: &[u8], color: Color) {
 /// Source-over of a solid colour through coverage onto premultiplied pixels.
 fn composite_span(px: &mut [u8], cov: &[u8], color: Color, blend: BlendSpace) {
     match blend {
-        BlendSpace::Srgb => {
-            let src = color.premultiplied();
-            let opaque = src[3] == 255;
-            let src16 = src.map(u16::from);
-            let n = cov.len().min(px.len() / 4);
-            let whole = n / 16 * 16;
-            let (px, tail) = px[..n * 4].split_at_mut(whole * 4);
-            for (p, c) in px.chunks_exact_mut(64).zip(cov.chunks_exact(16)) {
-                if c.iter().all(|&v| v == 0) {
-                    continue;
-                }
-                if opaque && c.iter().all(|&v| v == 255) {
-                    fill_pixels(p, src);
-                    continue;
-                }
-                blend16(p.try_into().unwrap(), c.try_into().unwrap(), src16);
-            }
-            // The last pixels one by one, as in a block. Uncovered ones are not written: a
-            // write, even of the same bytes, makes the system back a fresh page (2 MiB of
-            // them, zeroed, where the pixmap has huge pages).
-            for (p, &c) in tail.chunks_exact_mut(4).zip(&cov[whole..n]) {
-                if c != 0 {
-                    blend1(p, c as u16, src16);
-                }
-            }
-        }
+        BlendSpace::Srgb => composite_srgb::<false>(px, cov, color),
         BlendSpace::Linear => {
             let sl = [
                 srgb_to_linear(color.r),
