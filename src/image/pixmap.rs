@@ -448,7 +448,7 @@ impl RowSink for Compositor<'_> {
         let (old, new) = cov.split_at((have - r.start) / 4);
         let px = &mut self.data[r.start..have];
         if self.zero && self.blend == BlendSpace::Srgb {
-            composite_onto_zeros(px, old, self.color);
+            composite_srgb::<true>(px, old, self.color);
         } else {
             composite_span(px, old, self.color, self.blend);
         }
@@ -582,14 +582,9 @@ fn blend1(p: &mut [u8], cv: u16, src: [u16; 4]) {
     }
 }
 
-/// [`composite_span`] in sRGB onto pixels that are all zero (transparent): the same bytes,
-/// without reading them (a block of coverage 0 stays zero, unwritten).
-fn composite_onto_zeros(px: &mut [u8], cov: &[u8], color: Color) {
-    composite_srgb::<true>(px, cov, color);
-}
-
-/// Source-over in sRGB, by blocks of 16 pixels; with `ZERO`, onto pixels known to be zero,
-/// which are then not read (each block blended onto zeros on the stack).
+/// Source-over in sRGB, by blocks of 16 pixels; with `ZERO`, onto pixels known to be zero
+/// (transparent), which are then not read (each block blended onto zeros on the stack; a
+/// block of coverage 0 stays zero, unwritten): the same bytes either way.
 #[inline(always)]
 fn composite_srgb<const ZERO: bool>(px: &mut [u8], cov: &[u8], color: Color) {
     let src = color.premultiplied();

@@ -7,9 +7,9 @@
 //! space, y down), and `w` changes only where the line crosses another, by ±1. Keeping the
 //! pieces whose two sides the rule puts apart, each counted so that the inside is on its right
 //! (one with the inside on its left negatively, as if turned round), gives a boundary of
-//! windings 0 and 1 only: accumulating those pieces (area and cover per
-//! cell, as every fill here) then gives every pixel's exact coverage under either rule, with no
-//! pixel computed on its own.
+//! windings 0 and 1 only: accumulating those pieces (area and cover per cell, as every fill
+//! here) then gives every pixel's exact coverage under either rule, with no pixel computed on
+//! its own.
 //!
 //! The topology is decided exactly. The points are put on a grid of `2⁻ᵏ` pixels, `2ᵏ` the
 //! largest power of two (from 2⁴ to 2²⁴) that keeps every coordinate times it under 2²² (so

@@ -45,8 +45,8 @@ const REPLAY_BAND_PIXELS: usize = 1 << 17;
 const ONE_BAND_PIXELS: usize = 1 << 19;
 
 /// Fill `segments` (pixel space; they bound windings 0 and 1 only, in any order, as
-/// [`ProvedSink::signed_segment`] takes them) in bands of [`REPLAY_BAND_PIXELS`], each band given the
-/// segments that reach into it only (binned by height first). When the bins would hold over
+/// [`ProvedSink::signed_segment`] takes them) in bands of [`REPLAY_BAND_PIXELS`], each band
+/// given the segments that reach into it only (binned by height first). When the bins would hold over
 /// [`MAX_BINNED_PER_SEGMENT`] entries a segment (long lines over many bands), bands of
 /// [`BAND_PIXELS`] look through every segment instead.
 fn replay(

@@ -27,8 +27,9 @@
 //! hold for (overlapping contours, crossings) is filled through the boundary of its inside: every
 //! line is cut at its crossings with the others, found exactly on an integer grid, and only the
 //! pieces where the fill rule's inside meets its outside are accumulated, counted (negatively
-//! where the inside is on their left) so that they bound windings 0 and 1 only. Contacts other than proper crossings (a vertex on another line,
-//! lines along one another) make that road refuse; then pixels are proved one by one as lines
+//! where the inside is on their left) so that they bound windings 0 and 1 only. Contacts other
+//! than proper crossings (a vertex on another line, lines along one another) make that road
+//! refuse; then pixels are proved one by one as lines
 //! arrive, those that are not get their exact coverage from the lines of their row, and path
 //! fills whose crossings reach many rows go to the row rasterizer above.
 //!
