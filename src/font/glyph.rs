@@ -302,7 +302,7 @@ fn emit(
             Verb::Quad => {
                 let (c, p) = (next(), next());
                 let k = count(&|| uniform::quad_root(cur, c, p));
-                uniform::quad_counted(cur, c, p, k, tolerance, To(sink));
+                sink.quad_counted(cur, c, p, k, tolerance);
                 cur = p;
             }
             Verb::Cubic => {

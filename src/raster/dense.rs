@@ -66,7 +66,14 @@ pub(crate) trait LineSink {
     fn move_to(&mut self, p: Point);
     /// A line from the current point to `p`.
     fn line_to(&mut self, p: Point);
+    /// The quadratic from the current point `p0` through `p1` to `p2`, flattened into `k`
+    /// chords as [`uniform::quad_counted`] gives them.
+    #[inline(always)]
+    fn quad_counted(&mut self, p0: Point, p1: Point, p2: Point, k: usize, tolerance: f64) {
+        uniform::quad_counted(p0, p1, p2, k, tolerance, |p| self.line_to(p));
+    }
 }
+use crate::flatten::uniform;
 use crate::geom::Point;
 
 /// Per-pixel state: the last line's index in the low 32 bits, then the chain's direction arc
@@ -1576,6 +1583,146 @@ impl<'a, const MARK: bool> ProvedSink<'a, MARK> {
         self.segment(a, b);
     }
 
+    /// The quadratic from the current point `p0` through `p1` to `p2`, all three inside the
+    /// image, accumulated exactly, without chords: cut where it turns in x or y into monotone
+    /// pieces, each walked through the pixels it crosses (the parameter of each pixel edge
+    /// crossed solved for), and each pixel given the exact area and cover of the arc inside it.
+    #[inline(never)]
+    fn quad_exact(&mut self, p0: Point, p1: Point, p2: Point) {
+        // Most curves of a font are monotone already (their control points at the extrema).
+        let monotone = |a: f64, b: f64, c: f64| (b - a) * (c - b) >= 0.0;
+        if monotone(p0.x, p1.x, p2.x) && monotone(p0.y, p1.y, p2.y) {
+            self.monotone_quad(p0, p1, p2);
+            return;
+        }
+        // Where x′ and y′ vanish inside (0, 1).
+        let turn = |a: f64, b: f64, c: f64| {
+            let den = a - 2.0 * b + c;
+            let t = (a - b) / den;
+            if den != 0.0 && t > 0.0 && t < 1.0 {
+                t
+            } else {
+                2.0
+            }
+        };
+        let (tx, ty) = (turn(p0.x, p1.x, p2.x), turn(p0.y, p1.y, p2.y));
+        let (t1, t2) = (tx.min(ty), tx.max(ty));
+        let split = |q0: Point, q1: Point, q2: Point, t: f64| {
+            let a = q0.lerp(q1, t);
+            let b = q1.lerp(q2, t);
+            let m = a.lerp(b, t);
+            ((q0, a, m), (m, b, q2))
+        };
+        if t1 < 1.0 {
+            let (first, rest) = split(p0, p1, p2, t1);
+            self.monotone_quad(first.0, first.1, first.2);
+            if t2 < 1.0 && t2 > t1 {
+                let u = (t2 - t1) / (1.0 - t1);
+                let (second, third) = split(rest.0, rest.1, rest.2, u);
+                self.monotone_quad(second.0, second.1, second.2);
+                self.monotone_quad(third.0, third.1, third.2);
+            } else {
+                self.monotone_quad(rest.0, rest.1, rest.2);
+            }
+        } else {
+            self.monotone_quad(p0, p1, p2);
+        }
+    }
+
+    /// A quadratic monotone in x and y from the current point to `q2`, into the pixels it
+    /// crosses (see [`ProvedSink::quad_exact`]).
+    #[inline(always)]
+    fn monotone_quad(&mut self, q0: Point, q1: Point, q2: Point) {
+        let b = (q2.x as f32, q2.y as f32);
+        let (r0, c0) = (self.cr, self.cc);
+        let (rb, cb) = (idx(b.1), idx(b.0));
+        self.cur = b;
+        (self.cr, self.cc) = (rb, cb);
+        // x(t) = ax t² + bx t + q0.x, likewise y; both relative to q0.
+        let (ax, bx) = (q0.x - 2.0 * q1.x + q2.x, 2.0 * (q1.x - q0.x));
+        let (ay, by) = (q0.y - 2.0 * q1.y + q2.y, 2.0 * (q1.y - q0.y));
+        // ∫ (x − q0.x) dy from 0 to t.
+        let g = |t: f64| {
+            t * t * (t * (0.5 * ax * ay * t + (ax * by + 2.0 * bx * ay) / 3.0) + 0.5 * bx * by)
+        };
+        let yat = |t: f64| (ay * t + by) * t;
+        // The parameter where the coordinate a t² + b t reaches e (monotone: one root in
+        // [0, 1], taken without cancellation).
+        let root = |a: f64, b: f64, e: f64| {
+            let s = if a + b >= 0.0 { 1.0 } else { -1.0 };
+            let d = (b * b + 4.0 * a * e).max(0.0);
+            let den = b + s * d.sqrt();
+            if den != 0.0 {
+                2.0 * e / den
+            } else {
+                0.0
+            }
+        };
+        let (mut cols, mut rows) = (c0.abs_diff(cb), r0.abs_diff(rb));
+        let (right, down) = (cb > c0, rb > r0);
+        let (mut r, mut c) = (r0, c0);
+        let (mut t, mut y, mut gt) = (0.0f64, 0.0f64, 0.0f64);
+        let mut first = true;
+        // The parameters of the next vertical and horizontal pixel edges crossed (∞: none
+        // left), each solved for again only once crossed.
+        let col_edge = |c: usize, cols: usize| {
+            if cols == 0 {
+                return f64::INFINITY;
+            }
+            let e = if right { (c + 1) as f64 } else { c as f64 };
+            root(ax, bx, e - q0.x)
+        };
+        let row_edge = |r: usize, rows: usize| {
+            if rows == 0 {
+                return f64::INFINITY;
+            }
+            let e = if down { (r + 1) as f64 } else { r as f64 };
+            root(ay, by, e - q0.y)
+        };
+        let (mut tcx, mut tcy) = (col_edge(c, cols), row_edge(r, rows));
+        // A piece from the last cut to the nearer edge, inside cell (r, c).
+        while cols + rows > 0 {
+            let col_step = tcx <= tcy;
+            // Kept in order along the curve (the edges' parameters are rounded).
+            let tn = tcx.min(tcy).max(t).min(1.0);
+            let (yn, gn) = (yat(tn), g(tn));
+            self.arc_piece(
+                first,
+                (r, c),
+                yn - y,
+                (gn - gt) + (q0.x - c as f64) * (yn - y),
+            );
+            first = false;
+            (t, y, gt) = (tn, yn, gn);
+            if col_step {
+                cols -= 1;
+                c = if right { c + 1 } else { c - 1 };
+                tcx = col_edge(c, cols);
+            } else {
+                rows -= 1;
+                r = if down { r + 1 } else { r - 1 };
+                tcy = row_edge(r, rows);
+            }
+        }
+        let d = q2.y - q0.y - y;
+        self.arc_piece(first, (r, c), d, (g(1.0) - gt) + (q0.x - c as f64) * d);
+    }
+
+    /// A piece of an arc inside cell `(r, c)`, of height `d` and with `dxm` = ∫ (x − c) dy
+    /// along it: added to the pending pixel when `first` (the cell is the current point's),
+    /// else the cell's own pixel, which becomes the pending one (none below the image).
+    #[inline(always)]
+    fn arc_piece(&mut self, first: bool, (r, c): (usize, usize), d: f64, dxm: f64) {
+        if first {
+            self.pa += (d - dxm) as f32;
+            self.pb += dxm as f32;
+        } else {
+            self.flush();
+            self.pr = if r < self.grid.height { r } else { usize::MAX };
+            (self.pc, self.pa, self.pb) = (c, (d - dxm) as f32, dxm as f32);
+        }
+    }
+
     /// Move the current point to `a` (clamped) without a line.
     #[inline(always)]
     fn jump(&mut self, a: (f32, f32)) {
@@ -1651,6 +1798,29 @@ impl<const MARK: bool> LineSink for ProvedSink<'_, MARK> {
     fn line_to(&mut self, p: Point) {
         let p = self.grid.clamp(p);
         self.chord(p);
+    }
+    #[inline(always)]
+    fn quad_counted(&mut self, p0: Point, p1: Point, p2: Point, k: usize, tolerance: f64) {
+        // A glyph's bitmap is its control box, so its control points lie inside the image
+        // but for roundings (debug builds check it): clamped in, as `line_to` clamps vertices.
+        let (w, h) = (self.grid.wf as f64, self.grid.hf as f64);
+        debug_assert!([p0, p1, p2].iter().all(|p| {
+            let slack = 1e-6;
+            p.x >= -slack && p.x <= w + slack && p.y >= -slack && p.y <= h + slack
+        }));
+        let _ = (k, tolerance);
+        // As `clamp_point`, in f64 (NaN to 0).
+        let into = |v: f64, hi: f64| {
+            if v > hi {
+                hi
+            } else if v > 0.0 {
+                v
+            } else {
+                0.0
+            }
+        };
+        let c = |p: Point| Point::new(into(p.x, w), into(p.y, h));
+        self.quad_exact(c(p0), c(p1), c(p2));
     }
 }
 
@@ -1932,6 +2102,131 @@ mod tests {
         let mut out = vec![0; n];
         sink.finish(&mut out);
         out
+    }
+
+    /// A contour of lines (`Err` points) and quadratics (`Ok((control, end))`) from `start`.
+    type Contour = (
+        (f64, f64),
+        Vec<Result<((f64, f64), (f64, f64)), (f64, f64)>>,
+    );
+
+    /// `contours` through a proved sink's exact quadratics, and through the row rasterizer with
+    /// each quadratic cut into chords within 10⁻⁵ px.
+    fn exact_and_fine<const M: bool>(
+        mut sink: ProvedSink<'_, M>,
+        contours: &[Contour],
+        (w, h): (u32, u32),
+    ) -> (Vec<u8>, Vec<u8>) {
+        let pt = |p: (f64, f64)| Point::new(p.0, p.1);
+        let mut r = Rasterizer::new(w, h).unwrap();
+        for (start, els) in contours {
+            sink.move_to(pt(*start));
+            r.begin_contour();
+            let mut cur = pt(*start);
+            for el in els {
+                match *el {
+                    Err(p) => {
+                        sink.line_to(pt(p));
+                        r.add_line(cur, pt(p));
+                        cur = pt(p);
+                    }
+                    Ok((c, p)) => {
+                        sink.quad_counted(cur, pt(c), pt(p), 0, 0.005);
+                        uniform::quad(cur, pt(c), pt(p), 1e-5, |q| {
+                            r.add_line(cur, q);
+                            cur = q;
+                        });
+                    }
+                }
+            }
+            r.add_line(cur, pt(*start));
+        }
+        let mut out = vec![0; (w * h) as usize];
+        sink.finish(&mut out);
+        (out, r.to_mask(FillRule::NonZero).unwrap().data)
+    }
+
+    #[test]
+    fn quadratics_are_integrated_exactly_in_every_pixel() {
+        let q = |c: (f64, f64), p: (f64, f64)| Ok((c, p));
+        let cases: Vec<(&str, Vec<Contour>)> = vec![
+            // A lens of two strongly bent arcs, each monotone.
+            (
+                "lens",
+                vec![(
+                    (2.3, 3.1),
+                    vec![q((19.0, 2.0), (18.7, 15.4)), q((3.0, 16.0), (2.3, 3.1))],
+                )],
+            ),
+            // An arc turning in x and in y, closed by a line.
+            (
+                "turning",
+                vec![((3.2, 3.7), vec![q((20.5, 0.5), (5.6, 17.3))])],
+            ),
+            // Points a rounding outside the image.
+            (
+                "rounding",
+                vec![(
+                    (-1e-9, 3.7),
+                    vec![
+                        q((10.0, -1e-9), (21.0 + 1e-9, 21.0 + 1e-12)),
+                        Err((3.0, 21.0)),
+                    ],
+                )],
+            ),
+            // Control points on an end point, ends on pixel corners, tangent to pixel edges.
+            (
+                "corners",
+                vec![(
+                    (4.0, 4.0),
+                    vec![
+                        q((4.0, 4.0), (12.0, 5.5)),
+                        q((16.0, 8.0), (16.0, 16.0)),
+                        q((4.0, 16.0), (4.0, 16.0)),
+                    ],
+                )],
+            ),
+            // Along the image's borders, and a spike out and back along a line.
+            (
+                "borders",
+                vec![(
+                    (0.0, 0.0),
+                    vec![
+                        q((14.0, 0.0), (20.0, 0.0)),
+                        q((20.0, 9.0), (20.0, 20.0)),
+                        Err((10.0, 20.0)),
+                        q((10.0, 2.0), (10.0, 12.0)),
+                        q((0.0, 20.0), (0.0, 0.0)),
+                    ],
+                )],
+            ),
+            // Arcs inside one pixel, and one across a single edge.
+            (
+                "tiny",
+                vec![
+                    (
+                        (7.1, 7.2),
+                        vec![q((7.9, 7.1), (7.8, 7.9)), q((7.2, 7.95), (7.1, 7.2))],
+                    ),
+                    (
+                        (11.2, 9.4),
+                        vec![q((12.6, 9.1), (12.5, 9.8)), Err((11.3, 9.9))],
+                    ),
+                ],
+            ),
+        ];
+        let (w, h) = (21u32, 21u32);
+        let mut d = DenseRasterizer::new();
+        for (name, contours) in &cases {
+            let (marked, fine) = exact_and_fine(d.begin_proved(w, h), contours, (w, h));
+            let (unmarked, _) =
+                exact_and_fine(d.begin_proved_small(w, h).unwrap(), contours, (w, h));
+            assert_eq!(marked, unmarked, "{name}");
+            assert!(marked.iter().any(|&v| v > 0 && v < 255), "{name}");
+            for (k, (a, b)) in marked.iter().zip(&fine).enumerate() {
+                assert!(a.abs_diff(*b) <= 1, "{name}: pixel {k}: {a} against {b}");
+            }
+        }
     }
 
     /// Found by `unmarked_small_images_match_marked_ones`: a chord in one row across 3 to 6

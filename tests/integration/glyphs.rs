@@ -119,3 +119,36 @@ fn a_glyph_too_large_for_dense_buffers_takes_the_row_rasterizer() {
     assert!(line.iter().take(bm.width as usize / 5).any(|&v| v == 255));
     assert_eq!(line[bm.width as usize / 2], 0);
 }
+
+#[test]
+fn proved_quadratic_glyphs_are_the_exact_area_rounded() {
+    // TrueType outlines the whole-outline proof holds for have their quadratics integrated
+    // exactly: every pixel is the exact area rounded to 1/255 (0.5), give or take the
+    // reference's own flattening (10⁻⁴ px: under 0.05/255). With chords within the default
+    // tolerance these were up to 1.7/255 (DejaVu Sans) and 2.4/255 (Noto Mono) off.
+    let ttc = font_bytes("NotoMono+Cantarell.ttc");
+    let dejavu = font_bytes("DejaVuSans.ttf");
+    let cases = [
+        (
+            Font::from_bytes(&dejavu, 0).unwrap(),
+            "DejaVu Sans",
+            &[8.0, 24.0, 100.0][..],
+        ),
+        (
+            Font::from_bytes(&ttc, 0).unwrap(),
+            "Noto Mono",
+            &[12.0, 48.0][..],
+        ),
+    ];
+    for (font, name, sizes) in &cases {
+        for &px in *sizes {
+            for c in '!'..='~' {
+                let e = max_error(font, c, px);
+                assert!(
+                    e <= 0.55,
+                    "{name} '{c}' at {px} px: {e:.3}/255 off the exact area"
+                );
+            }
+        }
+    }
+}
