@@ -6,7 +6,10 @@
 //! subdivision for curves reaching far outside the image and for callers who want the fewest
 //! segments), and are filled with exact-area anti-aliased coverage: by a dense accumulator
 //! that is exact by proof (per outline, or per pixel, with the unproved pixels computed one
-//! by one), or, for paths that cross themselves in many rows, by a scanline rasterizer.
+//! by one), or, for paths that cross themselves in many rows, by a scanline rasterizer. The
+//! quadratic curves of a glyph the proof holds for are not flattened: each is integrated
+//! exactly into the pixels it crosses, so those pixels are the exact area of the outline,
+//! rounded.
 //!
 //! The data flows through the modules in this order:
 //! [`font`] → outline → [`path`] → [`flatten`] → [`raster`] → [`image`], with the curve

@@ -68,7 +68,9 @@ impl<'a> Font<'a> {
     }
 
     /// [`Font::rasterize_subpixel`] with a flattening tolerance (pixels) and a rasterizer to
-    /// reuse.
+    /// reuse. The tolerance bounds the chords of cubic curves, and of quadratic ones in
+    /// outlines the whole-outline proof does not hold for; the quadratics of a proved outline
+    /// are integrated exactly, without chords.
     pub fn rasterize_with(
         &self,
         glyph: GlyphId,

@@ -12,6 +12,13 @@
 //! prefix sum per row then gives the winding number integrated over each pixel. There are no
 //! per-row edge lists, sorts or clusters.
 //!
+//! A proved glyph's quadratics go in without chords ([`ProvedSink::quad_exact`]): each is cut
+//! where it turns in x or y, and each monotone piece walks through the pixel edges it crosses,
+//! the parameter of each crossing solved for in closed form, each pixel getting the piece's
+//! exact height and `∫ (x − column) dy`, the polynomial's integral. The accumulated values are
+//! then those of the curve itself, to `f64` and then `f32` rounding. (Cubics keep their chords:
+//! solving a cubic for every crossing, by Newton's steps, made Cantarell's glyphs 1.6–2.0× slower.)
+//!
 //! Integrated winding maps exactly to coverage in a pixel whose winding numbers are two
 //! consecutive integers, under either rule. Two ways to know that, cheapest first:
 //!

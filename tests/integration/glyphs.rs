@@ -125,7 +125,10 @@ fn proved_quadratic_glyphs_are_the_exact_area_rounded() {
     // TrueType outlines the whole-outline proof holds for have their quadratics integrated
     // exactly: every pixel is the exact area rounded to 1/255 (0.5), give or take the
     // reference's own flattening (10⁻⁴ px: under 0.05/255). With chords within the default
-    // tolerance these were up to 1.7/255 (DejaVu Sans) and 2.4/255 (Noto Mono) off.
+    // tolerance these were up to 1.7/255 (DejaVu Sans) and 2.4/255 (Noto Mono) off. The
+    // sizes keep the reference exact otherwise: a unit of these 2048-unit fonts is then a
+    // multiple of 1/512 px, so horizontal edges fall between its 512 sub-scanlines a pixel
+    // (at other sizes it is itself up to 0.25/255 off: 0.74 was measured at 7.8125 px).
     let ttc = font_bytes("NotoMono+Cantarell.ttc");
     let dejavu = font_bytes("DejaVuSans.ttf");
     let cases = [
