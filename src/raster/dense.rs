@@ -1336,6 +1336,13 @@ impl LineSink for DenseRasterizer {
     }
 }
 
+/// An arc's crossings are solved for first and merged when it crosses from `MERGE_FROM` pixel
+/// edges, and fewer than `MERGE_EDGES` each way ([`ProvedSink::monotone_quad`]); otherwise each
+/// is solved for once the one before it is crossed. Measured, DejaVu Sans's warm glyphs: the
+/// same time at 8 px, 2 % less at 24 px, 6–9 % at 48 px, 12 % at 100 px and 9 % at 200 px.
+const MERGE_FROM: usize = 3;
+const MERGE_EDGES: usize = 33;
+
 /// Lines of a proved outline, straight into the accumulator.
 ///
 /// A chord with both ends in one pixel (most chords, at fine tolerances) adds its area and cover
@@ -1668,7 +1675,6 @@ impl<'a, const MARK: bool> ProvedSink<'a, MARK> {
         let (mut cols, mut rows) = (c0.abs_diff(cb), r0.abs_diff(rb));
         let (right, down) = (cb > c0, rb > r0);
         let (mut r, mut c) = (r0, c0);
-        let (mut t, mut y, mut gt) = (0.0f64, 0.0f64, 0.0f64);
         let mut first = true;
         // The parameters of the next vertical and horizontal pixel edges crossed (∞: none
         // left), each solved for again only once crossed.
@@ -1686,33 +1692,72 @@ impl<'a, const MARK: bool> ProvedSink<'a, MARK> {
             let e = if down { (r + 1) as f64 } else { r as f64 };
             root(ay, by, e - q0.y)
         };
-        let (mut tcx, mut tcy) = (col_edge(c, cols), row_edge(r, rows));
-        // A piece from the last cut to the nearer edge, inside cell (r, c).
-        while cols + rows > 0 {
-            let col_step = tcx <= tcy;
-            // Kept in order along the curve (the edges' parameters are rounded).
-            let tn = tcx.min(tcy).max(t).min(1.0);
-            let (yn, gn) = (yat(tn), g(tn));
-            self.arc_piece(
-                first,
-                (r, c),
-                yn - y,
-                (gn - gt) + (q0.x - c as f64) * (yn - y),
+        // The piece from the last cut (its parameter, height and integral in `at`) to the
+        // next edge's parameter `tn`, inside cell (r, c), kept in order along the curve (the
+        // edges' parameters are rounded); the new cut's values returned.
+        #[inline(always)]
+        fn cut<const M: bool>(
+            sink: &mut ProvedSink<'_, M>,
+            first: bool,
+            (r, c): (usize, usize),
+            (tn, x0): (f64, f64),
+            at: (f64, f64, f64),
+            arc: (impl Fn(f64) -> f64, impl Fn(f64) -> f64),
+        ) -> (f64, f64, f64) {
+            let tn = tn.max(at.0).min(1.0);
+            let (yn, gn) = (arc.0(tn), arc.1(tn));
+            let d = yn - at.1;
+            sink.arc_piece(first, (r, c), d, (gn - at.2) + (x0 - c as f64) * d);
+            (tn, yn, gn)
+        }
+        let mut at = (0.0f64, 0.0f64, 0.0f64);
+        if cols + rows >= MERGE_FROM && cols < MERGE_EDGES && rows < MERGE_EDGES {
+            // Every crossing solved for first (none waits for another), then the two sorted
+            // lists merged, the step chosen without a branch: its choice then only moves
+            // indices, and no prediction is needed to go on.
+            let (mut tx, mut ty) = ([f64::INFINITY; MERGE_EDGES], [f64::INFINITY; MERGE_EDGES]);
+            for (k, v) in tx[..cols].iter_mut().enumerate() {
+                let e = if right { c0 + 1 + k } else { c0 - k };
+                *v = root(ax, bx, e as f64 - q0.x);
+            }
+            for (k, v) in ty[..rows].iter_mut().enumerate() {
+                let e = if down { r0 + 1 + k } else { r0 - k };
+                *v = root(ay, by, e as f64 - q0.y);
+            }
+            let (dc, dr) = (
+                if right { 1 } else { usize::MAX },
+                if down { 1 } else { usize::MAX },
             );
-            first = false;
-            (t, y, gt) = (tn, yn, gn);
-            if col_step {
-                cols -= 1;
-                c = if right { c + 1 } else { c - 1 };
-                tcx = col_edge(c, cols);
-            } else {
-                rows -= 1;
-                r = if down { r + 1 } else { r - 1 };
-                tcy = row_edge(r, rows);
+            let (mut i, mut j) = (0, 0);
+            for _ in 0..cols + rows {
+                let (a, b) = (tx[i], ty[j]);
+                let col_step = a <= b;
+                at = cut(self, first, (r, c), (a.min(b), q0.x), at, (yat, g));
+                first = false;
+                let (sc, sr) = (usize::from(col_step), usize::from(!col_step));
+                (i, j) = (i + sc, j + sr);
+                c = c.wrapping_add(dc & sc.wrapping_neg());
+                r = r.wrapping_add(dr & sr.wrapping_neg());
+            }
+        } else {
+            let (mut tcx, mut tcy) = (col_edge(c, cols), row_edge(r, rows));
+            while cols + rows > 0 {
+                let col_step = tcx <= tcy;
+                at = cut(self, first, (r, c), (tcx.min(tcy), q0.x), at, (yat, g));
+                first = false;
+                if col_step {
+                    cols -= 1;
+                    c = if right { c + 1 } else { c - 1 };
+                    tcx = col_edge(c, cols);
+                } else {
+                    rows -= 1;
+                    r = if down { r + 1 } else { r - 1 };
+                    tcy = row_edge(r, rows);
+                }
             }
         }
-        let d = q2.y - q0.y - y;
-        self.arc_piece(first, (r, c), d, (g(1.0) - gt) + (q0.x - c as f64) * d);
+        let d = q2.y - q0.y - at.1;
+        self.arc_piece(first, (r, c), d, (g(1.0) - at.2) + (q0.x - c as f64) * d);
     }
 
     /// A piece of an arc inside cell `(r, c)`, of height `d` and with `dxm` = ∫ (x − c) dy
@@ -2224,7 +2269,10 @@ mod tests {
         ];
         let (w, h) = (21u32, 21u32);
         let mut d = DenseRasterizer::new();
-        for (name, contours) in &cases {
+        // An arc across more columns than are merged at once, in a wide image.
+        let wide: Vec<Contour> = vec![((1.3, 9.7), vec![q((40.0, 0.2), (78.6, 10.9))])];
+        let sized = cases.iter().map(|(n, c)| (*n, c, (w, h)));
+        for (name, contours, (w, h)) in sized.chain([("wide", &wide, (80, 12))]) {
             let (marked, fine) = exact_and_fine(d.begin_proved(w, h), contours, (w, h));
             let (unmarked, _) =
                 exact_and_fine(d.begin_proved_small(w, h).unwrap(), contours, (w, h));
