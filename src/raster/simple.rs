@@ -212,7 +212,7 @@ fn pieces_apart_until(
         if !ok {
             split.extend([(ka, ia), (kb, ib)]);
         }
-        split.len() < 2 * limit
+        split.len() < limit.saturating_mul(2)
     };
     let apart_in_y = |a: &Bbox, b: &Bbox| (b.y0 > a.y1 + margin) | (a.y0 > b.y1 + margin);
     // The pairs whose boxes overlap are gathered without a branch for each pair looked at
@@ -689,6 +689,18 @@ mod tests {
         assert!(!winding_is_zero_or_one(&[a.clone(), b.clone()]));
         let c = square(10.0, 0.0, 10.0, true);
         assert!(!winding_is_zero_or_one(&[a.clone(), c.clone()]));
+    }
+
+    /// Found on 2026-12-16 in a debug build (`cargo test --locked`, overflow checks on): the
+    /// proof without a limit (`usize::MAX`) doubled the limit to compare the failures with it
+    /// and panicked on the first outline that failed; release builds wrapped and went on.
+    #[test]
+    fn a_failing_proof_without_a_limit_does_not_overflow() {
+        let a = square(0.0, 0.0, 10.0, true);
+        let b = square(5.0, 5.0, 10.0, true);
+        let mut split = Vec::new();
+        assert!(pieces_apart_until(&[a, b], &mut split, usize::MAX, None).is_none());
+        assert!(!split.is_empty() && split.len() % 2 == 0);
     }
 
     #[test]
