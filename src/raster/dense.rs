@@ -17,7 +17,7 @@
 //! the parameter of each crossing solved for in closed form, each pixel getting the piece's
 //! exact height and `∫ (x − column) dy`, the polynomial's integral. The accumulated values are
 //! then those of the curve itself, to `f64` and then `f32` rounding. (Cubics keep their chords:
-//! solving a cubic for every crossing, by Newton's steps, made Cantarell's glyphs 1.6–2.0× slower.)
+//! solving a cubic for every crossing, by Newton's steps, made Cantarell's glyphs 1.6–2.5× slower.)
 //!
 //! Integrated winding maps exactly to coverage in a pixel whose winding numbers are two
 //! consecutive integers, under either rule. Two ways to know that, cheapest first:
@@ -645,19 +645,20 @@ fn fit<T: Copy + Default>(v: &mut Vec<T>, n: usize) {
 /// A point in `f32`, clamped into `[0, w] × [0, h]`; NaN becomes 0.
 #[inline(always)]
 fn clamp_point(p: Point, w: f32, h: f32) -> (f32, f32) {
-    let c = |v: f64, hi: f32| {
-        let v = v as f32;
-        // Comparisons, not `max`/`min`, compile to single instructions; NaN fails both `>`
-        // tests and takes the last branch.
-        if v > hi {
-            hi
-        } else if v > 0.0 {
-            v
-        } else {
-            0.0
-        }
-    };
-    (c(p.x, w), c(p.y, h))
+    (clamp_into(p.x as f32, w), clamp_into(p.y as f32, h))
+}
+
+/// `v` limited to `[0, hi]`, NaN to 0. Comparisons, not `max`/`min`, compile to single
+/// instructions; NaN fails both `>` tests and takes the last branch.
+#[inline(always)]
+fn clamp_into<T: PartialOrd + Default>(v: T, hi: T) -> T {
+    if v > hi {
+        hi
+    } else if v > T::default() {
+        v
+    } else {
+        T::default()
+    }
 }
 
 /// `v` limited to `lo ..= hi` (plain comparisons: the values are never NaN).
@@ -1852,7 +1853,7 @@ impl<const MARK: bool> LineSink for ProvedSink<'_, MARK> {
         self.chord(p);
     }
     #[inline(always)]
-    fn quad_counted(&mut self, p0: Point, p1: Point, p2: Point, k: usize, tolerance: f64) {
+    fn quad_counted(&mut self, p0: Point, p1: Point, p2: Point, _k: usize, _tolerance: f64) {
         // A glyph's bitmap is its control box, so its control points lie inside the image
         // but for roundings (debug builds check it): clamped in, as `line_to` clamps vertices.
         let (w, h) = (self.grid.wf as f64, self.grid.hf as f64);
@@ -1860,18 +1861,7 @@ impl<const MARK: bool> LineSink for ProvedSink<'_, MARK> {
             let slack = 1e-6;
             p.x >= -slack && p.x <= w + slack && p.y >= -slack && p.y <= h + slack
         }));
-        let _ = (k, tolerance);
-        // As `clamp_point`, in f64 (NaN to 0).
-        let into = |v: f64, hi: f64| {
-            if v > hi {
-                hi
-            } else if v > 0.0 {
-                v
-            } else {
-                0.0
-            }
-        };
-        let c = |p: Point| Point::new(into(p.x, w), into(p.y, h));
+        let c = |p: Point| Point::new(clamp_into(p.x, w), clamp_into(p.y, h));
         self.quad_exact(c(p0), c(p1), c(p2));
     }
 }
