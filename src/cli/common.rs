@@ -80,3 +80,18 @@ pub fn write_png(bytes: Result<Vec<u8>, casteljau::image::ImageError>, out: &str
     let bytes = bytes.map_err(CliError::output)?;
     std::fs::write(out, bytes).map_err(|e| CliError::output(format!("cannot write '{out}': {e}")))
 }
+
+/// One line to standard output. When the reader has gone away (a closed pipe: `casteljau info
+/// F | head -1`) the command ends there, with success, as Unix tools do; any other write error
+/// is a one-line error with status 2.
+pub fn print_line(args: std::fmt::Arguments<'_>) {
+    use std::io::Write;
+    let mut o = std::io::stdout().lock();
+    if let Err(e) = o.write_fmt(args).and_then(|_| o.write_all(b"\n")) {
+        if e.kind() == std::io::ErrorKind::BrokenPipe {
+            std::process::exit(0);
+        }
+        eprintln!("casteljau: error: cannot write to standard output: {e}");
+        std::process::exit(2);
+    }
+}

@@ -125,7 +125,7 @@ pub fn run(a: Args) -> CliResult {
         for p in b.points() {
             img.dot(*p, 3.5, ctrl_c).map_err(err)?;
         }
-        println!(
+        out!(
             "Bézier curve of degree {}: one segment, no joints",
             b.degree()
         );
@@ -148,10 +148,10 @@ pub fn run(a: Args) -> CliResult {
             img.dot(*p, 4.0, knot_c).map_err(err)?;
         }
         let cont = s.continuity(1e-9);
-        println!("{} spline: {} segment(s)", a.kind, s.segments.len());
+        out!("{} spline: {} segment(s)", a.kind, s.segments.len());
         for (i, c) in cont.iter().enumerate() {
             let p = pts.get(i + 1).copied().unwrap_or(Point::ZERO);
-            println!("joint {} at ({}, {}): {c}", i + 1, p.x, p.y);
+            out!("joint {} at ({}, {}): {c}", i + 1, p.x, p.y);
         }
     }
     write_png(img.encode_png(), &a.output)

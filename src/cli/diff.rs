@@ -31,10 +31,10 @@ pub fn run(a: Args) -> Result<i32, CliError> {
         write_png(pic.encode_png(), out)?;
     }
     if c.matches {
-        println!("match: {c}");
+        out!("match: {c}");
         Ok(0)
     } else {
-        println!("differ: {c}");
+        out!("differ: {c}");
         Ok(1)
     }
 }

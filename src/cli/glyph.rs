@@ -53,7 +53,7 @@ pub fn run(a: Args) -> CliResult {
     })?;
     let bm = font.rasterize(gid, a.size).map_err(CliError::input)?;
     if a.json {
-        println!(
+        out!(
             "{{\"glyph_id\":{},\"left\":{},\"top\":{},\"width\":{},\"height\":{},\"advance\":{}}}",
             gid.0,
             bm.left,

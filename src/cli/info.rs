@@ -12,17 +12,17 @@ pub struct Args {
 pub fn run(a: Args) -> CliResult {
     let data = read_file(&a.font)?;
     let count = Font::face_count(&data).map_err(|e| CliError::input(format!("{}: {e}", a.font)))?;
-    println!("{}: {count} face(s)", a.font);
+    out!("{}: {count} face(s)", a.font);
     for i in 0..count {
         let f = Font::from_bytes(&data, i)
             .map_err(|e| CliError::input(format!("{} face {i}: {e}", a.font)))?;
-        println!("face {i}:");
-        println!("  family:       {}", f.family_name().unwrap_or_default());
-        println!("  style:        {}", f.style_name().unwrap_or_default());
-        println!("  outlines:     {}", f.outline_format());
-        println!("  glyphs:       {}", f.glyph_count());
-        println!("  units per em: {}", f.units_per_em());
-        println!(
+        out!("face {i}:");
+        out!("  family:       {}", f.family_name().unwrap_or_default());
+        out!("  style:        {}", f.style_name().unwrap_or_default());
+        out!("  outlines:     {}", f.outline_format());
+        out!("  glyphs:       {}", f.glyph_count());
+        out!("  units per em: {}", f.units_per_em());
+        out!(
             "  ascender:     {}  descender: {}  line gap: {}",
             f.ascender(),
             f.descender(),
@@ -30,12 +30,12 @@ pub fn run(a: Args) -> CliResult {
         );
         let axes = f.axes();
         if axes.is_empty() {
-            println!("  variable:     no");
+            out!("  variable:     no");
             continue;
         }
-        println!("  axes:");
+        out!("  axes:");
         for ax in &axes {
-            println!(
+            out!(
                 "    {} {} to {}, default {} ({})",
                 ax.tag,
                 ax.min,
@@ -46,14 +46,14 @@ pub fn run(a: Args) -> CliResult {
         }
         let inst = f.named_instances();
         if !inst.is_empty() {
-            println!("  named instances:");
+            out!("  named instances:");
             for n in inst {
                 let coords: Vec<String> = axes
                     .iter()
                     .zip(&n.coords)
                     .map(|(a, v)| format!("{}={v}", a.tag))
                     .collect();
-                println!("    {} ({})", n.name, coords.join(","));
+                out!("    {} ({})", n.name, coords.join(","));
             }
         }
     }

@@ -1,6 +1,14 @@
 //! The `casteljau` command line: text and glyphs to PNG, font information, SVG paths, curve
 //! plots and image comparison.
 
+/// `println!` for the commands' reports, through [`common::print_line`]: a reader that went
+/// away (`casteljau info F | head -1`) ends the command quietly instead of a panic.
+macro_rules! out {
+    ($($t:tt)*) => {
+        crate::common::print_line(format_args!($($t)*))
+    };
+}
+
 mod common;
 mod curve;
 mod diff;
@@ -38,7 +46,37 @@ enum Command {
     Surface(surface::Args),
 }
 
+/// Panic messages held back (see [`main`]).
+static HELD: std::sync::Mutex<Option<String>> = std::sync::Mutex::new(None);
+
+/// ttf-parser and rustybuzz panic on some malformed font tables; the library catches those
+/// panics and returns an error, which is what the user is told. So their messages are not
+/// printed when they happen, only held, and printed should one get past the library after all
+/// (the process then exits with status 101, as for any panic; the default hook prints every
+/// other panic's message as usual).
 fn main() {
+    let default = std::panic::take_hook();
+    std::panic::set_hook(Box::new(move |info| {
+        let in_parser = info.location().is_some_and(|l| {
+            let file = l.file().replace('\\', "/");
+            file.contains("/ttf-parser-") || file.contains("/rustybuzz-")
+        });
+        if let Ok(mut held) = HELD.lock() {
+            *held = in_parser.then(|| info.to_string());
+        }
+        if !in_parser {
+            default(info);
+        }
+    }));
+    if std::panic::catch_unwind(run).is_err() {
+        if let Some(m) = HELD.lock().ok().and_then(|mut h| h.take()) {
+            eprintln!("casteljau: internal error: {m}");
+        }
+        std::process::exit(101);
+    }
+}
+
+fn run() {
     let cli = Cli::parse();
     let result = match cli.command {
         Command::Text(a) => text::run(a),

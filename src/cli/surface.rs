@@ -83,7 +83,7 @@ pub fn run(a: Args) -> CliResult {
         };
         std::fs::write(obj, mesh.to_obj())
             .map_err(|e| CliError::output(format!("cannot write '{obj}': {e}")))?;
-        println!(
+        out!(
             "{} triangles, {} vertices",
             mesh.triangles.len(),
             mesh.positions.len()

@@ -11,6 +11,14 @@
 //! Fonts are untrusted input. Parsing, outline decoding (depth-limited by ttf-parser for
 //! composites and subroutines) and rasterization never panic; a malformed glyph whose outline
 //! stops midway gives [`FontError::MalformedGlyph`], never a partial picture.
+//!
+//! ttf-parser and rustybuzz panic on some malformed tables (a CFF2 charstring that pops an
+//! empty stack indexes past its array; a chained-context lookup with a coverage missing
+//! unwraps `None`). Every call into them with a font's data goes through [`guarded`], which
+//! catches such a panic and gives an error instead: a malformed glyph, a face that does not
+//! parse, or [`crate::text::TextError::Shaping`]. The panic's message still goes to the panic
+//! hook (the CLI's hook keeps quiet about these), and under `panic = "abort"` nothing can be
+//! caught.
 
 mod glyph;
 mod outline;
@@ -25,6 +33,13 @@ use ttf_parser::Tag;
 /// The font every command uses when given none: DejaVu Sans (Bitstream Vera licence, see
 /// `fonts/DejaVuSans-LICENSE.txt`), embedded in the library.
 pub static DEFAULT_FONT: &[u8] = include_bytes!("../../fonts/DejaVuSans.ttf");
+
+/// `f`, a call into ttf-parser or rustybuzz with a font's data, or `None` when it panicked
+/// (see the module's notes on untrusted fonts). Nothing of the call's state outlives it: a
+/// panic leaves only the caller's buffers, which the caller drops.
+pub(crate) fn guarded<T>(f: impl FnOnce() -> T) -> Option<T> {
+    std::panic::catch_unwind(std::panic::AssertUnwindSafe(f)).ok()
+}
 
 /// Why a font could not be used.
 #[derive(Clone, Debug, PartialEq)]
@@ -159,7 +174,9 @@ impl<'a> Font<'a> {
                 count,
             });
         }
-        let face = ttf_parser::Face::parse(data, face_index)
+        let malformed = || FontError::Parse("malformed tables".into());
+        let face = guarded(|| ttf_parser::Face::parse(data, face_index))
+            .ok_or_else(malformed)?
             .map_err(|e| FontError::Parse(e.to_string()))?;
         let t = face.tables();
         let format = if t.glyf.is_some() {
@@ -172,7 +189,7 @@ impl<'a> Font<'a> {
             return Err(FontError::NoOutlines);
         };
         Ok(Font {
-            face: rustybuzz::Face::from_face(face),
+            face: guarded(|| rustybuzz::Face::from_face(face)).ok_or_else(malformed)?,
             format,
             outlines: Default::default(),
         })
@@ -236,7 +253,9 @@ impl<'a> Font<'a> {
     }
     /// Horizontal advance of a glyph, font units (with variations applied).
     pub fn advance(&self, glyph: GlyphId) -> f32 {
-        self.face.glyph_hor_advance(glyph).unwrap_or(0) as f32
+        guarded(|| self.face.glyph_hor_advance(glyph))
+            .flatten()
+            .unwrap_or(0) as f32
     }
     /// Horizontal advance of a glyph in pixels at `px_per_em`.
     pub fn advance_px(&self, glyph: GlyphId, px_per_em: f64) -> f64 {
@@ -244,8 +263,8 @@ impl<'a> Font<'a> {
     }
     /// Bounding box of a glyph's outline, font units, y-up: `(x_min, y_min, x_max, y_max)`.
     pub fn glyph_bounds(&self, glyph: GlyphId) -> Option<(i16, i16, i16, i16)> {
-        self.face
-            .glyph_bounding_box(glyph)
+        guarded(|| self.face.glyph_bounding_box(glyph))
+            .flatten()
             .map(|r| (r.x_min, r.y_min, r.x_max, r.y_max))
     }
 
@@ -285,7 +304,8 @@ impl<'a> Font<'a> {
     }
 
     /// Set an axis value (`wght`, 700.0). Values outside the axis range are clamped, as the
-    /// OpenType specification requires.
+    /// OpenType specification requires. After an error other than an unknown axis the
+    /// coordinates are unspecified.
     pub fn set_variation(&mut self, tag: &str, value: f32) -> Result<(), FontError> {
         if !self.face.is_variable() {
             return Err(FontError::NotVariable);
@@ -300,8 +320,10 @@ impl<'a> Font<'a> {
         }
         // The cached outlines belong to the old coordinates.
         self.outlines = Default::default();
-        self.face
-            .set_variation(t, value)
+        // ttf-parser's `avar` mapping overflows on some malformed tables (a panic where
+        // overflow is checked); the coordinates are then unspecified.
+        guarded(|| self.face.set_variation(t, value))
+            .ok_or_else(|| FontError::Parse("malformed variation tables (avar)".into()))?
             .ok_or_else(|| FontError::UnknownAxis(tag.to_string()))
     }
 

@@ -353,7 +353,9 @@ pub fn decode_outline(font: &Font<'_>, glyph: GlyphId) -> Result<Option<Outline>
         open: false,
         bad: false,
     };
-    let result = font.face().outline_glyph(glyph, &mut c);
+    let Some(result) = super::guarded(|| font.face().outline_glyph(glyph, &mut c)) else {
+        return Err(FontError::MalformedGlyph(glyph.0));
+    };
     if c.bad {
         return Err(FontError::MalformedGlyph(glyph.0));
     }

@@ -75,6 +75,9 @@ pub enum TextError {
     InvalidOption(&'static str),
     /// A feature string that does not parse.
     BadFeature(String),
+    /// Shaping failed on the font's malformed layout tables (`GSUB`, `GPOS`, `GDEF`); the
+    /// family name, when it has one.
+    Shaping(String),
 }
 
 impl fmt::Display for TextError {
@@ -84,6 +87,10 @@ impl fmt::Display for TextError {
             TextError::NothingToRender => write!(f, "the text has nothing to render"),
             TextError::InvalidOption(o) => write!(f, "invalid {o}: must be finite and positive"),
             TextError::BadFeature(s) => write!(f, "invalid feature '{s}': use e.g. -kern,+liga"),
+            TextError::Shaping(name) => write!(
+                f,
+                "shaping failed: the layout tables (GSUB, GPOS, GDEF) of the font {name} are malformed"
+            ),
         }
     }
 }
@@ -182,7 +189,7 @@ pub fn layout(fonts: &[Font<'_>], text: &str, opts: &TextOptions) -> Result<Layo
     let mut lines: Vec<(Vec<Item>, f64)> = Vec::new();
     for para in text.split('\n') {
         let para = para.strip_suffix('\r').unwrap_or(para);
-        let items = shape_paragraph(fonts, para, opts, &mut missing, &scale);
+        let items = shape_paragraph(fonts, para, opts, &mut missing, &scale)?;
         break_lines(items, opts.wrap_width, &mut lines);
     }
     let widest = lines.iter().map(|l| l.1).fold(0.0, f64::max);
@@ -221,7 +228,7 @@ fn shape_paragraph(
     opts: &TextOptions,
     missing: &mut Vec<char>,
     scale: &dyn Fn(&Font<'_>) -> f64,
-) -> Vec<Item> {
+) -> Result<Vec<Item>, TextError> {
     // Runs of characters drawn from the same font.
     let mut runs: Vec<(usize, usize, usize)> = Vec::new(); // (font, start, end) byte offsets
     let mut prev: Option<usize> = None;
@@ -252,7 +259,11 @@ fn shape_paragraph(
         let mut buf = rustybuzz::UnicodeBuffer::new();
         buf.push_str(&para[a..b]);
         buf.guess_segment_properties();
-        let out = rustybuzz::shape(font.shaping_face(), &opts.features, buf);
+        let shaped =
+            crate::font::guarded(|| rustybuzz::shape(font.shaping_face(), &opts.features, buf));
+        let out = shaped.ok_or_else(|| {
+            TextError::Shaping(font.family_name().unwrap_or_else(|| format!("#{}", f + 1)))
+        })?;
         let s = scale(font);
         let run = &para[a..b];
         for (info, pos) in out.glyph_infos().iter().zip(out.glyph_positions()) {
@@ -270,7 +281,7 @@ fn shape_paragraph(
             });
         }
     }
-    items
+    Ok(items)
 }
 
 /// Greedy line breaking at spaces. A word is its glyphs plus the spaces after it; trailing

@@ -377,3 +377,68 @@ fn surface_renders_and_rejects_malformed_files() {
         2,
     );
 }
+
+/// Fonts that made ttf-parser and rustybuzz panic (see `fonts.rs`): one-line errors with status
+/// 2, and the parsers' panic messages not shown.
+#[test]
+fn fonts_that_made_the_parsers_panic_are_one_line_errors_regression() {
+    let write = |name: &str, d: Vec<u8>| {
+        let p = tmp(name);
+        std::fs::write(&p, d).unwrap();
+        p.to_str().unwrap().to_string()
+    };
+    let cff2 = write(
+        "broken-accent.otf",
+        crate::fonts::patched("SourceSans3VF-Italic.otf", 148_083, 100),
+    );
+    let gsub = write(
+        "broken-gsub.otf",
+        crate::fonts::patched("Cantarell-Regular.otf", 96_203, 255),
+    );
+    let png = tmp("broken.png");
+    let png = png.to_str().unwrap();
+    let e = fails(&["glyph", &cff2, "Ó", "-o", png], 2);
+    assert!(e.contains("malformed outline"), "{e}");
+    let e = fails(&["glyph", &cff2, "Ó", "--outline", "-o", png], 2);
+    assert!(e.contains("malformed outline"), "{e}");
+    let e = fails(&["text", "Ó", "-f", &cff2, "-o", png], 2);
+    assert!(e.contains("malformed outline"), "{e}");
+    let e = fails(&["text", "i W", "-f", &gsub, "-o", png], 2);
+    assert!(
+        e.contains("shaping failed") && e.contains("Cantarell"),
+        "{e}"
+    );
+}
+
+/// A reader that goes away early (`casteljau info F | head -1`) ends the command quietly:
+/// printing to the closed pipe panicked. The command starts only once the pipe's reading end
+/// is closed (a shell waits for a line first), so that its first write meets the closed pipe.
+#[cfg(unix)]
+#[test]
+fn a_closed_pipe_ends_a_report_quietly_regression() {
+    use std::io::{Read, Write};
+    use std::process::Stdio;
+    let mut child = Command::new("sh")
+        .args(["-c", "read go && exec \"$0\" info \"$1\""])
+        .arg(env!("CARGO_BIN_EXE_casteljau"))
+        .arg(font("Inter-roman.var.ttf"))
+        .stdin(Stdio::piped())
+        .stdout(Stdio::piped())
+        .stderr(Stdio::piped())
+        .spawn()
+        .unwrap();
+    drop(child.stdout.take());
+    let mut go = child.stdin.take().unwrap();
+    go.write_all(b"go\n").unwrap();
+    drop(go);
+    let mut err = String::new();
+    child
+        .stderr
+        .take()
+        .unwrap()
+        .read_to_string(&mut err)
+        .unwrap();
+    let st = child.wait().unwrap();
+    assert!(!err.contains("panicked"), "{err}");
+    assert_eq!(st.code(), Some(0), "{err}");
+}

@@ -225,3 +225,102 @@ fn warm_glyphs_allocate_their_bitmap_only_and_nothing_into_a_reused_one() {
         assert_eq!(own.count_total, drawn as u64, "{file}");
     }
 }
+
+/// A copy of a font with one byte changed. The ones below came from mutating tables (one to
+/// eight random bytes of one table, then every glyph rasterized and a line laid out), each
+/// cut down to the one byte that alone does it.
+pub fn patched(name: &str, at: usize, byte: u8) -> Vec<u8> {
+    let mut d = read(name);
+    d[at] = byte;
+    d
+}
+
+/// ttf-parser's CFF2 interpreter pops an empty argument stack on these and indexes past it (a
+/// panic in release builds too): a subroutine of the acute accents broken, and the charstring
+/// of `ậ`. The panic is caught; those glyphs are malformed, in every instance, and the others
+/// still draw. (The caught panics' messages show in the test's output.)
+#[test]
+fn cff2_charstrings_popping_an_empty_stack_are_malformed_glyphs_regression() {
+    use casteljau::font::glyph_path;
+    use casteljau::text::{render, RenderError, RenderStyle, TextOptions};
+    for (at, byte, chars) in [(148_083, 100, "ĆÓŚÚÝŹĺ"), (68_676, 0, "ậ")] {
+        let d = patched("SourceSans3VF-Italic.otf", at, byte);
+        let whole = read("SourceSans3VF-Italic.otf");
+        let (mut f, mut w) = (
+            Font::from_bytes(&d, 0).unwrap(),
+            Font::from_bytes(&whole, 0).unwrap(),
+        );
+        for wght in [None, Some(900.0)] {
+            if let Some(v) = wght {
+                f.set_variation("wght", v).unwrap();
+                w.set_variation("wght", v).unwrap();
+            }
+            for c in chars.chars() {
+                let g = f.glyph_id(c).unwrap();
+                assert_eq!(
+                    f.rasterize(g, 24.0),
+                    Err(FontError::MalformedGlyph(g.0)),
+                    "{c}"
+                );
+                assert_eq!(glyph_path(&f, g), Err(FontError::MalformedGlyph(g.0)));
+                assert_eq!(f.glyph_bounds(g), None, "{c}");
+                assert!(
+                    f.advance(g) > 0.0,
+                    "{c}: the metrics are not in the charstring"
+                );
+            }
+            let o = f.glyph_id('o').unwrap();
+            assert_eq!(f.rasterize(o, 24.0).unwrap(), w.rasterize(o, 24.0).unwrap());
+        }
+        let opts = TextOptions {
+            size: 20.0,
+            ..TextOptions::default()
+        };
+        let text = format!("to {chars}");
+        let drawn = render(&[f], &text, &opts, &RenderStyle::default());
+        assert!(
+            matches!(drawn, Err(RenderError::Font(FontError::MalformedGlyph(_)))),
+            "{text}: {:?}",
+            drawn.err()
+        );
+    }
+}
+
+/// rustybuzz unwraps a missing coverage of a chained-context lookup (one byte of Cantarell's
+/// `GSUB` changed), a panic in release builds too, when it applies that lookup: laying out
+/// "i W" panicked. Caught, it is a shaping error naming the font; text that does not reach
+/// the lookup still lays out.
+#[test]
+fn a_chained_context_lookup_missing_a_coverage_is_a_shaping_error_regression() {
+    use casteljau::text::{layout, TextError, TextOptions};
+    let d = patched("Cantarell-Regular.otf", 96_203, 255);
+    let fonts = [Font::from_bytes(&d, 0).unwrap()];
+    let opts = TextOptions::default();
+    assert_eq!(
+        layout(&fonts, "i W", &opts).err(),
+        Some(TextError::Shaping("Cantarell".into()))
+    );
+    let hello = layout(&fonts, "Hello", &opts).unwrap();
+    assert_eq!(hello.glyphs.len(), 5);
+}
+
+/// ttf-parser's `avar` mapping adds past `i16` on this map (one byte of Source Sans 3's
+/// changed): a panic where overflow is checked (`cargo test` without `--release`), a wrapped
+/// coordinate in release builds. Either way, no panic reaches the caller, and where it was
+/// caught the error says why.
+#[test]
+fn a_malformed_avar_map_is_an_error_not_an_overflow_regression() {
+    let d = patched("SourceSans3VF-Italic.otf", 44_026, 0);
+    let mut f = Font::from_bytes(&d, 0).unwrap();
+    let set = f.set_variation("wght", 900.0);
+    if cfg!(debug_assertions) {
+        assert_eq!(
+            set,
+            Err(FontError::Parse("malformed variation tables (avar)".into()))
+        );
+    }
+    for c in ['o', 'W'] {
+        let b = f.rasterize(f.glyph_id(c).unwrap(), 24.0).unwrap();
+        assert!(b.data.iter().any(|&v| v > 0), "{c}");
+    }
+}
