@@ -23,15 +23,19 @@ fn tables(d: &[u8], at: usize) -> Vec<([u8; 4], usize, usize)> {
     (0..n)
         .map(|i| {
             let r = at + 12 + 16 * i;
-            ([d[r], d[r + 1], d[r + 2], d[r + 3]], be32(r + 8), be32(r + 12))
+            (
+                [d[r], d[r + 1], d[r + 2], d[r + 3]],
+                be32(r + 8),
+                be32(r + 12),
+            )
         })
         .filter(|&(_, off, len)| off + len <= d.len())
         .collect()
 }
 
 const TABLES: &[&str] = &[
-    "glyf", "loca", "CFF", "CFF2", "gvar", "hmtx", "hhea", "cmap", "GSUB", "GPOS", "GDEF",
-    "maxp", "head", "fvar", "avar", "HVAR",
+    "glyf", "loca", "CFF", "CFF2", "gvar", "hmtx", "hhea", "cmap", "GSUB", "GPOS", "GDEF", "maxp",
+    "head", "fvar", "avar", "HVAR",
 ];
 
 fn main() {

@@ -1,6 +1,7 @@
 //! SVG path data in and out, parsed by the svgtypes crate.
 
 use super::{Path, PathBuilder, PathEl, PathError};
+use crate::geom::Point;
 use core::fmt;
 use core::fmt::Write;
 
@@ -51,26 +52,189 @@ fn convert_error(d: &str, e: svgtypes::Error) -> SvgError {
     SvgError { position, message }
 }
 
+/// Arcs become cubics within this fraction of their larger radius: 48 cubics for a whole
+/// ellipse, whatever its size, and under 10⁻⁴ px from the true arc for radii up to 10⁶ px
+/// whatever the transform (the path is parsed before any transform is known).
+const ARC_RELATIVE_TOLERANCE: f64 = 1e-10;
+
+/// SVG path data into absolute moves, lines, quadratics, cubics and closes, over svgtypes'
+/// `PathParser`: relative coordinates made absolute, `H`/`V` made lines, `S`/`T` given their
+/// reflected control points, a move implied after a close, repeated closes dropped. This is
+/// what svgtypes' `SimplifyingPathParser` does, and the same elements for all but arcs; arcs
+/// here take [`ARC_RELATIVE_TOLERANCE`] instead of its 0.1 path units (up to 15/255 off in a
+/// pixel for a circle of radius 100 px, more when scaled), and long runs of closes or huge
+/// radii cost nothing (it recursed once per repeated close, overflowing the stack past some
+/// 10⁵ of them, and buffered an arc's cubics taking each from the front, which took hours for
+/// a radius of 10³⁸).
 pub(super) fn parse(d: &str) -> Result<Path, PathError> {
-    use svgtypes::SimplePathSegment as S;
+    use svgtypes::PathSegment as S;
     let mut b = PathBuilder::new();
-    for seg in svgtypes::SimplifyingPathParser::from(d) {
-        match seg.map_err(|e| PathError::Svg(convert_error(d, e)))? {
-            S::MoveTo { x, y } => b.move_to(x, y),
-            S::LineTo { x, y } => b.line_to(x, y),
-            S::Quadratic { x1, y1, x, y } => b.quad_to(x1, y1, x, y),
+    // The current point, the contour's start, and the control point a smooth cubic or
+    // quadratic reflects (when the segment before was one of its kind).
+    let (mut cur, mut start) = (Point::ZERO, Point::ZERO);
+    let (mut cubic_ctrl, mut quad_ctrl): (Option<Point>, Option<Point>) = (None, None);
+    let mut closed = false;
+    for seg in svgtypes::PathParser::from(d) {
+        let seg = seg.map_err(|e| PathError::Svg(convert_error(d, e)))?;
+        let at = |abs: bool, x: f64, y: f64| {
+            if abs {
+                Point::new(x, y)
+            } else {
+                Point::new(cur.x + x, cur.y + y)
+            }
+        };
+        if closed && !matches!(seg, S::MoveTo { .. } | S::ClosePath { .. }) {
+            // Drawing on after a close starts a new contour where the last one started.
+            b.move_to(start.x, start.y);
+        }
+        let (mut next_cubic, mut next_quad) = (None, None);
+        match seg {
+            S::MoveTo { abs, x, y } => {
+                cur = at(abs, x, y);
+                start = cur;
+                b.move_to(cur.x, cur.y);
+            }
+            S::LineTo { abs, x, y } => {
+                cur = at(abs, x, y);
+                b.line_to(cur.x, cur.y);
+            }
+            S::HorizontalLineTo { abs, x } => {
+                cur.x = if abs { x } else { cur.x + x };
+                b.line_to(cur.x, cur.y);
+            }
+            S::VerticalLineTo { abs, y } => {
+                cur.y = if abs { y } else { cur.y + y };
+                b.line_to(cur.x, cur.y);
+            }
             S::CurveTo {
+                abs,
                 x1,
                 y1,
                 x2,
                 y2,
                 x,
                 y,
-            } => b.cubic_to(x1, y1, x2, y2, x, y),
-            S::ClosePath => b.close(),
-        };
+            } => {
+                let (c1, c2, p) = (at(abs, x1, y1), at(abs, x2, y2), at(abs, x, y));
+                b.cubic_to(c1.x, c1.y, c2.x, c2.y, p.x, p.y);
+                (cur, next_cubic) = (p, Some(c2));
+            }
+            S::SmoothCurveTo { abs, x2, y2, x, y } => {
+                let c1 = cubic_ctrl.map_or(cur, |c| reflect(c, cur));
+                let (c2, p) = (at(abs, x2, y2), at(abs, x, y));
+                b.cubic_to(c1.x, c1.y, c2.x, c2.y, p.x, p.y);
+                (cur, next_cubic) = (p, Some(c2));
+            }
+            S::Quadratic { abs, x1, y1, x, y } => {
+                let (c, p) = (at(abs, x1, y1), at(abs, x, y));
+                b.quad_to(c.x, c.y, p.x, p.y);
+                (cur, next_quad) = (p, Some(c));
+            }
+            S::SmoothQuadratic { abs, x, y } => {
+                let c = quad_ctrl.map_or(cur, |c| reflect(c, cur));
+                let p = at(abs, x, y);
+                b.quad_to(c.x, c.y, p.x, p.y);
+                (cur, next_quad) = (p, Some(c));
+            }
+            S::EllipticalArc {
+                abs,
+                rx,
+                ry,
+                x_axis_rotation,
+                large_arc,
+                sweep,
+                x,
+                y,
+            } => {
+                let p = at(abs, x, y);
+                arc(
+                    &mut b,
+                    cur,
+                    p,
+                    (rx, ry),
+                    x_axis_rotation,
+                    (large_arc, sweep),
+                );
+                cur = p;
+            }
+            S::ClosePath { .. } => {
+                if !closed {
+                    b.close();
+                }
+                cur = start;
+            }
+        }
+        closed = matches!(seg, S::ClosePath { .. });
+        (cubic_ctrl, quad_ctrl) = (next_cubic, next_quad);
     }
     b.finish()
+}
+
+/// Whether an arc's end points are apart by so little against its radii that kurbo's
+/// centre parametrization has nothing to divide by (`(rx p.y)² + (ry p.x)²` underflows to zero,
+/// `p` the half chord turned into the ellipse's frame, radii scaled up as kurbo does): SVG
+/// omits an arc between the same two points, and at this precision these are the same.
+fn ends_coincide(a: &kurbo::SvgArc) -> bool {
+    let (sin, cos) = (a.x_rotation % core::f64::consts::TAU).sin_cos();
+    let (hx, hy) = ((a.from.x - a.to.x) * 0.5, (a.from.y - a.to.y) * 0.5);
+    let (px, py) = (cos * hx + sin * hy, -sin * hx + cos * hy);
+    let (mut rx, mut ry) = (a.radii.x.abs(), a.radii.y.abs());
+    let rf = px * px / (rx * rx) + py * py / (ry * ry);
+    if rf > 1.0 {
+        (rx, ry) = (rx * rf.sqrt(), ry * rf.sqrt());
+    }
+    let (rxpy, rypx) = (rx * py, ry * px);
+    rxpy * rxpy + rypx * rypx == 0.0
+}
+
+/// `c` reflected through `p`.
+fn reflect(c: Point, p: Point) -> Point {
+    Point::new(2.0 * p.x - c.x, 2.0 * p.y - c.y)
+}
+
+/// An SVG elliptical arc from `from` to `to` as cubics (kurbo's centre parametrization, radii
+/// scaled up when too small as SVG says), ending exactly at `to`; a line when it has no
+/// ellipse (a radius of zero, or the same end points), as svgtypes draws it.
+fn arc(
+    b: &mut PathBuilder,
+    from: Point,
+    to: Point,
+    (rx, ry): (f64, f64),
+    x_axis_rotation: f64,
+    (large_arc, sweep): (bool, bool),
+) {
+    let svg = kurbo::SvgArc {
+        from: kurbo::Point::new(from.x, from.y),
+        to: kurbo::Point::new(to.x, to.y),
+        radii: kurbo::Vec2::new(rx, ry),
+        x_rotation: x_axis_rotation.to_radians(),
+        large_arc,
+        sweep,
+    };
+    if ends_coincide(&svg) {
+        // kurbo would divide by zero (a debug assertion where those are checked).
+        b.line_to(to.x, to.y);
+        return;
+    }
+    let Some(a) = kurbo::Arc::from_svg_arc(&svg) else {
+        b.line_to(to.x, to.y);
+        return;
+    };
+    let tolerance = a.radii.x.abs().max(a.radii.y.abs()) * ARC_RELATIVE_TOLERANCE;
+    // Each cubic is added once the next one is known, so that the last can end at `to`
+    // itself, not at the centre plus the radius turned.
+    let mut last: Option<[kurbo::Point; 3]> = None;
+    a.to_cubic_beziers(tolerance, |c1, c2, p| {
+        if let Some([c1, c2, p]) = last.replace([c1, c2, p]) {
+            b.cubic_to(c1.x, c1.y, c2.x, c2.y, p.x, p.y);
+        }
+    });
+    match last {
+        Some([c1, c2, _]) => b.cubic_to(c1.x, c1.y, c2.x, c2.y, to.x, to.y),
+        // A sweep kurbo could not count (non-finite values): the builder refuses those where
+        // they reach a point.
+        None => b.line_to(to.x, to.y),
+    };
 }
 
 pub(super) fn write(p: &Path) -> String {
@@ -116,6 +280,170 @@ mod tests {
             .any(|e| matches!(e, PathEl::CubicTo(..))));
         let b = p.bounds().unwrap();
         assert!((b.y0 + 10.0).abs() < 0.2, "{b:?}");
+    }
+
+    /// svgtypes' own simplification into elements, as `parse` was before it did its own.
+    fn by_svgtypes(d: &str) -> Path {
+        use svgtypes::SimplePathSegment as S;
+        let mut b = PathBuilder::new();
+        for seg in svgtypes::SimplifyingPathParser::from(d) {
+            match seg.unwrap() {
+                S::MoveTo { x, y } => b.move_to(x, y),
+                S::LineTo { x, y } => b.line_to(x, y),
+                S::Quadratic { x1, y1, x, y } => b.quad_to(x1, y1, x, y),
+                S::CurveTo {
+                    x1,
+                    y1,
+                    x2,
+                    y2,
+                    x,
+                    y,
+                } => b.cubic_to(x1, y1, x2, y2, x, y),
+                S::ClosePath => b.close(),
+            };
+        }
+        b.finish().unwrap()
+    }
+
+    /// Random path data of every command but arcs, absolute and relative, with implicit
+    /// repeats, closes in a row and drawing on after closes.
+    fn random_path_data(seed: u64) -> String {
+        let mut x = seed.wrapping_mul(0x9E37_79B9_7F4A_7C15) | 1;
+        let mut rnd = move || {
+            x ^= x << 13;
+            x ^= x >> 7;
+            x ^= x << 17;
+            x
+        };
+        let cmds = "MLHVCSQTZmlhvcsqtz";
+        let args = [2, 2, 1, 1, 6, 4, 4, 2, 0, 2, 2, 1, 1, 6, 4, 4, 2, 0];
+        let mut d = String::from("M 3 4");
+        for _ in 0..1 + rnd() % 30 {
+            let k = (rnd() % cmds.len() as u64) as usize;
+            d.push(' ');
+            d.push(cmds.as_bytes()[k] as char);
+            // Sometimes the arguments twice: an implicit repeat.
+            for _ in 0..1 + usize::from(rnd() % 4 == 0 && args[k] > 0) {
+                for _ in 0..args[k] {
+                    d.push_str(&format!(" {}", (rnd() % 4001) as f64 / 8.0 - 250.0));
+                }
+            }
+        }
+        d
+    }
+
+    #[test]
+    fn every_command_but_arcs_gives_what_svgtypes_simplifying_parser_gives() {
+        for seed in 0..3000 {
+            let d = random_path_data(seed);
+            assert_eq!(Path::from_svg(&d).unwrap(), by_svgtypes(&d), "{d}");
+        }
+    }
+
+    #[test]
+    fn arcs_lie_on_their_ellipse() {
+        // Rotated ellipses, both flags, radii scaled up (the last: too small for its ends).
+        for d in [
+            "M10 20 A30 12 25 0 1 50 -7",
+            "M10 20 A30 12 25 1 0 50 -7",
+            "M-5 3 a 400 90 -60 1 1 300 100",
+            "M0 0 A1 1 0 0 1 1000 0",
+        ] {
+            let p = Path::from_svg(d).unwrap();
+            let end = match p.elements().last() {
+                Some(PathEl::CubicTo(_, _, e)) => *e,
+                e => panic!("{d}: {e:?}"),
+            };
+            // The arc's centre and radii from its own parametrization.
+            let seg = svgtypes::PathParser::from(d).nth(1).unwrap().unwrap();
+            let svgtypes::PathSegment::EllipticalArc {
+                abs,
+                rx,
+                ry,
+                x_axis_rotation,
+                large_arc,
+                sweep,
+                x,
+                y,
+            } = seg
+            else {
+                panic!()
+            };
+            let from = match p.elements()[0] {
+                PathEl::MoveTo(q) => q,
+                _ => panic!(),
+            };
+            let to = if abs {
+                Point::new(x, y)
+            } else {
+                Point::new(from.x + x, from.y + y)
+            };
+            assert_eq!(end, to, "{d}: ends where the data says");
+            let a = kurbo::Arc::from_svg_arc(&kurbo::SvgArc {
+                from: kurbo::Point::new(from.x, from.y),
+                to: kurbo::Point::new(to.x, to.y),
+                radii: kurbo::Vec2::new(rx, ry),
+                x_rotation: x_axis_rotation.to_radians(),
+                large_arc,
+                sweep,
+            })
+            .unwrap();
+            let (sin, cos) = a.x_rotation.sin_cos();
+            // Implicit equation of the ellipse at a point: 1 on it.
+            let on = |q: Point| {
+                let (dx, dy) = (q.x - a.center.x, q.y - a.center.y);
+                let (u, v) = (dx * cos + dy * sin, -dx * sin + dy * cos);
+                ((u / a.radii.x).powi(2) + (v / a.radii.y).powi(2)).sqrt()
+            };
+            let mut cur = from;
+            let mut worst = 0.0f64;
+            for e in &p.elements()[1..] {
+                let PathEl::CubicTo(c1, c2, e) = *e else {
+                    panic!("{d}: {e:?}")
+                };
+                let c = crate::curve::CubicBez::new(cur, c1, c2, e);
+                for k in 0..=32 {
+                    worst = worst.max((on(c.eval(k as f64 / 32.0)) - 1.0).abs());
+                }
+                cur = e;
+            }
+            // Relative to the radii: 10⁻¹⁰ asked, a little more for the radial measure.
+            assert!(worst < 1e-9, "{d}: {worst:e}");
+            assert!(p.elements().len() <= 49, "{d}: {}", p.elements().len());
+        }
+    }
+
+    #[test]
+    fn closes_in_a_row_and_huge_radii_regression() {
+        // svgtypes recursed once per repeated close: 10⁵ of them overflowed the stack (an
+        // abort); and buffered an arc's cubics, taking each from the front (hours for a
+        // radius of 3.4 · 10³⁸, which kurbo cut into millions of cubics at 0.1 units).
+        let many = format!("M 0 0 L 5 5 L 0 5 {}", "Z ".repeat(1_000_000));
+        assert_eq!(Path::from_svg(&many).unwrap().elements().len(), 4);
+        let huge = Path::from_svg("M 0 0 a 3.4e38 1 0 0 0 0 1").unwrap();
+        assert!(huge.elements().len() <= 49, "{}", huge.elements().len());
+        assert!(
+            matches!(huge.elements().last(), Some(PathEl::CubicTo(_, _, e)) if *e == Point::new(0.0, 1.0)),
+            "{:?}",
+            huge.elements().last()
+        );
+    }
+
+    #[test]
+    fn arcs_between_points_a_subnormal_apart_are_omitted_regression() {
+        // kurbo asserts (where debug assertions are on) that the half chord does not vanish
+        // against the radii: these ends differ by 10⁻³⁰⁰, and so its square underflows.
+        for d in [
+            "M 0 1e-300 A 5 3 0 1 1 0 0",
+            "M 3 4 a 97 133 -11 0 1 1e-300 1e-300",
+        ] {
+            let p = Path::from_svg(d).unwrap();
+            assert!(
+                matches!(p.elements()[1], PathEl::LineTo(_)),
+                "{d}: {:?}",
+                p.elements()
+            );
+        }
     }
 
     #[test]

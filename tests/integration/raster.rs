@@ -1015,3 +1015,47 @@ fn a_sink_gets_the_same_pixels_whatever_run_length_it_asks_for() {
         }
     }
 }
+
+/// Circles and a rotated ellipse from SVG arcs, scaled up, within 3/255 of their exact
+/// coverage in every pixel (polygons of 4,000 sides, 6 · 10⁻⁵ px inside at most, through
+/// `exact::coverage`). svgtypes cut arcs into cubics within 0.1 path units: the first circle was
+/// 7/255 off, the second 15/255.
+#[test]
+fn svg_arcs_are_within_three_levels_of_their_exact_coverage() {
+    let n = 4_000;
+    for (r, ry, rot, s) in [
+        (100.0, 100.0, 0.0f64, 1.0),
+        (30.0, 30.0, 0.0, 4.0),
+        (60.0, 25.0, 30.0, 2.0),
+    ] {
+        let (cx, cy) = (1.05 * r, 1.05 * r);
+        let (sin, cos) = rot.to_radians().sin_cos();
+        let at = |a: f64| {
+            let (u, v) = (r * a.cos(), ry * a.sin());
+            Point::new(cx + u * cos - v * sin, cy + u * sin + v * cos)
+        };
+        let (p0, p1) = (at(0.0), at(std::f64::consts::PI));
+        let d = format!(
+            "M {} {} A {r} {ry} {rot} 1 1 {} {} A {r} {ry} {rot} 1 1 {} {} Z",
+            p0.x, p0.y, p1.x, p1.y, p0.x, p0.y
+        );
+        let path = Path::from_svg(&d).unwrap();
+        let size = (2.1 * r * s).ceil() as usize;
+        let t = Affine([s, 0.0, 0.0, s, 0.0, 0.0]);
+        let got = fill_mask(&path, &t, FillRule::NonZero, size as u32, size as u32).unwrap();
+        let poly: Vec<Point> = (0..n)
+            .map(|k| {
+                let q = at(k as f64 / n as f64 * std::f64::consts::TAU);
+                Point::new(q.x * s, q.y * s)
+            })
+            .collect();
+        let want = reference(&poly, FillRule::NonZero, size, size);
+        let worst = got
+            .data
+            .iter()
+            .zip(&want)
+            .map(|(&g, &w)| (g as f64 - 255.0 * w).abs())
+            .fold(0.0, f64::max);
+        assert!(worst <= 3.0, "{d} at scale {s}: {worst:.2}/255");
+    }
+}

@@ -1,0 +1,114 @@
+//! Robustness: random SVG path data filled into random pixmaps, to find what panics or hangs.
+//!
+//! `cargo run --release --example random_paths -- FIRST COUNT` fills cases `FIRST .. FIRST +
+//! COUNT`: up to 40 random commands (every SVG command, absolute and relative) with ordinary,
+//! huge (10³⁰, 3.4 · 10³⁸, −10³⁰⁰) and tiny (10⁻³⁰⁰) numbers, into a pixmap of 1 to 300 px a
+//! side, under one of six transforms (scales from 10⁻³⁰⁰ to 10³⁰, a rotation, a flip), either
+//! fill rule and a tolerance from 10⁻⁹ to 5 px. Reported: `PANIC case N at FILE:LINE`,
+//! `ESCAPED case N: DATA ...` when a panic got out of the library, `SLOW case N` past a second;
+//! `V=1` prints every case before it runs. Build it without `--release` (`cargo build
+//! --example random_paths --profile test`) to find arithmetic overflows too.
+use casteljau::geom::Affine;
+use casteljau::image::{Color, Paint, Pixmap};
+use casteljau::path::Path;
+use casteljau::raster::FillRule;
+use std::sync::atomic::{AtomicU64, Ordering};
+
+/// One random number as SVG path data writes it.
+fn number(r: &mut impl FnMut() -> u64) -> String {
+    match r() % 12 {
+        0 => format!("{}", (r() % 2000) as f64 / 7.0 - 100.0),
+        1 => "1e30".into(),
+        2 => "-1e300".into(),
+        3 => "1e-300".into(),
+        4 => "0".into(),
+        5 => format!("{}", (r() % 100_000) as f64 * 13.1),
+        6 => "3.4e38".into(),
+        7 => format!("{}", r() % 300),
+        8 => format!("{}.{}", r() % 300, r() % 1000),
+        9 => format!("{}", (r() % 300) as f64 + 0.5),
+        10 => format!("-{}", r() % 50),
+        _ => format!("{}", (r() % 256) as f64 * 0.999_999),
+    }
+}
+
+fn main() {
+    let a: Vec<String> = std::env::args().collect();
+    let first: u64 = a[1].parse().expect("FIRST");
+    let count: u64 = a[2].parse().expect("COUNT");
+    static CASE: AtomicU64 = AtomicU64::new(0);
+    std::panic::set_hook(Box::new(|info| {
+        let at = info.location().map(|l| l.to_string()).unwrap_or_default();
+        println!("PANIC case {} at {at}", CASE.load(Ordering::Relaxed));
+    }));
+    let verbose = std::env::var_os("V").is_some();
+    let cmds = "MLHVCSQTAZmlhvcsqtaz";
+    let args = [2, 2, 1, 1, 6, 4, 4, 2, 7, 0, 2, 2, 1, 1, 6, 4, 4, 2, 7, 0];
+    for n in first..first + count {
+        CASE.store(n, Ordering::Relaxed);
+        // xorshift64 from the case's number.
+        let mut x = n.wrapping_mul(0x9E37_79B9_7F4A_7C15) | 1;
+        let mut rnd = move || {
+            x ^= x << 13;
+            x ^= x >> 7;
+            x ^= x << 17;
+            x
+        };
+        let mut d = String::from("M 10 10");
+        for _ in 0..1 + rnd() % 40 {
+            let k = (rnd() % cmds.len() as u64) as usize;
+            let c = cmds.as_bytes()[k] as char;
+            d.push(' ');
+            d.push(c);
+            for j in 0..args[k] {
+                d.push(' ');
+                if c.eq_ignore_ascii_case(&'a') && (j == 3 || j == 4) {
+                    // The arc's flags.
+                    d.push(if rnd() % 2 == 0 { '0' } else { '1' });
+                } else {
+                    d.push_str(&number(&mut rnd));
+                }
+            }
+        }
+        let (w, h) = (1 + (rnd() % 300) as u32, 1 + (rnd() % 300) as u32);
+        let t = match rnd() % 6 {
+            0 => Affine::IDENTITY,
+            1 => Affine([1e-300, 0.0, 0.0, 1e-300, 0.0, 0.0]),
+            2 => Affine([1e30, 0.0, 0.0, 1e30, 0.0, 0.0]),
+            3 => Affine([0.7, 0.7, -0.7, 0.7, 50.0, -20.0]),
+            4 => Affine([3.0, 0.0, 0.0, -3.0, 0.0, 300.0]),
+            _ => Affine([0.01, 0.0, 0.0, 0.01, 0.0, 0.0]),
+        };
+        let rule = if rnd() % 2 == 0 {
+            FillRule::NonZero
+        } else {
+            FillRule::EvenOdd
+        };
+        let tolerance = [0.005, 0.25, 1e-9, 5.0][(rnd() % 4) as usize];
+        let case = format!("{d} size {w}x{h} transform {:?} {rule:?} tolerance {tolerance}", t.0);
+        if verbose {
+            println!("case {n}: {case}");
+        }
+        let start = std::time::Instant::now();
+        let run = std::panic::catch_unwind(|| {
+            let (Ok(p), Ok(mut px)) = (Path::from_svg(&d), Pixmap::new(w, h)) else {
+                return;
+            };
+            let paint = Paint {
+                color: Color::rgba(10, 20, 30, 200),
+                fill_rule: rule,
+                tolerance,
+                ..Paint::default()
+            };
+            let _ = px.fill_path(&p, &paint, &t);
+        });
+        if run.is_err() {
+            println!("ESCAPED case {n}: {case}");
+        }
+        let took = start.elapsed();
+        if took.as_secs_f64() > 1.0 {
+            println!("SLOW case {n} ({took:?}): {case}");
+        }
+    }
+    println!("done");
+}
