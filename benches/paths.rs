@@ -25,7 +25,7 @@ fn shapes(s: f64) -> Vec<(&'static str, Path, FillRule)> {
     }
     b.close();
     let random = b.finish().unwrap();
-    let circle = casteljau::image::draw::circle_path(Point::new(0.5 * s, 0.5 * s), 0.45 * s);
+    let circle = casteljau::image::draw::circle_path(Point::new(0.5 * s, 0.5 * s), 0.45 * s).unwrap();
     let mut b = PathBuilder::new();
     let n = 64;
     for k in 0..n {
@@ -43,7 +43,7 @@ fn shapes(s: f64) -> Vec<(&'static str, Path, FillRule)> {
     // Three overlapping circles, as icons and text drawn as paths overlap: a few crossings.
     let mut b = PathBuilder::new();
     for (x, y) in [(0.38, 0.4), (0.62, 0.4), (0.5, 0.62)] {
-        let c = casteljau::image::draw::circle_path(Point::new(x * s, y * s), 0.3 * s);
+        let c = casteljau::image::draw::circle_path(Point::new(x * s, y * s), 0.3 * s).unwrap();
         for e in c.elements() {
             match *e {
                 PathEl::MoveTo(a) => b.move_to(a.x, a.y),

@@ -33,12 +33,18 @@ fn main() {
             // Three overlapping circles: a few crossings, not proved.
             for (cx, cy) in [(0.38, 0.4), (0.62, 0.4), (0.5, 0.62)] {
                 let c = Point::new(cx * sf, cy * sf);
-                append(&mut b, &casteljau::image::draw::circle_path(c, 0.3 * sf));
+                append(
+                    &mut b,
+                    &casteljau::image::draw::circle_path(c, 0.3 * sf).unwrap(),
+                );
             }
         }
         "circle" => {
             let c = Point::new(0.5 * sf, 0.5 * sf);
-            append(&mut b, &casteljau::image::draw::circle_path(c, 0.45 * sf));
+            append(
+                &mut b,
+                &casteljau::image::draw::circle_path(c, 0.45 * sf).unwrap(),
+            );
         }
         _ => {
             rule = FillRule::EvenOdd;

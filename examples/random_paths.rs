@@ -85,7 +85,10 @@ fn main() {
             FillRule::EvenOdd
         };
         let tolerance = [0.005, 0.25, 1e-9, 5.0][(rnd() % 4) as usize];
-        let case = format!("{d} size {w}x{h} transform {:?} {rule:?} tolerance {tolerance}", t.0);
+        let case = format!(
+            "{d} size {w}x{h} transform {:?} {rule:?} tolerance {tolerance}",
+            t.0
+        );
         if verbose {
             println!("case {n}: {case}");
         }

@@ -3,7 +3,7 @@
 
 use super::{Color, Paint, Pixmap};
 use crate::geom::{Affine, Point};
-use crate::path::{Path, PathBuilder};
+use crate::path::{Path, PathBuilder, PathError};
 use crate::raster::RasterError;
 
 /// A path covering a polyline stroked with `width` (butt ends; each segment is a quad, joined by
@@ -32,8 +32,9 @@ pub fn polyline_path(pts: &[Point], width: f64) -> Option<Path> {
     b.finish().ok()
 }
 
-/// A circle of radius `r` as four cubics (maximum radial error 0.027 % of `r`).
-pub fn circle_path(c: Point, r: f64) -> Path {
+/// A circle of radius `r` as four cubics (maximum radial error 0.027 % of `r`); an error for a
+/// centre or radius that is not finite (or overflows).
+pub fn circle_path(c: Point, r: f64) -> Result<Path, PathError> {
     const K: f64 = 0.552_284_749_830_793_4;
     let k = K * r;
     let mut b = PathBuilder::new();
@@ -43,7 +44,7 @@ pub fn circle_path(c: Point, r: f64) -> Path {
         .cubic_to(c.x - r, c.y - k, c.x - k, c.y - r, c.x, c.y - r)
         .cubic_to(c.x + k, c.y - r, c.x + r, c.y - k, c.x + r, c.y)
         .close();
-    b.finish().expect("finite circle")
+    b.finish()
 }
 
 /// A closed polygon path, or `None` for fewer than three points.
@@ -86,6 +87,7 @@ impl Pixmap {
     }
     /// Draw a filled dot.
     pub fn dot(&mut self, c: Point, r: f64, color: Color) -> Result<(), RasterError> {
-        self.fill_simple(&circle_path(c, r), color)
+        let circle = circle_path(c, r).map_err(|_| RasterError::NonFinite)?;
+        self.fill_simple(&circle, color)
     }
 }

@@ -212,9 +212,10 @@ pub(super) struct Scratch {
     active: Vec<usize>,
 }
 
-/// A piece in f64: `x(y) = xa + (y − ya)·k`.
+/// A piece in f64: `x(y) = xa + (y − ya)·k`, with `ya < yb`; `w` is the change of the winding
+/// from its left to its right.
 #[derive(Clone, Copy, Debug)]
-struct L {
+pub(super) struct L {
     xa: f64,
     ya: f64,
     xb: f64,
@@ -224,6 +225,19 @@ struct L {
 }
 
 impl L {
+    /// The piece from `(xa, ya)` to `(xb, yb)`, `ya < yb`.
+    pub(super) fn new(xa: f64, ya: f64, xb: f64, yb: f64, w: i32) -> L {
+        let k = (xb - xa) / (yb - ya);
+        L {
+            xa,
+            ya,
+            xb,
+            yb,
+            k,
+            w,
+        }
+    }
+
     fn x(&self, y: f64) -> f64 {
         (self.xa + (y - self.ya) * self.k).clamp(self.xa.min(self.xb), self.xa.max(self.xb))
     }
@@ -328,6 +342,21 @@ pub(super) fn cluster_coverage(
             ys.push(lo);
             ys.push(hi);
         }
+        if group == 1 && lines.len() > CELL_LINES {
+            // Many pieces in one pixel: their crossings may number the square of them, and
+            // strips at every one each sorting every piece would take the cube. Cut the pixel
+            // into cells instead, each with few crossings (see `cell_area`).
+            let area = cell_area(lines, breaks, rule, (xl, xr, 0.0, 1.0), 0);
+            out.push((area as f32).clamp(0.0, 1.0));
+            added.clear();
+            for l in lines.iter() {
+                added.push((l.ya, l.w));
+                added.push((l.yb, -l.w));
+            }
+            merge_breaks(breaks, added);
+            g0 = g1 + 1;
+            continue;
+        }
         for &(y, _) in breaks.iter() {
             if y > 0.0 && y < 1.0 {
                 ys.push(y);
@@ -419,9 +448,192 @@ pub(super) fn cluster_coverage(
 /// ones a column at a time (bounded work per column).
 const SMALL_CLUSTER: usize = 24;
 
+/// A column with more pieces than this inside is computed by [`cell_area`].
+pub(super) const CELL_LINES: usize = 32;
+
+/// A cell whose pieces cross more often than this plus twice their number is cut in two:
+/// its strips would then be many more than the pieces' ends. (Pieces that do not cross, or
+/// cross at one point only, as where many triangles of a mesh meet, are not parted by
+/// cutting: cells of them take strips.)
+const CELL_CROSSINGS: usize = 64;
+
+/// Cells are cut at most this many times (a cell of the last level is 2⁻¹² of a pixel a side).
+const CELL_DEPTH: u32 = 24;
+
+/// The piece `l` inside the cell `x0 ..= x1` × `y0 ..= y1` (as a piece of its line), if any
+/// of it is.
+fn clip(l: &L, (x0, x1, y0, y1): (f64, f64, f64, f64)) -> Option<L> {
+    let (mut lo, mut hi) = (l.ya.max(y0), l.yb.min(y1));
+    if l.xa != l.xb {
+        let (t0, t1) = (l.ya + (x0 - l.xa) / l.k, l.ya + (x1 - l.xa) / l.k);
+        lo = lo.max(t0.min(t1));
+        hi = hi.min(t0.max(t1));
+    } else if l.xa < x0 || l.xa > x1 {
+        return None;
+    }
+    if hi <= lo {
+        return None;
+    }
+    let (xa, xb) = (l.x(lo).clamp(x0, x1), l.x(hi).clamp(x0, x1));
+    let k = (xb - xa) / (hi - lo);
+    Some(L {
+        xa,
+        ya: lo,
+        xb,
+        yb: hi,
+        k,
+        w: l.w,
+    })
+}
+
+/// The exact area inside the fill within the cell `x0 ..= x1` × `y0 ..= y1` of a pixel, given
+/// the pieces inside it (`lines`, each within the cell) and the winding entering its left edge
+/// as sorted break points (`entering`, the whole step function: the winding at `y` is the sum
+/// of the changes at or above it).
+///
+/// A cell with few crossings for its pieces takes strips, as [`cluster_coverage`] does: cut at every end,
+/// crossing and break, each strip's pieces ordered and the trapezoids between those where the
+/// rule's inside changes summed. Others are cut in two, across x and y in turn; the right half
+/// enters with the left half's pieces added to its winding. The cost then grows with the
+/// crossings near each other rather than with the cube of the pieces (3,000 long lines inside
+/// 10 × 10 pixels took 4.8 s, inside one pixel 350 s).
+pub(super) fn cell_area(
+    lines: &[L],
+    entering: &[(f64, i32)],
+    rule: FillRule,
+    cell: (f64, f64, f64, f64),
+    depth: u32,
+) -> f64 {
+    let (x0, x1, y0, y1) = cell;
+    let mut ys: Vec<f64> = vec![y0, y1];
+    for l in lines {
+        ys.extend([l.ya, l.yb]);
+    }
+    for &(y, _) in entering {
+        if y > y0 && y < y1 {
+            ys.push(y);
+        }
+    }
+    let (mut too_many, mut crossings) = (false, 0usize);
+    'pairs: for (i, a) in lines.iter().enumerate() {
+        for b in &lines[i + 1..] {
+            let (lo, hi) = (a.ya.max(b.ya), a.yb.min(b.yb));
+            if hi <= lo {
+                continue;
+            }
+            let (dl, dh) = (a.x(lo) - b.x(lo), a.x(hi) - b.x(hi));
+            if (dl < 0.0 && dh > 0.0) || (dl > 0.0 && dh < 0.0) {
+                ys.push(lo + (hi - lo) * (dl / (dl - dh)));
+                crossings += 1;
+                if depth < CELL_DEPTH && crossings > CELL_CROSSINGS + 2 * lines.len() {
+                    too_many = true;
+                    break 'pairs;
+                }
+            }
+        }
+    }
+    if too_many {
+        let mut halves = [Vec::new(), Vec::new()];
+        if depth % 2 == 0 {
+            let xm = 0.5 * (x0 + x1);
+            let (left, right) = ((x0, xm, y0, y1), (xm, x1, y0, y1));
+            halves[0].extend(lines.iter().filter_map(|l| clip(l, left)));
+            halves[1].extend(lines.iter().filter_map(|l| clip(l, right)));
+            // The right half's entering winding: the left half's pieces added.
+            let mut right_entering = entering.to_vec();
+            let mut added: Vec<(f64, i32)> = halves[0]
+                .iter()
+                .flat_map(|l| [(l.ya, l.w), (l.yb, -l.w)])
+                .collect();
+            merge_breaks(&mut right_entering, &mut added);
+            return cell_area(&halves[0], entering, rule, left, depth + 1)
+                + cell_area(&halves[1], &right_entering, rule, right, depth + 1);
+        }
+        let ym = 0.5 * (y0 + y1);
+        let (top, bottom) = ((x0, x1, y0, ym), (x0, x1, ym, y1));
+        halves[0].extend(lines.iter().filter_map(|l| clip(l, top)));
+        halves[1].extend(lines.iter().filter_map(|l| clip(l, bottom)));
+        return cell_area(&halves[0], entering, rule, top, depth + 1)
+            + cell_area(&halves[1], entering, rule, bottom, depth + 1);
+    }
+    ys.sort_unstable_by(f64::total_cmp);
+    ys.dedup();
+    let mut area = 0.0;
+    let (mut bi, mut wl) = (0usize, 0i32);
+    let mut order: Vec<(f64, f64, i32)> = Vec::with_capacity(lines.len());
+    for s in ys.windows(2) {
+        let (s0, s1) = (s[0].max(y0), s[1].min(y1));
+        let mid = 0.5 * (s0 + s1);
+        while bi < entering.len() && entering[bi].0 <= mid {
+            wl += entering[bi].1;
+            bi += 1;
+        }
+        if s1 - s0 <= 1e-12 || s0 < y0 || s1 > y1 {
+            continue;
+        }
+        order.clear();
+        for l in lines {
+            if l.ya <= s0 && l.yb >= s1 {
+                // The piece's mean x over the strip: the strip's trapezoids need no more.
+                order.push((0.5 * (l.x(s0) + l.x(s1)), l.x(mid), l.w));
+            }
+        }
+        order.sort_unstable_by(|a, b| a.1.total_cmp(&b.1).then(a.2.cmp(&b.2)));
+        let (mut wn, mut from) = (wl, inside(wl, rule).then_some(x0));
+        for &(mean, _, dw) in order.iter() {
+            wn += dw;
+            match (from, inside(wn, rule)) {
+                (Some(x), false) => {
+                    area += (mean - x) * (s1 - s0);
+                    from = None;
+                }
+                (None, true) => from = Some(mean),
+                _ => {}
+            }
+        }
+        if let Some(x) = from {
+            area += (x1 - x) * (s1 - s0);
+        }
+    }
+    area
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn cells_give_the_area_strips_give() {
+        // Random pieces across one pixel (many crossing each other), with windings entering
+        // from the left: cut into cells (as many pieces make it) or by strips alone (a cell
+        // at the last depth is not cut), the same area to rounding.
+        let mut x = 0x2545_f491_4f6c_dd1du64;
+        let mut rnd = move || {
+            x ^= x << 13;
+            x ^= x >> 7;
+            x ^= x << 17;
+            (x >> 11) as f64 / (1u64 << 53) as f64
+        };
+        for n in [40, 120, 400] {
+            for rule in [FillRule::NonZero, FillRule::EvenOdd] {
+                let lines: Vec<L> = (0..n)
+                    .map(|_| {
+                        let (ya, yb) = (rnd() * 0.5, 0.5 + rnd() * 0.5);
+                        let w = if rnd() < 0.5 { 1 } else { -1 };
+                        L::new(rnd(), ya, rnd(), yb, w)
+                    })
+                    .collect();
+                let entering = [(f64::NEG_INFINITY, 1), (0.3, -1), (0.6, 2)];
+                let cells = cell_area(&lines, &entering, rule, (0.0, 1.0, 0.0, 1.0), 0);
+                let strips = cell_area(&lines, &entering, rule, (0.0, 1.0, 0.0, 1.0), CELL_DEPTH);
+                assert!(
+                    (cells - strips).abs() < 1e-9,
+                    "{n} {rule:?}: {cells} {strips}"
+                );
+                assert!(cells > 0.05 && cells < 0.999, "{n} {rule:?}: {cells}");
+            }
+        }
+    }
 
     #[test]
     fn crossing_pieces_in_one_pixel() {

@@ -762,7 +762,7 @@ mod tests {
             .line_to(120.0, 980.0)
             .close();
         // A proved shape (a circle, cubics) and a crossing one (a bow tie over the bands).
-        let circle = crate::image::draw::circle_path(Point::new(350.0, 450.0), 300.0);
+        let circle = crate::image::draw::circle_path(Point::new(350.0, 450.0), 300.0).unwrap();
         let mut tie = PathBuilder::new();
         tie.move_to(100.0, -20.0)
             .line_to(600.0, 2.0 * rows)
@@ -786,7 +786,7 @@ mod tests {
         // The same lines binned into small bands and looked through by large ones.
         let (w, h) = (600u32, 2000u32);
         let mut poly = boundary::Polygon::default();
-        let circle = crate::image::draw::circle_path(Point::new(300.0, 1000.0), 900.0);
+        let circle = crate::image::draw::circle_path(Point::new(300.0, 1000.0), 900.0).unwrap();
         add_lines(&circle, &Affine::IDENTITY, 0.005, w, h, &mut poly);
         let lines = poly.lines().to_vec();
         let fill = |most: usize| {

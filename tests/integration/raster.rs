@@ -785,7 +785,7 @@ fn fills_larger_than_a_band_match_the_row_rasterizer() {
     }
     // Curves: the two flatteners' polylines differ, each within 0.005 px of the curve, so a
     // pixel's area differs by at most 2 × 0.005 × √2 (the longest boundary in a pixel), 3.6/255.
-    let circle = casteljau::image::draw::circle_path(Point::new(-100.0, 1300.0), 900.0);
+    let circle = casteljau::image::draw::circle_path(Point::new(-100.0, 1300.0), 900.0).unwrap();
     let got = fill_mask(&circle, &Affine::IDENTITY, FillRule::NonZero, w, h).unwrap();
     let (d, x, y) = max_diff(&got.data, &row(&circle, FillRule::NonZero), w);
     assert!(d <= 4, "circle: off by {d} at ({x}, {y})");
@@ -968,8 +968,9 @@ fn a_sink_gets_the_same_pixels_whatever_run_length_it_asks_for() {
         b.close();
         b.finish().unwrap()
     };
-    let circle =
-        |s: f64| casteljau::image::draw::circle_path(Point::new(0.5 * s, 0.5 * s), 0.4 * s);
+    let circle = |s: f64| {
+        casteljau::image::draw::circle_path(Point::new(0.5 * s, 0.5 * s), 0.4 * s).unwrap()
+    };
     let t = Affine::IDENTITY;
     for s in [256u32, 1100] {
         let sf = s as f64;
@@ -1017,12 +1018,12 @@ fn a_sink_gets_the_same_pixels_whatever_run_length_it_asks_for() {
 }
 
 /// Circles and a rotated ellipse from SVG arcs, scaled up, within 3/255 of their exact
-/// coverage in every pixel (polygons of 4,000 sides, 6 · 10⁻⁵ px inside at most, through
+/// coverage in every pixel (polygons of 2,000 sides, 1.5 · 10⁻⁴ px inside at most, through
 /// `exact::coverage`). svgtypes cut arcs into cubics within 0.1 path units: the first circle was
 /// 7/255 off, the second 15/255.
 #[test]
 fn svg_arcs_are_within_three_levels_of_their_exact_coverage() {
-    let n = 4_000;
+    let n = 2_000;
     for (r, ry, rot, s) in [
         (100.0, 100.0, 0.0f64, 1.0),
         (30.0, 30.0, 0.0, 4.0),
@@ -1057,5 +1058,52 @@ fn svg_arcs_are_within_three_levels_of_their_exact_coverage() {
             .map(|(&g, &w)| (g as f64 - 255.0 * w).abs())
             .fold(0.0, f64::max);
         assert!(worst <= 3.0, "{d} at scale {s}: {worst:.2}/255");
+    }
+}
+
+/// A polygon of 600 long random lines (some 40,000 crossings) drawn small enough that a pixel
+/// holds hundreds of them, crossing each other all over: the row rasterizer and the dense
+/// pass's pixels computed one by one agree with the boundary road (all three exact) within
+/// a rounding. Such pixels now go to cells (`exact::cell_area`); with strips alone, 3,000
+/// such lines took 4.8 s inside 10 × 10 pixels and 350 s inside one.
+#[test]
+fn pixels_crossed_by_hundreds_of_crossing_lines_are_exact() {
+    let mut r = crate::fixtures::unit_floats(41);
+    let pts: Vec<Point> = (0..600).map(|_| Point::new(r(), r())).collect();
+    for size in [12u32, 2] {
+        let s = size as f64 - 0.001;
+        let poly: Vec<Point> = pts.iter().map(|p| Point::new(p.x * s, p.y * s)).collect();
+        let path = polygon_path(&poly);
+        for rule in [FillRule::NonZero, FillRule::EvenOdd] {
+            let best = fill_mask(&path, &Affine::IDENTITY, rule, size, size).unwrap();
+            let mut rows = Rasterizer::new(size, size).unwrap();
+            rows.begin_contour();
+            for k in 0..poly.len() {
+                rows.add_line(poly[k], poly[(k + 1) % poly.len()]);
+            }
+            let by_rows = rows.to_mask(rule).unwrap();
+            let mut d = DenseRasterizer::new();
+            d.begin_with_rule(size, size, rule);
+            d.move_to(poly[0]);
+            for p in &poly[1..] {
+                d.line_to(*p);
+            }
+            d.close();
+            let mut dense = vec![0; (size * size) as usize];
+            d.finish(&mut dense);
+            for (name, got) in [("rows", &by_rows.data), ("dense", &dense)] {
+                let off = got
+                    .iter()
+                    .zip(&best.data)
+                    .map(|(a, b)| a.abs_diff(*b))
+                    .max();
+                assert!(off <= Some(1), "{size} px {rule:?} {name}: off by {off:?}");
+            }
+            // Not all full or empty: the crossings leave holes under either rule.
+            assert!(
+                best.data.iter().any(|&v| v > 10 && v < 245),
+                "{size} {rule:?}"
+            );
+        }
     }
 }

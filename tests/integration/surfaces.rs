@@ -314,3 +314,30 @@ fn golden_teapots() {
     }
     assert_eq!(interior, 8000);
 }
+
+/// Control points that overflow the camera's projection (10³⁰⁰ among points of size 1): the
+/// control net's dots panicked on their non-finite centres ("finite circle"). Now an error,
+/// as for any other point that overflows.
+#[test]
+fn a_control_net_that_overflows_is_an_error_regression() {
+    use casteljau::geom::Point3;
+    use casteljau::surface::render::{render, RenderOptions};
+    use casteljau::surface::BezierPatch;
+    let mut pts = vec![Point3::new(0.0, 0.0, 0.0); 16];
+    for (k, p) in pts.iter_mut().enumerate() {
+        *p = Point3::new((k % 4) as f64, (k / 4) as f64, ((k * 7) % 5) as f64 * 0.3);
+    }
+    pts[5] = Point3::new(1e300, -1e300, 1e300);
+    let patch = BezierPatch::new(3, 3, pts).unwrap();
+    let o = RenderOptions {
+        width: 64,
+        height: 48,
+        control_net: true,
+        ..RenderOptions::default()
+    };
+    assert!(render(&[patch], &o).is_err());
+    assert!(
+        casteljau::image::draw::circle_path(casteljau::geom::Point::new(f64::NAN, 0.0), 1.0)
+            .is_err()
+    );
+}
