@@ -342,48 +342,55 @@ mod tests {
 
     #[test]
     fn arcs_lie_on_their_ellipse() {
-        // Rotated ellipses, both flags, radii scaled up (the last: too small for its ends).
-        for d in [
-            "M10 20 A30 12 25 0 1 50 -7",
-            "M10 20 A30 12 25 1 0 50 -7",
-            "M-5 3 a 400 90 -60 1 1 300 100",
-            "M0 0 A1 1 0 0 1 1000 0",
+        // Rotated ellipses, both flags, radii scaled up (the last: too small for its ends):
+        // from, radii, rotation, flags, to.
+        for (from, (rx, ry), rot, (large_arc, sweep), to) in [
+            (
+                (10.0, 20.0),
+                (30.0, 12.0),
+                25.0,
+                (false, true),
+                (50.0, -7.0),
+            ),
+            (
+                (10.0, 20.0),
+                (30.0, 12.0),
+                25.0,
+                (true, false),
+                (50.0, -7.0),
+            ),
+            (
+                (-5.0, 3.0),
+                (400.0, 90.0),
+                -60.0,
+                (true, true),
+                (295.0, 103.0),
+            ),
+            ((0.0, 0.0), (1.0, 1.0), 0.0, (false, true), (1000.0, 0.0)),
         ] {
-            let p = Path::from_svg(d).unwrap();
+            let flag = |f: bool| u8::from(f);
+            let d = format!(
+                "M{} {} A{rx} {ry} {rot} {} {} {} {}",
+                from.0,
+                from.1,
+                flag(large_arc),
+                flag(sweep),
+                to.0,
+                to.1
+            );
+            let p = Path::from_svg(&d).unwrap();
+            let (from, to) = (Point::new(from.0, from.1), Point::new(to.0, to.1));
             let end = match p.elements().last() {
                 Some(PathEl::CubicTo(_, _, e)) => *e,
                 e => panic!("{d}: {e:?}"),
             };
-            // The arc's centre and radii from its own parametrization.
-            let seg = svgtypes::PathParser::from(d).nth(1).unwrap().unwrap();
-            let svgtypes::PathSegment::EllipticalArc {
-                abs,
-                rx,
-                ry,
-                x_axis_rotation,
-                large_arc,
-                sweep,
-                x,
-                y,
-            } = seg
-            else {
-                panic!()
-            };
-            let from = match p.elements()[0] {
-                PathEl::MoveTo(q) => q,
-                _ => panic!(),
-            };
-            let to = if abs {
-                Point::new(x, y)
-            } else {
-                Point::new(from.x + x, from.y + y)
-            };
             assert_eq!(end, to, "{d}: ends where the data says");
+            // The arc's centre and radii from its own parametrization.
             let a = kurbo::Arc::from_svg_arc(&kurbo::SvgArc {
                 from: kurbo::Point::new(from.x, from.y),
                 to: kurbo::Point::new(to.x, to.y),
                 radii: kurbo::Vec2::new(rx, ry),
-                x_rotation: x_axis_rotation.to_radians(),
+                x_rotation: f64::to_radians(rot),
                 large_arc,
                 sweep,
             })
@@ -411,6 +418,14 @@ mod tests {
             assert!(worst < 1e-9, "{d}: {worst:e}");
             assert!(p.elements().len() <= 49, "{d}: {}", p.elements().len());
         }
+    }
+
+    #[test]
+    fn a_relative_arc_is_the_absolute_one() {
+        assert_eq!(
+            Path::from_svg("M-5 3 a 400 90 -60 1 1 300 100").unwrap(),
+            Path::from_svg("M-5 3 A 400 90 -60 1 1 295 103").unwrap()
+        );
     }
 
     #[test]

@@ -238,6 +238,17 @@ impl L {
         }
     }
 
+    /// The height where `b` crosses this piece from one side to the other, if it does.
+    fn crossing(&self, b: &L) -> Option<f64> {
+        let (lo, hi) = (self.ya.max(b.ya), self.yb.min(b.yb));
+        if hi <= lo {
+            return None;
+        }
+        let (dl, dh) = (self.x(lo) - b.x(lo), self.x(hi) - b.x(hi));
+        ((dl < 0.0 && dh > 0.0) || (dl > 0.0 && dh < 0.0))
+            .then(|| lo + (hi - lo) * (dl / (dl - dh)))
+    }
+
     fn x(&self, y: f64) -> f64 {
         (self.xa + (y - self.ya) * self.k).clamp(self.xa.min(self.xb), self.xa.max(self.xb))
     }
@@ -348,12 +359,7 @@ pub(super) fn cluster_coverage(
             // into cells instead, each with few crossings (see `cell_area`).
             let area = cell_area(lines, breaks, rule, (xl, xr, 0.0, 1.0), 0);
             out.push((area as f32).clamp(0.0, 1.0));
-            added.clear();
-            for l in lines.iter() {
-                added.push((l.ya, l.w));
-                added.push((l.yb, -l.w));
-            }
-            merge_breaks(breaks, added);
+            carry(lines, breaks, added);
             g0 = g1 + 1;
             continue;
         }
@@ -362,18 +368,8 @@ pub(super) fn cluster_coverage(
                 ys.push(y);
             }
         }
-        for i in 0..lines.len() {
-            for j in i + 1..lines.len() {
-                let (a, b) = (&lines[i], &lines[j]);
-                let (lo, hi) = (a.ya.max(b.ya), a.yb.min(b.yb));
-                if hi <= lo {
-                    continue;
-                }
-                let (dl, dh) = (a.x(lo) - b.x(lo), a.x(hi) - b.x(hi));
-                if (dl < 0.0 && dh > 0.0) || (dl > 0.0 && dh < 0.0) {
-                    ys.push(lo + (hi - lo) * (dl / (dl - dh)));
-                }
-            }
+        for (i, a) in lines.iter().enumerate() {
+            ys.extend(lines[i + 1..].iter().filter_map(|b| a.crossing(b)));
         }
         ys.sort_unstable_by(f64::total_cmp);
         ys.dedup();
@@ -433,15 +429,17 @@ pub(super) fn cluster_coverage(
             sum += v;
             out.push(sum.clamp(0.0, 1.0));
         }
-        // The winding entering the next column adds this column's pieces.
-        added.clear();
-        for l in lines.iter() {
-            added.push((l.ya, l.w));
-            added.push((l.yb, -l.w));
-        }
-        merge_breaks(breaks, added);
+        carry(lines, breaks, added);
         g0 = g1 + 1;
     }
+}
+
+/// The winding entering the columns right of `lines` (sorted break points, `breaks`): theirs
+/// plus each piece's change over its span (`added` is scratch).
+fn carry(lines: &[L], breaks: &mut Vec<(f64, i32)>, added: &mut Vec<(f64, i32)>) {
+    added.clear();
+    added.extend(lines.iter().flat_map(|l| [(l.ya, l.w), (l.yb, -l.w)]));
+    merge_breaks(breaks, added);
 }
 
 /// Clusters up to this many pieces are computed in one sweep over all their columns; larger
@@ -517,13 +515,8 @@ pub(super) fn cell_area(
     let (mut too_many, mut crossings) = (false, 0usize);
     'pairs: for (i, a) in lines.iter().enumerate() {
         for b in &lines[i + 1..] {
-            let (lo, hi) = (a.ya.max(b.ya), a.yb.min(b.yb));
-            if hi <= lo {
-                continue;
-            }
-            let (dl, dh) = (a.x(lo) - b.x(lo), a.x(hi) - b.x(hi));
-            if (dl < 0.0 && dh > 0.0) || (dl > 0.0 && dh < 0.0) {
-                ys.push(lo + (hi - lo) * (dl / (dl - dh)));
+            if let Some(y) = a.crossing(b) {
+                ys.push(y);
                 crossings += 1;
                 if depth < CELL_DEPTH && crossings > CELL_CROSSINGS + 2 * lines.len() {
                     too_many = true;
@@ -541,11 +534,7 @@ pub(super) fn cell_area(
             halves[1].extend(lines.iter().filter_map(|l| clip(l, right)));
             // The right half's entering winding: the left half's pieces added.
             let mut right_entering = entering.to_vec();
-            let mut added: Vec<(f64, i32)> = halves[0]
-                .iter()
-                .flat_map(|l| [(l.ya, l.w), (l.yb, -l.w)])
-                .collect();
-            merge_breaks(&mut right_entering, &mut added);
+            carry(&halves[0], &mut right_entering, &mut Vec::new());
             return cell_area(&halves[0], entering, rule, left, depth + 1)
                 + cell_area(&halves[1], &right_entering, rule, right, depth + 1);
         }
