@@ -14,7 +14,7 @@
 //!
 //! ttf-parser and rustybuzz panic on some malformed tables (a CFF2 charstring that pops an
 //! empty stack indexes past its array; a chained-context lookup with a coverage missing
-//! unwraps `None`). Every call into them with a font's data goes through [`guarded`], which
+//! unwraps `None`). Every call into them with a font's data goes through `guarded`, which
 //! catches such a panic and gives an error instead: a malformed glyph, a face that does not
 //! parse, or [`crate::text::TextError::Shaping`]. The panic's message still goes to the panic
 //! hook (the CLI's hook keeps quiet about these), and under `panic = "abort"` nothing can be
@@ -304,8 +304,8 @@ impl<'a> Font<'a> {
     }
 
     /// Set an axis value (`wght`, 700.0). Values outside the axis range are clamped, as the
-    /// OpenType specification requires. After an error other than an unknown axis the
-    /// coordinates are unspecified.
+    /// OpenType specification requires. After a [`FontError::Parse`] from here (variation
+    /// tables that make ttf-parser panic) the coordinates are unspecified.
     pub fn set_variation(&mut self, tag: &str, value: f32) -> Result<(), FontError> {
         if !self.face.is_variable() {
             return Err(FontError::NotVariable);
