@@ -30,6 +30,18 @@ impl CliError {
 pub type CliResult = Result<(), CliError>;
 
 /// Read a file into memory, or say which one could not be read.
+/// An argument as given, or standard input when it is `-` (for data too long for a command
+/// line, which holds some 128 KiB an argument).
+pub fn arg_or_stdin(arg: &str) -> Result<String, CliError> {
+    if arg != "-" {
+        return Ok(arg.to_string());
+    }
+    let mut s = String::new();
+    std::io::Read::read_to_string(&mut std::io::stdin(), &mut s)
+        .map_err(|e| CliError::input(format!("cannot read standard input: {e}")))?;
+    Ok(s)
+}
+
 pub fn read_file(path: &str) -> Result<Vec<u8>, CliError> {
     std::fs::read(path).map_err(|e| CliError::input(format!("cannot read '{path}': {e}")))
 }

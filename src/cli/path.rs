@@ -1,6 +1,6 @@
 //! `casteljau path`: fill SVG path data.
 
-use super::common::{canvas, color, size, write_png, CliError, CliResult};
+use super::common::{arg_or_stdin, canvas, color, size, write_png, CliError, CliResult};
 use casteljau::geom::Affine;
 use casteljau::image::Paint;
 use casteljau::path::Path;
@@ -8,7 +8,7 @@ use casteljau::raster::FillRule;
 
 #[derive(clap::Args)]
 pub struct Args {
-    /// SVG path data, e.g. "M10 10 h 80 v 80 h -80 Z".
+    /// SVG path data, e.g. "M10 10 h 80 v 80 h -80 Z"; `-` reads standard input.
     data: String,
     /// Image size WxH. Default: from (0,0) to the path's right and bottom, rounded up.
     #[arg(long)]
@@ -34,7 +34,7 @@ pub struct Args {
 }
 
 pub fn run(a: Args) -> CliResult {
-    let path = Path::from_svg(&a.data).map_err(CliError::input)?;
+    let path = Path::from_svg(&arg_or_stdin(&a.data)?).map_err(CliError::input)?;
     let rule = match a.fill_rule.as_str() {
         "nonzero" => FillRule::NonZero,
         "evenodd" => FillRule::EvenOdd,

@@ -1,10 +1,9 @@
 //! `casteljau text`: text to PNG.
 
-use super::common::{color, open_font, read_file, write_png, CliError, CliResult};
+use super::common::{arg_or_stdin, color, open_font, read_file, write_png, CliError, CliResult};
 use casteljau::font::{Font, DEFAULT_FONT};
 use casteljau::image::BlendSpace;
 use casteljau::text::{parse_features, render, Align, RenderStyle, TextOptions};
-use std::io::Read;
 
 #[derive(clap::Args)]
 pub struct Args {
@@ -54,15 +53,7 @@ pub struct Args {
 }
 
 pub fn run(a: Args) -> CliResult {
-    let text = if a.text == "-" {
-        let mut s = String::new();
-        std::io::stdin()
-            .read_to_string(&mut s)
-            .map_err(|e| CliError::input(format!("cannot read standard input: {e}")))?;
-        s
-    } else {
-        a.text.clone()
-    };
+    let text = arg_or_stdin(&a.text)?;
     let files: Vec<(String, Vec<u8>)> = a
         .fonts
         .iter()

@@ -442,3 +442,29 @@ fn a_closed_pipe_ends_a_report_quietly_regression() {
     assert!(!err.contains("panicked"), "{err}");
     assert_eq!(st.code(), Some(0), "{err}");
 }
+
+/// Path data from standard input (`-`), past what a command line holds in one argument (some
+/// 128 KiB on Linux): 6,400 small squares, about 190 KiB.
+#[test]
+fn path_data_can_come_from_standard_input() {
+    use std::io::Write;
+    use std::process::Stdio;
+    let mut d = String::new();
+    for k in 0..6400 {
+        let (x, y) = ((k % 80) as f64, (k / 80) as f64);
+        d.push_str(&format!("M {x}.25 {y}.25 h 0.5 v 0.5 h -0.5 Z "));
+    }
+    assert!(d.len() > 150_000, "{}", d.len());
+    let out = tmp("stdin-path.png");
+    let mut child = bin()
+        .args(["path", "-", "--size", "80x80", "-o"])
+        .arg(&out)
+        .stdin(Stdio::piped())
+        .spawn()
+        .unwrap();
+    child.stdin.take().unwrap().write_all(d.as_bytes()).unwrap();
+    assert!(child.wait().unwrap().success());
+    let img = image::open(&out).unwrap().to_rgba8();
+    // Each pixel a quarter covered by its square: alpha about 64 everywhere.
+    assert!(img.pixels().all(|p| p.0[3].abs_diff(64) <= 1), "{:?}", img.get_pixel(3, 3));
+}
