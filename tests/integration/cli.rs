@@ -466,5 +466,9 @@ fn path_data_can_come_from_standard_input() {
     assert!(child.wait().unwrap().success());
     let img = image::open(&out).unwrap().to_rgba8();
     // Each pixel a quarter covered by its square: alpha about 64 everywhere.
-    assert!(img.pixels().all(|p| p.0[3].abs_diff(64) <= 1), "{:?}", img.get_pixel(3, 3));
+    assert!(
+        img.pixels().all(|p| p.0[3].abs_diff(64) <= 1),
+        "{:?}",
+        img.get_pixel(3, 3)
+    );
 }
