@@ -18,6 +18,13 @@ impl CliError {
             message: m.to_string(),
         }
     }
+    /// A drawing that failed: bad input (status 2) when its points overflow, else status 1.
+    pub fn drawing(e: casteljau::raster::RasterError) -> Self {
+        match e {
+            casteljau::raster::RasterError::NonFinite => CliError::input(e),
+            _ => CliError::output(e),
+        }
+    }
     /// Output or runtime failure: exit status 1.
     pub fn output(m: impl Display) -> Self {
         CliError {

@@ -15,14 +15,14 @@ pub struct Args {
     kind: String,
     /// Points "x,y x,y ...", pixels, y down: control points for bezier, interpolated points
     /// for the splines.
-    #[arg(long)]
+    #[arg(long, allow_hyphen_values = true)]
     points: String,
     /// Tangents "x,y ...": one per point for hermite; for the Catmull-Rom kinds, two (first and
     /// last point) replace the default duplicated end points.
-    #[arg(long)]
+    #[arg(long, allow_hyphen_values = true)]
     tangents: Option<String>,
     /// Kochanek-Bartels tension, continuity, bias: "t,c,b".
-    #[arg(long, default_value = "0,0,0")]
+    #[arg(long, default_value = "0,0,0", allow_hyphen_values = true)]
     tcb: String,
     /// Image size WxH. Default: the points' extent plus a margin.
     #[arg(long)]
@@ -105,7 +105,7 @@ pub fn run(a: Args) -> CliResult {
         }
     };
     let mut img = canvas(w, h, Color::WHITE)?;
-    let err = CliError::output;
+    let err = CliError::drawing;
     let (curve_c, poly_c, ctrl_c, knot_c) = (
         Color::rgba(20, 20, 20, 255),
         Color::rgba(150, 150, 150, 255),

@@ -94,7 +94,7 @@ fn outline_view(
         bm.height.max(1) * zoom as u32 + 40,
     );
     let mut img = canvas(w, h, Color::WHITE)?;
-    let err = |e: casteljau::raster::RasterError| CliError::output(e);
+    let err = CliError::drawing;
     // Coverage as enlarged grey pixels.
     for y in 0..bm.height {
         for x in 0..bm.width {

@@ -23,7 +23,7 @@ pub struct Args {
     #[arg(long, default_value = "transparent")]
     background: String,
     /// Transform "a b c d e f" (SVG matrix order) applied to the path.
-    #[arg(long)]
+    #[arg(long, allow_hyphen_values = true)]
     transform: Option<String>,
     /// Flattening tolerance in pixels.
     #[arg(long, default_value_t = casteljau::flatten::DEFAULT_TOLERANCE)]

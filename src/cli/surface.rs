@@ -12,7 +12,7 @@ pub struct Args {
     #[arg(long, default_value = "512x512")]
     size: String,
     /// Camera "yaw,pitch" in degrees.
-    #[arg(long, default_value = "80,20")]
+    #[arg(long, default_value = "80,20", allow_hyphen_values = true)]
     view: String,
     /// Draw the isoparametric curves instead of shading.
     #[arg(long)]

@@ -472,3 +472,97 @@ fn path_data_can_come_from_standard_input() {
         img.get_pixel(3, 3)
     );
 }
+
+/// Number lists that start with a minus sign are values, not options: `--points "-3,20 ..."`
+/// was refused as an unknown argument `-3`, and so were a transform and a view starting with
+/// a negative number.
+#[test]
+fn number_lists_may_start_with_a_minus_sign() {
+    let png = tmp("minus.png");
+    let png = png.to_str().unwrap();
+    for args in [
+        &[
+            "curve",
+            "--kind",
+            "catmull-rom",
+            "--points",
+            "-3,20 40,5 60,50",
+            "-o",
+            png,
+        ][..],
+        &[
+            "curve",
+            "--kind",
+            "hermite",
+            "--points",
+            "5,5 50,40",
+            "--tangents",
+            "-20,0 0,-20",
+            "-o",
+            png,
+        ],
+        &[
+            "curve",
+            "--kind",
+            "kochanek-bartels",
+            "--points",
+            "5,5 30,40 60,10",
+            "--tcb",
+            "-0.5,0,0",
+            "-o",
+            png,
+        ],
+        &[
+            "path",
+            "M 1 1 h 6 v 6 h -6 Z",
+            "--transform",
+            "-1 0 0 1 8 0",
+            "--size",
+            "8x8",
+            "-o",
+            png,
+        ],
+        &[
+            "surface",
+            "data/teapot.bpt",
+            "--view",
+            "-30,-10",
+            "--size",
+            "32x32",
+            "-o",
+            png,
+        ],
+    ] {
+        let out = bin()
+            .current_dir(env!("CARGO_MANIFEST_DIR"))
+            .args(args)
+            .output()
+            .unwrap();
+        let err = String::from_utf8_lossy(&out.stderr);
+        assert!(out.status.success(), "{args:?}: {err}");
+    }
+}
+
+/// A curve whose points overflow when drawn (a tension of 10³⁰⁰) is bad input, status 2; it
+/// was status 1, as for a file that cannot be written.
+#[test]
+fn a_curve_that_overflows_is_bad_input_regression() {
+    let png = tmp("overflow.png");
+    let e = fails(
+        &[
+            "curve",
+            "--kind",
+            "kochanek-bartels",
+            "--points",
+            "219,45 275,159 0,46 3.4e38,-8",
+            "--tcb",
+            "1e300,0,0",
+            "--size",
+            "300x200",
+            "-o",
+            png.to_str().unwrap(),
+        ],
+        2,
+    );
+    assert!(e.contains("overflows"), "{e}");
+}
