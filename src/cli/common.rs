@@ -36,7 +36,6 @@ impl CliError {
 
 pub type CliResult = Result<(), CliError>;
 
-/// Read a file into memory, or say which one could not be read.
 /// An argument as given, or standard input when it is `-` (for data too long for a command
 /// line, which holds some 128 KiB an argument).
 pub fn arg_or_stdin(arg: &str) -> Result<String, CliError> {
@@ -49,6 +48,7 @@ pub fn arg_or_stdin(arg: &str) -> Result<String, CliError> {
     Ok(s)
 }
 
+/// Read a file into memory, or say which one could not be read.
 pub fn read_file(path: &str) -> Result<Vec<u8>, CliError> {
     std::fs::read(path).map_err(|e| CliError::input(format!("cannot read '{path}': {e}")))
 }

@@ -14,7 +14,8 @@
 //!
 //! ttf-parser and rustybuzz panic on some malformed tables (a CFF2 charstring that pops an
 //! empty stack indexes past its array; a chained-context lookup with a coverage missing
-//! unwraps `None`). Every call into them with a font's data goes through `guarded`, which
+//! unwraps `None`). The calls that interpret a font's tables go through `guarded` (parsing
+//! the face, decoding an outline, its bounds, an advance, setting a variation, shaping), which
 //! catches such a panic and gives an error instead: a malformed glyph, a face that does not
 //! parse, or [`crate::text::TextError::Shaping`]. The panic's message still goes to the panic
 //! hook (the CLI's hook keeps quiet about these), and under `panic = "abort"` nothing can be
@@ -321,7 +322,7 @@ impl<'a> Font<'a> {
         // The cached outlines belong to the old coordinates.
         self.outlines = Default::default();
         // ttf-parser's `avar` mapping overflows on some malformed tables (a panic where
-        // overflow is checked); the coordinates are then unspecified.
+        // overflow is checked).
         guarded(|| self.face.set_variation(t, value))
             .ok_or_else(|| FontError::Parse("malformed variation tables (avar)".into()))?
             .ok_or_else(|| FontError::UnknownAxis(tag.to_string()))

@@ -53,7 +53,7 @@ fn convert_error(d: &str, e: svgtypes::Error) -> SvgError {
 }
 
 /// Arcs become cubics within this fraction of their larger radius: 48 cubics for a whole
-/// ellipse, whatever its size, and under 10⁻⁴ px from the true arc for radii up to 10⁶ px
+/// ellipse, whatever its size, and about 10⁻⁴ px from the true arc at most for radii up to 10⁶ px
 /// whatever the transform (the path is parsed before any transform is known).
 const ARC_RELATIVE_TOLERANCE: f64 = 1e-10;
 
@@ -61,11 +61,11 @@ const ARC_RELATIVE_TOLERANCE: f64 = 1e-10;
 /// `PathParser`: relative coordinates made absolute, `H`/`V` made lines, `S`/`T` given their
 /// reflected control points, a move implied after a close, repeated closes dropped. This is
 /// what svgtypes' `SimplifyingPathParser` does, and the same elements for all but arcs; arcs
-/// here take [`ARC_RELATIVE_TOLERANCE`] instead of its 0.1 path units (up to 15/255 off in a
-/// pixel for a circle of radius 100 px, more when scaled), and long runs of closes or huge
-/// radii cost nothing (it recursed once per repeated close, overflowing the stack past some
-/// 10⁵ of them, and buffered an arc's cubics taking each from the front, which took hours for
-/// a radius of 10³⁸).
+/// here take [`ARC_RELATIVE_TOLERANCE`] instead of its 0.1 path units (7/255 off in a pixel
+/// for a circle of radius 100 px, 15/255 at 200 px), and long runs of closes or huge radii
+/// cost nothing (it recursed once per repeated close, overflowing the stack at 10⁵ of them,
+/// and buffered an arc's cubics taking each from the front: still running after 10 s for a
+/// radius of 3.4 · 10³⁸).
 pub(super) fn parse(d: &str) -> Result<Path, PathError> {
     use svgtypes::PathSegment as S;
     let mut b = PathBuilder::new();
@@ -211,12 +211,10 @@ fn arc(
         large_arc,
         sweep,
     };
-    if ends_coincide(&svg) {
-        // kurbo would divide by zero (a debug assertion where those are checked).
-        b.line_to(to.x, to.y);
-        return;
-    }
-    let Some(a) = kurbo::Arc::from_svg_arc(&svg) else {
+    // Where the ends coincide kurbo would divide by zero (a debug assertion where those are
+    // checked).
+    let ellipse = (!ends_coincide(&svg)).then(|| kurbo::Arc::from_svg_arc(&svg));
+    let Some(a) = ellipse.flatten() else {
         b.line_to(to.x, to.y);
         return;
     };
@@ -431,7 +429,7 @@ mod tests {
     #[test]
     fn closes_in_a_row_and_huge_radii_regression() {
         // svgtypes recursed once per repeated close: 10⁵ of them overflowed the stack (an
-        // abort); and buffered an arc's cubics, taking each from the front (hours for a
+        // abort); and buffered an arc's cubics, taking each from the front (past 10 s for a
         // radius of 3.4 · 10³⁸, which kurbo cut into millions of cubics at 0.1 units).
         let many = format!("M 0 0 L 5 5 L 0 5 {}", "Z ".repeat(1_000_000));
         assert_eq!(Path::from_svg(&many).unwrap().elements().len(), 4);

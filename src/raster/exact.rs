@@ -321,37 +321,13 @@ pub(super) fn cluster_coverage(
                 ys.push(ya);
                 continue;
             }
-            let k = (xb - xa) / (yb - ya);
-            // The y-range where the piece is inside [xl, xr].
-            let (mut lo, mut hi) = (ya, yb);
-            if xa != xb {
-                let (t0, t1) = (ya + (xl - xa) / k, ya + (xr - xa) / k);
-                lo = lo.max(t0.min(t1));
-                hi = hi.min(t0.max(t1));
-            }
-            if hi <= lo {
+            // The part of the piece inside [xl, xr].
+            let whole = (xl, xr, f64::NEG_INFINITY, f64::INFINITY);
+            let Some(l) = clip(&L::new(xa, ya, xb, yb, p.dir as i32), whole) else {
                 continue;
-            }
-            let l = L {
-                xa,
-                ya,
-                xb,
-                yb,
-                k,
-                w: p.dir as i32,
             };
-            let (x0, x1) = (l.x(lo).clamp(xl, xr), l.x(hi).clamp(xl, xr));
-            let kk = if hi > lo { (x1 - x0) / (hi - lo) } else { 0.0 };
-            lines.push(L {
-                xa: x0,
-                ya: lo,
-                xb: x1,
-                yb: hi,
-                k: kk,
-                w: l.w,
-            });
-            ys.push(lo);
-            ys.push(hi);
+            ys.extend([l.ya, l.yb]);
+            lines.push(l);
         }
         if group == 1 && lines.len() > CELL_LINES {
             // Many pieces in one pixel: their crossings may number the square of them, and
@@ -458,8 +434,8 @@ const CELL_CROSSINGS: usize = 64;
 /// Cells are cut at most this many times (a cell of the last level is 2⁻¹² of a pixel a side).
 const CELL_DEPTH: u32 = 24;
 
-/// The piece `l` inside the cell `x0 ..= x1` × `y0 ..= y1` (as a piece of its line), if any
-/// of it is.
+/// The part of piece `l` inside the cell `x0 ..= x1` × `y0 ..= y1`, if any (a vertical piece
+/// is inside or not as a whole).
 fn clip(l: &L, (x0, x1, y0, y1): (f64, f64, f64, f64)) -> Option<L> {
     let (mut lo, mut hi) = (l.ya.max(y0), l.yb.min(y1));
     if l.xa != l.xb {
@@ -489,9 +465,9 @@ fn clip(l: &L, (x0, x1, y0, y1): (f64, f64, f64, f64)) -> Option<L> {
 /// as sorted break points (`entering`, the whole step function: the winding at `y` is the sum
 /// of the changes at or above it).
 ///
-/// A cell with few crossings for its pieces takes strips, as [`cluster_coverage`] does: cut at every end,
-/// crossing and break, each strip's pieces ordered and the trapezoids between those where the
-/// rule's inside changes summed. Others are cut in two, across x and y in turn; the right half
+/// A cell with few crossings for its pieces takes strips, as [`cluster_coverage`] does: cut at
+/// every end, crossing and break, each strip's pieces ordered and the trapezoids between those
+/// where the rule's inside changes summed. Others are cut in two, across x and y in turn; the right half
 /// enters with the left half's pieces added to its winding. The cost then grows with the
 /// crossings near each other rather than with the cube of the pieces (3,000 long lines inside
 /// 10 × 10 pixels took 4.8 s, inside one pixel 350 s).
@@ -557,7 +533,7 @@ pub(super) fn cell_area(
             wl += entering[bi].1;
             bi += 1;
         }
-        if s1 - s0 <= 1e-12 || s0 < y0 || s1 > y1 {
+        if s1 - s0 <= 1e-12 {
             continue;
         }
         order.clear();
