@@ -228,7 +228,15 @@ fn prepare(pts: &[Point], starts: &[usize], scratch: &mut Scratch) -> Result<Opt
         // cost more than drawing the pixels they share one by one.
         return Err(Refused);
     }
-    if scratch.turns_back().is_err() || scratch.crossings(back).is_err() {
+    let touches = scratch.turns_back().is_err()
+        || match scratch.crossings(back) {
+            Ok(()) => false,
+            // Crossings beyond count: moving the points by a few grid steps would not make
+            // them fewer, and the second try would find them all again.
+            Err(Refused) if scratch.hits.len() >= MAX_HITS => return Err(Refused),
+            Err(Refused) => true,
+        };
+    if touches {
         // Contacts other than crossings (points shared by two contours, lines along one
         // another): once more with every point moved by up to JITTER grid steps, each its own
         // way, which parts them (almost always; else the refusal stands).
@@ -1447,6 +1455,17 @@ mod tests {
         const { assert!(1027 * 512 > MAX_HITS / 2 && 1025 * 511 < MAX_HITS / 2) };
         let over = vec![star(1027, 513, 500.0, 480.0)];
         assert_eq!(by_boundary(&over, FillRule::EvenOdd, 8, 8), Err(Refused));
+        // Refused at once: not tried a second time with its points moved, which cannot make
+        // the crossings fewer (the points are left where the first try put them).
+        let (pts, starts) = (&over[0], [0, over[0].len()]);
+        let mut scratch = Scratch::default();
+        let refused = boundary(pts, &starts, FillRule::EvenOdd, &mut scratch, |_, _, _| {});
+        assert_eq!(refused, Err(Refused));
+        let first_try = scratch.q.clone();
+        scratch.quantize(pts, &starts, 0).unwrap();
+        assert_eq!(first_try, scratch.q);
+        scratch.quantize(pts, &starts, JITTER).unwrap();
+        assert_ne!(first_try, scratch.q);
         let under = vec![star(1025, 512, 500.0, 480.0)];
         assert!(by_boundary(&under, FillRule::EvenOdd, 8, 8).is_ok());
     }

@@ -232,15 +232,11 @@ fn shade(
     let mut colors = vec![[o.background.r, o.background.g, o.background.b]; w * h];
     let mut nearest = vec![0.0f64; w * h];
     let mut r = Rasterizer::new(o.width, o.height)?;
-    let mut union = Rasterizer::new(o.width, o.height)?;
     for t in &tris {
         r.reset();
-        union.begin_contour();
         r.begin_contour();
         for k in 0..3 {
-            let (p, q) = (t.pts[k], t.pts[(k + 1) % 3]);
-            r.add_line(p, q);
-            union.add_line(p, q);
+            r.add_line(t.pts[k], t.pts[(k + 1) % 3]);
         }
         let [p0, p1, p2] = t.pts;
         let det = (p1 - p0).cross(p2 - p0);
@@ -274,6 +270,11 @@ fn shade(
         });
     }
     // Coverage: the union, once, blended over the background.
+    let mut union = Rasterizer::new(o.width, o.height)?;
+    for (p, q) in uncancelled_edges(&tris.iter().map(|t| t.pts).collect::<Vec<_>>()) {
+        union.begin_contour();
+        union.add_line(p, q);
+    }
     let bg = o.background.premultiplied();
     let mut data = img.data().to_vec();
     union.rasterize(FillRule::NonZero, |y, x0, cov| {
@@ -290,6 +291,41 @@ fn shade(
     });
     *img = Pixmap::from_data(o.width, o.height, data)?;
     Ok(())
+}
+
+/// The edges of triangles (each a closed contour) that do not cancel: an edge from `p` to `q`
+/// and one from `q` to `p` (the same points, bit for bit, as the two triangles either side of a
+/// mesh edge facing the same way have) add windings that sum to zero everywhere, so dropping
+/// both leaves every winding number, and so the non-zero fill, exactly as it was. What remains
+/// is the silhouette and the folds, in an order fixed by the points, each edge as often as its
+/// net count. Inside the surface the union rasterizer then has no pieces to order: a mesh that
+/// projects into a few pixels (control points of 10³⁰ among unit ones) no longer gives them
+/// every edge of its triangles.
+fn uncancelled_edges(tris: &[[Point; 3]]) -> Vec<(Point, Point)> {
+    let key = |p: Point| (p.x.to_bits(), p.y.to_bits());
+    // (lesser end, greater end, +1 when it runs from the lesser to the greater, else −1)
+    let mut edges: Vec<((u64, u64), (u64, u64), i32)> = tris
+        .iter()
+        .flat_map(|t| (0..3).map(move |k| (t[k], t[(k + 1) % 3])))
+        .map(|(p, q)| {
+            let (a, b) = (key(p), key(q));
+            if a <= b {
+                (a, b, 1)
+            } else {
+                (b, a, -1)
+            }
+        })
+        .collect();
+    edges.sort_unstable();
+    let at = |k: (u64, u64)| Point::new(f64::from_bits(k.0), f64::from_bits(k.1));
+    let mut out = Vec::new();
+    for run in edges.chunk_by(|e, f| e.0 == f.0 && e.1 == f.1) {
+        let net: i32 = run.iter().map(|e| e.2).sum();
+        let (a, b) = (at(run[0].0), at(run[0].1));
+        let (p, q) = if net > 0 { (a, b) } else { (b, a) };
+        out.extend(std::iter::repeat_n((p, q), net.unsigned_abs() as usize));
+    }
+    out
 }
 
 /// Project a 3-D curve densely enough for a smooth stroke.
@@ -355,4 +391,97 @@ fn draw_control_net(
         }
     }
     Ok(())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use proptest::prelude::*;
+
+    /// A `k × k` grid of squares, two triangles each, all turning the same way, with its
+    /// points shared as a mesh shares them: `(x, y)` moved by `jitter`.
+    fn grid(k: usize, jitter: impl Fn(usize, usize) -> (f64, f64)) -> Vec<[Point; 3]> {
+        let at = |a: usize, b: usize| {
+            let (dx, dy) = jitter(a, b);
+            Point::new(2.0 + 3.0 * a as f64 + dx, 2.0 + 3.0 * b as f64 + dy)
+        };
+        let mut tris = Vec::new();
+        for a in 0..k {
+            for b in 0..k {
+                tris.push([at(a, b), at(a + 1, b), at(a + 1, b + 1)]);
+                tris.push([at(a, b), at(a + 1, b + 1), at(a, b + 1)]);
+            }
+        }
+        tris
+    }
+
+    fn coverage(edges: impl IntoIterator<Item = (Point, Point)>, w: u32, h: u32) -> Vec<u8> {
+        let mut r = Rasterizer::new(w, h).unwrap();
+        for (p, q) in edges {
+            r.begin_contour();
+            r.add_line(p, q);
+        }
+        let mut out = vec![0u8; (w * h) as usize];
+        r.rasterize(FillRule::NonZero, |y, x0, cov| {
+            let at = (y * w + x0) as usize;
+            out[at..at + cov.len()].copy_from_slice(cov);
+        });
+        out
+    }
+
+    #[test]
+    fn a_grid_keeps_its_border_and_a_fold_keeps_both_edges() {
+        let tris = grid(6, |_, _| (0.0, 0.0));
+        let edges = uncancelled_edges(&tris);
+        // 72 triangles, 216 edges: the 24 along the border remain.
+        assert_eq!(edges.len(), 24);
+        let on_border = |p: Point| [p.x, p.y].iter().any(|&v| v == 2.0 || v == 2.0 + 3.0 * 6.0);
+        for (p, q) in &edges {
+            assert!(on_border(*p) && on_border(*q), "{p:?} {q:?}");
+        }
+        // Two triangles folded over their shared edge, both turned the same way: that edge
+        // runs the same way in each and adds winding twice.
+        let (a, b) = (Point::new(0.0, 0.0), Point::new(4.0, 0.0));
+        let fold = [
+            [a, b, Point::new(2.0, 3.0)],
+            [b, a, Point::new(2.0, -3.0)],
+            [b, a, Point::new(1.0, 2.0)],
+        ];
+        let edges = uncancelled_edges(&fold);
+        // The first two cancel along a–b; the third's b→a is left once.
+        assert_eq!(edges.iter().filter(|e| **e == (b, a)).count(), 1);
+        assert_eq!(edges.len(), 7);
+        let twice = uncancelled_edges(&[fold[1], fold[2]]);
+        assert_eq!(twice.iter().filter(|e| **e == (b, a)).count(), 2);
+    }
+
+    proptest! {
+        #![proptest_config(ProptestConfig::with_cases(64))]
+        /// Rasterized under the non-zero rule, the edges that remain cover exactly what every
+        /// triangle's three edges cover: meshes whose points are moved far enough that
+        /// triangles fold over their neighbours (each triangle turned to face one way, so that
+        /// edges add up as well as cancel), and overlapping loose triangles besides.
+        #[test]
+        fn what_remains_covers_what_every_edge_covers(
+            moves in proptest::collection::vec((-4.0f64..4.0, -4.0f64..4.0), 64),
+            loose in proptest::collection::vec(
+                proptest::array::uniform3((0.0f64..26.0, 0.0f64..26.0)), 0..6),
+        ) {
+            let mut tris = grid(7, |a, b| moves[(a * 8 + b) % 64]);
+            tris.extend(loose.iter().map(|t| t.map(|(x, y)| Point::new(x, y))));
+            // Each turned to face the same way, as `shade` turns them: a folded triangle's
+            // edge then runs the way its neighbour's does.
+            for t in &mut tris {
+                if (t[1] - t[0]).cross(t[2] - t[0]) < 0.0 {
+                    t.swap(1, 2);
+                }
+            }
+            let all = tris.iter().flat_map(|t| (0..3).map(move |k| (t[k], t[(k + 1) % 3])));
+            let full = coverage(all, 26, 26);
+            let kept = coverage(uncancelled_edges(&tris), 26, 26);
+            for (k, (f, c)) in full.iter().zip(&kept).enumerate() {
+                prop_assert!(f.abs_diff(*c) <= 1, "pixel {k}: {f} against {c}");
+            }
+        }
+    }
 }

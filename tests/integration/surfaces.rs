@@ -341,3 +341,40 @@ fn a_control_net_that_overflows_is_an_error_regression() {
             .is_err()
     );
 }
+
+/// A patch with a corner at x = 3.4·10³⁸ and an inner control point at y = 10³⁰, among points
+/// of size 1 (found by random `.bpt` files): the camera fits the huge extent, so the surface
+/// is a ribbon about 250 px long and 10⁻⁷ px wide, and its 2 × 128² triangles (the finest
+/// level, which any tolerance under 10⁻³ px gives) crowd the few pixels along it. The union of
+/// the triangles was rasterized from all their edges, each such pixel ordering all the pieces
+/// in it for every strip: 3.2 s at the default tolerance and past 30 s with this one, in a
+/// release build. The edges shared by two triangles now cancel first (`uncancelled_edges`),
+/// and the picture is the same: the projected triangles' areas add up to 1.5 · 10⁻⁵ px², so
+/// every pixel is background.
+#[test]
+fn a_surface_projected_into_a_few_pixels_renders_quickly_regression() {
+    let bpt = "1\n3 3\n0 1.9747792737899266 -1.9517420356429427\n\
+        -0.7115968385364928 -0.10871156295650097 2.233785932182645\n\
+        2 -2.8667724302654394 -1.9063026418585145\n-1 0.5 -0.07855364615718585\n\
+        1.7921545623293902 -2.5669543978866383 -0.121561310002539\n\
+        2.719956041676637 1.5457773718517007 -1\n1.0348775078575159 1e30 -0.5389980738294335\n\
+        1.1402323851478595 2.985256189488857 2.0045093822531603\n\
+        0.9116958211693467 -1.6444173782141271 2.811091848188135\n1.4188510596918364 -1 0\n\
+        -1.4844763114343953 2.49335208208908 0\n\
+        -0.9626731529715444 -2.8560438159186647 -2.6929284985151227\n\
+        2.591244661187873 -0.30673695114496935 1.5576608964501233\n\
+        3.4e38 2.8329472011509527 1.7079864769169228\n1 1.5268180476536832 1.9267175162989627\n\
+        -2.3571323649933564 0.8398018081486827 -1.8829565285193146\n";
+    let patches = parse_bpt(bpt).unwrap();
+    let o = RenderOptions {
+        tolerance: 1e-300,
+        ..RenderOptions::default()
+    };
+    let (img, mesh) = render(&patches, &o).unwrap();
+    assert_eq!(mesh.triangles.len(), 2 * 128 * 128);
+    for y in 0..o.height {
+        for x in 0..o.width {
+            assert_eq!(img.pixel(x, y).unwrap(), [255; 4], "({x}, {y})");
+        }
+    }
+}
