@@ -302,9 +302,10 @@ fn shade(
 /// projects into a few pixels (control points of 10³⁰ among unit ones) no longer gives them
 /// every edge of its triangles.
 fn uncancelled_edges(tris: &[[Point; 3]]) -> Vec<(Point, Point)> {
-    let key = |p: Point| (p.x.to_bits(), p.y.to_bits());
+    type Key = (u64, u64);
+    let key = |p: Point| -> Key { (p.x.to_bits(), p.y.to_bits()) };
     // (lesser end, greater end, +1 when it runs from the lesser to the greater, else −1)
-    let mut edges: Vec<((u64, u64), (u64, u64), i32)> = tris
+    let mut edges: Vec<(Key, Key, i32)> = tris
         .iter()
         .flat_map(|t| (0..3).map(move |k| (t[k], t[(k + 1) % 3])))
         .map(|(p, q)| {
@@ -317,13 +318,15 @@ fn uncancelled_edges(tris: &[[Point; 3]]) -> Vec<(Point, Point)> {
         })
         .collect();
     edges.sort_unstable();
-    let at = |k: (u64, u64)| Point::new(f64::from_bits(k.0), f64::from_bits(k.1));
+    let at = |k: Key| Point::new(f64::from_bits(k.0), f64::from_bits(k.1));
     let mut out = Vec::new();
     for run in edges.chunk_by(|e, f| e.0 == f.0 && e.1 == f.1) {
         let net: i32 = run.iter().map(|e| e.2).sum();
         let (a, b) = (at(run[0].0), at(run[0].1));
         let (p, q) = if net > 0 { (a, b) } else { (b, a) };
-        out.extend(std::iter::repeat_n((p, q), net.unsigned_abs() as usize));
+        for _ in 0..net.unsigned_abs() {
+            out.push((p, q));
+        }
     }
     out
 }
