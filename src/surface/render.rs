@@ -271,7 +271,7 @@ fn shade(
     }
     // Coverage: the union, once, blended over the background.
     let mut union = Rasterizer::new(o.width, o.height)?;
-    for (p, q) in uncancelled_edges(&tris.iter().map(|t| t.pts).collect::<Vec<_>>()) {
+    for (p, q) in uncancelled_edges(tris.iter().map(|t| t.pts)) {
         union.begin_contour();
         union.add_line(p, q);
     }
@@ -299,14 +299,14 @@ fn shade(
 /// both leaves every winding number, and so the non-zero fill, exactly as it was. What remains
 /// is the silhouette and the folds, in an order fixed by the points, each edge as often as its
 /// net count. Inside the surface the union rasterizer then has no pieces to order: a mesh that
-/// projects into a few pixels (control points of 10³⁰ among unit ones) no longer gives them
-/// every edge of its triangles.
-fn uncancelled_edges(tris: &[[Point; 3]]) -> Vec<(Point, Point)> {
+/// projects into a sliver (a control point of 3.4 · 10³⁸ among unit ones) no longer gives its
+/// few pixels every edge of its triangles.
+fn uncancelled_edges(tris: impl IntoIterator<Item = [Point; 3]>) -> Vec<(Point, Point)> {
     type Key = (u64, u64);
     let key = |p: Point| -> Key { (p.x.to_bits(), p.y.to_bits()) };
     // (lesser end, greater end, +1 when it runs from the lesser to the greater, else −1)
     let mut edges: Vec<(Key, Key, i32)> = tris
-        .iter()
+        .into_iter()
         .flat_map(|t| (0..3).map(move |k| (t[k], t[(k + 1) % 3])))
         .map(|(p, q)| {
             let (a, b) = (key(p), key(q));
@@ -435,7 +435,7 @@ mod tests {
     #[test]
     fn a_grid_keeps_its_border_and_a_fold_keeps_both_edges() {
         let tris = grid(6, |_, _| (0.0, 0.0));
-        let edges = uncancelled_edges(&tris);
+        let edges = uncancelled_edges(tris.iter().copied());
         // 72 triangles, 216 edges: the 24 along the border remain.
         assert_eq!(edges.len(), 24);
         let on_border = |p: Point| [p.x, p.y].iter().any(|&v| v == 2.0 || v == 2.0 + 3.0 * 6.0);
@@ -450,11 +450,11 @@ mod tests {
             [b, a, Point::new(2.0, -3.0)],
             [b, a, Point::new(1.0, 2.0)],
         ];
-        let edges = uncancelled_edges(&fold);
+        let edges = uncancelled_edges(fold);
         // The first two cancel along a–b; the third's b→a is left once.
         assert_eq!(edges.iter().filter(|e| **e == (b, a)).count(), 1);
         assert_eq!(edges.len(), 7);
-        let twice = uncancelled_edges(&[fold[1], fold[2]]);
+        let twice = uncancelled_edges([fold[1], fold[2]]);
         assert_eq!(twice.iter().filter(|e| **e == (b, a)).count(), 2);
     }
 
@@ -481,7 +481,7 @@ mod tests {
             }
             let all = tris.iter().flat_map(|t| (0..3).map(move |k| (t[k], t[(k + 1) % 3])));
             let full = coverage(all, 26, 26);
-            let kept = coverage(uncancelled_edges(&tris), 26, 26);
+            let kept = coverage(uncancelled_edges(tris.iter().copied()), 26, 26);
             for (k, (f, c)) in full.iter().zip(&kept).enumerate() {
                 prop_assert!(f.abs_diff(*c) <= 1, "pixel {k}: {f} against {c}");
             }
