@@ -68,9 +68,9 @@ impl<'a> Font<'a> {
     }
 
     /// [`Font::rasterize_subpixel`] with a flattening tolerance (pixels) and a rasterizer to
-    /// reuse. The tolerance bounds the chords of cubic curves, and of quadratic ones in
-    /// outlines the whole-outline proof does not hold for; the quadratics of a proved outline
-    /// are integrated exactly, without chords.
+    /// reuse. The tolerance bounds the chords of cubic curves, and half of it those of
+    /// quadratic ones in outlines the whole-outline proof does not hold for; the quadratics of
+    /// a proved outline are integrated exactly, without chords.
     pub fn rasterize_with(
         &self,
         glyph: GlyphId,
@@ -265,6 +265,13 @@ fn by_boundary(
     found.is_ok()
 }
 
+/// The share of the tolerance that bounds the chords of a quadratic the sink flattens (the
+/// proved sink integrates them exactly and ignores it). A chord within `t` of its parabola
+/// leaves at most `⅔ · t` px² per pixel of arc between them, so at half the default tolerance
+/// a TrueType glyph stays under 1/255 before rounding, within 1/255 of the exact area rounded
+/// (`tests/integration/glyph_oracle.rs`); at the whole tolerance it reached 1.67/255.
+const QUAD_TOLERANCE_SHARE: f64 = 0.5;
+
 /// Flatten an outline into a sink, mapping its points with `px`, a uniform scale by `s` (with a
 /// flip and a move, which leave chord counts alone).
 #[inline(always)]
@@ -279,13 +286,13 @@ fn emit(
     let mut next = || px(pts.next().unwrap_or_default());
     let mut cur = Point::ZERO;
     // Chord counts from the cached roots (one multiplication per curve), or from each curve's
-    // own bound in pixels for an outline decoded without the cache.
-    let (f_units, f_px) = (
-        uniform::root_scale(s, tolerance),
-        uniform::root_scale(1.0, tolerance),
-    );
+    // own bound in pixels for an outline decoded without the cache. Quadratics that are
+    // flattened take QUAD_TOLERANCE_SHARE of the tolerance.
+    let quad_tolerance = tolerance * QUAD_TOLERANCE_SHARE;
+    let scales = |t: f64| (uniform::root_scale(s, t), uniform::root_scale(1.0, t));
+    let (quad_scales, cubic_scales) = (scales(quad_tolerance), scales(tolerance));
     let mut roots = o.roots.iter().copied();
-    let mut count = |root_px: &dyn Fn() -> f64| {
+    let mut count = |(f_units, f_px): (f64, f64), root_px: &dyn Fn() -> f64| {
         uniform::count_from_root(match roots.next() {
             Some(r) => r * f_units,
             None => root_px() * f_px,
@@ -303,13 +310,13 @@ fn emit(
             }
             Verb::Quad => {
                 let (c, p) = (next(), next());
-                let k = count(&|| uniform::quad_root(cur, c, p));
-                sink.quad_counted(cur, c, p, k, tolerance);
+                let k = count(quad_scales, &|| uniform::quad_root(cur, c, p));
+                sink.quad_counted(cur, c, p, k, quad_tolerance);
                 cur = p;
             }
             Verb::Cubic => {
                 let (c1, c2, p) = (next(), next(), next());
-                let k = count(&|| uniform::cubic_root(cur, c1, c2, p));
+                let k = count(cubic_scales, &|| uniform::cubic_root(cur, c1, c2, p));
                 uniform::cubic_counted([cur, c1, c2, p], k, tolerance, To(sink));
                 cur = p;
             }

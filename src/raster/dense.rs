@@ -1280,6 +1280,13 @@ impl DenseRasterizer {
 /// it vertical on `x = w` (past the last column), one above or below horizontal on the border
 /// (no area). Coverage inside the image is unchanged, and the pieces join end to end, so chains
 /// through the image stay chains. Lines with a non-finite end give nothing.
+///
+/// The cuts are found so that each piece stays on its side of the border whatever the size of
+/// the coordinates: first where the line enters and leaves the band `0 ≤ y ≤ h` (those points'
+/// y exact, their x from the nearer end), then, inside the band, where it crosses `x = 0` and
+/// `x = w` (those points' x exact, y from the nearer end), in the order the line meets them.
+/// Each cut lies on its border line exactly, so a line whose ends are 10³⁰ px away cannot
+/// send a piece through the image by rounding.
 fn project_pieces(
     a: Point,
     b: Point,
@@ -1290,40 +1297,63 @@ fn project_pieces(
     if !(a.is_finite() && b.is_finite()) {
         return;
     }
-    let mut ts = [0.0f64; 6];
-    let mut n = 1;
-    for (u, v, edge) in [
-        (a.x, b.x, 0.0),
-        (a.x, b.x, w),
-        (a.y, b.y, 0.0),
-        (a.y, b.y, h),
-    ] {
-        if (u < edge && v > edge) || (u > edge && v < edge) {
-            let t = (edge - u) / (v - u);
-            if t > 0.0 && t < 1.0 {
-                ts[n] = t;
-                n += 1;
-            }
+    let (wf, hf) = (w as f32, h as f32);
+    let (ya, yb) = (a.y.clamp(0.0, h), b.y.clamp(0.0, h));
+    if ya == yb {
+        // Wholly above or below the band, or level: one piece along the border or level.
+        piece(clamp_point(a, wf, hf), clamp_point(b, wf, hf));
+        return;
+    }
+    // Where the line is inside the band.
+    let x_at = |y: f64| Point::new(other_at((a.y, a.x), (b.y, b.x), y), y);
+    let (p, q) = (x_at(ya), x_at(yb));
+    let mut pts = [Point::ZERO; 6];
+    pts[0] = a;
+    pts[1] = p;
+    let mut n = 2;
+    let edges = if p.x <= q.x { [0.0, w] } else { [w, 0.0] };
+    for e in edges {
+        if (p.x < e && e < q.x) || (q.x < e && e < p.x) {
+            let y = other_at((p.x, p.y), (q.x, q.y), e);
+            // Monotone along the line, as the line is.
+            let prev = pts[n - 1].y;
+            let y = if q.y >= prev {
+                y.clamp(prev, q.y)
+            } else {
+                y.clamp(q.y, prev)
+            };
+            pts[n] = Point::new(e, y);
+            n += 1;
         }
     }
-    ts[n] = 1.0;
-    ts[1..n].sort_unstable_by(f64::total_cmp);
-    let at = |t: f64| {
-        let p = if t == 0.0 {
-            a
-        } else if t == 1.0 {
-            b
-        } else {
-            Point::new(a.x + (b.x - a.x) * t, a.y + (b.y - a.y) * t)
-        };
-        clamp_point(p, w as f32, h as f32)
-    };
-    let mut p = at(0.0);
-    for &t in &ts[1..=n] {
-        let q = at(t);
-        piece(p, q);
-        p = q;
+    pts[n] = q;
+    pts[n + 1] = b;
+    let mut from = clamp_point(pts[0], wf, hf);
+    for &pt in &pts[1..n + 2] {
+        let to = clamp_point(pt, wf, hf);
+        piece(from, to);
+        from = to;
     }
+}
+
+/// On the line through `u` and `v`, given as `(c, o)` pairs, the `o` where `c` has the value
+/// `at` (between theirs), interpolated from the nearer of the two and kept within their `o`
+/// range; halved terms keep every step finite for finite input.
+fn other_at(u: (f64, f64), v: (f64, f64), at: f64) -> f64 {
+    if at == u.0 {
+        return u.1;
+    }
+    if at == v.0 {
+        return v.1;
+    }
+    let (near, far) = if (at - u.0).abs() <= (at - v.0).abs() {
+        (u, v)
+    } else {
+        (v, u)
+    };
+    let t = (at * 0.5 - near.0 * 0.5) / (far.0 * 0.5 - near.0 * 0.5);
+    let o = near.1 + (far.1 * 0.5 - near.1 * 0.5) * t * 2.0;
+    o.clamp(u.1.min(v.1), u.1.max(v.1))
 }
 
 impl LineSink for DenseRasterizer {

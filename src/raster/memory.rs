@@ -246,6 +246,31 @@ mod tests {
             .find_map(|l| l.strip_prefix(name)?.strip_prefix(' ')?.parse().ok())
     }
 
+    /// Whether transparent huge pages are on for advised memory here; when not, says on
+    /// stderr that `test` skips its check (written past the test harness's capture, so that
+    /// the skip shows in every run's output).
+    #[cfg(all(feature = "huge-pages", target_os = "linux"))]
+    fn huge_pages_here(test: &str) -> bool {
+        const SETTING: &str = "/sys/kernel/mm/transparent_hugepage/enabled";
+        let thp = std::fs::read_to_string(SETTING);
+        if thp
+            .as_ref()
+            .is_ok_and(|s| s.contains("[madvise]") || s.contains("[always]"))
+        {
+            return true;
+        }
+        let why = match &thp {
+            Ok(s) => format!("{SETTING} is \"{}\"", s.trim()),
+            Err(e) => format!("{SETTING}: {e}"),
+        };
+        use std::io::Write;
+        let _ = writeln!(
+            std::io::stderr(),
+            "skipped: {test}: transparent huge pages are off for advised memory ({why})"
+        );
+        false
+    }
+
     #[cfg(all(feature = "huge-pages", target_os = "linux"))]
     fn huge_kb_at(addr: usize) -> Option<u64> {
         smaps_kb(addr, "AnonHugePages")
@@ -254,10 +279,7 @@ mod tests {
     #[test]
     #[cfg(all(feature = "huge-pages", target_os = "linux"))]
     fn large_buffers_fault_in_huge_pages_where_the_kernel_has_them() {
-        // Only where transparent huge pages are on for advised memory.
-        let thp = std::fs::read_to_string("/sys/kernel/mm/transparent_hugepage/enabled");
-        if !thp.is_ok_and(|s| s.contains("[madvise]") || s.contains("[always]")) {
-            eprintln!("transparent huge pages are off here: nothing to check");
+        if !huge_pages_here("large_buffers_fault_in_huge_pages_where_the_kernel_has_them") {
             return;
         }
         let fallbacks = vmstat("thp_fault_fallback");
@@ -282,8 +304,7 @@ mod tests {
     #[test]
     #[cfg(all(feature = "huge-pages", target_os = "linux"))]
     fn only_fills_of_large_shapes_are_advised() {
-        let thp = std::fs::read_to_string("/sys/kernel/mm/transparent_hugepage/enabled");
-        if !thp.is_ok_and(|s| s.contains("[madvise]") || s.contains("[always]")) {
+        if !huge_pages_here("only_fills_of_large_shapes_are_advised") {
             return;
         }
         // A 40 MiB mask (4096 × 10240, one byte a pixel), every page touched after the advice.

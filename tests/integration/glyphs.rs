@@ -1,9 +1,12 @@
-//! Glyph coverage against the exact area of the outline, without FreeType: each glyph's
-//! outline is flattened 100× finer than the default tolerance and integrated exactly
-//! (see `exact.rs`). The target is 3/255 in every pixel at the default tolerance.
+//! Glyph coverage against the exact area of the outline as casteljau decodes it, without
+//! FreeType: each glyph's outline is flattened 100× finer than the default tolerance and
+//! integrated exactly (see `exact.rs`). This checks the rasterizer on many glyphs; the
+//! decoding, scaling and placement are checked against an independent decoder in
+//! `glyph_oracle.rs`. The bounds, in every pixel at the default tolerance: 1.5/255 for
+//! TrueType outlines, 2/255 for CFF and CFF2 ones.
 
 use casteljau::flatten::flatten;
-use casteljau::font::{glyph_path, Font};
+use casteljau::font::{glyph_path, Font, OutlineFormat};
 use casteljau::geom::{Affine, Point};
 use casteljau::path::PathEl;
 use casteljau::raster::FillRule;
@@ -39,7 +42,7 @@ fn max_error(font: &Font<'_>, c: char, px: f64) -> f64 {
 }
 
 #[test]
-fn glyphs_are_within_3_of_255_of_the_exact_area() {
+fn glyphs_are_within_their_bound_of_the_exact_area() {
     let cases: [(&str, &str, &[f64]); 4] = [
         ("DejaVuSans.ttf", "g&#$", &[8.0, 12.0, 24.0, 48.0]),
         ("Cantarell-Regular.otf", "&%Q", &[8.0, 24.0, 48.0]),
@@ -87,13 +90,19 @@ fn overlapping_strokes_in_collections_and_instances_are_exact() {
     );
 }
 
+/// Every glyph of `chars` at every size within the bound of its outline kind (module doc).
 fn check_font(font: &Font<'_>, file: &str, chars: &str, sizes: &[f64]) {
-    {
-        for c in chars.chars() {
-            for &px in sizes {
-                let e = max_error(font, c, px);
-                assert!(e <= 3.0, "{file} '{c}' at {px} px: max error {e:.2}/255");
-            }
+    let bound = match font.outline_format() {
+        OutlineFormat::TrueType => 1.5,
+        _ => 2.0,
+    };
+    for c in chars.chars() {
+        for &px in sizes {
+            let e = max_error(font, c, px);
+            assert!(
+                e <= bound,
+                "{file} '{c}' at {px} px: max error {e:.2}/255 (allowed {bound})"
+            );
         }
     }
 }

@@ -211,71 +211,109 @@ fn a_crossing_path_reaching_far_out_is_exact() {
     }
 }
 
+/// What a path far outside or huge covers, worked out by hand for every pixel of the image
+/// (origin at the top left, y down): a constant, or the bowtie's right wedge.
+#[derive(Clone, Copy, Debug)]
+enum Expect {
+    /// Every pixel covered this much (0 to 255).
+    All(u8),
+    /// `M -1e9 -1e9 L 1e9 1e9 L 1e9 -1e9 L -1e9 1e9 Z`: two triangles meeting at the origin,
+    /// winding ±1; in the image the inside is `y < x`: pixels right of the diagonal are full,
+    /// those on it half, those left of it empty (both rules).
+    RightOfDiagonal,
+    /// A small polygon, inside or outside the image by its size: the independent reference.
+    Reference(&'static [(f64, f64)]),
+}
+
+impl Expect {
+    /// The expected coverage of every pixel of a `w × h` image, 0 to 255.
+    fn pixels(self, rule: FillRule, w: u32, h: u32) -> Vec<f64> {
+        if let Expect::Reference(poly) = self {
+            let poly: Vec<Point> = poly.iter().map(|&(x, y)| Point::new(x, y)).collect();
+            return reference(&poly, rule, w as usize, h as usize)
+                .iter()
+                .map(|c| 255.0 * c)
+                .collect();
+        }
+        (0..w * h).map(|i| self.at(i % w, i / w)).collect()
+    }
+
+    fn at(self, x: u32, y: u32) -> f64 {
+        match self {
+            Expect::All(v) => v as f64,
+            Expect::Reference(_) => unreachable!("pixels() computes these"),
+            Expect::RightOfDiagonal if y < x => 255.0,
+            Expect::RightOfDiagonal if y == x => 127.5,
+            Expect::RightOfDiagonal => 0.0,
+        }
+    }
+}
+
+/// The hand-worked cases: squares around the image (full), a cubic from (1e9, 1e9) out to
+/// ±1e10 and back to (1e9, −1e9), closed by the line x = 1e9 (it crosses rows 0 to 1000 at
+/// x ≈ 5.69·10⁷, worked out with 50-digit arithmetic: the image is outside, empty), a 1e30 arch
+/// over the line y = 0 (its top at y = 7.5·10²⁹: the image is inside, full), shapes beside the
+/// image or inside it by its size (the reference) and zero-area shapes (empty).
+const FAR_AND_HUGE: [(&str, Expect); 10] = [
+    (
+        "M -1e30 -1e30 L 1e30 -1e30 L 1e30 1e30 L -1e30 1e30 Z",
+        Expect::All(255),
+    ),
+    (
+        "M -1e9 -1e9 L 1e9 -1e9 L 1e9 1e9 L -1e9 1e9 Z",
+        Expect::All(255),
+    ),
+    (
+        "M 1e9 1e9 C 1e10 1e10 -1e10 1e10 1e9 -1e9 Z",
+        Expect::All(0),
+    ),
+    (
+        "M -1e30 0 C 1e30 1e30 -1e30 1e30 1e30 0 Z",
+        Expect::All(255),
+    ),
+    (
+        "M -1e9 -1e9 L 1e9 1e9 L 1e9 -1e9 L -1e9 1e9 Z",
+        Expect::RightOfDiagonal,
+    ),
+    (
+        "M 500 500 L 600 500 L 600 600 Z",
+        Expect::Reference(&[(500.0, 500.0), (600.0, 500.0), (600.0, 600.0)]),
+    ),
+    ("M -50 -50 L -40 -50 L -40 -40 Z", Expect::All(0)),
+    ("M 5 5 L 5 5 L 5 5 Z", Expect::All(0)),
+    ("M 2 2 L 8 2.0000001 L 2 2.0000002 Z", Expect::All(0)),
+    ("M 0 0 L 10 10 L 0 0 Z", Expect::All(0)),
+];
+
+/// Fills each hand-worked case into `w × h` with both rules; every pixel within 1/255.
+fn check_far_and_huge(w: u32, h: u32) {
+    for (d, expect) in FAR_AND_HUGE {
+        let p = Path::from_svg(d).unwrap();
+        for rule in [FillRule::NonZero, FillRule::EvenOdd] {
+            let m = fill_mask(&p, &Affine::IDENTITY, rule, w, h).unwrap();
+            assert_eq!(m.data.len(), (w * h) as usize, "{d}");
+            for (i, (&v, &e)) in m.data.iter().zip(&expect.pixels(rule, w, h)).enumerate() {
+                let (x, y) = (i as u32 % w, i as u32 / w);
+                assert!(
+                    (v as f64 - e).abs() <= 1.0,
+                    "{d} ({rule:?}) in {w} × {h}: pixel ({x}, {y}) is {v}, expected {e}"
+                );
+            }
+        }
+    }
+}
+
 #[test]
 fn paths_far_outside_and_huge_do_not_panic_or_leak() {
-    let cases = [
-        "M -1e30 -1e30 L 1e30 -1e30 L 1e30 1e30 L -1e30 1e30 Z",
-        "M -1e9 -1e9 L 1e9 -1e9 L 1e9 1e9 L -1e9 1e9 Z",
-        "M 1e9 1e9 C 1e10 1e10 -1e10 1e10 1e9 -1e9 Z",
-        "M -1e30 0 C 1e30 1e30 -1e30 1e30 1e30 0 Z",
-        "M 500 500 L 600 500 L 600 600 Z",
-        "M -50 -50 L -40 -50 L -40 -40 Z",
-        "M 5 5 L 5 5 L 5 5 Z",
-        "M 2 2 L 8 2.0000001 L 2 2.0000002 Z",
-        "M 0 0 L 10 10 L 0 0 Z",
-    ];
-    for d in cases {
-        let p = Path::from_svg(d).unwrap();
-        let m = fill_mask(&p, &Affine::IDENTITY, FillRule::NonZero, 16, 16).unwrap();
-        assert_eq!(m.data.len(), 256, "{d}");
-    }
-    // The huge square covers everything.
-    let p = Path::from_svg(cases[0]).unwrap();
-    let m = fill_mask(&p, &Affine::IDENTITY, FillRule::NonZero, 16, 16).unwrap();
-    assert!(m.data.iter().all(|&v| v == 255));
-    // Zero-area paths cover nothing.
-    for d in &cases[6..] {
-        let m = fill_mask(
-            &Path::from_svg(d).unwrap(),
-            &Affine::IDENTITY,
-            FillRule::NonZero,
-            16,
-            16,
-        )
-        .unwrap();
-        assert!(m.data.iter().all(|&v| v <= 1), "{d}");
-    }
+    check_far_and_huge(16, 16);
 }
 
 #[test]
 fn paths_far_outside_and_huge_in_images_of_many_bands() {
     // As above, in images whose fills keep their lines for bands of 2^17 pixels: 800 × 800
     // (proved paths) and 1200 × 1000 (the boundary of the inside too).
-    let cases = [
-        (
-            "M -1e30 -1e30 L 1e30 -1e30 L 1e30 1e30 L -1e30 1e30 Z",
-            Some(255),
-        ),
-        ("M -1e9 -1e9 L 1e9 -1e9 L 1e9 1e9 L -1e9 1e9 Z", Some(255)),
-        ("M 1e9 1e9 C 1e10 1e10 -1e10 1e10 1e9 -1e9 Z", None),
-        ("M -1e30 0 C 1e30 1e30 -1e30 1e30 1e30 0 Z", None),
-        ("M -1e9 -1e9 L 1e9 1e9 L 1e9 -1e9 L -1e9 1e9 Z", None),
-        ("M 5 5 L 5 5 L 5 5 Z", Some(0)),
-        ("M 0 0 L 10 10 L 0 0 Z", Some(0)),
-    ];
-    for (w, h) in [(800u32, 800u32), (1200, 1000)] {
-        for (d, all) in cases {
-            let p = Path::from_svg(d).unwrap();
-            for rule in [FillRule::NonZero, FillRule::EvenOdd] {
-                let m = fill_mask(&p, &Affine::IDENTITY, rule, w, h).unwrap();
-                assert_eq!(m.data.len(), (w * h) as usize, "{d}");
-                if let Some(v) = all {
-                    let off = m.data.iter().map(|&c| c.abs_diff(v)).max().unwrap();
-                    assert!(off <= 1, "{d} in {w} × {h}: {off} off {v}");
-                }
-            }
-        }
-    }
+    check_far_and_huge(800, 800);
+    check_far_and_huge(1200, 1000);
 }
 
 #[test]
