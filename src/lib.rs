@@ -74,3 +74,15 @@ pub mod path;
 pub mod raster;
 pub mod surface;
 pub mod text;
+
+pub use font::{Font, GlyphBitmap, GlyphId};
+pub use geom::{Affine, Point, Rect, Vec2};
+pub use image::{BlendSpace, Color, Paint, Pixmap};
+pub use path::{Path, PathBuilder};
+pub use raster::{fill_mask, FillRule, Mask};
+pub use text::{render as render_text, Align, RenderStyle, TextOptions};
+
+/// The README's Rust examples, compiled and run as doctests.
+#[cfg(doctest)]
+#[doc = include_str!("../README.md")]
+struct ReadmeExamples;

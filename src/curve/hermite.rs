@@ -12,6 +12,19 @@ pub fn hermite_basis(u: f64) -> [f64; 4] {
 
 /// A cubic Hermite segment: `x(u) = H0 p0 + H1 p1 + H2 d0 + H3 d1`, `u ∈ [0, 1]`, with
 /// `x(0) = p0`, `x(1) = p1`, `x'(0) = d0`, `x'(1) = d1`.
+///
+/// ```
+/// use casteljau::curve::HermiteSegment;
+/// use casteljau::geom::{Point, Vec2};
+///
+/// let h = HermiteSegment::new(Point::new(0.0, 0.0), Point::new(4.0, 0.0),
+///                             Vec2::new(0.0, 8.0), Vec2::new(0.0, -8.0))?;
+/// // At ½ the basis is [½, ½, ⅛, −⅛].
+/// assert_eq!(h.eval(0.5), Point::new(2.0, 2.0));
+/// // The same curve as Bézier control points: b₁ = p₀ + d₀/3, b₂ = p₁ − d₁/3.
+/// assert_eq!(h.to_bezier()[1], Point::new(0.0, 8.0 / 3.0));
+/// # Ok::<(), casteljau::curve::CurveError>(())
+/// ```
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct HermiteSegment<P: AffineSpace> {
     /// Start point.

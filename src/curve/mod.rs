@@ -10,6 +10,26 @@
 //! usual lecture notation: control points `b_0 … b_n`, Bernstein polynomials
 //! `B_i^n(t) = C(n,i) t^i (1−t)^(n−i)`, and the basis matrices `β_Z` (Bézier), `β_H` (Hermite) and
 //! `β_CR` (Catmull-Rom) acting on `[1 u u² u³]`.
+//!
+//! # Example
+//! ```
+//! use casteljau::curve::{Bezier, CatmullRom};
+//! use casteljau::geom::Point;
+//!
+//! // A quadratic Bézier curve: its midpoint is ¼ b₀ + ½ b₁ + ¼ b₂.
+//! let b = Bezier::new(vec![Point::new(0.0, 0.0), Point::new(2.0, 4.0), Point::new(4.0, 0.0)])?;
+//! assert_eq!(b.eval(0.5)?, Point::new(2.0, 2.0));
+//! let (left, right) = b.split(0.5)?;
+//! assert_eq!(left.points()[2], right.points()[0]);
+//!
+//! // A centripetal Catmull-Rom spline through four points: three cubic segments, knots spaced by
+//! // the square roots of the chord lengths (4, 9 and 25 here).
+//! let pts = [(0.0, 0.0), (4.0, 0.0), (4.0, 9.0), (19.0, 29.0)].map(|(x, y)| Point::new(x, y));
+//! let spline = CatmullRom::centripetal().build(&pts)?;
+//! assert_eq!(spline.knots, vec![0.0, 2.0, 5.0, 10.0]);
+//! assert_eq!(spline.eval(5.0)?, pts[2]);
+//! # Ok::<(), casteljau::curve::CurveError>(())
+//! ```
 
 mod bernstein;
 pub(crate) mod bezier;

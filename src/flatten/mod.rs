@@ -31,6 +31,24 @@
 //! so no curve, however hostile, can drive the subdivision deep; a curve that would need more
 //! (over ~10¹⁰ px long at 0.25 px) gets its last chords with a larger error. The rasterizer clips
 //! first (see [`flatten_clipped`]), so huge curves only refine where they cross the image.
+//!
+//! # Example
+//! ```
+//! use casteljau::flatten::flatten;
+//! use casteljau::path::{Path, PathEl};
+//!
+//! // A quarter circle of radius 100 as one cubic, flattened within 0.01 units.
+//! let path = Path::from_svg("M 100 0 C 100 55.23 55.23 100 0 100")?;
+//! let mut points = Vec::new();
+//! flatten(&path, 0.01, |el| match el {
+//!     PathEl::MoveTo(p) | PathEl::LineTo(p) => points.push(p),
+//!     _ => unreachable!("flatten gives lines only"),
+//! });
+//! assert!(points.len() > 10);
+//! // Every vertex lies on the curve, so within the tolerance of the circle's own ~0.03 error.
+//! assert!(points.iter().all(|p| (p.to_vec2().length() - 100.0).abs() < 0.05));
+//! # Ok::<(), casteljau::path::PathError>(())
+//! ```
 
 pub mod uniform;
 

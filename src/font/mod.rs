@@ -20,6 +20,26 @@
 //! parse, or [`crate::text::TextError::Shaping`]. The panic's message still goes to the panic
 //! hook (the CLI's hook keeps quiet about these), and under `panic = "abort"` nothing can be
 //! caught.
+//!
+//! # Example
+//! ```
+//! use casteljau::font::Font;
+//!
+//! let font = Font::default_font(); // DejaVu Sans, embedded
+//! let g = font.glyph_id('H').expect("DejaVu Sans has an H");
+//! assert_eq!(font.units_per_em(), 2048);
+//!
+//! // 8-bit linear coverage at 32 px per em, the pen origin at (0, 0), y down: the glyph sits on
+//! // the baseline, so its top is negative and its bottom row ends at y = 0.
+//! let bitmap = font.rasterize(g, 32.0)?;
+//! assert!(bitmap.top < 0);
+//! assert_eq!(bitmap.top + bitmap.height as i32, 0);
+//! // H's stems are solid: some pixel is fully covered.
+//! assert!(bitmap.data.contains(&255));
+//! // The advance in pixels at that size.
+//! assert!((font.advance_px(g, 32.0) - 24.06).abs() < 0.01);
+//! # Ok::<(), casteljau::font::FontError>(())
+//! ```
 
 mod glyph;
 mod outline;
@@ -166,7 +186,19 @@ impl fmt::Debug for Font<'_> {
 }
 
 impl<'a> Font<'a> {
-    /// Parse face `face_index` of a font file or collection.
+    /// Parse face `face_index` of a font file or collection. The font borrows `data`.
+    ///
+    /// ```
+    /// use casteljau::font::{Font, FontError, OutlineFormat};
+    ///
+    /// let data = std::fs::read(concat!(env!("CARGO_MANIFEST_DIR"), "/fonts/NotoMono+Cantarell.ttc"))?;
+    /// assert_eq!(Font::face_count(&data)?, 2);
+    /// let cantarell = Font::from_bytes(&data, 1)?;
+    /// assert_eq!(cantarell.outline_format(), OutlineFormat::Cff);
+    /// assert!(matches!(Font::from_bytes(&data, 2), Err(FontError::FaceIndexOutOfRange { .. })));
+    /// assert!(Font::from_bytes(b"not a font", 0).is_err());
+    /// # Ok::<(), Box<dyn std::error::Error>>(())
+    /// ```
     pub fn from_bytes(data: &'a [u8], face_index: u32) -> Result<Font<'a>, FontError> {
         let count = ttf_parser::fonts_in_collection(data).unwrap_or(1);
         if face_index >= count {

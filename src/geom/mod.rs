@@ -15,6 +15,19 @@
 //! Points and vectors are distinct types: point − point is a vector, point + vector is a point.
 //! The traits [`VectorSpace`] and [`AffineSpace`] let curves interpolate 1-D values (`f64`), 2-D
 //! points ([`Point`]) and 3-D points ([`Point3`]) with the same code.
+//!
+//! # Example
+//! ```
+//! use casteljau::geom::{Affine, Point, Vec2};
+//!
+//! let p = Point::new(1.0, 2.0);
+//! let v: Vec2 = Point::new(4.0, 6.0) - p; // point − point is a vector
+//! assert_eq!(v.length(), 5.0);
+//! // Transforms compose right to left, in SVG's matrix order: scale first, then translate.
+//! let t = Affine::translate(10.0, 0.0) * Affine::scale(2.0, 2.0);
+//! assert_eq!(t * p, Point::new(12.0, 4.0));
+//! assert_eq!(t.inverse().unwrap() * Point::new(12.0, 4.0), p);
+//! ```
 
 mod affine;
 mod point;

@@ -46,7 +46,17 @@ impl Color {
     }
 
     /// Parse `#rgb`, `#rrggbb`, `#rrggbbaa`, a CSS colour name, or `transparent` (parsed by
-    /// svgtypes, which also takes `rgb(…)` forms).
+    /// svgtypes, which also takes `rgb(…)` forms). Channels are sRGB-encoded, not
+    /// premultiplied.
+    ///
+    /// ```
+    /// use casteljau::image::Color;
+    ///
+    /// assert_eq!(Color::parse("#f80").unwrap(), Color::rgba(255, 136, 0, 255));
+    /// assert_eq!(Color::parse("teal").unwrap(), Color::rgba(0, 128, 128, 255));
+    /// assert_eq!(Color::parse("#00000080").unwrap().premultiplied(), [0, 0, 0, 128]);
+    /// assert!(Color::parse("not a colour").is_err());
+    /// ```
     pub fn parse(s: &str) -> Result<Color, ColorError> {
         let t = s.trim();
         if t.eq_ignore_ascii_case("transparent") {

@@ -2,6 +2,21 @@
 //!
 //! Two images match when every channel of every pixel differs by at most `tolerance`, except for
 //! at most `max_pixels` pixels. PNG bytes are never compared: encoders change, pixels don't.
+//!
+//! # Example
+//! ```
+//! use casteljau::image::compare::compare;
+//! use casteljau::image::{Color, Pixmap};
+//!
+//! let mut expected = Pixmap::new(4, 4).unwrap();
+//! expected.fill(Color::rgba(10, 20, 30, 255));
+//! let mut actual = Pixmap::new(4, 4).unwrap();
+//! actual.fill(Color::rgba(11, 20, 30, 255));
+//! // One step of difference in every pixel: a match at tolerance 1, not at 0.
+//! assert!(compare(&expected, &actual, 1, 0).unwrap().matches);
+//! let strict = compare(&expected, &actual, 0, 0).unwrap();
+//! assert!(!strict.matches && strict.differing == 16 && strict.max_difference == 1);
+//! ```
 
 use super::{Color, Pixmap};
 use core::fmt;

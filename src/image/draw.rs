@@ -1,5 +1,17 @@
 //! Drawing helpers for diagrams: thin polylines, dots and polygons, all as filled paths
 //! through the same rasterizer.
+//!
+//! # Example
+//! ```
+//! use casteljau::geom::Point;
+//! use casteljau::image::{Color, Pixmap};
+//!
+//! let mut pixmap = Pixmap::new(32, 32).unwrap();
+//! pixmap.fill(Color::WHITE);
+//! pixmap.dot(Point::new(16.0, 16.0), 4.0, Color::BLACK).unwrap();
+//! assert_eq!(pixmap.pixel(16, 16), Some([0, 0, 0, 255]));
+//! assert_eq!(pixmap.pixel(2, 2), Some([255, 255, 255, 255]));
+//! ```
 
 use super::{Color, Paint, Pixmap};
 use crate::geom::{Affine, Point};

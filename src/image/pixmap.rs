@@ -227,7 +227,24 @@ impl Pixmap {
         fill_from(data, &pattern(c.premultiplied(), row / 4));
     }
 
-    /// Fill a path (in path units, mapped to pixels by `transform`).
+    /// Fill a path (in path units, mapped to pixels by `transform`) with the paint's colour,
+    /// fill rule, compositing space and flattening tolerance. Every pixel gets the exact area of
+    /// the (flattened) shape inside it as coverage.
+    ///
+    /// ```
+    /// use casteljau::{Affine, Color, FillRule, Paint, Path, Pixmap};
+    ///
+    /// // A 10 × 10 square in path units, scaled 2× onto a 40 × 40 pixmap and moved right.
+    /// let square = Path::from_svg("M 0 0 h 10 v 10 h -10 Z").unwrap();
+    /// let mut pixmap = Pixmap::new(40, 40).unwrap();
+    /// let paint = Paint { color: Color::BLACK, fill_rule: FillRule::EvenOdd, ..Paint::default() };
+    /// let t = Affine::translate(10.5, 0.0) * Affine::scale(2.0, 2.0);
+    /// pixmap.fill_path(&square, &paint, &t).unwrap();
+    /// assert_eq!(pixmap.pixel(20, 10), Some([0, 0, 0, 255]));
+    /// // The left edge at x = 10.5 covers half of column 10: alpha round(255 × ½).
+    /// assert_eq!(pixmap.pixel(10, 10), Some([0, 0, 0, 128]));
+    /// assert_eq!(pixmap.pixel(5, 10), Some([0, 0, 0, 0]));
+    /// ```
     pub fn fill_path(
         &mut self,
         path: &Path,

@@ -1,5 +1,23 @@
 //! Paths: sequences of move, line, quadratic, cubic and close elements, in any coordinate
 //! system the caller chooses (image paths are y-down pixels).
+//!
+//! # Example
+//! ```
+//! use casteljau::path::{Path, PathBuilder, PathEl};
+//! use casteljau::geom::Point;
+//!
+//! // SVG path data in, absolute elements out (relative commands, arcs and smooth curves are
+//! // resolved: an arc becomes cubics).
+//! let p = Path::from_svg("M 10 10 h 20 v 20 z")?;
+//! assert_eq!(p.elements()[1], PathEl::LineTo(Point::new(30.0, 10.0)));
+//! assert_eq!(p.to_svg(), "M10 10 L30 10 L30 30 Z");
+//!
+//! // The same triangle from the builder.
+//! let mut b = PathBuilder::new();
+//! b.move_to(10.0, 10.0).line_to(30.0, 10.0).line_to(30.0, 30.0).close();
+//! assert_eq!(b.finish()?, p);
+//! # Ok::<(), casteljau::path::PathError>(())
+//! ```
 
 mod builder;
 mod svg;

@@ -38,6 +38,27 @@
 //! outside the image, coordinates of 1e30, slivers and zero-area paths cannot write out of bounds
 //! or loop. Output is deterministic: the same input gives the same bytes on every run and
 //! platform (no FMA contraction, no platform-dependent paths).
+//!
+//! # Example
+//! ```
+//! use casteljau::geom::Affine;
+//! use casteljau::path::Path;
+//! use casteljau::raster::{fill_mask, FillRule};
+//!
+//! // A triangle covering half of a 4 × 4 image: the pixels along its diagonal are half covered,
+//! // the others full or empty, exactly.
+//! let tri = Path::from_svg("M 0 0 L 4 0 L 4 4 Z").unwrap();
+//! let mask = fill_mask(&tri, &Affine::IDENTITY, FillRule::NonZero, 4, 4).unwrap();
+//! assert_eq!(mask.get(3, 0), 255);
+//! assert_eq!(mask.get(2, 2), 128); // round(255 × ½)
+//! assert_eq!(mask.get(0, 3), 0);
+//! // Two overlapping squares count once under the non-zero rule and cancel under even-odd.
+//! let two = Path::from_svg("M 0 0 H 4 V 4 H 0 Z M 0 0 H 4 V 4 H 0 Z").unwrap();
+//! let nonzero = fill_mask(&two, &Affine::IDENTITY, FillRule::NonZero, 4, 4).unwrap();
+//! let evenodd = fill_mask(&two, &Affine::IDENTITY, FillRule::EvenOdd, 4, 4).unwrap();
+//! assert!(nonzero.data.iter().all(|&c| c == 255));
+//! assert!(evenodd.data.iter().all(|&c| c == 0));
+//! ```
 
 mod accumulate;
 mod boundary;

@@ -57,6 +57,23 @@ const MARGIN: f64 = 1e-5;
 
 /// True when every flattening of the outline (contours of pieces, each contour closed, its last
 /// piece ending where its first begins) has winding numbers `0` and one other value only.
+///
+/// Such an outline fills alike under both rules, and its coverage is exact by accumulation
+/// alone; this is the proof the glyph and path rasterizers run once per outline. False means
+/// "not proved" (contours that overlap, cross, or come too close to tell), not "overlapping".
+///
+/// ```
+/// use casteljau::raster::{winding_is_zero_or_one, BezierPiece};
+///
+/// let square = |x: f64| {
+///     let c = [(x, 0.0), (x + 4.0, 0.0), (x + 4.0, 4.0), (x, 4.0), (x, 0.0)];
+///     c.windows(2).map(|w| BezierPiece::new(&[w[0], w[1]])).collect::<Vec<_>>()
+/// };
+/// // Two squares apart: windings 0 and 1.
+/// assert!(winding_is_zero_or_one(&[square(0.0), square(10.0)]));
+/// // Two squares overlapping: winding 2 where they meet.
+/// assert!(!winding_is_zero_or_one(&[square(0.0), square(2.0)]));
+/// ```
 pub fn winding_is_zero_or_one(contours: &[Vec<BezierPiece>]) -> bool {
     let mut split = Vec::new();
     pieces_apart(contours, &mut split).is_some_and(|largest| nesting_with(contours, largest))

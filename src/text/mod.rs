@@ -11,6 +11,22 @@
 //! ([`BlendSpace::Linear`]): a pixel half covered by black on white emits half the light of
 //! white, which keeps stems the same visual weight at every size. [`BlendSpace::Srgb`] blends
 //! the encoded values instead, as browsers do for text, which looks bolder and darker.
+//!
+//! # Example
+//! ```
+//! use casteljau::font::Font;
+//! use casteljau::text::{render, Align, RenderStyle, TextOptions};
+//!
+//! let fonts = [Font::default_font()];
+//! let opts = TextOptions { size: 24.0, align: Align::Center, ..TextOptions::default() };
+//! // An image 200 px wide: the text wraps at 200 px less the padding on both sides.
+//! let style = RenderStyle { padding: 4, width: Some(200), ..RenderStyle::default() };
+//! let (pixmap, layout) = render(&fonts, "Exact coverage, wrapped and centred", &opts, &style)?;
+//! assert!(layout.lines >= 2);
+//! assert!(layout.missing.is_empty());
+//! assert_eq!(pixmap.width(), 200);
+//! # Ok::<(), casteljau::text::RenderError>(())
+//! ```
 
 mod cache;
 
