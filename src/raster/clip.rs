@@ -1,5 +1,6 @@
 //! Clipping lines to the image, in f64, before anything becomes a cell index.
 
+use super::dense::grid::clamp_point;
 use crate::geom::Point;
 
 /// Clip the line `p0 → p1` to the image `[0, w] × [0, h]` for filling: parts above or below are
@@ -144,4 +145,86 @@ mod tests {
             assert!((0.0..=10.0).contains(&a.x) && (0.0..=10.0).contains(&b.y));
         }
     }
+}
+
+/// Cut the line `a → b` where it crosses the lines `x = 0`, `x = w`, `y = 0` and `y = h`, and
+/// project each piece onto `[0, w] × [0, h]` (in `f32`): a piece left of the image becomes
+/// vertical on `x = 0` (it still changes the winding of every pixel to its right), one right of
+/// it vertical on `x = w` (past the last column), one above or below horizontal on the border
+/// (no area). Coverage inside the image is unchanged, and the pieces join end to end, so chains
+/// through the image stay chains. Lines with a non-finite end give nothing.
+///
+/// The cuts are found so that each piece stays on its side of the border whatever the size of
+/// the coordinates: first where the line enters and leaves the band `0 ≤ y ≤ h` (those points'
+/// y exact, their x from the nearer end), then, inside the band, where it crosses `x = 0` and
+/// `x = w` (those points' x exact, y from the nearer end), in the order the line meets them.
+/// Each cut lies on its border line exactly, so a line whose ends are 10³⁰ px away cannot
+/// send a piece through the image by rounding.
+pub(super) fn project_pieces(
+    a: Point,
+    b: Point,
+    w: f64,
+    h: f64,
+    mut piece: impl FnMut((f32, f32), (f32, f32)),
+) {
+    if !(a.is_finite() && b.is_finite()) {
+        return;
+    }
+    let (wf, hf) = (w as f32, h as f32);
+    let (ya, yb) = (a.y.clamp(0.0, h), b.y.clamp(0.0, h));
+    if ya == yb {
+        // Wholly above or below the band, or level: one piece along the border or level.
+        piece(clamp_point(a, wf, hf), clamp_point(b, wf, hf));
+        return;
+    }
+    // Where the line is inside the band.
+    let x_at = |y: f64| Point::new(other_at((a.y, a.x), (b.y, b.x), y), y);
+    let (p, q) = (x_at(ya), x_at(yb));
+    let mut pts = [Point::ZERO; 6];
+    pts[0] = a;
+    pts[1] = p;
+    let mut n = 2;
+    let edges = if p.x <= q.x { [0.0, w] } else { [w, 0.0] };
+    for e in edges {
+        if (p.x < e && e < q.x) || (q.x < e && e < p.x) {
+            let y = other_at((p.x, p.y), (q.x, q.y), e);
+            // Monotone along the line, as the line is.
+            let prev = pts[n - 1].y;
+            let y = if q.y >= prev {
+                y.clamp(prev, q.y)
+            } else {
+                y.clamp(q.y, prev)
+            };
+            pts[n] = Point::new(e, y);
+            n += 1;
+        }
+    }
+    pts[n] = q;
+    pts[n + 1] = b;
+    let mut from = clamp_point(pts[0], wf, hf);
+    for &pt in &pts[1..n + 2] {
+        let to = clamp_point(pt, wf, hf);
+        piece(from, to);
+        from = to;
+    }
+}
+
+/// On the line through `u` and `v`, given as `(c, o)` pairs, the `o` where `c` has the value
+/// `at` (between theirs), interpolated from the nearer of the two and kept within their `o`
+/// range; halved terms keep every step finite for finite input.
+fn other_at(u: (f64, f64), v: (f64, f64), at: f64) -> f64 {
+    if at == u.0 {
+        return u.1;
+    }
+    if at == v.0 {
+        return v.1;
+    }
+    let (near, far) = if (at - u.0).abs() <= (at - v.0).abs() {
+        (u, v)
+    } else {
+        (v, u)
+    };
+    let t = (at * 0.5 - near.0 * 0.5) / (far.0 * 0.5 - near.0 * 0.5);
+    let o = near.1 + (far.1 * 0.5 - near.1 * 0.5) * t * 2.0;
+    o.clamp(u.1.min(v.1), u.1.max(v.1))
 }

@@ -229,16 +229,17 @@ impl Local {
 
     /// The area of the pixel where `base` plus the pieces to the left is inside.
     fn area(&mut self, base: i32, rule: FillRule) -> f64 {
-        if self.px.len() > super::exact::CELL_LINES {
+        if self.px.len() > super::rows::clusters::CELL_LINES {
             // Many pieces: their crossings may number the square of them, and the strips
             // below would take the cube; cells instead (`exact::cell_area`).
             let lines: Vec<_> = self
                 .px
                 .iter()
-                .map(|p| super::exact::L::new(p.xa, p.ya, p.xb, p.yb, p.dir))
+                .map(|p| super::rows::clusters::L::new(p.xa, p.ya, p.xb, p.yb, p.dir))
                 .collect();
             let entering = [(f64::NEG_INFINITY, base)];
-            let area = super::exact::cell_area(&lines, &entering, rule, (0.0, 1.0, 0.0, 1.0), 0);
+            let area =
+                super::rows::clusters::cell_area(&lines, &entering, rule, (0.0, 1.0, 0.0, 1.0), 0);
             return area.clamp(0.0, 1.0);
         }
         let inside = |w: i32| match rule {

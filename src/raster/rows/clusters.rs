@@ -14,7 +14,7 @@ use super::FillRule;
 /// that starts left of `x` may have been crossed, one that ends left of `x` has been, which
 /// bounds the winding at every `x`. When the bounds leave room for a bad pixel, the caller
 /// computes the cluster exactly.
-pub(super) fn raw_is_exact(
+pub(in crate::raster) fn raw_is_exact(
     cluster: &[Piece],
     breaks: &[(f64, i32)],
     rule: FillRule,
@@ -127,7 +127,7 @@ pub(super) fn raw_is_exact(
 
 /// The verdict of [`raw_is_exact`] where it needs no winding from the left: one piece, or two
 /// joined at a vertex (exact), or a cluster too large to be worth proving (not proved).
-pub(super) fn quick_verdict(cluster: &[Piece]) -> Option<bool> {
+pub(in crate::raster) fn quick_verdict(cluster: &[Piece]) -> Option<bool> {
     match cluster {
         [_] => Some(true),
         [a, b] if a.contour == b.contour && a.index.abs_diff(b.index) <= 1 => Some(true),
@@ -141,7 +141,7 @@ const MAX_PROVED: usize = 48;
 
 /// Buffers for [`raw_is_exact`], reused across clusters and rows.
 #[derive(Clone, Debug, Default)]
-pub(super) struct SafeScratch {
+pub(in crate::raster) struct SafeScratch {
     runs: Vec<Run>,
     order: Vec<usize>,
     ys: Vec<f32>,
@@ -150,7 +150,7 @@ pub(super) struct SafeScratch {
 
 /// A run of consecutive pieces of one contour going one way.
 #[derive(Clone, Copy, Debug)]
-pub(super) struct Run {
+pub(in crate::raster) struct Run {
     contour: u32,
     last: u32,
     dir: f32,
@@ -161,7 +161,7 @@ pub(super) struct Run {
 }
 
 /// Merge unsorted break points `added` into the sorted `breaks` (`added` is sorted in place).
-pub(super) fn merge_breaks(breaks: &mut Vec<(f64, i32)>, added: &mut [(f64, i32)]) {
+pub(in crate::raster) fn merge_breaks(breaks: &mut Vec<(f64, i32)>, added: &mut [(f64, i32)]) {
     if added.is_empty() {
         return;
     }
@@ -202,7 +202,7 @@ pub(super) fn merge_breaks(breaks: &mut Vec<(f64, i32)>, added: &mut [(f64, i32)
 
 /// Buffers reused across clusters and rows.
 #[derive(Clone, Debug, Default)]
-pub(super) struct Scratch {
+pub(in crate::raster) struct Scratch {
     lines: Vec<L>,
     ys: Vec<f64>,
     order: Vec<(f64, f64, f64, i32)>,
@@ -215,7 +215,7 @@ pub(super) struct Scratch {
 /// A piece in f64: `x(y) = xa + (y − ya)·k`, with `ya < yb`; `w` is the change of the winding
 /// from its left to its right.
 #[derive(Clone, Copy, Debug)]
-pub(super) struct L {
+pub(in crate::raster) struct L {
     xa: f64,
     ya: f64,
     xb: f64,
@@ -226,7 +226,7 @@ pub(super) struct L {
 
 impl L {
     /// The piece from `(xa, ya)` to `(xb, yb)`, `ya < yb`.
-    pub(super) fn new(xa: f64, ya: f64, xb: f64, yb: f64, w: i32) -> L {
+    pub(in crate::raster) fn new(xa: f64, ya: f64, xb: f64, yb: f64, w: i32) -> L {
         let k = (xb - xa) / (yb - ya);
         L {
             xa,
@@ -272,7 +272,7 @@ fn inside(w: i32, rule: FillRule) -> bool {
 /// column as sorted break points, so the work grows with the pieces of each column, not with
 /// the square of the whole row's pieces.
 #[allow(clippy::too_many_arguments)]
-pub(super) fn cluster_coverage(
+pub(in crate::raster) fn cluster_coverage(
     cluster: &[Piece],
     entering: &[(f64, i32)],
     rule: FillRule,
@@ -423,7 +423,7 @@ fn carry(lines: &[L], breaks: &mut Vec<(f64, i32)>, added: &mut Vec<(f64, i32)>)
 const SMALL_CLUSTER: usize = 24;
 
 /// A column with more pieces than this inside is computed by [`cell_area`].
-pub(super) const CELL_LINES: usize = 32;
+pub(in crate::raster) const CELL_LINES: usize = 32;
 
 /// A cell whose pieces cross more often than this plus twice their number is cut in two:
 /// its strips would then be many more than the pieces' ends. (Pieces that do not cross, or
@@ -471,7 +471,7 @@ fn clip(l: &L, (x0, x1, y0, y1): (f64, f64, f64, f64)) -> Option<L> {
 /// enters with the left half's pieces added to its winding. The cost then grows with the
 /// crossings near each other rather than with the cube of the pieces (3,000 long lines inside
 /// 10 × 10 pixels took 4.8 s, inside one pixel 350 s).
-pub(super) fn cell_area(
+pub(in crate::raster) fn cell_area(
     lines: &[L],
     entering: &[(f64, i32)],
     rule: FillRule,

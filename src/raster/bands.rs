@@ -528,7 +528,7 @@ fn proved(path: &Path, t: &Affine, limit: usize) -> Result<(), usize> {
         }
     }
     finish(&mut c, cur, start, &mut contours);
-    super::simple::proved_at_once(&contours, limit)
+    super::proof::proved_at_once(&contours, limit)
 }
 
 /// What a path is flattened into: lines, contours closed explicitly.

@@ -2,7 +2,7 @@
 
 /// A line piece inside one pixel row, in row-local y (`0 ≤ ya < yb ≤ 1`) and pixel x.
 #[derive(Clone, Copy, Debug)]
-pub(super) struct Piece {
+pub(in crate::raster) struct Piece {
     /// x where the piece meets `ya`.
     pub xa: f32,
     /// Top of the piece, row-local.
@@ -84,7 +84,7 @@ impl Piece {
 /// piece inside cell `c`, `acc[c + 1]` the rest of the piece's height, so that the prefix sum of
 /// `acc` is the winding number integrated over each pixel. `acc` must have `cmax + 2` cells.
 #[inline]
-pub(super) fn accumulate(acc: &mut [f32], p: &Piece) {
+pub(in crate::raster) fn accumulate(acc: &mut [f32], p: &Piece) {
     let dy = (p.yb - p.ya) * p.dir;
     let (xl, xr) = if p.xa <= p.xb {
         (p.xa, p.xb)
