@@ -12,7 +12,7 @@ mod common;
 use casteljau::flatten::DEFAULT_TOLERANCE;
 use casteljau::font::{decode_outline, glyph_path, Font};
 use casteljau::path::PathEl;
-use casteljau::raster::DenseRasterizer;
+use casteljau::raster::Scratch;
 use common::*;
 use criterion::{criterion_group, BenchmarkId, Criterion};
 use std::time::Duration;
@@ -48,7 +48,7 @@ fn ours(f: &Font<'_>, chars: &[char], px: f32) -> usize {
 }
 
 /// Cold: the outline decoded from the font for every glyph, no cache.
-fn ours_cold(f: &Font<'_>, chars: &[char], px: f32, r: &mut DenseRasterizer) -> usize {
+fn ours_cold(f: &Font<'_>, chars: &[char], px: f32, r: &mut Scratch) -> usize {
     let mut n = 0;
     for &c in chars {
         let g = f.glyph_id(c).unwrap();
@@ -194,7 +194,7 @@ fn bench(c: &mut Criterion) {
         }
         g.finish();
         let mut g = c.benchmark_group(format!("glyphs-cold/{name}"));
-        let mut r = DenseRasterizer::new();
+        let mut r = Scratch::new();
         for px in SIZES {
             g.bench_with_input(BenchmarkId::new("casteljau", px), &px, |b, &px| {
                 b.iter(|| ours_cold(&font, &p.chars, px, &mut r))
@@ -278,7 +278,7 @@ fn summary() {
         let font = Font::from_bytes(&p.data, 0).unwrap();
         let ab = ab_glyph::FontRef::try_from_slice(&p.data).unwrap();
         let n = p.chars.len() as u32;
-        let mut r = DenseRasterizer::new();
+        let mut r = Scratch::new();
         for px in SIZES {
             let iters = if px > 60.0 { 3 } else { 20 };
             let t = per_glyph_side_by_side(

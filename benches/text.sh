@@ -32,7 +32,7 @@ measure() { # name, command...
   printf '%-34s %8s s %8s KiB\n' "$name" "$med" "$mem"
 }
 echo "1,000 words at 16 px, DejaVu Sans: median wall time of 5 runs, peak RSS"
-measure "casteljau, lines given" $bin text "$(cat "$tmp/lines.txt")" -f $font --size 16 -o "$tmp/c1.png"
-measure "casteljau, wrapped at 800 px" $bin text "$(cat "$tmp/para.txt")" -f $font --size 16 --width 800 -o "$tmp/c2.png"
+measure "casteljau, lines given" $bin text "$(cat "$tmp/lines.txt")" -f $font --font-size 16 -o "$tmp/c1.png"
+measure "casteljau, wrapped at 800 px" $bin text "$(cat "$tmp/para.txt")" -f $font --font-size 16 --width 800 -o "$tmp/c2.png"
 measure "hb-view, lines given" hb-view --font-size=16 --text-file="$tmp/lines.txt" -o "$tmp/h.png" $font
 rm -rf "$tmp"

@@ -2,7 +2,7 @@
 //! the glyphs bench's cold table; `INTO=1`: into one reused bitmap, `Font::rasterize_into`;
 //! `CHARS=...`: only those glyphs; `ITERS`: rounds).
 use casteljau::font::{decode_outline, Font};
-use casteljau::raster::DenseRasterizer;
+use casteljau::raster::Scratch;
 fn main() {
     let a: Vec<String> = std::env::args().collect();
     let data = std::fs::read(&a[1]).unwrap();
@@ -18,7 +18,7 @@ fn main() {
         .unwrap_or(2000);
     let cold = std::env::var("COLD").is_ok();
     let into = std::env::var("INTO").is_ok();
-    let mut r = DenseRasterizer::new();
+    let mut r = Scratch::new();
     let mut out = casteljau::font::GlyphBitmap::default();
     for _ in 0..iters {
         for &g in &ids {

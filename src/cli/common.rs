@@ -1,8 +1,92 @@
-//! What the subcommands share: errors with exit codes, font loading, colours, sizes.
+//! What the subcommands share: the font and paint options, errors with exit codes, font
+//! loading, colours, sizes.
 
-use casteljau::font::{Font, FontError};
-use casteljau::image::{Color, Pixmap};
+use casteljau::font::{Font, FontError, DEFAULT_FONT};
+use casteljau::image::{BlendSpace, Color, Pixmap};
 use std::fmt::Display;
+
+/// The font options of `text`, `glyph` and `info`.
+#[derive(clap::Args)]
+pub struct FontArgs {
+    /// Font file (TrueType, OpenType CFF/CFF2, or a collection). `text` takes several: a
+    /// character missing from the first comes from the next. Default: the embedded DejaVu Sans.
+    #[arg(short = 'f', long = "font", value_name = "FONT")]
+    pub fonts: Vec<String>,
+    /// Face index in the (first) font's collection.
+    #[arg(long, default_value_t = 0)]
+    pub face: u32,
+    /// Variations of the (first) font: axis values (wght=700,wdth=90) or a named instance (Bold).
+    #[arg(long)]
+    pub var: Option<String>,
+}
+
+/// A font file as read, or the embedded default.
+pub struct FontFile {
+    pub name: String,
+    pub data: std::borrow::Cow<'static, [u8]>,
+}
+
+impl FontArgs {
+    /// The font files named, read, or the embedded default when none is.
+    pub fn files(&self) -> Result<Vec<FontFile>, CliError> {
+        if self.fonts.is_empty() {
+            return Ok(vec![FontFile {
+                name: "embedded DejaVu Sans".into(),
+                data: DEFAULT_FONT.into(),
+            }]);
+        }
+        self.fonts
+            .iter()
+            .map(|f| {
+                Ok(FontFile {
+                    name: f.clone(),
+                    data: read_file(f)?.into(),
+                })
+            })
+            .collect()
+    }
+
+    /// The one font of a command that takes one.
+    pub fn one_file(&self) -> Result<FontFile, CliError> {
+        if self.fonts.len() > 1 {
+            return Err(CliError::input("this command takes one font (-f FONT)"));
+        }
+        Ok(self.files()?.remove(0))
+    }
+}
+
+/// The paint options of the commands that draw a user's shapes (`text`, `path`).
+#[derive(clap::Args)]
+pub struct PaintArgs {
+    /// Colour of what is drawn: #rgb, #rrggbb, #rrggbbaa or a CSS name.
+    #[arg(long, default_value = "black")]
+    pub color: String,
+    /// Background colour, or transparent.
+    #[arg(long, default_value = "transparent")]
+    pub background: String,
+    /// Where colours blend: on the sRGB-encoded values, as browsers and SVG do, or in linear
+    /// light.
+    #[arg(long, value_enum, default_value_t = Blend::Srgb)]
+    pub blend: Blend,
+}
+
+/// `--blend`.
+#[derive(Clone, Copy, Debug, clap::ValueEnum)]
+pub enum Blend {
+    /// On the sRGB-encoded values.
+    Srgb,
+    /// In linear light.
+    Linear,
+}
+
+impl From<Blend> for BlendSpace {
+    fn from(b: Blend) -> BlendSpace {
+        match b {
+            Blend::Srgb => BlendSpace::Srgb,
+            Blend::Linear => BlendSpace::Linear,
+        }
+    }
+}
 
 /// A message and an exit status: 2 for bad input, 1 for a failure to write output.
 pub struct CliError {

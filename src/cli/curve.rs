@@ -10,9 +10,9 @@ use casteljau::image::Color;
 
 #[derive(clap::Args)]
 pub struct Args {
-    /// bezier, hermite, catmull-rom, centripetal, chordal or kochanek-bartels.
-    #[arg(long)]
-    kind: String,
+    /// The curve or spline.
+    #[arg(long, value_enum)]
+    kind: Kind,
     /// Points "x,y x,y ...", pixels, y down: control points for bezier, interpolated points
     /// for the splines.
     #[arg(long, allow_hyphen_values = true)]
@@ -30,6 +30,34 @@ pub struct Args {
     /// Output PNG.
     #[arg(short, long)]
     output: String,
+}
+
+/// `--kind`.
+#[derive(Clone, Copy, Debug, clap::ValueEnum)]
+enum Kind {
+    /// A Bézier curve of any degree through its control points.
+    Bezier,
+    /// A cubic Hermite spline through the points, with one tangent a point.
+    Hermite,
+    /// Uniform Catmull-Rom.
+    CatmullRom,
+    /// Centripetal Catmull-Rom (α = ½).
+    Centripetal,
+    /// Chordal Catmull-Rom (α = 1).
+    Chordal,
+    /// Kochanek-Bartels, with --tcb.
+    KochanekBartels,
+}
+
+impl std::fmt::Display for Kind {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        use clap::ValueEnum;
+        f.write_str(
+            self.to_possible_value()
+                .expect("no skipped kind")
+                .get_name(),
+        )
+    }
 }
 
 fn parse_points(s: &str, what: &str) -> Result<Vec<Point>, CliError> {
@@ -70,21 +98,64 @@ pub fn run(a: Args) -> CliResult {
         }
     };
     // The plotted curve as cubic segments (Bézier of any degree is plotted from its points).
-    let (spline, bezier): (Option<PiecewiseCubic<Point>>, Option<Bezier<Point>>) = match a.kind.as_str() {
-        "bezier" => (None, Some(Bezier::new(pts.clone()).map_err(input)?)),
-        "hermite" => {
+    let (spline, bezier): (Option<PiecewiseCubic<Point>>, Option<Bezier<Point>>) = match a.kind {
+        Kind::Bezier => (None, Some(Bezier::new(pts.clone()).map_err(input)?)),
+        Kind::Hermite => {
             let s = HermiteSpline::new(&pts, &tangents).map_err(input)?;
             (Some(s.to_bezier()), None)
         }
-        "catmull-rom" => (Some(CatmullRom::uniform().with_ends(ends(pts.len())?).build(&pts).map_err(input)?), None),
-        "centripetal" => (Some(CatmullRom::centripetal().with_ends(ends(pts.len())?).build(&pts).map_err(input)?), None),
-        "chordal" => (Some(CatmullRom::chordal().with_ends(ends(pts.len())?).build(&pts).map_err(input)?), None),
-        "kochanek-bartels" => {
-            let v: Vec<f64> = a.tcb.split(',').map(|x| x.trim().parse::<f64>()).collect::<Result<_, _>>().map_err(|_| CliError::input(format!("malformed --tcb '{}': expected t,c,b", a.tcb)))?;
-            let [t, c, b] = v[..] else { return Err(CliError::input(format!("--tcb needs 3 numbers, got '{}'", a.tcb))) };
-            (Some(CatmullRom::kochanek_bartels(t, c, b).with_ends(ends(pts.len())?).build(&pts).map_err(input)?), None)
+        Kind::CatmullRom => (
+            Some(
+                CatmullRom::uniform()
+                    .with_ends(ends(pts.len())?)
+                    .build(&pts)
+                    .map_err(input)?,
+            ),
+            None,
+        ),
+        Kind::Centripetal => (
+            Some(
+                CatmullRom::centripetal()
+                    .with_ends(ends(pts.len())?)
+                    .build(&pts)
+                    .map_err(input)?,
+            ),
+            None,
+        ),
+        Kind::Chordal => (
+            Some(
+                CatmullRom::chordal()
+                    .with_ends(ends(pts.len())?)
+                    .build(&pts)
+                    .map_err(input)?,
+            ),
+            None,
+        ),
+        Kind::KochanekBartels => {
+            let v: Vec<f64> = a
+                .tcb
+                .split(',')
+                .map(|x| x.trim().parse::<f64>())
+                .collect::<Result<_, _>>()
+                .map_err(|_| {
+                    CliError::input(format!("malformed --tcb '{}': expected t,c,b", a.tcb))
+                })?;
+            let [t, c, b] = v[..] else {
+                return Err(CliError::input(format!(
+                    "--tcb needs 3 numbers, got '{}'",
+                    a.tcb
+                )));
+            };
+            (
+                Some(
+                    CatmullRom::kochanek_bartels(t, c, b)
+                        .with_ends(ends(pts.len())?)
+                        .build(&pts)
+                        .map_err(input)?,
+                ),
+                None,
+            )
         }
-        k => return Err(CliError::input(format!("unknown kind '{k}': use bezier, hermite, catmull-rom, centripetal, chordal or kochanek-bartels"))),
     };
     let mut all: Vec<Point> = pts.clone();
     if let Some(s) = &spline {

@@ -12,7 +12,7 @@ pub struct Args {
     actual: String,
     /// Largest per-channel difference that still counts as equal.
     #[arg(long, default_value_t = 0)]
-    tolerance: u8,
+    channel_tolerance: u8,
     /// How many pixels may differ beyond the tolerance.
     #[arg(long, default_value_t = 0)]
     max_pixels: usize,
@@ -25,9 +25,9 @@ pub struct Args {
 pub fn run(a: Args) -> Result<i32, CliError> {
     let load = |p: &str| Pixmap::load_png(p).map_err(|e| CliError::input(format!("{p}: {e}")));
     let (e, g) = (load(&a.expected)?, load(&a.actual)?);
-    let c = compare(&e, &g, a.tolerance, a.max_pixels).map_err(CliError::input)?;
+    let c = compare(&e, &g, a.channel_tolerance, a.max_pixels).map_err(CliError::input)?;
     if let Some(out) = &a.output {
-        let pic = diff_picture(&e, &g, a.tolerance).map_err(CliError::input)?;
+        let pic = diff_picture(&e, &g, a.channel_tolerance).map_err(CliError::input)?;
         write_png(pic.encode_png(), out)?;
     }
     if c.matches {

@@ -1,6 +1,6 @@
 //! `casteljau glyph`: one glyph's coverage bitmap, its metrics as JSON, or an outline view.
 
-use super::common::{canvas, open_font, read_file, write_png, CliError, CliResult};
+use super::common::{canvas, open_font, write_png, CliError, CliResult, FontArgs};
 use casteljau::flatten::{flatten, DEFAULT_TOLERANCE};
 use casteljau::font::glyph_path;
 use casteljau::geom::{Affine, Point};
@@ -10,19 +10,13 @@ use casteljau::raster::Mask;
 
 #[derive(clap::Args)]
 pub struct Args {
-    /// Font file (TrueType, OpenType CFF/CFF2, or a collection).
-    font: String,
     /// The character to render.
     char: String,
+    #[command(flatten)]
+    font: FontArgs,
     /// Pixels per em.
-    #[arg(long, default_value_t = 48.0)]
-    size: f64,
-    /// Face index in a collection.
-    #[arg(long, default_value_t = 0)]
-    face: u32,
-    /// Variation axis values (wght=700,wdth=90) or a named instance (Bold).
-    #[arg(long)]
-    var: Option<String>,
+    #[arg(long = "font-size", visible_alias = "px", default_value_t = 48.0)]
+    font_size: f64,
     /// Output PNG.
     #[arg(short, long)]
     output: String,
@@ -36,8 +30,8 @@ pub struct Args {
 }
 
 pub fn run(a: Args) -> CliResult {
-    let data = read_file(&a.font)?;
-    let font = open_font(&data, &a.font, a.face, a.var.as_deref())?;
+    let file = a.font.one_file()?;
+    let font = open_font(&file.data, &file.name, a.font.face, a.font.var.as_deref())?;
     let mut chars = a.char.chars();
     let (Some(c), None) = (chars.next(), chars.next()) else {
         return Err(CliError::input(format!(
@@ -48,10 +42,10 @@ pub fn run(a: Args) -> CliResult {
     let gid = font.glyph_id(c).ok_or_else(|| {
         CliError::input(format!(
             "{}: the font has no glyph for '{c}' (U+{:04X})",
-            a.font, c as u32
+            file.name, c as u32
         ))
     })?;
-    let bm = font.rasterize(gid, a.size).map_err(CliError::input)?;
+    let bm = font.rasterize(gid, a.font_size).map_err(CliError::input)?;
     if a.json {
         out!(
             "{{\"glyph_id\":{},\"left\":{},\"top\":{},\"width\":{},\"height\":{},\"advance\":{}}}",
@@ -60,11 +54,11 @@ pub fn run(a: Args) -> CliResult {
             bm.top,
             bm.width,
             bm.height,
-            font.advance_px(gid, a.size)
+            font.advance_px(gid, a.font_size)
         );
     }
     if a.outline {
-        return outline_view(&font, gid, a.size, &bm, &a.output);
+        return outline_view(&font, gid, a.font_size, &bm, &a.output);
     }
     let mask = if bm.width == 0 {
         Mask::new(1, 1).map_err(CliError::input)?

@@ -5,17 +5,24 @@ use casteljau::font::Font;
 
 #[derive(clap::Args)]
 pub struct Args {
-    /// Font file.
-    font: String,
+    /// Font file. Default: the embedded DejaVu Sans.
+    #[arg(short = 'f', long = "font", value_name = "FONT")]
+    font: Option<String>,
 }
 
 pub fn run(a: Args) -> CliResult {
-    let data = read_file(&a.font)?;
-    let count = Font::face_count(&data).map_err(|e| CliError::input(format!("{}: {e}", a.font)))?;
-    out!("{}: {count} face(s)", a.font);
+    let (name, data) = match &a.font {
+        Some(f) => (f.clone(), std::borrow::Cow::from(read_file(f)?)),
+        None => (
+            "embedded DejaVu Sans".to_string(),
+            std::borrow::Cow::from(casteljau::font::DEFAULT_FONT),
+        ),
+    };
+    let count = Font::face_count(&data).map_err(|e| CliError::input(format!("{}: {e}", name)))?;
+    out!("{}: {count} face(s)", name);
     for i in 0..count {
         let f = Font::from_bytes(&data, i)
-            .map_err(|e| CliError::input(format!("{} face {i}: {e}", a.font)))?;
+            .map_err(|e| CliError::input(format!("{} face {i}: {e}", name)))?;
         out!("face {i}:");
         out!("  family:       {}", f.family_name().unwrap_or_default());
         out!("  style:        {}", f.style_name().unwrap_or_default());

@@ -77,7 +77,10 @@ fn main() {
 }
 
 fn run() {
-    let cli = Cli::parse();
+    let cli = match Cli::try_parse() {
+        Ok(cli) => cli,
+        Err(e) => usage_error(e),
+    };
     let result = match cli.command {
         Command::Text(a) => text::run(a),
         Command::Glyph(a) => glyph::run(a),
@@ -94,4 +97,35 @@ fn run() {
         eprintln!("casteljau: error: {}", e.message);
         std::process::exit(e.code);
     }
+}
+
+/// Help and version go to standard output as clap writes them (status 0); a usage error is one
+/// line on stderr with status 2, clap's message and its hints (the possible values, a similar
+/// value) joined.
+fn usage_error(e: clap::Error) -> ! {
+    use clap::error::ErrorKind;
+    if matches!(e.kind(), ErrorKind::DisplayHelp | ErrorKind::DisplayVersion) {
+        e.exit();
+    }
+    let text = e.render().to_string();
+    let parts: Vec<&str> = text
+        .lines()
+        .map(str::trim)
+        .filter(|l| {
+            !l.is_empty() && !l.starts_with("For more information") && !l.starts_with("Usage:")
+        })
+        .collect();
+    let mut line = String::new();
+    for p in parts {
+        if !line.is_empty() {
+            line.push_str(if line.ends_with(':') { " " } else { "; " });
+        }
+        line.push_str(p);
+    }
+    eprintln!(
+        "casteljau: {}",
+        line.strip_prefix("error: ")
+            .map_or(line.clone(), |l| format!("error: {l}"))
+    );
+    std::process::exit(2);
 }

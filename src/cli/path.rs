@@ -1,6 +1,6 @@
 //! `casteljau path`: fill SVG path data.
 
-use super::common::{arg_or_stdin, canvas, color, size, write_png, CliError, CliResult};
+use super::common::{arg_or_stdin, canvas, color, size, write_png, CliError, CliResult, PaintArgs};
 use casteljau::geom::Affine;
 use casteljau::image::Paint;
 use casteljau::path::Path;
@@ -13,15 +13,11 @@ pub struct Args {
     /// Image size WxH. Default: from (0,0) to the path's right and bottom, rounded up.
     #[arg(long)]
     size: Option<String>,
-    /// nonzero or evenodd.
-    #[arg(long, default_value = "nonzero")]
-    fill_rule: String,
-    /// Fill colour.
-    #[arg(long, default_value = "black")]
-    color: String,
-    /// Background colour, or transparent.
-    #[arg(long, default_value = "transparent")]
-    background: String,
+    /// How windings map to inside and outside.
+    #[arg(long, value_enum, default_value_t = FillRuleArg::Nonzero)]
+    fill_rule: FillRuleArg,
+    #[command(flatten)]
+    paint: PaintArgs,
     /// Transform "a b c d e f" (SVG matrix order) applied to the path.
     #[arg(long, allow_hyphen_values = true)]
     transform: Option<String>,
@@ -33,16 +29,20 @@ pub struct Args {
     output: String,
 }
 
+/// `--fill-rule`.
+#[derive(Clone, Copy, Debug, clap::ValueEnum)]
+enum FillRuleArg {
+    /// Inside where the winding number is not zero.
+    Nonzero,
+    /// Inside where the winding number is odd.
+    Evenodd,
+}
+
 pub fn run(a: Args) -> CliResult {
     let path = Path::from_svg(&arg_or_stdin(&a.data)?).map_err(CliError::input)?;
-    let rule = match a.fill_rule.as_str() {
-        "nonzero" => FillRule::NonZero,
-        "evenodd" => FillRule::EvenOdd,
-        r => {
-            return Err(CliError::input(format!(
-                "unknown fill rule '{r}': use nonzero or evenodd"
-            )))
-        }
+    let rule = match a.fill_rule {
+        FillRuleArg::Nonzero => FillRule::NonZero,
+        FillRuleArg::Evenodd => FillRule::EvenOdd,
     };
     let t = match &a.transform {
         None => Affine::IDENTITY,
@@ -91,12 +91,12 @@ pub fn run(a: Args) -> CliResult {
             (w as u32, h as u32)
         }
     };
-    let mut img = canvas(w, h, color(&a.background)?)?;
+    let mut img = canvas(w, h, color(&a.paint.background)?)?;
     let paint = Paint {
-        color: color(&a.color)?,
+        color: color(&a.paint.color)?,
         fill_rule: rule,
+        blend: a.paint.blend.into(),
         tolerance: a.tolerance,
-        ..Paint::default()
     };
     img.fill_path(&path, &paint, &t).map_err(CliError::input)?;
     write_png(img.encode_png(), &a.output)

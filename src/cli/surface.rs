@@ -20,9 +20,9 @@ pub struct Args {
     /// Draw the control polygons over the picture.
     #[arg(long)]
     control_net: bool,
-    /// Tessellation flatness in pixels.
+    /// Tessellation flatness in projected pixels.
     #[arg(long, default_value_t = 0.25)]
-    tolerance: f64,
+    flatness: f64,
     /// Also write the tessellated mesh, with normals, as Wavefront OBJ.
     #[arg(long)]
     obj: Option<String>,
@@ -48,10 +48,10 @@ pub fn run(a: Args) -> CliResult {
         yaw.trim().parse().map_err(|_| bad_view())?,
         pitch.trim().parse().map_err(|_| bad_view())?,
     );
-    if !(a.tolerance.is_finite() && a.tolerance > 0.0) {
+    if !(a.flatness.is_finite() && a.flatness > 0.0) {
         return Err(CliError::input(format!(
             "tolerance must be positive, got {}",
-            a.tolerance
+            a.flatness
         )));
     }
     let o = RenderOptions {
@@ -59,7 +59,7 @@ pub fn run(a: Args) -> CliResult {
         height,
         yaw,
         pitch,
-        tolerance: a.tolerance,
+        tolerance: a.flatness,
         wireframe: a.wireframe,
         control_net: a.control_net,
         ..RenderOptions::default()

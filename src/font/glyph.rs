@@ -3,7 +3,7 @@
 use super::{Font, FontError, GlyphId, Outline, Verb, MAX_PX_PER_EM};
 use crate::flatten::{uniform, DEFAULT_TOLERANCE};
 use crate::geom::{Affine, Point};
-use crate::raster::{dense_fits, DenseRasterizer, LineSink};
+use crate::raster::{dense_fits, fill_outline, LineSink, Lines, OutlineProof, Scratch};
 
 /// A glyph's coverage bitmap, positioned relative to the pen origin (y-down).
 #[derive(Clone, Debug, Default, PartialEq, Eq)]
@@ -78,7 +78,7 @@ impl<'a> Font<'a> {
         dx: f64,
         dy: f64,
         tolerance: f64,
-        scratch: &mut DenseRasterizer,
+        scratch: &mut Scratch,
     ) -> Result<GlyphBitmap, FontError> {
         let mut out = GlyphBitmap::default();
         self.rasterize_with_into(glyph, px_per_em, dx, dy, tolerance, scratch, &mut out)?;
@@ -94,7 +94,7 @@ impl<'a> Font<'a> {
         dx: f64,
         dy: f64,
         tolerance: f64,
-        scratch: &mut DenseRasterizer,
+        scratch: &mut Scratch,
         out: &mut GlyphBitmap,
     ) -> Result<(), FontError> {
         out.clear();
@@ -118,7 +118,7 @@ impl<'a> Font<'a> {
         dx: f64,
         dy: f64,
         tolerance: f64,
-        scratch: &mut DenseRasterizer,
+        scratch: &mut Scratch,
     ) -> Result<GlyphBitmap, FontError> {
         check_placement(px_per_em, dx, dy)?;
         let s = px_per_em / self.units_per_em().max(1) as f64;
@@ -171,7 +171,7 @@ fn rasterize_outline(
     dx: f64,
     dy: f64,
     tolerance: f64,
-    ras: &mut DenseRasterizer,
+    scratch: &mut Scratch,
     gid: u16,
     out: &mut GlyphBitmap,
 ) -> Result<(), FontError> {
@@ -208,8 +208,8 @@ fn rasterize_outline(
     // per-pixel proof, and at small sizes that one gives up on most rows (two contours share
     // pixels), which then go to the row rasterizer.
     let proof;
-    let (o, proved) = if !o.tried && dense_fits(w, h) {
-        proof = o.proof_with(&mut ras.pieces);
+    let (o, whole) = if !o.tried && dense_fits(w, h) {
+        proof = o.proof_with(scratch.proof_pieces());
         match &proof {
             Some(p) => (&**p, true),
             None => (o, false),
@@ -217,52 +217,35 @@ fn rasterize_outline(
     } else {
         (o, o.proved)
     };
-    if proved && dense_fits(w, h) {
-        if let Some(mut sink) = ras.begin_proved_small(w, h) {
-            emit(o, px, s, tolerance, &mut sink);
-            sink.finish(data);
-        } else {
-            let mut sink = ras.begin_proved(w, h);
-            emit(o, px, s, tolerance, &mut sink);
-            sink.finish(data);
-        }
-    } else if dense_fits(w, h) && by_boundary(o, px, s, tolerance, ras, w, h, data) {
-        // Overlapping contours that only cross: the boundary of the inside, accumulated.
-    } else {
-        if o.contours_proved {
-            ras.begin_by_contour(w, h);
-        } else {
-            ras.begin(w, h);
-        }
-        emit(o, px, s, tolerance, ras);
-        ras.finish(data);
-    }
+    let lines = GlyphLines {
+        o,
+        px,
+        s,
+        tolerance,
+    };
+    let proof = OutlineProof {
+        whole,
+        by_contour: o.contours_proved,
+    };
+    fill_outline(&lines, proof, (w, h), scratch, data);
     (out.left, out.top, out.width, out.height) = (x0 as i32, y0 as i32, w, h);
     Ok(())
 }
 
-/// Fill an outline through the boundary of its inside (non-zero rule) into `data`, `w × h`;
-/// false, with nothing drawn, when its contours meet other than by crossing.
-#[allow(clippy::too_many_arguments)]
-fn by_boundary(
-    o: &Outline,
-    px: impl Fn((f32, f32)) -> Point,
+/// An outline in font units with its map to bitmap pixels and its flattening tolerance: the
+/// lines [`fill_outline`] runs into the road it chooses.
+struct GlyphLines<'a, F> {
+    o: &'a Outline,
+    px: F,
     s: f64,
     tolerance: f64,
-    ras: &mut DenseRasterizer,
-    w: u32,
-    h: u32,
-    data: &mut [u8],
-) -> bool {
-    let mut poly = core::mem::take(&mut ras.polygon);
-    poly.clear();
-    emit(o, px, s, tolerance, &mut poly);
-    let found = match ras.begin_proved_small(w, h) {
-        Some(sink) => sink.finish_boundary(&mut poly, data),
-        None => ras.begin_proved(w, h).finish_boundary(&mut poly, data),
-    };
-    ras.polygon = poly;
-    found.is_ok()
+}
+
+impl<F: Fn((f32, f32)) -> Point + Copy> Lines for GlyphLines<'_, F> {
+    #[inline(always)]
+    fn emit<S: LineSink>(&self, sink: &mut S) {
+        emit(self.o, self.px, self.s, self.tolerance, sink)
+    }
 }
 
 /// The share of the tolerance that bounds the chords of a quadratic the sink flattens (the

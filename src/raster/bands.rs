@@ -22,14 +22,12 @@
 
 use super::boundary::{self, Signed};
 use super::dense::ProvedSink;
-use super::{
-    check_size, BezierPiece, DenseRasterizer, FillRule, LineSink, RasterError, Rasterizer, RowSink,
-};
+use super::road::Scratch;
+use super::{BezierPiece, DenseRasterizer, FillRule, LineSink, RasterError, RowSink};
 use crate::curve::{CubicBez, QuadBez};
 use crate::flatten::{self, uniform};
 use crate::geom::{Affine, Point, Rect};
 use crate::path::{Path, PathEl, Segment};
-use std::cell::RefCell;
 
 /// The most pixels in one band of a path fill (4 MiB of accumulation cells).
 pub const BAND_PIXELS: usize = 1 << 20;
@@ -42,19 +40,14 @@ const REPLAY_BAND_PIXELS: usize = 1 << 17;
 /// The most pixels an image may have for a path whose lines only accumulate to go straight into
 /// one band (2 MiB of cells): past it, the small bands' cache gain outweighs giving the lines
 /// again to each band.
-const ONE_BAND_PIXELS: usize = 1 << 19;
+pub(super) const ONE_BAND_PIXELS: usize = 1 << 19;
 
 /// Fill `segments` (pixel space; they bound windings 0 and 1 only, in any order, as
 /// [`ProvedSink::signed_segment`] takes them) in bands of [`REPLAY_BAND_PIXELS`], each band
 /// given the segments that reach into it only (binned by height first). When the bins would hold over
 /// [`MAX_BINNED_PER_SEGMENT`] entries a segment (long lines over many bands), bands of
 /// [`BAND_PIXELS`] look through every segment instead.
-fn replay(
-    segments: &[Signed],
-    size: (u32, u32),
-    ras: &mut DenseRasterizer,
-    sink: &mut impl RowSink,
-) {
+fn replay(segments: &[Signed], size: (u32, u32), sc: &mut Scratch, sink: &mut impl RowSink) {
     // Many short pieces (a path crossing itself all over): bands of many rows, looked through
     // in order, cost less than binning them (which would read them out of order).
     let most = if too_many_to_bin(segments.len(), size.0 as usize * size.1 as usize) {
@@ -62,7 +55,7 @@ fn replay(
     } else {
         MAX_BINNED_PER_SEGMENT * segments.len() + (1 << 20)
     };
-    replay_binning_at_most(segments, size, most, ras, sink)
+    replay_binning_at_most(segments, size, most, sc, sink)
 }
 
 /// [`replay`] with bins of at most `most` entries.
@@ -70,7 +63,7 @@ fn replay_binning_at_most(
     segments: &[Signed],
     (width, height): (u32, u32),
     most: usize,
-    ras: &mut DenseRasterizer,
+    sc: &mut Scratch,
     sink: &mut impl RowSink,
 ) {
     let rows = (REPLAY_BAND_PIXELS / width as usize).clamp(1, height as usize);
@@ -108,14 +101,14 @@ fn replay_binning_at_most(
             let own = segments.iter().filter(|(a, b, _)| {
                 !((a.y <= top && b.y <= top) || (a.y >= bottom && b.y >= bottom))
             });
-            band(ras, sink, (width, y0, bh), own);
+            band(&mut sc.dense, sink, (width, y0, bh), own);
             y0 += bh;
         }
         return;
     };
     let (mut starts, mut order) = (
-        core::mem::take(&mut ras.band_starts),
-        core::mem::take(&mut ras.band_order),
+        core::mem::take(&mut sc.band_starts),
+        core::mem::take(&mut sc.band_order),
     );
     starts.clear();
     starts.resize(bands + 1, 0);
@@ -145,10 +138,15 @@ fn replay_binning_at_most(
         let own = order[starts[b] as usize..starts[b + 1] as usize]
             .iter()
             .map(|&i| &segments[i as usize]);
-        band(ras, sink, (width, y0, (rows as u32).min(height - y0)), own);
+        band(
+            &mut sc.dense,
+            sink,
+            (width, y0, (rows as u32).min(height - y0)),
+            own,
+        );
     }
     boundary::trim(&mut order);
-    (ras.band_starts, ras.band_order) = (starts, order);
+    (sc.band_starts, sc.band_order) = (starts, order);
 }
 
 /// The segments `own` into the band of `bh` rows from row `y0` of an image `width` wide.
@@ -174,7 +172,7 @@ fn band<'a>(
 const MAX_BINNED_PER_SEGMENT: usize = 8;
 
 /// A sink for one band: rows moved down by the band's top.
-struct Band<'a, S>(&'a mut S, u32);
+pub(super) struct Band<'a, S>(pub(super) &'a mut S, pub(super) u32);
 
 impl<S: RowSink> RowSink for Band<'_, S> {
     #[inline]
@@ -191,65 +189,18 @@ impl<S: RowSink> RowSink for Band<'_, S> {
     }
 }
 
-thread_local! {
-    /// The dense rasterizer behind glyph and path fills, kept per thread so that its buffers
-    /// are allocated once.
-    static SCRATCH: RefCell<DenseRasterizer> = RefCell::new(DenseRasterizer::new());
-}
-
-/// Run `f` with this thread's dense rasterizer (a fresh one when it is in use further up the
-/// stack).
-pub(crate) fn with_scratch<R>(f: impl FnOnce(&mut DenseRasterizer) -> R) -> R {
-    SCRATCH.with(|s| match s.try_borrow_mut() {
-        Ok(mut r) => f(&mut r),
-        Err(_) => f(&mut DenseRasterizer::new()),
-    })
-}
-
-/// Fill `path` (mapped to pixels by `transform`, flattened to `tolerance` pixels; open contours
-/// are closed) into a `width × height` image: `row(y, x0, coverage)` gets the linear 8-bit
-/// coverage of pixels `x0 ..` of row `y`, for the pixels with coverage, each pixel at most once,
-/// in no fixed order; the pixels not given are 0. Exact area, as [`super::Rasterizer`].
-pub fn fill_path_rows(
+/// The bounds of `path` under `t`, or `None` when it has no points or lies wholly outside the
+/// `width × height` image (closed contours outside enclose no pixel); an error when a point is
+/// not finite once transformed.
+pub(super) fn bounds_meeting_image(
     path: &Path,
-    transform: &Affine,
-    rule: FillRule,
-    tolerance: f64,
-    width: u32,
-    height: u32,
-    row: impl FnMut(u32, u32, &[u8]),
-) -> Result<(), RasterError> {
-    fill_path_into(
-        path,
-        transform,
-        rule,
-        tolerance,
-        width,
-        height,
-        &mut super::SpanSink(row, Vec::new()),
-    )
-}
-
-/// [`fill_path_rows`] into a [`RowSink`]; rows may come in pieces, in no fixed order, each
-/// pixel at most once.
-pub fn fill_path_into(
-    path: &Path,
-    transform: &Affine,
-    rule: FillRule,
-    tolerance: f64,
-    width: u32,
-    height: u32,
-    sink: &mut impl RowSink,
-) -> Result<(), RasterError> {
-    check_size(width, height)?;
-    if !transform.is_finite() || !tolerance.is_finite() {
-        return Err(RasterError::NonFinite);
-    }
-    let t = *transform;
+    t: &Affine,
+    (width, height): (u32, u32),
+) -> Result<Option<Rect>, RasterError> {
     let mut bounds: Option<Rect> = None;
     for el in path.elements() {
         let mut add = |p: Point| {
-            let q = t * p;
+            let q = *t * p;
             bounds = Some(bounds.map_or(Rect::new(q.x, q.y, q.x, q.y), |b| b.union_point(q)));
             q.is_finite()
         };
@@ -263,112 +214,106 @@ pub fn fill_path_into(
             return Err(RasterError::NonFinite);
         }
     }
-    let Some(bounds) = bounds else {
-        return Ok(());
-    };
-    if bounds.x0 >= width as f64
-        || bounds.x1 <= 0.0
-        || bounds.y1 <= 0.0
-        || bounds.y0 >= height as f64
-    {
-        // Closed contours wholly outside enclose no pixel.
-        return Ok(());
-    }
-    // Stopped at the first pair of pieces that meet: how many do matters only when the
-    // boundary road refuses.
-    let mut proof = proved(path, &t, 1);
-    if proof.is_err() {
-        // Pieces that meet, or too many to prove: the boundary of the inside, when its
-        // crossings can be found exactly.
-        let done =
-            with_scratch(|ras| by_boundary(path, &t, rule, tolerance, (width, height), ras, sink));
-        if done.is_ok() {
-            return Ok(());
-        }
-        proof = proved(path, &t, CROSSINGS);
-    }
-    if proof == Err(CROSSINGS) {
-        // Crossings all over (the proof found that many pairs of pieces that meet): the row
-        // rasterizer, without a dense pass that would give up.
-        let mut rows = Rasterizer::new(width, height)?;
-        rows.add_path(path, &t, tolerance)?;
-        rows.rasterize_into(rule, sink);
-        return Ok(());
-    }
-    let proved = proof.is_ok();
-    if proved && width as usize * height as usize > ONE_BAND_PIXELS {
-        // Flattened once, its lines given to each band they reach: bands small enough for the
-        // cells to stay in cache, without flattening the path again for each.
-        with_scratch(|ras| {
-            let mut poly = core::mem::take(&mut ras.polygon);
-            poly.clear();
-            add_lines(path, &t, tolerance, width, height, &mut poly);
-            replay(poly.lines(), (width, height), ras, sink);
-            poly.trim();
-            ras.polygon = poly;
-        });
-        return Ok(());
-    }
-    let band = (BAND_PIXELS / width as usize).clamp(1, height as usize) as u32;
-    with_scratch(|ras| {
-        let mut y0 = 0u32;
-        while y0 < height {
-            let bh = band.min(height - y0);
-            if bounds.y1 > y0 as f64 && bounds.y0 < (y0 + bh) as f64 {
-                let moved = Affine::translate(0.0, -(y0 as f64)) * t;
-                if proved {
-                    let mut p = Projected {
-                        sink: ras.begin_proved(width, bh),
-                        start: Point::ZERO,
-                        cur: Point::ZERO,
-                    };
-                    add_lines(path, &moved, tolerance, width, bh, &mut p);
-                    // An open last contour closes here, its closing line projected too.
-                    p.close();
-                    p.sink.finish_rows(&mut Band(sink, y0));
-                } else {
-                    ras.begin_with_rule(width, bh, rule);
-                    ras.give_up_when_many_rows_fail();
-                    add_lines(path, &moved, tolerance, width, bh, ras);
-                    // The last contour's closing line too, before the verdict: once given up,
-                    // the rasterizer takes no more lines.
-                    ras.close();
-                    if ras.gave_up() {
-                        // Overlaps or crossings in many rows: the row rasterizer draws the rest
-                        // of the image faster than pixel by pixel (and flattens the path once).
-                        ras.abandon();
-                        let mut rows = Rasterizer::new(width, height - y0)?;
-                        rows.add_path(path, &moved, tolerance)?;
-                        rows.rasterize_into(rule, &mut Band(sink, y0));
-                        return Ok(());
-                    } else {
-                        ras.finish_rows(&mut Band(sink, y0));
-                    }
-                }
-            }
-            y0 += bh;
-        }
-        Ok(())
-    })
+    Ok(bounds.filter(|b| b.x0 < width as f64 && b.x1 > 0.0 && b.y1 > 0.0 && b.y0 < height as f64))
 }
 
-/// Fill the image through the boundary of the path's inside ([`boundary::boundary`]): exact,
-/// with lines that only accumulate, in bands. `Err` when the boundary cannot be found exactly
-/// (contacts other than crossings); nothing is drawn then.
-fn by_boundary(
+/// A path whose lines only accumulate, flattened once and its lines given to each band of
+/// [`REPLAY_BAND_PIXELS`] they reach ([`replay`]).
+pub(super) fn flattened_once(
+    path: &Path,
+    t: &Affine,
+    tolerance: f64,
+    (width, height): (u32, u32),
+    s: &mut Scratch,
+    sink: &mut impl RowSink,
+) {
+    let mut poly = core::mem::take(&mut s.polygon);
+    poly.clear();
+    add_lines(path, t, tolerance, width, height, &mut poly);
+    replay(poly.lines(), (width, height), s, sink);
+    poly.trim();
+    s.polygon = poly;
+}
+
+/// The path in bands of at most [`BAND_PIXELS`], each flattening it again: proved (lines only
+/// accumulate) or with the per-pixel proof, whose band gives the rest of the image to the row
+/// rasterizer when a quarter of its rows fail.
+#[allow(clippy::too_many_arguments)]
+pub(super) fn each_band(
     path: &Path,
     t: &Affine,
     rule: FillRule,
     tolerance: f64,
     (width, height): (u32, u32),
-    ras: &mut DenseRasterizer,
+    bounds: Rect,
+    proved: bool,
+    s: &mut Scratch,
+    sink: &mut impl RowSink,
+) -> Result<(), RasterError> {
+    let band = (BAND_PIXELS / width as usize).clamp(1, height as usize) as u32;
+    let ras = &mut s.dense;
+    let mut y0 = 0u32;
+    while y0 < height {
+        let bh = band.min(height - y0);
+        if bounds.y1 > y0 as f64 && bounds.y0 < (y0 + bh) as f64 {
+            let moved = Affine::translate(0.0, -(y0 as f64)) * *t;
+            if proved {
+                let mut p = Projected {
+                    sink: ras.begin_proved(width, bh),
+                    start: Point::ZERO,
+                    cur: Point::ZERO,
+                };
+                add_lines(path, &moved, tolerance, width, bh, &mut p);
+                // An open last contour closes here, its closing line projected too.
+                p.close();
+                p.sink.finish_rows(&mut Band(sink, y0));
+            } else {
+                ras.begin_with_rule(width, bh, rule);
+                ras.give_up_when_many_rows_fail();
+                add_lines(path, &moved, tolerance, width, bh, ras);
+                // The last contour's closing line too, before the verdict: once given up,
+                // the rasterizer takes no more lines.
+                ras.close();
+                if ras.gave_up() {
+                    // Overlaps or crossings in many rows: the row rasterizer draws the rest
+                    // of the image faster than pixel by pixel (and flattens the path once).
+                    ras.abandon();
+                    return super::road::rows_from(
+                        path,
+                        &moved,
+                        rule,
+                        tolerance,
+                        (width, height),
+                        y0,
+                        sink,
+                    );
+                } else {
+                    ras.finish_rows(&mut Band(sink, y0));
+                }
+            }
+        }
+        y0 += bh;
+    }
+    Ok(())
+}
+
+/// Fill the image through the boundary of the path's inside ([`boundary::boundary`]): exact,
+/// with lines that only accumulate, in bands. `Err` when the boundary cannot be found exactly
+/// (contacts other than crossings); nothing is drawn then.
+pub(super) fn by_boundary(
+    path: &Path,
+    t: &Affine,
+    rule: FillRule,
+    tolerance: f64,
+    (width, height): (u32, u32),
+    sc: &mut Scratch,
     sink: &mut impl RowSink,
 ) -> Result<(), boundary::Refused> {
     if many_rays(path, t) {
         // The count the boundary makes on its lines, made on the pieces before flattening.
         return Err(boundary::Refused);
     }
-    let mut poly = core::mem::take(&mut ras.polygon);
+    let mut poly = core::mem::take(&mut sc.polygon);
     poly.clear();
     // Each line is searched for crossings, ordered and walked round: fewer lines pay for a
     // slower flattening.
@@ -383,7 +328,7 @@ fn by_boundary(
             // anyway (`replay`; keeping a million pieces of a star {1001/500} cost 14 %).
             // Were the boundary refused after some pieces, the image is left unswept, and the
             // next one clears it.
-            let mut s = ras.begin_proved(width, height);
+            let mut s = sc.dense.begin_proved(width, height);
             let found = poly.prepared_into(rule, |a, b, right| s.signed_segment(a, b, right));
             if found.is_ok() {
                 s.finish_rows(&mut Band(sink, 0));
@@ -391,9 +336,9 @@ fn by_boundary(
             return found;
         }
         poly.prepared(rule)
-            .map(|segments| replay(segments, (width, height), ras, sink))
+            .map(|segments| replay(segments, (width, height), sc, sink))
     });
-    ras.polygon = poly;
+    sc.polygon = poly;
     found
 }
 
@@ -464,13 +409,13 @@ const MAX_PROOF_PIECES: usize = 256;
 
 /// Pairs of pieces found meeting (crossing, or too close to prove apart) past which a path is
 /// taken to cross itself in most rows.
-const CROSSINGS: usize = 32;
+pub(super) const CROSSINGS: usize = 32;
 
 /// Whether [`super::winding_is_zero_or_one`] holds for the path under `t` (then every pixel's
 /// coverage is its integrated winding, under both rules, and lines only accumulate); else how
 /// many pairs of pieces meet, up to `limit`. Paths of more than [`MAX_PROOF_PIECES`] pieces
 /// are not tried (`Err(0)`).
-fn proved(path: &Path, t: &Affine, limit: usize) -> Result<(), usize> {
+pub(super) fn proved(path: &Path, t: &Affine, limit: usize) -> Result<(), usize> {
     let els = path.elements();
     if els.len()
         > MAX_PROOF_PIECES
@@ -701,6 +646,7 @@ fn clipped(s: Segment, tolerance: f64, clip: Rect, ras: &mut impl PathSink) {
 mod tests {
     use super::*;
     use crate::path::PathBuilder;
+    use crate::raster::{fill_path_rows, Rasterizer};
 
     /// `n × n` small squares in a grid of pitch 1, or in one column when `column`.
     fn squares(n: usize, column: bool) -> Path {
@@ -795,7 +741,7 @@ mod tests {
                 let at = (y * w + x0) as usize;
                 out[at..at + cov.len()].copy_from_slice(cov);
             };
-            let mut ras = DenseRasterizer::new();
+            let mut ras = Scratch::new();
             let mut rows = super::super::SpanSink(&mut sink, Vec::new());
             replay_binning_at_most(&lines, (w, h), most, &mut ras, &mut rows);
             out

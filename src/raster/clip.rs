@@ -96,57 +96,6 @@ pub(super) fn clip_line(p0: Point, p1: Point, w: f64, h: f64, mut emit: impl FnM
     }
 }
 
-#[cfg(test)]
-mod tests {
-    use super::*;
-
-    fn clip(p0: (f64, f64), p1: (f64, f64)) -> Vec<(Point, Point)> {
-        let mut v = Vec::new();
-        clip_line(
-            Point::new(p0.0, p0.1),
-            Point::new(p1.0, p1.1),
-            10.0,
-            10.0,
-            |a, b| v.push((a, b)),
-        );
-        v
-    }
-
-    #[test]
-    fn left_parts_project_onto_the_edge() {
-        let v = clip((-10.0, 0.0), (10.0, 10.0));
-        assert_eq!(v.len(), 2);
-        assert_eq!(v[0], (Point::new(0.0, 0.0), Point::new(0.0, 5.0)));
-        assert_eq!(v[1].1, Point::new(10.0, 10.0));
-    }
-
-    #[test]
-    fn outside_and_degenerate_lines_vanish() {
-        assert!(clip((0.0, -5.0), (10.0, -1.0)).is_empty());
-        assert!(clip((11.0, 0.0), (20.0, 10.0)).is_empty());
-        assert!(clip((0.0, 3.0), (10.0, 3.0)).is_empty());
-        assert!(clip((f64::NAN, 0.0), (1.0, 1.0)).is_empty());
-    }
-
-    #[test]
-    fn huge_coordinates_clip_to_the_image() {
-        // Far left: projected onto x = 0 over the whole height.
-        assert_eq!(
-            clip((-1e30, -1e30), (-1e30, 1e30)),
-            vec![(Point::new(0.0, 0.0), Point::new(0.0, 10.0))]
-        );
-        assert_eq!(
-            clip((5.0, 1e30), (5.0, -1e30)),
-            vec![(Point::new(5.0, 10.0), Point::new(5.0, 0.0))]
-        );
-        // Far right: dropped.
-        assert!(clip((1e30, -1e30), (1e30, 1e30)).is_empty());
-        for (a, b) in clip((-1e9, -3e9), (1e9, 3e9)) {
-            assert!((0.0..=10.0).contains(&a.x) && (0.0..=10.0).contains(&b.y));
-        }
-    }
-}
-
 /// Cut the line `a → b` where it crosses the lines `x = 0`, `x = w`, `y = 0` and `y = h`, and
 /// project each piece onto `[0, w] × [0, h]` (in `f32`): a piece left of the image becomes
 /// vertical on `x = 0` (it still changes the winding of every pixel to its right), one right of
@@ -227,4 +176,55 @@ fn other_at(u: (f64, f64), v: (f64, f64), at: f64) -> f64 {
     let t = (at * 0.5 - near.0 * 0.5) / (far.0 * 0.5 - near.0 * 0.5);
     let o = near.1 + (far.1 * 0.5 - near.1 * 0.5) * t * 2.0;
     o.clamp(u.1.min(v.1), u.1.max(v.1))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn clip(p0: (f64, f64), p1: (f64, f64)) -> Vec<(Point, Point)> {
+        let mut v = Vec::new();
+        clip_line(
+            Point::new(p0.0, p0.1),
+            Point::new(p1.0, p1.1),
+            10.0,
+            10.0,
+            |a, b| v.push((a, b)),
+        );
+        v
+    }
+
+    #[test]
+    fn left_parts_project_onto_the_edge() {
+        let v = clip((-10.0, 0.0), (10.0, 10.0));
+        assert_eq!(v.len(), 2);
+        assert_eq!(v[0], (Point::new(0.0, 0.0), Point::new(0.0, 5.0)));
+        assert_eq!(v[1].1, Point::new(10.0, 10.0));
+    }
+
+    #[test]
+    fn outside_and_degenerate_lines_vanish() {
+        assert!(clip((0.0, -5.0), (10.0, -1.0)).is_empty());
+        assert!(clip((11.0, 0.0), (20.0, 10.0)).is_empty());
+        assert!(clip((0.0, 3.0), (10.0, 3.0)).is_empty());
+        assert!(clip((f64::NAN, 0.0), (1.0, 1.0)).is_empty());
+    }
+
+    #[test]
+    fn huge_coordinates_clip_to_the_image() {
+        // Far left: projected onto x = 0 over the whole height.
+        assert_eq!(
+            clip((-1e30, -1e30), (-1e30, 1e30)),
+            vec![(Point::new(0.0, 0.0), Point::new(0.0, 10.0))]
+        );
+        assert_eq!(
+            clip((5.0, 1e30), (5.0, -1e30)),
+            vec![(Point::new(5.0, 10.0), Point::new(5.0, 0.0))]
+        );
+        // Far right: dropped.
+        assert!(clip((1e30, -1e30), (1e30, 1e30)).is_empty());
+        for (a, b) in clip((-1e9, -3e9), (1e9, 3e9)) {
+            assert!((0.0..=10.0).contains(&a.x) && (0.0..=10.0).contains(&b.y));
+        }
+    }
 }

@@ -66,22 +66,24 @@ mod clip;
 mod dense;
 pub(crate) mod memory;
 mod proof;
+mod road;
 mod rows;
 mod unproved;
 
 use crate::flatten::DEFAULT_TOLERANCE;
 use crate::geom::Affine;
 use crate::path::Path;
-pub(crate) use bands::with_scratch;
-pub use bands::{fill_path_into, fill_path_rows, BAND_PIXELS};
+pub use bands::BAND_PIXELS;
 use core::fmt;
 pub(crate) use dense::dense_fits;
 pub(crate) use dense::LineSink;
 pub(crate) use dense::RUN_MIN;
-pub use dense::{fill_contours, DenseRasterizer, RowSink, DENSE_MAX_PIXELS};
+pub use dense::{DenseRasterizer, RowSink, DENSE_MAX_PIXELS};
 #[cfg(test)]
 pub(crate) use proof::split_half;
 pub use proof::{refine_until_proved, winding_is_zero_or_one, BezierPiece};
+pub use road::{fill_contours, fill_path_into, fill_path_rows, Scratch};
+pub(crate) use road::{fill_outline, with_scratch, Lines, OutlineProof};
 pub use rows::Rasterizer;
 pub(crate) use rows::SpanSink;
 

@@ -41,9 +41,10 @@ fn text_with_the_embedded_font_makes_a_png() {
     assert!(st.success());
     let img = casteljau::image::Pixmap::load_png(&out).unwrap();
     assert!(img.width() > 100 && img.height() > 40);
-    // Black text on white: some dark pixels, corners white.
-    assert_eq!(img.pixel(0, 0), Some([255, 255, 255, 255]));
-    assert!(img.data().chunks(4).any(|p| p[0] < 30));
+    // Black text on a transparent background (the default of every command that draws):
+    // corners clear, some pixels opaque black.
+    assert_eq!(img.pixel(0, 0), Some([0, 0, 0, 0]));
+    assert!(img.data().chunks(4).any(|p| p == [0, 0, 0, 255]));
 }
 
 #[test]
@@ -52,9 +53,10 @@ fn glyph_json_and_png_agree() {
     let o = bin()
         .args([
             "glyph",
+            "-f",
             &font("DejaVuSans.ttf"),
             "g",
-            "--size",
+            "--font-size",
             "24",
             "--json",
             "-o",
@@ -82,7 +84,7 @@ fn glyph_json_and_png_agree() {
     );
     // A space is empty: a 1×1 image, width 0 in the JSON.
     let o = bin()
-        .args(["glyph", &font("DejaVuSans.ttf"), " ", "--json", "-o"])
+        .args(["glyph", "-f", &font("DejaVuSans.ttf"), " ", "--json", "-o"])
         .arg(tmp("space.png"))
         .output()
         .unwrap();
@@ -147,7 +149,7 @@ fn bad_input_is_a_one_line_error_with_status_2() {
         &[
             "text",
             "Hi",
-            "--size",
+            "--font-size",
             "9000",
             "--padding",
             "40000",
@@ -158,12 +160,22 @@ fn bad_input_is_a_one_line_error_with_status_2() {
     );
     fails(&["text", "Hi", "--width", "100000", "-o", out], 2);
     // Bad sizes and options.
-    fails(&["text", "Hi", "--size", "NaN", "-o", out], 2);
+    fails(&["text", "Hi", "--font-size", "NaN", "-o", out], 2);
     fails(&["text", "Hi", "--color", "nocolour", "-o", out], 2);
     fails(&["text", "Hi", "--features", "+", "-o", out], 2);
-    fails(&["glyph", &font("DejaVuSans.ttf"), "ab", "-o", out], 2);
     fails(
-        &["glyph", &font("DejaVuSans.ttf"), "\u{10FFFD}", "-o", out],
+        &["glyph", "-f", &font("DejaVuSans.ttf"), "ab", "-o", out],
+        2,
+    );
+    fails(
+        &[
+            "glyph",
+            "-f",
+            &font("DejaVuSans.ttf"),
+            "\u{10FFFD}",
+            "-o",
+            out,
+        ],
         2,
     );
     // Paths.
@@ -221,7 +233,7 @@ fn missing_characters_are_reported_once() {
 #[test]
 fn info_lists_collection_faces_and_instances() {
     let o = bin()
-        .args(["info", &font("NotoMono+Cantarell.ttc")])
+        .args(["info", "-f", &font("NotoMono+Cantarell.ttc")])
         .output()
         .unwrap();
     let s = String::from_utf8(o.stdout).unwrap();
@@ -230,7 +242,7 @@ fn info_lists_collection_faces_and_instances() {
         "{s}"
     );
     let o = bin()
-        .args(["info", &font("Inter-roman.var.ttf")])
+        .args(["info", "-f", &font("Inter-roman.var.ttf")])
         .output()
         .unwrap();
     let s = String::from_utf8(o.stdout).unwrap();
@@ -300,7 +312,9 @@ fn diff_exit_status_says_match_differ_or_bad_input() {
     assert_eq!(image::open(&pic).unwrap().width(), 120 * 3 + 8);
     // Within a generous tolerance and budget they match.
     assert_eq!(
-        run(&[&golden, &other, "--tolerance", "255"]).status.code(),
+        run(&[&golden, &other, "--channel-tolerance", "255"])
+            .status
+            .code(),
         Some(0)
     );
     // Bad input: missing file, not a PNG, different sizes.
@@ -397,9 +411,9 @@ fn fonts_that_made_the_parsers_panic_are_one_line_errors_regression() {
     );
     let png = tmp("broken.png");
     let png = png.to_str().unwrap();
-    let e = fails(&["glyph", &cff2, "Ó", "-o", png], 2);
+    let e = fails(&["glyph", "-f", &cff2, "Ó", "-o", png], 2);
     assert!(e.contains("malformed outline"), "{e}");
-    let e = fails(&["glyph", &cff2, "Ó", "--outline", "-o", png], 2);
+    let e = fails(&["glyph", "-f", &cff2, "Ó", "--outline", "-o", png], 2);
     assert!(e.contains("malformed outline"), "{e}");
     let e = fails(&["text", "Ó", "-f", &cff2, "-o", png], 2);
     assert!(e.contains("malformed outline"), "{e}");
@@ -419,7 +433,7 @@ fn a_closed_pipe_ends_a_report_quietly_regression() {
     use std::io::{Read, Write};
     use std::process::Stdio;
     let mut child = Command::new("sh")
-        .args(["-c", "read go && exec \"$0\" info \"$1\""])
+        .args(["-c", "read go && exec \"$0\" info -f \"$1\""])
         .arg(env!("CARGO_BIN_EXE_casteljau"))
         .arg(font("Inter-roman.var.ttf"))
         .stdin(Stdio::piped())

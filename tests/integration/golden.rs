@@ -258,7 +258,7 @@ fn fast_paths_give_identical_bytes() {
     let data = font_data("DejaVuSans.ttf");
     let font = Font::from_bytes(&data, 0).unwrap();
     let mut cache = casteljau::text::GlyphCache::new();
-    let mut scratch = casteljau::raster::DenseRasterizer::new();
+    let mut scratch = casteljau::raster::Scratch::new();
     for c in "Wag&@".chars() {
         let g = font.glyph_id(c).unwrap();
         for (dx, dy) in [(0.0, 0.0), (0.25, 0.5), (0.75, 0.25)] {

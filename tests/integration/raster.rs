@@ -709,7 +709,7 @@ proptest! {
         // not, the checked paths must.
         let contours: Vec<Vec<BezierPiece>> =
             circles.iter().map(|&(x, y, r, ccw)| circle_pieces(x, y, r, ccw)).collect();
-        let (mask, _proved) = fill_contours(&contours, 32, 32, 0.005, &mut DenseRasterizer::new()).unwrap();
+        let (mask, _proved) = fill_contours(&contours, 32, 32, 0.005, &mut casteljau::raster::Scratch::new()).unwrap();
         let mut polys: Vec<Vec<Point>> = Vec::new();
         casteljau::flatten::flatten(&contours_path(&contours), 1e-4, |el| match el {
             PathEl::MoveTo(p) => polys.push(vec![p]),
@@ -730,7 +730,8 @@ fn whole_outline_proof_holds_for_a_ring_and_fails_for_overlaps() {
         circle_pieces(16.0, 16.0, 10.0, false),
         circle_pieces(16.0, 16.0, 9.0, true),
     ];
-    let (_, proved) = fill_contours(&ring, 32, 32, 0.005, &mut DenseRasterizer::new()).unwrap();
+    let (_, proved) =
+        fill_contours(&ring, 32, 32, 0.005, &mut casteljau::raster::Scratch::new()).unwrap();
     assert!(proved, "a thin ring must be proved after splitting");
     assert!(
         !winding_is_zero_or_one(&ring),
@@ -740,7 +741,8 @@ fn whole_outline_proof_holds_for_a_ring_and_fails_for_overlaps() {
         circle_pieces(16.0, 16.0, 10.0, false),
         circle_pieces(16.0, 16.0, 9.0, false),
     ];
-    let (_, proved) = fill_contours(&same, 32, 32, 0.005, &mut DenseRasterizer::new()).unwrap();
+    let (_, proved) =
+        fill_contours(&same, 32, 32, 0.005, &mut casteljau::raster::Scratch::new()).unwrap();
     assert!(
         !proved,
         "nested circles of one orientation have winding 2 inside"
@@ -749,7 +751,14 @@ fn whole_outline_proof_holds_for_a_ring_and_fails_for_overlaps() {
         circle_pieces(12.0, 16.0, 6.0, false),
         circle_pieces(19.0, 16.0, 6.0, false),
     ];
-    let (_, proved) = fill_contours(&overlap, 32, 32, 0.005, &mut DenseRasterizer::new()).unwrap();
+    let (_, proved) = fill_contours(
+        &overlap,
+        32,
+        32,
+        0.005,
+        &mut casteljau::raster::Scratch::new(),
+    )
+    .unwrap();
     assert!(!proved);
 }
 

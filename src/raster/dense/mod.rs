@@ -53,7 +53,7 @@ mod tests;
 
 use super::clip::project_pieces;
 use super::unproved::Local;
-use super::{coverage, to_u8, BezierPiece, FillRule, Rasterizer};
+use super::{coverage, to_u8, FillRule, Rasterizer};
 use grid::*;
 pub(crate) use proved::ProvedSink;
 
@@ -292,15 +292,6 @@ pub struct DenseRasterizer {
     /// The row buffer of [`DenseRasterizer::finish_rows`].
     row: Vec<u8>,
     last_proved: bool,
-    /// Buffers of fills through the boundary of the inside ([`super::boundary`]).
-    pub(crate) polygon: super::boundary::Polygon,
-    /// The pieces of outlines proved on the spot (decoded without the font's cache), per
-    /// contour.
-    pub(crate) pieces: Vec<Vec<BezierPiece>>,
-    /// Path fills given again to each band: where each band's segments start in
-    /// `band_order`, and their numbers.
-    pub(crate) band_starts: Vec<u32>,
-    pub(crate) band_order: Vec<u32>,
 }
 
 impl DenseRasterizer {
@@ -795,49 +786,4 @@ impl LineSink for DenseRasterizer {
     fn line_to(&mut self, p: Point) {
         DenseRasterizer::line_to(self, p)
     }
-}
-
-/// Fill closed contours of Bézier pieces (pixel space, y-down, inside `[0, w] × [0, h]`) under
-/// the non-zero rule into a `w × h` mask with the dense rasterizer, flattening to `tolerance`
-/// pixels. The contours are first put through [`super::refine_until_proved`]: when the
-/// whole-outline proof holds (the second value returned) lines only accumulate; otherwise each
-/// pixel proves itself or the row rasterizer draws the image. Exact either way.
-pub fn fill_contours(
-    contours: &[Vec<BezierPiece>],
-    width: u32,
-    height: u32,
-    tolerance: f64,
-    ras: &mut DenseRasterizer,
-) -> Result<(super::Mask, bool), super::RasterError> {
-    let mut mask = super::Mask::new(width, height)?;
-    let mut refined = contours.to_vec();
-    let proved = dense_fits(width, height) && super::refine_until_proved(&mut refined, 4);
-    let emit = |sink: &mut dyn FnMut(bool, Point)| {
-        for c in &refined {
-            let Some(first) = c.first() else { continue };
-            sink(true, Point::new(first.pts[0].0, first.pts[0].1));
-            for p in c {
-                let q = |i: usize| Point::new(p.pts[i].0, p.pts[i].1);
-                match p.n {
-                    2 => sink(false, q(1)),
-                    3 => crate::flatten::uniform::quad(q(0), q(1), q(2), tolerance, |v| {
-                        sink(false, v)
-                    }),
-                    _ => crate::flatten::uniform::cubic(q(0), q(1), q(2), q(3), tolerance, |v| {
-                        sink(false, v)
-                    }),
-                }
-            }
-        }
-    };
-    if proved {
-        let mut s = ras.begin_proved(width, height);
-        emit(&mut |m, p| if m { s.move_to(p) } else { s.line_to(p) });
-        s.finish(&mut mask.data);
-    } else {
-        ras.begin(width, height);
-        emit(&mut |m, p| if m { ras.move_to(p) } else { ras.line_to(p) });
-        ras.finish(&mut mask.data);
-    }
-    Ok((mask, proved))
 }
