@@ -300,7 +300,7 @@ fn emit(
             Verb::Cubic => {
                 let (c1, c2, p) = (next(), next(), next());
                 let k = count(cubic_scales, &|| uniform::cubic_root(cur, c1, c2, p));
-                uniform::cubic_counted([cur, c1, c2, p], k, tolerance, To(sink));
+                uniform::cubic_counted([cur, c1, c2, p], k, tolerance, ToSink(sink));
                 cur = p;
             }
         }
@@ -308,9 +308,9 @@ fn emit(
 }
 
 /// A sink as the flattener's vertex target, its method inlined into the flattening loop.
-struct To<'a, S: LineSink>(&'a mut S);
+struct ToSink<'a, S: LineSink>(&'a mut S);
 
-impl<S: LineSink> uniform::LineTo for To<'_, S> {
+impl<S: LineSink> uniform::LineTo for ToSink<'_, S> {
     #[inline(always)]
     fn line_to(&mut self, p: Point) {
         self.0.line_to(p)

@@ -235,7 +235,7 @@ impl Local {
             let lines: Vec<_> = self
                 .px
                 .iter()
-                .map(|p| super::rows::clusters::L::new(p.xa, p.ya, p.xb, p.yb, p.dir))
+                .map(|p| super::rows::clusters::CellLine::new(p.xa, p.ya, p.xb, p.yb, p.dir))
                 .collect();
             let entering = [(f64::NEG_INFINITY, base)];
             let area =

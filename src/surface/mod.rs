@@ -25,6 +25,7 @@
 //! ```
 
 mod bpt;
+mod camera;
 mod patch;
 pub mod render;
 mod tessellate;

@@ -1,7 +1,7 @@
 //! Adaptive tessellation of patches into triangle meshes, to a flatness tolerance measured in
 //! pixels after projection.
 
-use super::render::Camera;
+use super::camera::Camera;
 use super::BezierPatch;
 use crate::curve::bezier::de_casteljau;
 use crate::curve::Line;

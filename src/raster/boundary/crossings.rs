@@ -237,7 +237,7 @@ impl Entry {
 
     /// A line's end points.
     #[inline(always)]
-    pub(super) fn ends(&self) -> (P, P) {
+    pub(super) fn ends(&self) -> (GridPoint, GridPoint) {
         let b = self.bx.map(i64::from);
         let (fx, fy) = (self.id_tag & 1 << 30 != 0, self.id_tag & 1 << 31 != 0);
         let a = (if fx { b[2] } else { b[0] }, if fy { b[3] } else { b[1] });
@@ -246,11 +246,11 @@ impl Entry {
     }
 }
 
-impl Scratch {
+impl Buffers {
     /// Cut the contours' lines into chains monotone in x and in y (not across a contour's
     /// end, so that a chain's lines are numbered in a row).
     pub(super) fn chains(&mut self) {
-        let Scratch {
+        let Buffers {
             q,
             contours,
             chains,
@@ -277,7 +277,7 @@ impl Scratch {
                     sy = if sy == 0 { dy } else { sy };
                     e += 1;
                 }
-                chains.push(Chain {
+                chains.push(MonotoneRun {
                     first: k as u32,
                     end: e as u32,
                     contour: ci as u32,
@@ -300,7 +300,7 @@ impl Scratch {
             return self.crossings_of_lines(back);
         }
         self.chains();
-        let Scratch {
+        let Buffers {
             q,
             contours,
             chains,
@@ -372,11 +372,11 @@ impl Scratch {
         })
     }
 
-    /// [`Scratch::crossings`] by tiles of the lines' boxes (lines of one chain not tested).
+    /// [`Buffers::crossings`] by tiles of the lines' boxes (lines of one chain not tested).
     /// Each tile entry carries its line's end points, so that the tests read memory in order.
     pub(super) fn crossings_of_lines(&mut self, back: f64) -> Result<(), Refused> {
         self.chains();
-        let Scratch {
+        let Buffers {
             q,
             contours,
             chains,
@@ -441,7 +441,7 @@ impl Scratch {
     /// The crossings along each line, in order: `along[first_hit[i]..first_hit[i + 1]]`.
     #[inline(never)]
     pub(super) fn order_crossings(&mut self) {
-        let Scratch {
+        let Buffers {
             q,
             hits,
             first_hit,
@@ -482,8 +482,8 @@ impl Scratch {
 /// any other contact refuses.
 #[inline(always)]
 pub(super) fn cross(
-    (a0, a1): (P, P),
-    (b0, b1): (P, P),
+    (a0, a1): (GridPoint, GridPoint),
+    (b0, b1): (GridPoint, GridPoint),
     i: usize,
     j: usize,
     back: f64,

@@ -52,7 +52,7 @@ pub(crate) struct Polygon {
     /// The first point of each contour.
     starts: Vec<usize>,
     segments: Vec<Signed>,
-    scratch: Scratch,
+    scratch: Buffers,
     /// The grid step of a boundary [`Polygon::prepare`]d and not yet given out.
     back: Option<f64>,
 }
@@ -184,17 +184,17 @@ pub(crate) struct Refused;
 pub(crate) type Signed = (Point, Point, bool);
 
 /// A point on the integer grid, coordinates times `2 · 2ᵏ` (even, so midpoints are points too).
-type P = (i64, i64);
+type GridPoint = (i64, i64);
 
 /// Twice the signed area of `a b c`, exactly.
 #[inline(always)]
-fn orient(a: P, b: P, c: P) -> i64 {
+fn orient(a: GridPoint, b: GridPoint, c: GridPoint) -> i64 {
     (b.0 - a.0) * (c.1 - a.1) - (b.1 - a.1) * (c.0 - a.0)
 }
 
 /// The box `[x0, y0, x1, y1]` of the points `a` and `b`.
 #[inline(always)]
-fn span(a: P, b: P) -> [i64; 4] {
+fn span(a: GridPoint, b: GridPoint) -> [i64; 4] {
     [a.0.min(b.0), a.1.min(b.1), a.0.max(b.0), a.1.max(b.1)]
 }
 
@@ -215,7 +215,7 @@ pub(crate) fn boundary(
     pts: &[Point],
     starts: &[usize],
     rule: FillRule,
-    scratch: &mut Scratch,
+    scratch: &mut Buffers,
     emit: impl FnMut(Point, Point, bool),
 ) -> Result<(), Refused> {
     match prepare(pts, starts, scratch)? {
@@ -227,7 +227,7 @@ pub(crate) fn boundary(
 /// The first part of [`boundary`], which every fill rule shares: the points on the grid, the
 /// crossings found and ordered along each line, the rays cast. The grid step in pixels, or
 /// `None` when no contour is left (nothing to draw).
-fn prepare(pts: &[Point], starts: &[usize], scratch: &mut Scratch) -> Result<Option<f64>, Refused> {
+fn prepare(pts: &[Point], starts: &[usize], scratch: &mut Buffers) -> Result<Option<f64>, Refused> {
     let back = scratch.quantize(pts, starts, 0)?;
     if scratch.contours.is_empty() {
         return Ok(None);
@@ -266,7 +266,7 @@ fn prepare(pts: &[Point], starts: &[usize], scratch: &mut Scratch) -> Result<Opt
 /// Lines `first..end` of contour `contour`, monotone in x and in y: the box of a run of them
 /// is that of its end points.
 #[derive(Clone, Copy, Debug)]
-struct Chain {
+struct MonotoneRun {
     first: u32,
     end: u32,
     contour: u32,
@@ -302,13 +302,13 @@ const MANY_LINES: usize = 4096;
 
 /// Buffers of [`boundary`], kept between fills.
 #[derive(Clone, Debug, Default)]
-pub(crate) struct Scratch {
+pub(crate) struct Buffers {
     /// The points on the grid, each contour closed by its first point again: line `k` runs
     /// from `q[k]` to `q[k + 1]`.
-    q: Vec<P>,
+    q: Vec<GridPoint>,
     /// Each contour's lines, `first..last` (`q[last]` is `q[first]`).
     contours: Vec<(u32, u32)>,
-    chains: Vec<Chain>,
+    chains: Vec<MonotoneRun>,
     boxes: Vec<Entry>,
     tiles: Tiles,
     fill_at: Vec<u32>,
@@ -320,7 +320,7 @@ pub(crate) struct Scratch {
     /// Per contour: the line the walk starts from and the winding left of its midpoint.
     seeds: Vec<Option<(usize, i64)>>,
     /// The midpoints of the seeds' lines, by height, with their line and contour.
-    level: Vec<(P, u32, u32)>,
+    level: Vec<(GridPoint, u32, u32)>,
     /// The pairs of lines of one chunk of [`overlapping_pairs`] that meet.
     meeting: Vec<(u32, u32)>,
     /// [`MANY_LINES`] unless set (by tests, to take either road).
@@ -334,7 +334,7 @@ pub(crate) fn trim<T>(v: &mut Vec<T>) {
     }
 }
 
-impl Scratch {
+impl Buffers {
     /// Give back buffers left large by a much larger polygon than the last one.
     fn trim(&mut self) {
         trim(&mut self.q);

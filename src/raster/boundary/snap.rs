@@ -2,7 +2,7 @@
 
 use super::*;
 
-impl Scratch {
+impl Buffers {
     /// Put the contours on the grid, repeated points dropped; the factor back to pixels.
     #[inline(never)]
     /// With `jitter`, each point then moves by up to that many grid steps on each axis, by a
@@ -35,13 +35,13 @@ impl Scratch {
             scale *= 2.0;
         }
         // Truncation puts each point within one step of the grid: any fixed rule will do.
-        let grid = |p: Point| -> P { (2 * (p.x * scale) as i64, 2 * (p.y * scale) as i64) };
-        let Scratch { q, contours, .. } = self;
+        let grid = |p: Point| -> GridPoint { (2 * (p.x * scale) as i64, 2 * (p.y * scale) as i64) };
+        let Buffers { q, contours, .. } = self;
         q.clear();
         q.reserve(pts.len() + starts.len());
         contours.clear();
         // A point's own move: splitmix64 of its number, into `-jitter ..= jitter` twice.
-        let shake = |i: usize| -> P {
+        let shake = |i: usize| -> GridPoint {
             if jitter == 0 {
                 return (0, 0);
             }
@@ -72,7 +72,7 @@ impl Scratch {
             }
             // A contour along one line (two points, there and back, included) winds nowhere:
             // dropped, as its lines would lie along one another.
-            let flat = |q: &[P]| q.iter().all(|&c| orient(q[0], q[1], c) == 0);
+            let flat = |q: &[GridPoint]| q.iter().all(|&c| orient(q[0], q[1], c) == 0);
             if q.len() - first < 3 || flat(&q[first..]) {
                 q.truncate(first);
                 continue;

@@ -86,9 +86,9 @@ fn by_boundary_with(
     let mut ras = DenseRasterizer::new();
     let mut out = vec![0u8; (w * h) as usize];
     let mut s = ras.begin_proved(w, h);
-    let mut scratch = Scratch {
+    let mut scratch = Buffers {
         many_lines,
-        ..Scratch::default()
+        ..Buffers::default()
     };
     boundary(&pts, &starts, rule, &mut scratch, |a, b, right| {
         s.signed_segment(a, b, right)
@@ -265,7 +265,7 @@ fn crossings_beyond_count_are_refused() {
     // Refused at once: not tried a second time with its points moved, which cannot make
     // the crossings fewer (the points are left where the first try put them).
     let (pts, starts) = (&over[0], [0, over[0].len()]);
-    let mut scratch = Scratch::default();
+    let mut scratch = Buffers::default();
     let refused = boundary(pts, &starts, FillRule::EvenOdd, &mut scratch, |_, _, _| {});
     assert_eq!(refused, Err(Refused));
     let first_try = scratch.q.clone();
@@ -358,9 +358,9 @@ fn contacts_other_than_crossings_are_found_on_the_grid() {
         }
         // By chains, and by tiles of lines.
         for many_lines in [None, Some(0)] {
-            let mut s = Scratch {
+            let mut s = Buffers {
                 many_lines,
-                ..Scratch::default()
+                ..Buffers::default()
             };
             let back = s.quantize(&pts, &starts, 0).unwrap();
             let found = s.turns_back().and_then(|()| s.crossings(back));
@@ -385,9 +385,9 @@ fn thousands_of_crossings_in_many_chunks_match_the_row_rasterizer() {
         .collect();
     let starts = [0, p.len()];
     for many_lines in [None, Some(usize::MAX)] {
-        let mut s = Scratch {
+        let mut s = Buffers {
             many_lines,
-            ..Scratch::default()
+            ..Buffers::default()
         };
         let back = s.quantize(&p, &starts, 0).unwrap();
         s.crossings(back).unwrap();

@@ -7,7 +7,7 @@ use super::*;
 /// `rule`, walking round each contour.
 pub(super) fn emit_boundary(
     rule: FillRule,
-    scratch: &mut Scratch,
+    scratch: &mut Buffers,
     back: f64,
     mut emit: impl FnMut(Point, Point, bool),
 ) -> Result<(), Refused> {
@@ -15,7 +15,7 @@ pub(super) fn emit_boundary(
         FillRule::NonZero => w != 0,
         FillRule::EvenOdd => w & 1 != 0,
     };
-    let Scratch {
+    let Buffers {
         q,
         contours,
         first_hit,
@@ -23,7 +23,7 @@ pub(super) fn emit_boundary(
         seeds,
         ..
     } = scratch;
-    let unit = |p: P| Point::new(p.0 as f64 * back, p.1 as f64 * back);
+    let unit = |p: GridPoint| Point::new(p.0 as f64 * back, p.1 as f64 * back);
     let on = |i: usize| &along[first_hit[i] as usize..first_hit[i + 1] as usize];
     // Each contour: the winding left of one line from a ray cast, then around.
     for (&(first, last), &seed) in contours.iter().zip(seeds.iter()) {
@@ -70,16 +70,16 @@ pub(super) fn emit_boundary(
     Ok(())
 }
 
-impl Scratch {
+impl Buffers {
     /// Per contour, a sloped line and the winding just left (in x) of its midpoint, by rays to
     /// the left cast all at once (`None` for a contour of horizontal lines only): each line is
     /// tested against the midpoints level with it only (sorted by height), so that many small
     /// contours cost little. A midpoint on another line takes the contour's next sloped line
     /// (one ray of its own); a contour with none left, or more than [`MAX_RAY_TESTS`] tests in
     /// all, refuses.
-    /// The seeds and midpoints come from [`Scratch::levels`], which must see the final grid.
+    /// The seeds and midpoints come from [`Buffers::levels`], which must see the final grid.
     pub(super) fn seeds(&mut self) -> Result<(), Refused> {
-        let Scratch {
+        let Buffers {
             q,
             contours,
             seeds,
@@ -137,7 +137,7 @@ impl Scratch {
     /// Each contour's first sloped line (`seeds`, windings 0) and the midpoints of those lines
     /// by height (`level`).
     pub(super) fn levels(&mut self) {
-        let Scratch {
+        let Buffers {
             q,
             contours,
             seeds,
@@ -157,7 +157,7 @@ impl Scratch {
         level.sort_unstable_by_key(|&(m, ..)| m.1);
     }
 
-    /// Whether [`Scratch::seeds`] would take more than `limit` line-and-midpoint tests: at once
+    /// Whether [`Buffers::seeds`] would take more than `limit` line-and-midpoint tests: at once
     /// when every line against every midpoint is within it (a few contours), else counted by
     /// two binary searches a line.
     pub(super) fn too_many_ray_tests(&mut self, limit: usize) -> bool {
@@ -181,7 +181,7 @@ impl Scratch {
 /// What line `e0 → e1` adds to the winding just left (in x) of `m` seen by a ray to the left (a
 /// line counts when the ray's height is in `[min y, max y)` of it); `None` when `m` lies on it.
 #[inline(always)]
-pub(super) fn ray_step(e0: P, e1: P, m: P) -> Option<i64> {
+pub(super) fn ray_step(e0: GridPoint, e1: GridPoint, m: GridPoint) -> Option<i64> {
     if (e0.1 < m.1 && e1.1 < m.1) || (e0.1 > m.1 && e1.1 > m.1) {
         return Some(0);
     }
@@ -211,7 +211,7 @@ pub(crate) const RAY_TESTS_PER_LINE: usize = 16;
 /// The winding just left (in x) of line `s`'s midpoint, by a ray to the left (a line counts
 /// when the ray's height is in `[min y, max y)` of it); `None` when the midpoint lies on another
 /// line.
-pub(super) fn ray(q: &[P], contours: &[(u32, u32)], s: usize) -> Option<i64> {
+pub(super) fn ray(q: &[GridPoint], contours: &[(u32, u32)], s: usize) -> Option<i64> {
     let (a, b) = (q[s], q[s + 1]);
     let m = ((a.0 + b.0) / 2, (a.1 + b.1) / 2);
     let mut w = 0i64;

@@ -18,13 +18,13 @@ pub(in crate::raster) fn raw_is_exact(
     cluster: &[Piece],
     breaks: &[(f64, i32)],
     rule: FillRule,
-    sc: &mut SafeScratch,
+    sc: &mut SafeBuffers,
 ) -> bool {
     if let Some(known) = quick_verdict(cluster) {
         return known;
     }
     // Runs of consecutive same-direction pieces (horizontal pieces join any run).
-    let SafeScratch {
+    let SafeBuffers {
         runs,
         order,
         ys,
@@ -141,7 +141,7 @@ const MAX_PROVED: usize = 48;
 
 /// Buffers for [`raw_is_exact`], reused across clusters and rows.
 #[derive(Clone, Debug, Default)]
-pub(in crate::raster) struct SafeScratch {
+pub(in crate::raster) struct SafeBuffers {
     runs: Vec<Run>,
     order: Vec<usize>,
     ys: Vec<f32>,
@@ -202,8 +202,8 @@ pub(in crate::raster) fn merge_breaks(breaks: &mut Vec<(f64, i32)>, added: &mut 
 
 /// Buffers reused across clusters and rows.
 #[derive(Clone, Debug, Default)]
-pub(in crate::raster) struct Scratch {
-    lines: Vec<L>,
+pub(in crate::raster) struct ClusterBuffers {
+    lines: Vec<CellLine>,
     ys: Vec<f64>,
     order: Vec<(f64, f64, f64, i32)>,
     breaks: Vec<(f64, i32)>,
@@ -215,7 +215,7 @@ pub(in crate::raster) struct Scratch {
 /// A piece in f64: `x(y) = xa + (y − ya)·k`, with `ya < yb`; `w` is the change of the winding
 /// from its left to its right.
 #[derive(Clone, Copy, Debug)]
-pub(in crate::raster) struct L {
+pub(in crate::raster) struct CellLine {
     xa: f64,
     ya: f64,
     xb: f64,
@@ -224,11 +224,11 @@ pub(in crate::raster) struct L {
     w: i32,
 }
 
-impl L {
+impl CellLine {
     /// The piece from `(xa, ya)` to `(xb, yb)`, `ya < yb`.
-    pub(in crate::raster) fn new(xa: f64, ya: f64, xb: f64, yb: f64, w: i32) -> L {
+    pub(in crate::raster) fn new(xa: f64, ya: f64, xb: f64, yb: f64, w: i32) -> CellLine {
         let k = (xb - xa) / (yb - ya);
-        L {
+        CellLine {
             xa,
             ya,
             xb,
@@ -239,7 +239,7 @@ impl L {
     }
 
     /// The height where `b` crosses this piece from one side to the other, if it does.
-    fn crossing(&self, b: &L) -> Option<f64> {
+    fn crossing(&self, b: &CellLine) -> Option<f64> {
         let (lo, hi) = (self.ya.max(b.ya), self.yb.min(b.yb));
         if hi <= lo {
             return None;
@@ -279,9 +279,9 @@ pub(in crate::raster) fn cluster_coverage(
     c0: usize,
     c1: usize,
     out: &mut Vec<f32>,
-    scratch: &mut Scratch,
+    scratch: &mut ClusterBuffers,
 ) {
-    let Scratch {
+    let ClusterBuffers {
         lines,
         ys,
         order,
@@ -323,7 +323,7 @@ pub(in crate::raster) fn cluster_coverage(
             }
             // The part of the piece inside [xl, xr].
             let whole = (xl, xr, f64::NEG_INFINITY, f64::INFINITY);
-            let Some(l) = clip(&L::new(xa, ya, xb, yb, p.dir as i32), whole) else {
+            let Some(l) = clip(&CellLine::new(xa, ya, xb, yb, p.dir as i32), whole) else {
                 continue;
             };
             ys.extend([l.ya, l.yb]);
@@ -412,7 +412,7 @@ pub(in crate::raster) fn cluster_coverage(
 
 /// The winding entering the columns right of `lines` (sorted break points, `breaks`): theirs
 /// plus each piece's change over its span (`added` is scratch).
-fn carry(lines: &[L], breaks: &mut Vec<(f64, i32)>, added: &mut Vec<(f64, i32)>) {
+fn carry(lines: &[CellLine], breaks: &mut Vec<(f64, i32)>, added: &mut Vec<(f64, i32)>) {
     added.clear();
     added.extend(lines.iter().flat_map(|l| [(l.ya, l.w), (l.yb, -l.w)]));
     merge_breaks(breaks, added);
@@ -436,7 +436,7 @@ const CELL_DEPTH: u32 = 24;
 
 /// The part of piece `l` inside the cell `x0 ..= x1` × `y0 ..= y1`, if any (a vertical piece
 /// is inside or not as a whole).
-fn clip(l: &L, (x0, x1, y0, y1): (f64, f64, f64, f64)) -> Option<L> {
+fn clip(l: &CellLine, (x0, x1, y0, y1): (f64, f64, f64, f64)) -> Option<CellLine> {
     let (mut lo, mut hi) = (l.ya.max(y0), l.yb.min(y1));
     if l.xa != l.xb {
         let (t0, t1) = (l.ya + (x0 - l.xa) / l.k, l.ya + (x1 - l.xa) / l.k);
@@ -450,7 +450,7 @@ fn clip(l: &L, (x0, x1, y0, y1): (f64, f64, f64, f64)) -> Option<L> {
     }
     let (xa, xb) = (l.x(lo).clamp(x0, x1), l.x(hi).clamp(x0, x1));
     let k = (xb - xa) / (hi - lo);
-    Some(L {
+    Some(CellLine {
         xa,
         ya: lo,
         xb,
@@ -472,7 +472,7 @@ fn clip(l: &L, (x0, x1, y0, y1): (f64, f64, f64, f64)) -> Option<L> {
 /// crossings near each other rather than with the cube of the pieces (3,000 long lines inside
 /// 10 × 10 pixels took 4.8 s, inside one pixel 350 s).
 pub(in crate::raster) fn cell_area(
-    lines: &[L],
+    lines: &[CellLine],
     entering: &[(f64, i32)],
     rule: FillRule,
     cell: (f64, f64, f64, f64),
@@ -581,11 +581,11 @@ mod tests {
         };
         for n in [40, 120, 400] {
             for rule in [FillRule::NonZero, FillRule::EvenOdd] {
-                let lines: Vec<L> = (0..n)
+                let lines: Vec<CellLine> = (0..n)
                     .map(|_| {
                         let (ya, yb) = (rnd() * 0.5, 0.5 + rnd() * 0.5);
                         let w = if rnd() < 0.5 { 1 } else { -1 };
-                        L::new(rnd(), ya, rnd(), yb, w)
+                        CellLine::new(rnd(), ya, rnd(), yb, w)
                     })
                     .collect();
                 let entering = [(f64::NEG_INFINITY, 1), (0.3, -1), (0.6, 2)];
@@ -622,7 +622,7 @@ mod tests {
             0,
             1,
             &mut out,
-            &mut Scratch::default(),
+            &mut ClusterBuffers::default(),
         );
         // Right of both lines is winding 2 (inside), between them winding 1 (inside), left 0.
         // Inside area of pixel 0 = everything right of the leftmost line = 1 − 1/4 = 0.75.
@@ -635,7 +635,7 @@ mod tests {
             0,
             1,
             &mut out,
-            &mut Scratch::default(),
+            &mut ClusterBuffers::default(),
         );
         // Odd only between the lines: top and bottom triangles, 0.5 in all.
         assert!((out[0] - 0.5).abs() < 1e-6, "{out:?}");
