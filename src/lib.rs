@@ -65,6 +65,10 @@
 
 #![cfg_attr(not(feature = "huge-pages"), forbid(unsafe_code))]
 
+// The unit tests share files with the integration tests, which name the crate.
+#[cfg(test)]
+extern crate self as casteljau;
+
 pub mod curve;
 pub mod flatten;
 pub mod font;

@@ -68,23 +68,32 @@ pub(crate) mod memory;
 mod proof;
 mod road;
 mod rows;
+#[cfg(test)]
+mod tests;
 mod unproved;
 
 use crate::flatten::DEFAULT_TOLERANCE;
 use crate::geom::Affine;
 use crate::path::Path;
-pub use bands::BAND_PIXELS;
+#[cfg(test)]
+pub(crate) use bands::BAND_PIXELS;
 use core::fmt;
 pub(crate) use dense::dense_fits;
 pub(crate) use dense::LineSink;
+#[cfg(test)]
+pub(crate) use dense::DENSE_MAX_PIXELS;
 pub(crate) use dense::RUN_MIN;
-pub use dense::{DenseRasterizer, RowSink, DENSE_MAX_PIXELS};
+pub(crate) use dense::{DenseRasterizer, RowSink};
+pub(crate) use proof::refine_until_proved;
 #[cfg(test)]
 pub(crate) use proof::split_half;
-pub use proof::{refine_until_proved, winding_is_zero_or_one, BezierPiece};
-pub use road::{fill_contours, fill_path_into, fill_path_rows, Scratch};
+pub use proof::{winding_is_zero_or_one, BezierPiece};
+#[cfg(test)]
+pub(crate) use road::fill_contours;
+pub use road::Scratch;
 pub(crate) use road::{fill_outline, with_scratch, Lines, OutlineProof};
-pub use rows::Rasterizer;
+pub(crate) use road::{fill_path_into, fill_path_rows};
+pub(crate) use rows::Rasterizer;
 pub(crate) use rows::SpanSink;
 
 /// How winding numbers map to inside and outside.

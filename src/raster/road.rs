@@ -15,10 +15,8 @@
 use super::bands::{self, Band};
 use super::boundary::Polygon;
 use super::dense::{dense_fits, DenseRasterizer, LineSink};
-use super::{
-    check_size, refine_until_proved, BezierPiece, FillRule, Mask, RasterError, Rasterizer, RowSink,
-};
-use crate::geom::{Affine, Point};
+use super::{check_size, BezierPiece, FillRule, RasterError, Rasterizer, RowSink};
+use crate::geom::Affine;
 use crate::path::Path;
 use std::cell::RefCell;
 
@@ -147,7 +145,7 @@ fn by_boundary(lines: &impl Lines, s: &mut Scratch, (w, h): (u32, u32), data: &m
 /// are closed) into a `width × height` image: `row(y, x0, coverage)` gets the linear 8-bit
 /// coverage of pixels `x0 ..` of row `y`, for the pixels with coverage, each pixel at most once,
 /// in no fixed order; the pixels not given are 0. Exact area, as the row rasterizer.
-pub fn fill_path_rows(
+pub(crate) fn fill_path_rows(
     path: &Path,
     transform: &Affine,
     rule: FillRule,
@@ -171,7 +169,7 @@ pub fn fill_path_rows(
 /// contours are closed) into a `width × height` image, row by row into `sink`: rows may come
 /// in pieces, in no fixed order, each pixel at most once; pixels not given are 0. Exact area,
 /// as the row rasterizer.
-pub fn fill_path_into(
+pub(crate) fn fill_path_into(
     path: &Path,
     transform: &Affine,
     rule: FillRule,
@@ -254,15 +252,19 @@ pub(super) fn rows_from(
 /// the non-zero rule into a `w × h` mask, flattening to `tolerance` pixels. The contours are
 /// first put through [`refine_until_proved`]: when the whole-outline proof holds (the second
 /// value returned) lines only accumulate; otherwise each pixel proves itself or the row
-/// rasterizer draws the image. Exact either way.
-pub fn fill_contours(
+/// rasterizer draws the image. Exact either way. The tests of the whole-outline proof fill with
+/// it.
+#[cfg(test)]
+pub(crate) fn fill_contours(
     contours: &[Vec<BezierPiece>],
     width: u32,
     height: u32,
     tolerance: f64,
     s: &mut Scratch,
-) -> Result<(Mask, bool), RasterError> {
-    let mut mask = Mask::new(width, height)?;
+) -> Result<(super::Mask, bool), RasterError> {
+    use super::refine_until_proved;
+    use crate::geom::Point;
+    let mut mask = super::Mask::new(width, height)?;
     let mut refined = contours.to_vec();
     let proved = dense_fits(width, height) && refine_until_proved(&mut refined, 4);
     let emit = |sink: &mut dyn FnMut(bool, Point)| {

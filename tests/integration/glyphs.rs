@@ -108,28 +108,6 @@ fn check_font(font: &Font<'_>, file: &str, chars: &str, sizes: &[f64]) {
 }
 
 #[test]
-fn a_glyph_too_large_for_dense_buffers_takes_the_row_rasterizer() {
-    // 'o' at 4000 px is about 2200 × 2300 pixels, over DENSE_MAX_PIXELS: it must be drawn by the
-    // row rasterizer (memory per row, not per pixel) and still be exact.
-    let data = font_bytes("DejaVuSans.ttf");
-    let font = Font::from_bytes(&data, 0).unwrap();
-    let g = font.glyph_id('o').unwrap();
-    let bm = font.rasterize(g, 4000.0).unwrap();
-    assert!(bm.width as usize * bm.height as usize > casteljau::raster::DENSE_MAX_PIXELS);
-    // The same glyph at 40 px, scaled: the ink (total coverage / 255) scales by 100².
-    let small = font.rasterize(g, 40.0).unwrap();
-    let ink =
-        |b: &casteljau::font::GlyphBitmap| b.data.iter().map(|&v| v as f64).sum::<f64>() / 255.0;
-    let ratio = ink(&bm) / (ink(&small) * 1e4);
-    assert!((ratio - 1.0).abs() < 2e-3, "ink ratio {ratio}");
-    // The middle of the left stroke is solid, the middle of the counter empty.
-    let row = bm.height as usize / 2;
-    let line = &bm.data[row * bm.width as usize..(row + 1) * bm.width as usize];
-    assert!(line.iter().take(bm.width as usize / 5).any(|&v| v == 255));
-    assert_eq!(line[bm.width as usize / 2], 0);
-}
-
-#[test]
 fn proved_quadratic_glyphs_are_the_exact_area_rounded() {
     // TrueType outlines the whole-outline proof holds for have their quadratics integrated
     // exactly: every pixel is the exact area rounded to 1/255 (0.5), give or take the

@@ -291,19 +291,13 @@ pub struct DenseRasterizer {
     fallback: Option<Rasterizer>,
     /// The row buffer of [`DenseRasterizer::finish_rows`].
     row: Vec<u8>,
-    last_proved: bool,
 }
 
 impl DenseRasterizer {
     /// An empty rasterizer; [`DenseRasterizer::begin`] sets the size.
+    #[cfg(test)]
     pub fn new() -> DenseRasterizer {
         DenseRasterizer::default()
-    }
-
-    /// Whether every pixel of the last image was proved by the dense pass (false when some were
-    /// computed one by one, or drawn by the row rasterizer).
-    pub fn last_proved(&self) -> bool {
-        self.last_proved
     }
 
     /// Start an image of `width × height` under the non-zero rule, forgetting every line. The
@@ -402,7 +396,6 @@ impl DenseRasterizer {
     /// A proved sink over the grid, reset to `width × height`.
     fn proved_sink<const MARK: bool>(&mut self, width: u32, height: u32) -> ProvedSink<'_, MARK> {
         self.grid.reset(width, height);
-        self.last_proved = true;
         ProvedSink::new(&mut self.grid, &mut self.row)
     }
 
@@ -673,13 +666,11 @@ impl DenseRasterizer {
     /// Close the open contour and settle the proof.
     fn finish_lines(&mut self) {
         self.close();
-        self.last_proved = self.proved;
         self.clear_states();
         self.redo.clear();
         self.redo.resize(self.height, false);
         if self.rows_only {
             self.proved = false;
-            self.last_proved = false;
             self.redo.fill(true);
         }
     }

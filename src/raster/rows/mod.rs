@@ -8,7 +8,7 @@ pub(super) mod accumulate;
 pub(super) mod clusters;
 
 use super::clip;
-use super::{coverage, to_u8, FillRule, Mask, RasterError, RowSink, MAX_DIMENSION};
+use super::{coverage, to_u8, FillRule, RasterError, RowSink, MAX_DIMENSION};
 use crate::flatten;
 use crate::geom::{Affine, Point, Rect};
 use crate::path::{Path, PathEl};
@@ -491,8 +491,9 @@ impl Rasterizer {
     }
 
     /// Rasterize into a new mask of the rasterizer's size.
-    pub fn to_mask(&mut self, rule: FillRule) -> Result<Mask, RasterError> {
-        let mut m = Mask::new(self.width, self.height)?;
+    #[cfg(test)]
+    pub fn to_mask(&mut self, rule: FillRule) -> Result<super::Mask, RasterError> {
+        let mut m = super::Mask::new(self.width, self.height)?;
         let w = self.width as usize;
         self.rasterize(rule, |y, x0, cov| {
             let o = y as usize * w + x0 as usize;

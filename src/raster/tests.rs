@@ -1,4 +1,11 @@
-//! Exactness of the rasterizer against an independent computation, and robustness.
+//! Exactness of the rasterizer against an independent computation, and robustness: every road
+//! against the exact polygon reference of `tests/integration/exact.rs` (shared with the
+//! integration tests), and the roads against one another.
+
+#[path = "../../tests/integration/exact.rs"]
+mod exact;
+#[path = "../../tests/integration/fixtures.rs"]
+mod fixtures;
 
 use casteljau::geom::{Affine, Point};
 use casteljau::path::PathEl;
@@ -10,7 +17,7 @@ use casteljau::raster::{
 use proptest::prelude::*;
 
 fn reference(poly: &[Point], rule: FillRule, w: usize, h: usize) -> Vec<f64> {
-    crate::exact::coverage(&[poly.to_vec()], rule, w, h, 1024)
+    exact::coverage(&[poly.to_vec()], rule, w, h, 1024)
 }
 
 fn polygon_path(poly: &[Point]) -> Path {
@@ -187,7 +194,7 @@ fn a_boundary_refused_after_its_first_pieces_is_drawn_exactly() {
         for _ in 0..2 {
             // Twice: the second fill starts from what the first left.
             let m = fill_mask(&path, &Affine::IDENTITY, rule, 10, 10).unwrap();
-            let r = crate::exact::coverage(&polys, rule, 10, 10, 1024);
+            let r = exact::coverage(&polys, rule, 10, 10, 1024);
             if let Some(e) = off_by_more_than_one(&m.data, &r, 10) {
                 panic!("{e} ({rule:?})");
             }
@@ -474,7 +481,7 @@ fn rows_of_many_crossing_curves_regression() {
     // one cluster of hundreds of crossing pieces, which the exact sweep once handled in time
     // that grew with the cube of the row's pieces. Now large clusters go a column at a time;
     // the result must still be exact (against the independent reference, for the polyline).
-    let mut r = crate::fixtures::unit_floats(0x9E37_79B9_7F4A_7C15);
+    let mut r = fixtures::unit_floats(0x9E37_79B9_7F4A_7C15);
     let mut b = PathBuilder::new();
     b.move_to(16.0, 16.0);
     for _ in 0..60 {
@@ -521,7 +528,7 @@ fn check_dense_rule(polys: &[Vec<Point>], w: u32, h: u32, rule: FillRule) -> Res
     }
     let mut out = vec![0u8; (w * h) as usize];
     let proved = d.finish(&mut out);
-    let r = crate::exact::coverage(polys, rule, w as usize, h as usize, 1024);
+    let r = exact::coverage(polys, rule, w as usize, h as usize, 1024);
     match off_by_more_than_one(&out, &r, w) {
         Some(e) => Err(format!("{e} (proved {proved}, {rule:?}, {polys:?})")),
         None => Ok(proved),
@@ -716,7 +723,7 @@ proptest! {
             PathEl::LineTo(p) => polys.last_mut().unwrap().push(p),
             _ => {}
         });
-        let exact = crate::exact::coverage(&polys, FillRule::NonZero, 32, 32, 256);
+        let exact = exact::coverage(&polys, FillRule::NonZero, 32, 32, 256);
         for (i, (&got, &want)) in mask.data.iter().zip(&exact).enumerate() {
             let err = (got as f64 - 255.0 * want).abs();
             prop_assert!(err <= 3.0, "pixel ({}, {}): got {got}, exact {:.2}", i % 32, i / 32, 255.0 * want);
@@ -847,7 +854,7 @@ fn a_random_path_crossing_itself_everywhere_matches_the_row_rasterizer() {
     // polylines lie within 0.005 px of the curves; 2/255 apart at most where measured, 3/255
     // allowed.
     for s in [256u32, 700] {
-        let cubics = crate::fixtures::random_cubics(s as f64);
+        let cubics = fixtures::random_cubics(s as f64);
         let mut b = PathBuilder::new();
         b.move_to(cubics[0][0].x, cubics[0][0].y);
         for [_, c1, c2, e] in cubics {
@@ -1006,7 +1013,7 @@ fn a_sink_gets_the_same_pixels_whatever_run_length_it_asks_for() {
         b.finish().unwrap()
     };
     let random = |s: f64| {
-        let cubics = crate::fixtures::random_cubics(s);
+        let cubics = fixtures::random_cubics(s);
         let mut b = PathBuilder::new();
         b.move_to(cubics[0][0].x, cubics[0][0].y);
         for [_, c1, c2, e] in cubics {
@@ -1115,7 +1122,7 @@ fn svg_arcs_are_within_three_levels_of_their_exact_coverage() {
 /// such lines took 4.8 s inside 10 × 10 pixels and 350 s inside one.
 #[test]
 fn pixels_crossed_by_hundreds_of_crossing_lines_are_exact() {
-    let mut r = crate::fixtures::unit_floats(41);
+    let mut r = fixtures::unit_floats(41);
     let pts: Vec<Point> = (0..600).map(|_| Point::new(r(), r())).collect();
     for size in [12u32, 2] {
         let s = size as f64 - 0.001;
@@ -1153,4 +1160,26 @@ fn pixels_crossed_by_hundreds_of_crossing_lines_are_exact() {
             );
         }
     }
+}
+
+#[test]
+fn a_glyph_too_large_for_dense_buffers_takes_the_row_rasterizer() {
+    // 'o' at 4000 px is about 2200 × 2300 pixels, over DENSE_MAX_PIXELS: it must be drawn by the
+    // row rasterizer (memory per row, not per pixel) and still be exact.
+    let data = std::fs::read(concat!(env!("CARGO_MANIFEST_DIR"), "/fonts/DejaVuSans.ttf")).unwrap();
+    let font = casteljau::font::Font::from_bytes(&data, 0).unwrap();
+    let g = font.glyph_id('o').unwrap();
+    let bm = font.rasterize(g, 4000.0).unwrap();
+    assert!(bm.width as usize * bm.height as usize > super::DENSE_MAX_PIXELS);
+    // The same glyph at 40 px, scaled: the ink (total coverage / 255) scales by 100².
+    let small = font.rasterize(g, 40.0).unwrap();
+    let ink =
+        |b: &casteljau::font::GlyphBitmap| b.data.iter().map(|&v| v as f64).sum::<f64>() / 255.0;
+    let ratio = ink(&bm) / (ink(&small) * 1e4);
+    assert!((ratio - 1.0).abs() < 2e-3, "ink ratio {ratio}");
+    // The middle of the left stroke is solid, the middle of the counter empty.
+    let row = bm.height as usize / 2;
+    let line = &bm.data[row * bm.width as usize..(row + 1) * bm.width as usize];
+    assert!(line.iter().take(bm.width as usize / 5).any(|&v| v == 255));
+    assert_eq!(line[bm.width as usize / 2], 0);
 }
