@@ -6,7 +6,7 @@ use casteljau::curve::{Bezier, CatmullRom, CubicBez, EndCondition, HermiteSpline
 use casteljau::flatten::flatten_cubic;
 use casteljau::geom::{Point, Vec2};
 use casteljau::image::draw::polygon_path;
-use casteljau::image::Color;
+use casteljau::image::{Color, Pixmap};
 
 #[derive(clap::Args)]
 pub struct Args {
@@ -176,54 +176,72 @@ pub fn run(a: Args) -> CliResult {
         }
     };
     let mut img = canvas(w, h, Color::WHITE)?;
-    let err = CliError::drawing;
-    let (curve_c, poly_c, ctrl_c, knot_c) = (
-        Color::rgba(20, 20, 20, 255),
-        Color::rgba(150, 150, 150, 255),
-        Color::rgba(220, 40, 40, 255),
-        Color::rgba(30, 80, 220, 255),
-    );
     if let Some(b) = &bezier {
-        if let Some(hull) = polygon_path(&b.convex_hull()) {
-            img.fill_simple(&hull, Color::rgba(120, 170, 255, 70))
-                .map_err(err)?;
-        }
-        img.stroke_polyline(b.points(), 1.0, poly_c).map_err(err)?;
-        let line: Vec<Point> = (0..=512)
-            .map(|i| b.eval(i as f64 / 512.0).unwrap_or(Point::ZERO))
-            .collect();
-        img.stroke_polyline(&line, 2.5, curve_c).map_err(err)?;
-        for p in b.points() {
-            img.dot(*p, 3.5, ctrl_c).map_err(err)?;
-        }
-        out!(
-            "Bézier curve of degree {}: one segment, no joints",
-            b.degree()
-        );
+        draw_bezier(&mut img, b)?;
     }
     if let Some(s) = &spline {
-        for seg in &s.segments {
-            img.stroke_polyline(seg, 1.0, poly_c).map_err(err)?;
-        }
-        for seg in &s.segments {
-            let c = CubicBez::new(seg[0], seg[1], seg[2], seg[3]);
-            let mut line = vec![c.p0];
-            flatten_cubic(&c, 0.05, |p| line.push(p));
-            img.stroke_polyline(&line, 2.5, curve_c).map_err(err)?;
-        }
-        for seg in &s.segments {
-            img.dot(seg[1], 3.0, ctrl_c).map_err(err)?;
-            img.dot(seg[2], 3.0, ctrl_c).map_err(err)?;
-        }
-        for p in &pts {
-            img.dot(*p, 4.0, knot_c).map_err(err)?;
-        }
-        let cont = s.continuity(1e-9);
-        out!("{} spline: {} segment(s)", a.kind, s.segments.len());
-        for (i, c) in cont.iter().enumerate() {
-            let p = pts.get(i + 1).copied().unwrap_or(Point::ZERO);
-            out!("joint {} at ({}, {}): {c}", i + 1, p.x, p.y);
-        }
+        draw_spline(&mut img, s, &pts, a.kind)?;
     }
     write_png(img.encode_png(), &a.output)
+}
+
+/// The plot's palette: the curve, the control polygon, control points and interpolated points.
+const CURVE: Color = Color::rgba(20, 20, 20, 255);
+const POLYGON: Color = Color::rgba(150, 150, 150, 255);
+const CONTROL: Color = Color::rgba(220, 40, 40, 255);
+const KNOT: Color = Color::rgba(30, 80, 220, 255);
+
+/// A Bézier curve with its convex hull, control polygon and points.
+fn draw_bezier(img: &mut Pixmap, b: &Bezier<Point>) -> CliResult {
+    let err = CliError::drawing;
+    if let Some(hull) = polygon_path(&b.convex_hull()) {
+        img.fill_simple(&hull, Color::rgba(120, 170, 255, 70))
+            .map_err(err)?;
+    }
+    img.stroke_polyline(b.points(), 1.0, POLYGON).map_err(err)?;
+    let line: Vec<Point> = (0..=512)
+        .map(|i| b.eval(i as f64 / 512.0).unwrap_or(Point::ZERO))
+        .collect();
+    img.stroke_polyline(&line, 2.5, CURVE).map_err(err)?;
+    for p in b.points() {
+        img.dot(*p, 3.5, CONTROL).map_err(err)?;
+    }
+    out!(
+        "Bézier curve of degree {}: one segment, no joints",
+        b.degree()
+    );
+    Ok(())
+}
+
+/// A spline's segments with their control polygons and points, and its joints' continuity.
+fn draw_spline(
+    img: &mut Pixmap,
+    s: &PiecewiseCubic<Point>,
+    pts: &[Point],
+    kind: Kind,
+) -> CliResult {
+    let err = CliError::drawing;
+    for seg in &s.segments {
+        img.stroke_polyline(seg, 1.0, POLYGON).map_err(err)?;
+    }
+    for seg in &s.segments {
+        let c = CubicBez::new(seg[0], seg[1], seg[2], seg[3]);
+        let mut line = vec![c.p0];
+        flatten_cubic(&c, 0.05, |p| line.push(p));
+        img.stroke_polyline(&line, 2.5, CURVE).map_err(err)?;
+    }
+    for seg in &s.segments {
+        img.dot(seg[1], 3.0, CONTROL).map_err(err)?;
+        img.dot(seg[2], 3.0, CONTROL).map_err(err)?;
+    }
+    for p in pts {
+        img.dot(*p, 4.0, KNOT).map_err(err)?;
+    }
+    let cont = s.continuity(1e-9);
+    out!("{} spline: {} segment(s)", kind, s.segments.len());
+    for (i, c) in cont.iter().enumerate() {
+        let p = pts.get(i + 1).copied().unwrap_or(Point::ZERO);
+        out!("joint {} at ({}, {}): {c}", i + 1, p.x, p.y);
+    }
+    Ok(())
 }

@@ -99,7 +99,8 @@ impl<V: VectorSpace> CatmullRom<V> {
         CatmullRom { ends, ..self }
     }
 
-    /// Build the spline through `points` (at least 2).
+    /// Build the spline through `points` (at least 2). (Some 120 lines: the input checks, then
+    /// the tangent rules of both families over one extended point list.)
     pub fn build<P: AffineSpace<Vector = V>>(
         &self,
         points: &[P],

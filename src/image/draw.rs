@@ -20,8 +20,8 @@ use crate::raster::RasterError;
 
 /// A polyline's points closer than this (pixels) to the last point kept are dropped: the
 /// stroke moves by less than that, and a curve projected into a point (a degenerate surface's
-/// wireframe) no longer gives a square per sample, turned every which way, all crossing in one
-/// pixel.
+/// wireframe) gives one square, not a square per sample turned every which way, all crossing
+/// in one pixel.
 const SHORTEST_SEGMENT: f64 = 1.0 / 256.0;
 
 /// A path covering a polyline stroked with `width` (square ends: each segment is a rectangle

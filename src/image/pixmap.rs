@@ -439,10 +439,9 @@ impl Compositor<'_> {
 
 /// The shortest run a [`Compositor`] that appends takes as a run: below it, appending the
 /// run's pixels with the span around it (blocks composited onto zeros on the stack) costs less
-/// than a call to copy them on their own. Callgrind, the paths bench's star at 1024 px: 16 %
-/// fewer instructions and 21 % fewer mispredicted branches than with 16. Written in place
-/// (over pixels already there, or a pixmap zeroed ahead), a span's pixels are each blended, and
-/// the default stays (the star at 4096 px: 11 % more instructions with 64).
+/// than a call to copy them on their own. Written in place (over pixels already there, or a
+/// pixmap zeroed ahead), a span's pixels are each blended, and the default of 16 stays. The
+/// figures are in docs/performance.md.
 const APPENDED_RUN_MIN: usize = 64;
 
 impl RowSink for Compositor<'_> {

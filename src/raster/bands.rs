@@ -323,9 +323,8 @@ pub(super) fn by_boundary(
         if pixels <= ONE_BAND_PIXELS || (pixels <= BAND_PIXELS && too_many_to_bin(pieces, pixels)) {
             // One band: the pieces go straight into it, as for a proved path. Past 2¹⁹ pixels
             // the cells of one band would not stay in cache, and the pieces are kept for bands
-            // of 2¹⁷ (at 1024 × 1024 the three circles of the paths bench 12 % faster and the
-            // star 5 %, best of 21), unless they are so many that bands would look through all of them
-            // anyway (`replay`; keeping a million pieces of a star {1001/500} cost 14 %).
+            // of 2¹⁷, unless they are so many that bands would look through all of them anyway
+            // (`replay`). The figures are in docs/performance.md.
             // Were the boundary refused after some pieces, the image is left unswept, and the
             // next one clears it.
             let mut s = sc.dense.begin_proved(width, height);
@@ -689,7 +688,7 @@ mod tests {
         .unwrap();
         let mut r = Rasterizer::new(w, h).unwrap();
         r.add_path(path, &Affine::IDENTITY, 0.005).unwrap();
-        (ours, r.to_mask(rule).unwrap().data)
+        (ours, r.mask(rule).unwrap().data)
     }
 
     #[test]

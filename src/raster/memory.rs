@@ -60,10 +60,9 @@ pub(crate) fn for_fill(len: usize, (width, height): (u32, u32)) -> Result<Vec<u8
 }
 
 /// Images from this many bytes on, larger than a core's cache, have their new pixels appended
-/// as a fill gives them (each byte stored once, not zeroed first: at 1024 × 1024 RGBA the
-/// circle of the paths bench filled 14 % faster, best of nine). Smaller ones stay in cache, where a row
-/// zeroed at once and then written in place costs less than appending span by span (about
-/// 5 % at 256 × 256).
+/// as a fill gives them (each byte stored once, not zeroed first). Smaller ones stay in cache,
+/// where a row zeroed at once and then written in place costs less than appending span by
+/// span. The figures are in docs/performance.md.
 pub(crate) const APPEND_FROM: usize = 1 << 21;
 
 /// Before a write at byte `start` of a row ending at byte `row_end`: grow `v` with zeros to

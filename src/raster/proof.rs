@@ -163,6 +163,9 @@ fn pieces_apart(contours: &[Vec<BezierPiece>], split: &mut Vec<(usize, usize)>) 
 /// [`pieces_apart`], returning once `limit` pairs of pieces have failed. With `fresh`, only the
 /// pieces marked there are tested (their turn, and every pair they are in): the others passed
 /// before.
+///
+/// Long (some 130 lines) because both ways of gathering pairs (every pair for a glyph's few
+/// pieces, the x order for many) feed the same pair test and the same split list.
 fn pieces_apart_until(
     contours: &[Vec<BezierPiece>],
     split: &mut Vec<(usize, usize)>,
@@ -234,9 +237,7 @@ fn pieces_apart_until(
     let apart_in_y = |a: &Bbox, b: &Bbox| (b.y0 > a.y1 + margin) | (a.y0 > b.y1 + margin);
     // The pairs whose boxes overlap are gathered without a branch for each pair looked at
     // (which ones overlap no branch predicts) and tested a chunk at a time: a small buffer, as
-    // it is zeroed on each
-    // call (one for every pair of 64 pieces was 4 KiB: callgrind counted 13 % fewer
-    // instructions for DejaVu Sans's proofs without it, the same mispredictions).
+    // it is zeroed on each call (one for every pair of 64 pieces would be 4 KiB).
     let mut gathered = Gathered {
         pairs: [(0, 0); Gathered::CHUNK],
         w: 0,
@@ -247,9 +248,8 @@ fn pieces_apart_until(
     if few {
         // A glyph's few pieces: every pair's boxes compared, one piece's box against those of
         // all the pieces after it into a mask (a loop the compiler vectorizes, two boxes at a
-        // time), whose set bits are the pairs kept. Against a pair buffer written for every
-        // pair looked at, 20 rounds of DejaVu Sans's proofs took 32.5 instead of 36.7 M
-        // instructions, Cantarell's 47.3 instead of 50.1 M (callgrind).
+        // time), whose set bits are the pairs kept, rather than a pair buffer written for
+        // every pair looked at.
         let n = all.len();
         let (mut lo, mut hi) = ([[0.0; ALL_PAIRS_MAX]; 2], [[0.0; ALL_PAIRS_MAX]; 2]);
         for (i, e) in all.iter().enumerate() {
@@ -708,9 +708,9 @@ mod tests {
         assert!(!winding_is_zero_or_one(&[a.clone(), c.clone()]));
     }
 
-    /// Found on 2026-12-16 in a debug build (`cargo test --locked`, overflow checks on): the
-    /// proof without a limit (`usize::MAX`) doubled the limit to compare the failures with it
-    /// and panicked on the first outline that failed; release builds wrapped and went on.
+    /// The proof without a limit (`usize::MAX`) must not double the limit to compare the
+    /// failures with it: with overflow checks on, that panicked on the first outline that
+    /// failed.
     #[test]
     fn a_failing_proof_without_a_limit_does_not_overflow() {
         let a = square(0.0, 0.0, 10.0, true);

@@ -366,7 +366,7 @@ fn open_contours_leaving_the_image_close_as_the_row_rasterizer_closes_them() {
             let got = fill_mask(&p, &Affine::IDENTITY, rule, 16, 16).unwrap().data;
             let mut r = Rasterizer::new(16, 16).unwrap();
             r.add_path(&p, &Affine::IDENTITY, 0.005).unwrap();
-            let want = r.to_mask(rule).unwrap().data;
+            let want = r.mask(rule).unwrap().data;
             let (off, x, y) = max_diff(&got, &want, 16);
             assert!(off <= 1, "{d} {rule:?}: off by {off} at ({x}, {y})");
         }
@@ -585,7 +585,7 @@ proptest! {
         let got = fill_mask(&p, &Affine::IDENTITY, rule, w, h).unwrap().data;
         let mut r = Rasterizer::new(w, h).unwrap();
         r.add_path(&p, &Affine::IDENTITY, 0.005).unwrap();
-        let want = r.to_mask(rule).unwrap().data;
+        let want = r.mask(rule).unwrap().data;
         let (off, x, y) = max_diff(&got, &want, w);
         prop_assert!(off <= 1, "off by {off} at ({x}, {y})");
     }
@@ -615,7 +615,7 @@ proptest! {
             .data;
         let mut r = Rasterizer::new(w, h).unwrap();
         r.add_path(&p, &Affine::IDENTITY, tol).unwrap();
-        let want = r.to_mask(rule).unwrap().data;
+        let want = r.mask(rule).unwrap().data;
         let (off, x, y) = max_diff(&got, &want, w);
         prop_assert!(off <= 2, "off by {off} at ({x}, {y})");
     }
@@ -803,7 +803,7 @@ fn fills_larger_than_a_band_match_the_row_rasterizer() {
     let row = |p: &Path, rule| {
         let mut r = Rasterizer::new(w, h).unwrap();
         r.add_path(p, &Affine::IDENTITY, 0.005).unwrap();
-        r.to_mask(rule).unwrap().data
+        r.mask(rule).unwrap().data
     };
     // Two overlapping 100-gons: the proof fails on a few pairs, so each band proves its pixels
     // one by one and computes the few where the outlines cross.
@@ -866,7 +866,7 @@ fn a_random_path_crossing_itself_everywhere_matches_the_row_rasterizer() {
             .data;
         let mut r = Rasterizer::new(s, s).unwrap();
         r.add_path(&path, &Affine::IDENTITY, 0.005).unwrap();
-        let want = r.to_mask(FillRule::NonZero).unwrap().data;
+        let want = r.mask(FillRule::NonZero).unwrap().data;
         let (off, x, y) = max_diff(&got, &want, s);
         assert!(off <= 3, "{s} px: off by {off} at ({x}, {y})");
         // Mostly covered, not empty (a fill that gave up would be far off anyway).
@@ -1135,7 +1135,7 @@ fn pixels_crossed_by_hundreds_of_crossing_lines_are_exact() {
             for k in 0..poly.len() {
                 rows.add_line(poly[k], poly[(k + 1) % poly.len()]);
             }
-            let by_rows = rows.to_mask(rule).unwrap();
+            let by_rows = rows.mask(rule).unwrap();
             let mut d = DenseRasterizer::new();
             d.begin_with_rule(size, size, rule);
             d.move_to(poly[0]);

@@ -93,6 +93,9 @@ pub fn render(patches: &[BezierPatch], o: &RenderOptions) -> Result<(Pixmap, Mes
     Ok((img, mesh))
 }
 
+/// Shade the mesh into `img`: each triangle's pixels through the union's coverage, nearest
+/// depth first, lit two-sided (the steps are the comments inside; some 120 lines, as the
+/// triangle loop shares the depth buffer, the light and the union).
 fn shade(
     img: &mut Pixmap,
     mesh: &Mesh,
@@ -224,7 +227,7 @@ fn shade(
 /// both leaves every winding number, and so the non-zero fill, exactly as it was. What remains
 /// is the silhouette and the folds, in an order fixed by the points, each edge as often as its
 /// net count. Inside the surface the union rasterizer then has no pieces to order: a mesh that
-/// projects into a sliver (a control point of 3.4 · 10³⁸ among unit ones) no longer gives its
+/// projects into a sliver (a control point of 3.4 · 10³⁸ among unit ones) does not give its
 /// few pixels every edge of its triangles.
 fn uncancelled_edges(tris: impl IntoIterator<Item = [Point; 3]>) -> Vec<(Point, Point)> {
     type Key = (u64, u64);

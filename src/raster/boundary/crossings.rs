@@ -20,6 +20,9 @@ pub(super) struct Tiles {
 /// branch each (which box pairs overlap no branch predicts) and go to `f` in chunks of about
 /// [`PAIRS_CHUNK`], `f(entries, pairs)`, as positions `(a, b)` in `entries`, so that `f` can
 /// test them in one long loop too.
+///
+/// Long (some 130 lines) because the tiles' counting, filling and visiting share their buffers
+/// and bounds, and the visit is one branch-free loop.
 pub(super) fn overlapping_pairs(
     boxes: &mut [Entry],
     t: &mut Tiles,

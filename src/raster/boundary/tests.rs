@@ -112,7 +112,7 @@ fn by_rows(polys: &[Vec<Point>], rule: FillRule, w: u32, h: u32) -> Vec<u8> {
             r.add_line(a, p[(i + 1) % p.len()]);
         }
     }
-    r.to_mask(rule).unwrap().data
+    r.mask(rule).unwrap().data
 }
 
 fn largest_difference(a: &[u8], b: &[u8]) -> u8 {

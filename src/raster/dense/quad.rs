@@ -5,8 +5,7 @@ use super::*;
 
 /// An arc's crossings are solved for first and merged when it crosses from `MERGE_FROM` pixel
 /// edges, and fewer than `MERGE_EDGES` each way ([`ProvedSink::monotone_quad`]); otherwise each
-/// is solved for once the one before it is crossed. Measured, DejaVu Sans's warm glyphs: the
-/// same time at 8 px, 2 % less at 24 px, 6–9 % at 48 px, 12 % at 100 px and 9 % at 200 px.
+/// is solved for once the one before it is crossed (docs/performance.md has the figures).
 pub(super) const MERGE_FROM: usize = 3;
 pub(super) const MERGE_EDGES: usize = 33;
 

@@ -73,7 +73,7 @@ fn both_in(polys: &[&[(f64, f64)]], w: u32, h: u32, by_contour: bool) -> (Vec<u8
     }
     let mut dense = vec![0; (w * h) as usize];
     let proved = d.finish(&mut dense);
-    let exact = r.to_mask(FillRule::NonZero).unwrap().data;
+    let exact = r.mask(FillRule::NonZero).unwrap().data;
     (dense, exact, proved)
 }
 
@@ -265,7 +265,7 @@ fn exact_and_fine<const M: bool>(
     }
     let mut out = vec![0; (w * h) as usize];
     sink.finish(&mut out);
-    (out, r.to_mask(FillRule::NonZero).unwrap().data)
+    (out, r.mask(FillRule::NonZero).unwrap().data)
 }
 
 #[test]

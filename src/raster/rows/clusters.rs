@@ -271,6 +271,9 @@ fn inside(w: i32, rule: FillRule) -> bool {
 /// integrated. The winding entering a column is a step function of y, carried from column to
 /// column as sorted break points, so the work grows with the pieces of each column, not with
 /// the square of the whole row's pieces.
+///
+/// Long (some 140 lines) because the column loop carries the entering winding and the
+/// sub-strips' state from one column to the next; its steps are the comments inside.
 #[allow(clippy::too_many_arguments)]
 pub(in crate::raster) fn cluster_coverage(
     cluster: &[Piece],

@@ -257,6 +257,10 @@ impl Rasterizer {
 
     /// [`Rasterizer::rasterize_into`] for the rows `y` with `rows[y]` only (all rows for
     /// `None`); with `use_runs` false, each row is one span.
+    ///
+    /// One function of some 200 lines: the row loop keeps its active edges, clusters, break
+    /// points and run buffers in the rasterizer's fields, borrowed once; cut into functions, each
+    /// would take most of them again as arguments.
     pub(crate) fn rasterize_rows(
         &mut self,
         rule: FillRule,
@@ -492,7 +496,7 @@ impl Rasterizer {
 
     /// Rasterize into a new mask of the rasterizer's size.
     #[cfg(test)]
-    pub fn to_mask(&mut self, rule: FillRule) -> Result<super::Mask, RasterError> {
+    pub fn mask(&mut self, rule: FillRule) -> Result<super::Mask, RasterError> {
         let mut m = super::Mask::new(self.width, self.height)?;
         let w = self.width as usize;
         self.rasterize(rule, |y, x0, cov| {

@@ -1,6 +1,6 @@
 //! Robustness: mutated fonts through the library, to find what panics on malformed tables.
 //!
-//! `cargo run --release --example mutate_fonts -- FONT FIRST COUNT [TABLES]` makes mutants
+//! `cargo run --release --manifest-path dev/Cargo.toml --bin mutate_fonts -- FONT FIRST COUNT [TABLES]` makes mutants
 //! `FIRST .. FIRST + COUNT` of `FONT` (one face; for a collection, its first): each changes one
 //! to eight random bytes of one table (of `TABLES`, comma-separated, or of the outline, metric,
 //! mapping and layout tables), then rasterizes every glyph (up to 400) at 8, 33 and 150 px,

@@ -4,7 +4,7 @@
 //! Each is filled into a 1024 × 1024 pixmap; the best of three times and a sum of the pixels
 //! are printed, to compare builds.
 //!
-//! `cargo run --release --example path_zoo`
+//! `cargo run --release --manifest-path dev/Cargo.toml --bin path_zoo`
 use casteljau::geom::{Affine, Point};
 use casteljau::image::{Paint, Pixmap};
 use casteljau::path::PathBuilder;

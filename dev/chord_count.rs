@@ -1,7 +1,7 @@
 //! Curves and chords per glyph at a size (printable ASCII, or the glyphs of `CHARS`), as the
 //! glyph rasterizer flattens them, and how many chords stay inside one pixel.
 //!
-//! `cargo run --release --example chord_count -- fonts/DejaVuSans.ttf 12 [TOLERANCE]`
+//! `cargo run --release --manifest-path dev/Cargo.toml --bin chord_count -- fonts/DejaVuSans.ttf 12 [TOLERANCE]`
 use casteljau::flatten::{uniform, DEFAULT_TOLERANCE};
 use casteljau::font::{decode_outline, Font, Verb};
 use casteljau::geom::Point;

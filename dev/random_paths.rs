@@ -1,6 +1,6 @@
 //! Robustness: random SVG path data filled into random pixmaps, to find what panics or hangs.
 //!
-//! `cargo run --release --example random_paths -- FIRST COUNT` fills cases `FIRST .. FIRST +
+//! `cargo run --release --manifest-path dev/Cargo.toml --bin random_paths -- FIRST COUNT` fills cases `FIRST .. FIRST +
 //! COUNT`: up to 40 random commands (every SVG command, absolute and relative) with ordinary,
 //! huge (10³⁰, 3.4 · 10³⁸, −10³⁰⁰) and tiny (10⁻³⁰⁰) numbers, into a pixmap of 1 to 300 px a
 //! side, under one of six transforms (scales from 10⁻³⁰⁰ to 10³⁰, a rotation, a flip), either

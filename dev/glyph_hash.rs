@@ -2,7 +2,7 @@
 //! offset), to check that a speed change leaves the output bit-identical: run it before and
 //! after and compare.
 //!
-//! `cargo run --release --example glyph_hash -- fonts/DejaVuSans.ttf`
+//! `cargo run --release --manifest-path dev/Cargo.toml --bin glyph_hash -- fonts/DejaVuSans.ttf`
 use casteljau::font::Font;
 fn main() {
     let a: Vec<String> = std::env::args().collect();
