@@ -3,9 +3,9 @@
 use super::color::{div255, linear_to_srgb, srgb_to_linear, Color};
 use crate::geom::Affine;
 use crate::path::Path;
+use crate::raster::memory::LazyBytes;
 use crate::raster::{check_size, fill_path_into, FillRule, Mask, RasterError, RowSink};
 use core::fmt;
-use std::sync::{Mutex, OnceLock};
 
 /// Where source-over compositing happens.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
@@ -72,28 +72,14 @@ impl From<RasterError> for ImageError {
 
 /// An RGBA8 image, premultiplied, sRGB-encoded, row-major, top row first.
 ///
-/// A new pixmap of under 32 MiB (`raster::memory::ZERO_AHEAD_FROM`) holds no pixels yet, only their memory: its first
-/// fill writes each row as it reaches it (zeros first, in cache just before they are drawn
-/// on, rather than the whole buffer ahead); anything that reads it first finds it zeroed.
+/// A new pixmap is transparent. Its memory is written when first needed: a first fill writes
+/// each row as it reaches it, rather than zeroing the whole buffer ahead.
+#[derive(Clone)]
 pub struct Pixmap {
     width: u32,
     height: u32,
-    /// The pixels, once written or read. (`OnceLock` and `Mutex` rather than their
-    /// single-thread kin, so that a pixmap is `Sync` as a plain buffer is.)
-    data: OnceLock<Vec<u8>>,
-    /// Until then, a new pixmap's memory: reserved, empty.
-    room: Mutex<Vec<u8>>,
-}
-
-impl Clone for Pixmap {
-    fn clone(&self) -> Pixmap {
-        Pixmap {
-            width: self.width,
-            height: self.height,
-            data: OnceLock::from(self.bytes().to_vec()),
-            room: Mutex::default(),
-        }
-    }
+    /// The pixels (see [`LazyBytes`] for when they are written).
+    data: LazyBytes,
 }
 
 impl PartialEq for Pixmap {
@@ -114,12 +100,6 @@ impl fmt::Debug for Pixmap {
     }
 }
 
-/// `v` (empty) grown to `len` zero bytes.
-fn zeros(mut v: Vec<u8>, len: usize) -> Vec<u8> {
-    v.resize(len, 0);
-    v
-}
-
 impl Pixmap {
     /// A transparent pixmap. Errors for a zero size or one too large to allocate.
     pub fn new(width: u32, height: u32) -> Result<Pixmap, RasterError> {
@@ -128,16 +108,10 @@ impl Pixmap {
             .checked_mul(height as usize)
             .and_then(|n| n.checked_mul(4));
         let len = len.ok_or(RasterError::too_large(width, height))?;
-        let room = crate::raster::memory::for_fill(len, (width, height))?;
-        if room.len() == len {
-            // Large: zeroed already.
-            return Ok(Pixmap::with(width, height, room));
-        }
         Ok(Pixmap {
             width,
             height,
-            data: OnceLock::new(),
-            room: Mutex::new(room),
+            data: LazyBytes::zeroed(len, (width, height))?,
         })
     }
 
@@ -146,31 +120,18 @@ impl Pixmap {
         Pixmap {
             width,
             height,
-            data: OnceLock::from(data),
-            room: Mutex::default(),
+            data: LazyBytes::from_vec(data),
         }
-    }
-
-    /// The reserved memory of a pixmap not yet written (empty once taken).
-    fn take_room(&self) -> Vec<u8> {
-        // A panic elsewhere cannot leave the memory half-made: take it either way.
-        let mut room = self.room.lock().unwrap_or_else(|e| e.into_inner());
-        core::mem::take(&mut *room)
     }
 
     /// The bytes, zeroed first if none were written yet.
     fn bytes(&self) -> &[u8] {
-        let len = self.width as usize * self.height as usize * 4;
-        self.data.get_or_init(|| zeros(self.take_room(), len))
+        self.data.get()
     }
 
     /// The bytes to write, zeroed first if none were written yet.
     fn bytes_mut(&mut self) -> &mut Vec<u8> {
-        let len = self.width as usize * self.height as usize * 4;
-        if self.data.get().is_none() {
-            let _ = self.data.set(zeros(self.take_room(), len));
-        }
-        self.data.get_mut().expect("set above")
+        self.data.get_mut()
     }
 
     /// A pixmap from premultiplied RGBA data.
@@ -204,7 +165,7 @@ impl Pixmap {
             return None;
         }
         // Nothing written yet: transparent, without zeroing the rest.
-        let Some(d) = self.data.get() else {
+        let Some(d) = self.data.written() else {
             return Some([0; 4]);
         };
         let o = (y as usize * self.width as usize + x as usize) * 4;
@@ -214,11 +175,11 @@ impl Pixmap {
     /// Fill every pixel with a colour (replacing, not blending).
     pub fn fill(&mut self, c: Color) {
         let (rows, row) = (self.height as usize, self.width as usize * 4);
-        if self.data.get().is_none() {
+        if self.data.written().is_none() {
             // Nothing written yet: the colour goes straight into the memory, not over zeros.
-            let mut v = self.take_room();
+            let (mut v, _) = self.data.take();
             extend_from(&mut v, &pattern(c.premultiplied(), row / 4), rows * row);
-            let _ = self.data.set(v);
+            self.data.put(v);
             return;
         }
         let data = self.bytes_mut();
@@ -255,8 +216,7 @@ impl Pixmap {
         let len = w as usize * h as usize * 4;
         // Nothing written yet: the rows are zeroed as the fill reaches them (the compositor
         // grows the buffer to each row it is given), the rest after it.
-        let zero = self.data.get().is_none();
-        let mut data = self.data.take().unwrap_or_else(|| self.take_room());
+        let (mut data, zero) = self.data.take();
         // Huge pages for the rows of a large shape (see `raster::memory`): the same bytes.
         crate::raster::memory::advise_for_fill(&mut data, (w, h, 4), path, transform);
         let mut sink = Compositor {
@@ -278,8 +238,7 @@ impl Pixmap {
             h,
             &mut sink,
         );
-        data.resize(len, 0);
-        let _ = self.data.set(data);
+        self.data.put(data);
         done
     }
 
@@ -693,7 +652,7 @@ mod tests {
     /// given zeros (written in place).
     fn fresh_and_given(w: u32, h: u32) -> (Pixmap, Pixmap) {
         let fresh = Pixmap::new(w, h).unwrap();
-        assert!(fresh.data.get().is_none(), "{w} × {h} is made lazily");
+        assert!(fresh.data.written().is_none(), "{w} × {h} is made lazily");
         let given = Pixmap::from_data(w, h, vec![0; w as usize * h as usize * 4]).unwrap();
         (fresh, given)
     }
@@ -716,7 +675,10 @@ mod tests {
     fn a_new_pixmap_reads_as_zeros_however_it_is_read() {
         let (a, b) = fresh_and_given(37, 11);
         assert_eq!(a.pixel(36, 10), Some([0; 4]));
-        assert!(a.data.get().is_none(), "a pixel read alone zeroes nothing");
+        assert!(
+            a.data.written().is_none(),
+            "a pixel read alone zeroes nothing"
+        );
         assert_eq!(a.clone(), b);
         assert_eq!(a.data(), b.data());
         assert_eq!(a.to_straight_rgba(), b.to_straight_rgba());

@@ -209,6 +209,95 @@ pub(crate) fn smaps_kb(addr: usize, field: &str) -> Option<u64> {
     None
 }
 
+/// The bytes behind a pixmap: written (zeroed first when read before any fill), or, for a new
+/// pixmap under [`ZERO_AHEAD_FROM`], only reserved, so that its first fill writes each row as it
+/// reaches it (zeros in cache just before they are drawn on). `OnceLock` and `Mutex` rather
+/// than their single-thread kin, so that a pixmap is `Sync` as a plain buffer is.
+#[derive(Debug, Default)]
+pub(crate) struct LazyBytes {
+    /// The bytes, once written or read.
+    data: std::sync::OnceLock<Vec<u8>>,
+    /// Until then, the reserved memory (empty once taken).
+    room: std::sync::Mutex<Vec<u8>>,
+    /// How many bytes there are.
+    len: usize,
+}
+
+impl LazyBytes {
+    /// `len` zero bytes for an image of `width × height`: zeroed ahead when large (and advised
+    /// for huge pages), else only reserved.
+    pub(crate) fn zeroed(len: usize, size: (u32, u32)) -> Result<LazyBytes, RasterError> {
+        let room = for_fill(len, size)?;
+        if room.len() == len {
+            return Ok(LazyBytes::from_vec(room));
+        }
+        Ok(LazyBytes {
+            data: std::sync::OnceLock::new(),
+            room: std::sync::Mutex::new(room),
+            len,
+        })
+    }
+
+    /// Bytes already written.
+    pub(crate) fn from_vec(data: Vec<u8>) -> LazyBytes {
+        let len = data.len();
+        LazyBytes {
+            data: std::sync::OnceLock::from(data),
+            room: Default::default(),
+            len,
+        }
+    }
+
+    /// The reserved memory of bytes not yet written (empty once taken).
+    fn take_room(&self) -> Vec<u8> {
+        // A panic elsewhere cannot leave the memory half-made: take it either way.
+        let mut room = self.room.lock().unwrap_or_else(|e| e.into_inner());
+        core::mem::take(&mut *room)
+    }
+
+    /// The bytes, zeroed first if none were written yet.
+    pub(crate) fn get(&self) -> &[u8] {
+        self.data.get_or_init(|| {
+            let mut v = self.take_room();
+            v.resize(self.len, 0);
+            v
+        })
+    }
+
+    /// The bytes to write, zeroed first if none were written yet.
+    pub(crate) fn get_mut(&mut self) -> &mut Vec<u8> {
+        self.get();
+        self.data.get_mut().expect("set by get")
+    }
+
+    /// The bytes if any were written or read, without zeroing anything.
+    pub(crate) fn written(&self) -> Option<&[u8]> {
+        self.data.get().map(|v| &v[..])
+    }
+
+    /// The memory for a fill that writes the bytes itself: the bytes written so far, or the
+    /// reserved memory (empty, `true`: every pixel is zero). Give it back with
+    /// [`LazyBytes::put`].
+    pub(crate) fn take(&mut self) -> (Vec<u8>, bool) {
+        match self.data.take() {
+            Some(v) => (v, false),
+            None => (self.take_room(), true),
+        }
+    }
+
+    /// The bytes a fill wrote (grown to the full length with zeros).
+    pub(crate) fn put(&mut self, mut v: Vec<u8>) {
+        v.resize(self.len, 0);
+        let _ = self.data.set(v);
+    }
+}
+
+impl Clone for LazyBytes {
+    fn clone(&self) -> LazyBytes {
+        LazyBytes::from_vec(self.get().to_vec())
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
