@@ -1,37 +1,27 @@
-//! The exact-area anti-aliased scanline rasterizer.
+//! Exact-area anti-aliased fills.
 //!
 //! # What it computes
 //! For each pixel `[x, x+1] × [y, y+1]` (y-down), the area of the part of the pixel inside the
-//! shape, under the non-zero or even-odd rule, as linear 8-bit coverage (`round(255 · area)`).
-//! Curves are flattened first ([`crate::flatten`]), so for paths with curves the result is exact
-//! for the polyline, which is within the tolerance of the curve.
+//! shape, under the non-zero or even-odd rule, as linear 8-bit coverage (`round(255 · area)`),
+//! for overlapping and self-intersecting outlines too. Curves are flattened first
+//! ([`crate::flatten`]), so for paths with curves the result is exact for the polyline, which is
+//! within the tolerance of the curve; the quadratics of proved glyphs are integrated exactly.
+//!
+//! # The public API
+//! - [`fill_mask`] and [`fill_mask_with_tolerance`]: a path into a [`Mask`] of coverage;
+//!   [`crate::image::Pixmap::fill_path`] composites the same coverage into a pixmap.
+//! - [`Scratch`]: the buffers every fill reuses, for callers that rasterize many glyphs.
+//! - [`winding_is_zero_or_one`]: the proof the fills run once per outline, for users who analyse
+//!   outlines of [`BezierPiece`]s.
 //!
 //! # How
-//! Signed area and cover are accumulated per cell, as in font-rs, FreeType's smooth rasterizer
-//! and stb_truetype v2 (no supersampling), one scanline at a time from a y-sorted edge list, so
-//! memory grows with the image width and the number of edges, never with width × height.
-//!
-//! Accumulation alone integrates the winding number over each pixel; mapping that integral to
-//! coverage is exact only when a pixel holds at most two adjacent winding values (as where one
-//! contour passes). Where pieces of different contours, or of crossing edges, share pixels in a
-//! row, this rasterizer splits the row into sub-strips at every end point and crossing, orders the
-//! pieces in each strip, keeps only those where the fill rule's inside/outside changes, and
-//! integrates those exactly: the coverage of self-intersecting and overlapping paths is then
-//! exact too.
-//!
-//! Glyphs and path fills ([`fill_path_rows`], [`crate::image::Pixmap::fill_path`]) take a faster
-//! road, [`DenseRasterizer`]: a `width × height` accumulation buffer (in bands of rows for large
-//! images) fed straight from the flattener, with no per-row edge lists. It is exact by proof
-//! rather than by construction: once per outline ([`winding_is_zero_or_one`]: every flattening
-//! of it has winding numbers 0 and one other value only). An outline or path the proof does not
-//! hold for (overlapping contours, crossings) is filled through the boundary of its inside: every
-//! line is cut at its crossings with the others, found exactly on an integer grid, and only the
-//! pieces where the fill rule's inside meets its outside are accumulated, counted (negatively
-//! where the inside is on their left) so that they bound windings 0 and 1 only. Contacts other
-//! than proper crossings (a vertex on another line, lines along one another) make that road
-//! refuse; then pixels are proved one by one as lines
-//! arrive, those that are not get their exact coverage from the lines of their row, and path
-//! fills whose crossings reach many rows go to the row rasterizer above.
+//! Several roads compute the same coverage at different costs: accumulation of area and cover
+//! into a dense buffer when the outline is proved to have windings 0 and 1 only; the boundary of
+//! the inside, with crossings found exactly on an integer grid, when it overlaps itself; a proof
+//! pixel by pixel with the unproved pixels computed on their own; and a scanline rasterizer with
+//! exact clusters, whose memory grows with the width only. One module (`raster/road.rs`) decides
+//! which runs; `docs/rasterizer.md` has the table, the conditions and the tests that prove each
+//! exact.
 //!
 //! # Robustness
 //! Every coordinate is clipped in `f64` before it becomes a cell index: paths partly or wholly
