@@ -56,6 +56,13 @@ use crate::curve::{CubicBez, Line, QuadBez};
 use crate::geom::{Point, Rect};
 use crate::path::{Path, PathEl, Segment};
 
+/// The share of the tolerance that bounds the chords of a quadratic, on every road that
+/// flattens one (the proved road integrates a glyph's quadratics exactly instead). A chord
+/// within `t` of its parabola leaves at most `⅔ · t` px² between them per pixel of arc, so at
+/// half the default tolerance a TrueType glyph stays under 1/255 of the exact area before
+/// rounding (`tests/integration/glyph_oracle.rs`), and a path's quadratics alike.
+pub const QUAD_TOLERANCE_SHARE: f64 = 0.5;
+
 /// The default tolerance for filling, in pixels: chosen so that glyph coverage stays within
 /// 3/255 of the exact area in every pixel (see the README's accuracy table).
 pub const DEFAULT_TOLERANCE: f64 = 0.005;

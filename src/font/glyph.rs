@@ -1,7 +1,7 @@
 //! Rasterizing one glyph.
 
 use super::{Font, FontError, GlyphId, Outline, Verb, MAX_PX_PER_EM};
-use crate::flatten::{uniform, DEFAULT_TOLERANCE};
+use crate::flatten::{uniform, DEFAULT_TOLERANCE, QUAD_TOLERANCE_SHARE};
 use crate::geom::{Affine, Point};
 use crate::raster::{dense_fits, fill_outline, LineSink, Lines, OutlineProof, Scratch};
 
@@ -247,13 +247,6 @@ impl<F: Fn((f32, f32)) -> Point + Copy> Lines for GlyphLines<'_, F> {
         emit(self.o, self.px, self.s, self.tolerance, sink)
     }
 }
-
-/// The share of the tolerance that bounds the chords of a quadratic the sink flattens (the
-/// proved sink integrates them exactly and ignores it). A chord within `t` of its parabola
-/// leaves at most `⅔ · t` px² per pixel of arc between them, so at half the default tolerance
-/// a TrueType glyph stays under 1/255 before rounding, within 1/255 of the exact area rounded
-/// (`tests/integration/glyph_oracle.rs`); at the whole tolerance it reached 1.67/255.
-const QUAD_TOLERANCE_SHARE: f64 = 0.5;
 
 /// Flatten an outline into a sink, mapping its points with `px`, a uniform scale by `s` (with a
 /// flip and a move, which leave chord counts alone).

@@ -23,9 +23,9 @@
 use super::boundary::{self, Signed};
 use super::dense::ProvedSink;
 use super::road::Scratch;
-use super::{BezierPiece, DenseRasterizer, FillRule, LineSink, RasterError, RowSink};
+use super::{BezierPiece, DenseRasterizer, FillRule, LineSink, RasterError, Rasterizer, RowSink};
 use crate::curve::{CubicBez, QuadBez};
-use crate::flatten::{self, uniform};
+use crate::flatten::{self, uniform, QUAD_TOLERANCE_SHARE};
 use crate::geom::{Affine, Point, Rect};
 use crate::path::{Path, PathEl, Segment};
 
@@ -317,7 +317,7 @@ pub(super) fn by_boundary(
     poly.clear();
     // Each line is searched for crossings, ordered and walked round: fewer lines pay for a
     // slower flattening.
-    add_lines_with(path, t, tolerance, (width, height), &mut poly, true);
+    add_lines_with(path, t, tolerance, (width, height), &mut poly);
     let found = poly.prepare().and_then(|pieces| {
         let pixels = width as usize * height as usize;
         if pixels <= ONE_BAND_PIXELS || (pixels <= BAND_PIXELS && too_many_to_bin(pieces, pixels)) {
@@ -476,7 +476,7 @@ pub(super) fn proved(path: &Path, t: &Affine, limit: usize) -> Result<(), usize>
 }
 
 /// What a path is flattened into: lines, contours closed explicitly.
-trait PathSink: LineSink {
+pub(super) trait PathSink: LineSink {
     fn close(&mut self);
     /// True when no more lines are wanted.
     fn done(&self) -> bool {
@@ -495,6 +495,37 @@ impl PathSink for DenseRasterizer {
     }
     fn done(&self) -> bool {
         self.gave_up()
+    }
+}
+
+/// The row rasterizer as a [`PathSink`]: each contour closed by a line back to its start.
+pub(super) struct RowLines<'a> {
+    pub(super) rows: &'a mut Rasterizer,
+    pub(super) start: Point,
+    pub(super) cur: Point,
+    pub(super) open: bool,
+}
+
+impl LineSink for RowLines<'_> {
+    #[inline]
+    fn move_to(&mut self, p: Point) {
+        self.close();
+        self.rows.begin_contour();
+        (self.start, self.cur, self.open) = (p, p, true);
+    }
+    #[inline]
+    fn line_to(&mut self, p: Point) {
+        self.rows.add_line(self.cur, p);
+        self.cur = p;
+    }
+}
+
+impl PathSink for RowLines<'_> {
+    fn close(&mut self) {
+        if self.open {
+            self.rows.add_line(self.cur, self.start);
+            (self.cur, self.open) = (self.start, false);
+        }
     }
 }
 
@@ -527,21 +558,24 @@ impl PathSink for Projected<'_> {
     }
 }
 
-/// Flatten the path into `ras`, whose image is `w × h`.
+/// Flatten the path into `ras`, whose image is `w × h`, by the one policy of every path road:
+/// curves whose control points miss the image are their chords; curves near it take equal
+/// steps, cubics through [`uniform::cubic_fewer`] (Wang's count, or fewer chords where a
+/// cubic's speed is uneven) and quadratics at [`QUAD_TOLERANCE_SHARE`] of the tolerance; curves
+/// reaching far outside take the clipping adaptive flattener, with the same tolerances.
 fn add_lines(path: &Path, t: &Affine, tolerance: f64, w: u32, h: u32, ras: &mut impl PathSink) {
-    add_lines_with(path, t, tolerance, (w, h), ras, false)
+    add_lines_with(path, t, tolerance, (w, h), ras)
 }
 
-/// [`add_lines`]; with `fewer`, cubics near the image take [`uniform::cubic_fewer`], for lines
-/// that are kept and crossed with one another (where each costs much more than its flattening).
-fn add_lines_with(
+/// [`add_lines`], the image's size as a pair.
+pub(super) fn add_lines_with(
     path: &Path,
     t: &Affine,
     tolerance: f64,
     (w, h): (u32, u32),
     ras: &mut impl PathSink,
-    fewer: bool,
 ) {
+    let quad_tolerance = tolerance * QUAD_TOLERANCE_SHARE;
     let image = Rect::new(0.0, 0.0, w as f64, h as f64);
     // Curves inside this box take the uniform flattener: their chord count is bounded by the
     // image's size.
@@ -586,10 +620,10 @@ fn add_lines_with(
                 let (p1, p2) = (*t * p1, *t * p2);
                 match road(&[cur, p1, p2]) {
                     Road::Chord => ras.line_to(p2),
-                    Road::Uniform => uniform::quad(cur, p1, p2, tolerance, |p| ras.line_to(p)),
+                    Road::Uniform => uniform::quad(cur, p1, p2, quad_tolerance, |p| ras.line_to(p)),
                     Road::Clipped => {
                         let s = Segment::Quad(QuadBez::new(cur, p1, p2));
-                        clipped(s, tolerance, clip, ras);
+                        clipped(s, quad_tolerance, clip, ras);
                     }
                 }
                 cur = p2;
@@ -598,10 +632,9 @@ fn add_lines_with(
                 let (p1, p2, p3) = (*t * p1, *t * p2, *t * p3);
                 match road(&[cur, p1, p2, p3]) {
                     Road::Chord => ras.line_to(p3),
-                    Road::Uniform if fewer => {
+                    Road::Uniform => {
                         uniform::cubic_fewer(cur, p1, p2, p3, tolerance, |p| ras.line_to(p))
                     }
-                    Road::Uniform => uniform::cubic(cur, p1, p2, p3, tolerance, |p| ras.line_to(p)),
                     Road::Clipped => {
                         let s = Segment::Cubic(CubicBez::new(cur, p1, p2, p3));
                         clipped(s, tolerance, clip, ras);

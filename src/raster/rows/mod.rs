@@ -9,9 +9,8 @@ pub(super) mod clusters;
 
 use super::clip;
 use super::{coverage, to_u8, FillRule, RasterError, RowSink, MAX_DIMENSION};
-use crate::flatten;
-use crate::geom::{Affine, Point, Rect};
-use crate::path::{Path, PathEl};
+use crate::geom::{Affine, Point};
+use crate::path::Path;
 use accumulate::{accumulate, Piece};
 use clusters as exact;
 
@@ -129,11 +128,6 @@ impl Rasterizer {
         self.index = self.index.wrapping_add(2);
     }
 
-    /// The image rectangle, grown a little so that clipping never cuts at a pixel edge.
-    fn clip_rect(&self) -> Rect {
-        Rect::new(0.0, 0.0, self.width as f64, self.height as f64).inflate(1.0)
-    }
-
     /// Add a line in pixel space; it joins the previous line of the same contour. Non-finite
     /// lines are skipped.
     pub fn add_line(&mut self, p0: Point, p1: Point) {
@@ -187,58 +181,17 @@ impl Rasterizer {
         if !transform.is_finite() || !tolerance.is_finite() {
             return Err(RasterError::NonFinite);
         }
-        let clip = self.clip_rect();
-        let t = *transform;
-        let mut start = Point::ZERO;
-        let mut cur = Point::ZERO;
-        let mut open = false;
-        for el in path.elements() {
-            match *el {
-                PathEl::MoveTo(p) => {
-                    if open {
-                        self.add_line(cur, start);
-                    }
-                    self.begin_contour();
-                    start = t * p;
-                    cur = start;
-                    open = false;
-                }
-                PathEl::LineTo(p) => {
-                    let p = t * p;
-                    self.add_line(cur, p);
-                    cur = p;
-                    open = true;
-                }
-                PathEl::QuadTo(p1, p) => {
-                    let q = crate::curve::QuadBez::new(cur, t * p1, t * p);
-                    let segs = core::iter::once(crate::path::Segment::Quad(q));
-                    flatten::flatten_clipped(segs, tolerance, Some(clip), |a, b| {
-                        self.add_line(a, b)
-                    });
-                    cur = q.p2;
-                    open = true;
-                }
-                PathEl::CubicTo(p1, p2, p) => {
-                    let c = crate::curve::CubicBez::new(cur, t * p1, t * p2, t * p);
-                    let segs = core::iter::once(crate::path::Segment::Cubic(c));
-                    flatten::flatten_clipped(segs, tolerance, Some(clip), |a, b| {
-                        self.add_line(a, b)
-                    });
-                    cur = c.p3;
-                    open = true;
-                }
-                PathEl::Close => {
-                    if open {
-                        self.add_line(cur, start);
-                    }
-                    cur = start;
-                    open = false;
-                }
-            }
-        }
-        if open {
-            self.add_line(cur, start);
-        }
+        // The flattening every path road shares (`bands::add_lines_with`), so that the road a
+        // path takes does not change its chords.
+        let size = (self.width, self.height);
+        let mut lines = super::bands::RowLines {
+            rows: self,
+            start: Point::ZERO,
+            cur: Point::ZERO,
+            open: false,
+        };
+        super::bands::add_lines_with(path, transform, tolerance, size, &mut lines);
+        super::bands::PathSink::close(&mut lines);
         Ok(())
     }
 
