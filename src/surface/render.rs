@@ -10,6 +10,26 @@
 //! triangles (each oriented the same way, filled non-zero) through the exact-area rasterizer,
 //! and blends that colour over the background. Inside the surface the union covers every pixel
 //! fully, so no seam can show; along the silhouette the coverage is exact.
+//!
+//! # Example
+//! ```
+//! use casteljau::geom::Point3;
+//! use casteljau::surface::render::{render, RenderOptions};
+//! use casteljau::surface::BezierPatch;
+//!
+//! // One bilinear patch, a square tilted towards the camera, shaded into 64 × 64 pixels.
+//! let square = BezierPatch::new(1, 1, vec![
+//!     Point3::new(-1.0, -1.0, 0.0), Point3::new(-1.0, 1.0, 0.0),
+//!     Point3::new(1.0, -1.0, 0.5), Point3::new(1.0, 1.0, 0.5),
+//! ])?;
+//! let options = RenderOptions { width: 64, height: 64, ..RenderOptions::default() };
+//! let (pixmap, mesh) = render(&[square], &options).unwrap();
+//! assert_eq!((pixmap.width(), pixmap.height()), (64, 64));
+//! assert!(!mesh.triangles.is_empty());
+//! // The middle of the image is the surface, not the white background.
+//! assert_ne!(pixmap.pixel(32, 32), Some([255, 255, 255, 255]));
+//! # Ok::<(), casteljau::surface::SurfaceError>(())
+//! ```
 
 pub use super::camera::Camera;
 use super::{tessellate, BezierPatch, Mesh};
