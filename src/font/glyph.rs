@@ -3,7 +3,7 @@
 use super::{Font, FontError, GlyphId, Outline, Verb, MAX_PX_PER_EM};
 use crate::flatten::{uniform, DEFAULT_TOLERANCE, QUAD_TOLERANCE_SHARE};
 use crate::geom::{Affine, Point};
-use crate::raster::{dense_fits, fill_outline, LineSink, Lines, OutlineProof, Scratch};
+use crate::raster::{fill_outline, proof_pays, LineSink, Lines, OutlineProof, Scratch};
 
 /// A glyph's coverage bitmap, positioned relative to the pen origin (y-down).
 #[derive(Clone, Debug, Default, PartialEq, Eq)]
@@ -208,7 +208,7 @@ fn rasterize_outline(
     // per-pixel proof, and at small sizes that one gives up on most rows (two contours share
     // pixels), which then go to the row rasterizer.
     let proof;
-    let (o, whole) = if !o.tried && dense_fits(w, h) {
+    let (o, whole) = if !o.tried && proof_pays(w, h) {
         proof = o.proof_with(scratch.proof_pieces());
         match &proof {
             Some(p) => (&**p, true),

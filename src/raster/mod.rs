@@ -68,7 +68,6 @@ use crate::path::Path;
 #[cfg(test)]
 pub(crate) use bands::BAND_PIXELS;
 use core::fmt;
-pub(crate) use dense::dense_fits;
 pub(crate) use dense::LineSink;
 #[cfg(test)]
 pub(crate) use dense::DENSE_MAX_PIXELS;
@@ -81,7 +80,7 @@ pub use proof::{winding_is_zero_or_one, BezierPiece};
 #[cfg(test)]
 pub(crate) use road::fill_contours;
 pub use road::Scratch;
-pub(crate) use road::{fill_outline, with_scratch, Lines, OutlineProof};
+pub(crate) use road::{fill_outline, proof_pays, with_scratch, Lines, OutlineProof};
 pub(crate) use road::{fill_path_into, fill_path_rows};
 pub(crate) use rows::Rasterizer;
 pub(crate) use rows::SpanSink;

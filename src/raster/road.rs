@@ -94,6 +94,12 @@ pub(crate) struct OutlineProof {
     pub(crate) by_contour: bool,
 }
 
+/// Whether proving an outline on the spot, before filling it into a `w × h` image, can pay:
+/// only the roads of images the dense buffers take use the proof.
+pub(crate) fn proof_pays(w: u32, h: u32) -> bool {
+    dense_fits(w, h)
+}
+
 /// Fill an outline under the non-zero rule into `data`, `w × h` linear 8-bit coverage, by the
 /// road the module doc's table gives.
 pub(crate) fn fill_outline(
