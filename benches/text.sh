@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Text to PNG as whole processes: casteljau against hb-view (Debian's libharfbuzz-bin) on the
-# same 1,000-word paragraph at 16 px, DejaVu Sans. hb-view does not wrap, so both get the
-# paragraph broken into lines of 12 words; casteljau also runs wrapping it itself at 800 px.
+# same 1,000-word paragraph at 16 px, DejaVu Sans, black on white as hb-view draws it. hb-view
+# does not wrap, so both get the paragraph broken into lines of 12 words; casteljau also runs
+# wrapping it itself at 800 px.
 # Reports the median wall time of 5 runs and the peak resident memory.
 # Usage: benches/text.sh   (needs hb-view: apt-get install libharfbuzz-bin)
 set -euo pipefail
@@ -32,7 +33,7 @@ measure() { # name, command...
   printf '%-34s %8s s %8s KiB\n' "$name" "$med" "$mem"
 }
 echo "1,000 words at 16 px, DejaVu Sans: median wall time of 5 runs, peak RSS"
-measure "casteljau, lines given" $bin text "$(cat "$tmp/lines.txt")" -f $font --font-size 16 -o "$tmp/c1.png"
-measure "casteljau, wrapped at 800 px" $bin text "$(cat "$tmp/para.txt")" -f $font --font-size 16 --width 800 -o "$tmp/c2.png"
+measure "casteljau, lines given" $bin text "$(cat "$tmp/lines.txt")" -f $font --font-size 16 --background white -o "$tmp/c1.png"
+measure "casteljau, wrapped at 800 px" $bin text "$(cat "$tmp/para.txt")" -f $font --font-size 16 --width 800 --background white -o "$tmp/c2.png"
 measure "hb-view, lines given" hb-view --font-size=16 --text-file="$tmp/lines.txt" -o "$tmp/h.png" $font
 rm -rf "$tmp"

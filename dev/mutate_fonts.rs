@@ -10,8 +10,8 @@
 //! `QUIET` is set). `DUMP=1` prints each mutant's bytes as `patch OFFSET BYTE (was B) in TABLE`.
 //! `FONT file` runs an already mutated file once and exits with status 3 if anything panicked.
 //!
-//! Build it without `--release` (`cargo build --example mutate_fonts --profile test`) to find
-//! arithmetic overflows too.
+//! Build it without `--release` (`cargo build --manifest-path dev/Cargo.toml --bin
+//! mutate_fonts`) to find arithmetic overflows too.
 use casteljau::font::{Font, GlyphId};
 use casteljau::text::{render, RenderStyle, TextOptions};
 use std::sync::atomic::{AtomicBool, AtomicU64, Ordering};

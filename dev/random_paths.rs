@@ -7,7 +7,7 @@
 //! fill rule and a tolerance from 10⁻⁹ to 5 px. Reported: `PANIC case N at FILE:LINE`,
 //! `ESCAPED case N: DATA ...` when a panic got out of the library, `SLOW case N` past a second;
 //! `V=1` prints every case before it runs. Build it without `--release` (`cargo build
-//! --example random_paths --profile test`) to find arithmetic overflows too.
+//! --manifest-path dev/Cargo.toml --bin random_paths`) to find arithmetic overflows too.
 use casteljau::geom::Affine;
 use casteljau::image::{Color, Paint, Pixmap};
 use casteljau::path::Path;
