@@ -26,24 +26,29 @@ pub struct FontFile {
     pub data: std::borrow::Cow<'static, [u8]>,
 }
 
+impl FontFile {
+    /// The file at `path`, read, or the embedded default for `None`.
+    pub fn open(path: Option<&str>) -> Result<FontFile, CliError> {
+        Ok(match path {
+            Some(f) => FontFile {
+                name: f.to_string(),
+                data: read_file(f)?.into(),
+            },
+            None => FontFile {
+                name: "embedded DejaVu Sans".into(),
+                data: DEFAULT_FONT.into(),
+            },
+        })
+    }
+}
+
 impl FontArgs {
     /// The font files named, read, or the embedded default when none is.
     pub fn files(&self) -> Result<Vec<FontFile>, CliError> {
         if self.fonts.is_empty() {
-            return Ok(vec![FontFile {
-                name: "embedded DejaVu Sans".into(),
-                data: DEFAULT_FONT.into(),
-            }]);
+            return Ok(vec![FontFile::open(None)?]);
         }
-        self.fonts
-            .iter()
-            .map(|f| {
-                Ok(FontFile {
-                    name: f.clone(),
-                    data: read_file(f)?.into(),
-                })
-            })
-            .collect()
+        self.fonts.iter().map(|f| FontFile::open(Some(f))).collect()
     }
 
     /// The one font of a command that takes one.

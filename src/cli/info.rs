@@ -1,6 +1,6 @@
 //! `casteljau info`: faces, names, outline format, glyph count, axes and instances.
 
-use super::common::{read_file, CliError, CliResult};
+use super::common::{CliError, CliResult, FontFile};
 use casteljau::font::Font;
 
 #[derive(clap::Args)]
@@ -11,13 +11,7 @@ pub struct Args {
 }
 
 pub fn run(a: Args) -> CliResult {
-    let (name, data) = match &a.font {
-        Some(f) => (f.clone(), std::borrow::Cow::from(read_file(f)?)),
-        None => (
-            "embedded DejaVu Sans".to_string(),
-            std::borrow::Cow::from(casteljau::font::DEFAULT_FONT),
-        ),
-    };
+    let FontFile { name, data } = FontFile::open(a.font.as_deref())?;
     let count = Font::face_count(&data).map_err(|e| CliError::input(format!("{}: {e}", name)))?;
     out!("{}: {count} face(s)", name);
     for i in 0..count {

@@ -210,10 +210,7 @@ pub(crate) fn fill_path_into(
     if proof == Err(bands::CROSSINGS) {
         // Crossings all over (the proof found that many pairs of pieces that meet): the row
         // rasterizer, without a dense pass that would give up.
-        let mut rows = Rasterizer::new(width, height)?;
-        rows.add_path(path, &t, tolerance)?;
-        rows.rasterize_into(rule, sink);
-        return Ok(());
+        return rows_from(path, &t, rule, tolerance, (width, height), 0, sink);
     }
     let proved = proof.is_ok();
     if proved && width as usize * height as usize > bands::ONE_BAND_PIXELS {
@@ -237,8 +234,9 @@ pub(crate) fn fill_path_into(
     })
 }
 
-/// What [`bands::each_band`] does when a band's per-pixel proof gives up: the row rasterizer
-/// draws the rest of the image, from row `y0`.
+/// The row rasterizer draws the image from row `y0` on (`moved` maps the path to that row at
+/// the top): for crossings all over, and when a band's per-pixel proof gives up
+/// ([`bands::each_band`]).
 pub(super) fn rows_from(
     path: &Path,
     moved: &Affine,

@@ -235,23 +235,22 @@ enum Expect {
 impl Expect {
     /// The expected coverage of every pixel of a `w × h` image, 0 to 255.
     fn pixels(self, rule: FillRule, w: u32, h: u32) -> Vec<f64> {
-        if let Expect::Reference(poly) = self {
-            let poly: Vec<Point> = poly.iter().map(|&(x, y)| Point::new(x, y)).collect();
-            return reference(&poly, rule, w as usize, h as usize)
-                .iter()
-                .map(|c| 255.0 * c)
-                .collect();
-        }
-        (0..w * h).map(|i| self.at(i % w, i / w)).collect()
-    }
-
-    fn at(self, x: u32, y: u32) -> f64 {
         match self {
-            Expect::All(v) => v as f64,
-            Expect::Reference(_) => unreachable!("pixels() computes these"),
-            Expect::RightOfDiagonal if y < x => 255.0,
-            Expect::RightOfDiagonal if y == x => 127.5,
-            Expect::RightOfDiagonal => 0.0,
+            Expect::All(v) => vec![v as f64; (w * h) as usize],
+            Expect::RightOfDiagonal => (0..w * h)
+                .map(|i| match (i % w).cmp(&(i / w)) {
+                    core::cmp::Ordering::Greater => 255.0,
+                    core::cmp::Ordering::Equal => 127.5,
+                    core::cmp::Ordering::Less => 0.0,
+                })
+                .collect(),
+            Expect::Reference(poly) => {
+                let poly: Vec<Point> = poly.iter().map(|&(x, y)| Point::new(x, y)).collect();
+                reference(&poly, rule, w as usize, h as usize)
+                    .iter()
+                    .map(|c| 255.0 * c)
+                    .collect()
+            }
         }
     }
 }

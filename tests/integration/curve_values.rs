@@ -31,14 +31,19 @@ fn assert_spline(
     }
     assert_eq!(s.segments.len(), expected.len(), "{name}: segment count");
     for (i, (seg, exp)) in s.segments.iter().zip(expected).enumerate() {
-        for (j, (p, &(x, y))) in seg.iter().zip(exp).enumerate() {
-            assert!(
-                (p.x - x).abs() < 1e-12 && (p.y - y).abs() < 1e-12,
-                "{name}: segment {i} control point {j} is ({}, {}), expected ({x}, {y})",
-                p.x,
-                p.y
-            );
-        }
+        assert_segment(&format!("{name}: segment {i}"), seg, exp);
+    }
+}
+
+/// Each of a segment's control points within 10⁻¹² of its expected value.
+fn assert_segment(name: &str, seg: &[Point; 4], expected: &[(f64, f64); 4]) {
+    for (j, (p, &(x, y))) in seg.iter().zip(expected).enumerate() {
+        assert!(
+            (p.x - x).abs() < 1e-12 && (p.y - y).abs() < 1e-12,
+            "{name}: control point {j} is ({}, {}), expected ({x}, {y})",
+            p.x,
+            p.y
+        );
     }
 }
 
@@ -184,14 +189,7 @@ fn kochanek_bartels_tangents_from_tension_continuity_and_bias() {
         (113.0 / 32.0, 223.0 / 32.0),
         (4.0, 9.0),
     ];
-    for (j, (p, &(x, y))) in seg.iter().zip(&expected).enumerate() {
-        assert!(
-            (p.x - x).abs() < 1e-12 && (p.y - y).abs() < 1e-12,
-            "control point {j} is ({}, {}), expected ({x}, {y})",
-            p.x,
-            p.y
-        );
-    }
+    assert_segment("Kochanek-Bartels segment 1", &seg, &expected);
     assert_eq!(s.knots, vec![0.0, 1.0, 2.0, 3.0]);
 }
 

@@ -41,7 +41,7 @@ fn in_hull(hull: &[Point], p: Point, eps: f64) -> bool {
 }
 
 proptest! {
-    #![proptest_config(crate::proptest_config(256, "curves"))]
+    #![proptest_config(crate::proptest_config(256, "proptest-regressions/integration/curves.txt"))]
 
     #[test]
     fn bernstein_is_a_partition_of_unity(n in 1usize..30, t in 0.0..=1.0f64) {

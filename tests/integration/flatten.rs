@@ -98,7 +98,7 @@ fn tol() -> impl Strategy<Value = f64> {
 }
 
 proptest! {
-    #![proptest_config(crate::proptest_config(1500, "flatten"))]
+    #![proptest_config(crate::proptest_config(1500, "proptest-regressions/integration/flatten.txt"))]
 
     #[test]
     fn quadratics_stay_within_tolerance(a in p(200.0), b in p(200.0), c in p(200.0), tol in tol()) {

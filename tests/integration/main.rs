@@ -13,13 +13,10 @@ mod golden;
 mod surfaces;
 mod tiny_skia_check;
 
-/// Proptest's settings for these tests: `cases` cases, with the failures found kept in the
-/// crate's one `proptest-regressions` folder, as `integration/NAME.txt` (the tests run from the
-/// package's root).
-fn proptest_config(cases: u32, name: &'static str) -> proptest::test_runner::Config {
+/// Proptest's settings for these tests: `cases` cases, with the failures found kept at `path`,
+/// in the crate's one `proptest-regressions` folder (the tests run from the package's root).
+fn proptest_config(cases: u32, path: &'static str) -> proptest::test_runner::Config {
     use proptest::test_runner::{Config, FileFailurePersistence};
-    let path: &'static str =
-        Box::leak(format!("proptest-regressions/integration/{name}.txt").into_boxed_str());
     Config {
         failure_persistence: Some(Box::new(FileFailurePersistence::Direct(path))),
         ..Config::with_cases(cases)

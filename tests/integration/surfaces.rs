@@ -32,7 +32,7 @@ fn close(a: Point3, b: Point3, tol: f64) -> bool {
 }
 
 proptest! {
-    #![proptest_config(crate::proptest_config(200, "surfaces"))]
+    #![proptest_config(crate::proptest_config(200, "proptest-regressions/integration/surfaces.txt"))]
 
     #[test]
     fn four_evaluations_agree_on_bicubics(p in patch(3, 3), u in 0.0..=1.0f64, v in 0.0..=1.0f64) {

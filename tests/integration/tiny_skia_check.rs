@@ -118,7 +118,7 @@ fn random_path(pts: &[Point], kinds: &[u8]) -> Path {
 }
 
 proptest! {
-    #![proptest_config(crate::proptest_config(200, "tiny_skia_check"))]
+    #![proptest_config(crate::proptest_config(200, "proptest-regressions/integration/tiny_skia_check.txt"))]
 
     #[test]
     fn random_curved_paths_agree(
