@@ -14,14 +14,10 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         .into_iter()
         .enumerate()
     {
-        let paint = Paint {
-            color: Color::parse("#1e6fd9")?,
-            fill_rule: rule,
-            ..Paint::default()
-        };
+        let paint = Paint::solid(Color::parse("#1e6fd9")?);
         // Path units to pixels: each star moved into its half of the image.
         let t = Affine::translate(5.0 + 110.0 * i as f64, 5.0);
-        pixmap.fill_path(&star, &paint, &t)?;
+        pixmap.fill_path(&star, &paint, rule, &t, None)?;
     }
     pixmap.save_png(&out)?;
     println!("wrote {out}");

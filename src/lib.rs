@@ -74,16 +74,20 @@ pub mod flatten;
 pub mod font;
 pub mod geom;
 pub mod image;
+pub mod paint;
 pub mod path;
 pub mod raster;
+pub mod stroke;
 pub mod surface;
 pub mod text;
 
 pub use font::{Font, GlyphBitmap, GlyphId};
 pub use geom::{Affine, Point, Rect, Vec2};
-pub use image::{BlendSpace, Color, Paint, Pixmap};
+pub use image::{BlendSpace, Color, Pixmap};
+pub use paint::{BlendMode, Paint, PixmapPaint, Shader};
 pub use path::{Path, PathBuilder};
-pub use raster::{fill_mask, FillRule, Mask};
+pub use raster::{fill_mask, FillRule, Mask, MaskType};
+pub use stroke::{LineCap, LineJoin, Stroke, StrokeDash};
 pub use text::{render as render_text, Align, RenderStyle, TextOptions};
 
 /// The README's Rust examples, compiled and run as doctests.

@@ -63,8 +63,9 @@ impl FontArgs {
 /// The paint options of the commands that draw a user's shapes (`text`, `path`).
 #[derive(clap::Args)]
 pub struct PaintArgs {
-    /// Colour of what is drawn: #rgb, #rrggbb, #rrggbbaa or a CSS name.
-    #[arg(long, default_value = "black")]
+    /// Colour of what is drawn (for `path`, its fill; `none` for no fill): #rgb, #rrggbb,
+    /// #rrggbbaa or a CSS name.
+    #[arg(long, visible_alias = "fill", default_value = "black")]
     pub color: String,
     /// Background colour, or transparent.
     #[arg(long, default_value = "transparent")]

@@ -97,11 +97,10 @@ impl Pixmap {
     pub fn fill_simple(&mut self, path: &Path, color: Color) -> Result<(), RasterError> {
         self.fill_path(
             path,
-            &Paint {
-                color,
-                ..Paint::default()
-            },
+            &Paint::solid(color),
+            crate::raster::FillRule::NonZero,
             &Affine::IDENTITY,
+            None,
         )
     }
     /// Stroke a polyline thinly.

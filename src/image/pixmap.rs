@@ -1,10 +1,13 @@
 //! The RGBA8 premultiplied pixmap.
 
 use super::color::{div255, linear_to_srgb, srgb_to_linear, Color};
-use crate::geom::Affine;
+use super::painter::Painter;
+use crate::geom::{Affine, Point, Rect};
+use crate::paint::{Paint, PixmapPaint};
 use crate::path::Path;
 use crate::raster::memory::LazyBytes;
 use crate::raster::{check_size, fill_path_into, FillRule, Mask, RasterError, RowSink};
+use crate::stroke::{Stroke, StrokeError};
 use core::fmt;
 
 /// Where source-over compositing happens.
@@ -15,30 +18,6 @@ pub enum BlendSpace {
     Srgb,
     /// In linear light: colours are decoded, blended by coverage, and encoded again.
     Linear,
-}
-
-/// How a fill is drawn.
-#[derive(Clone, Copy, Debug, PartialEq)]
-pub struct Paint {
-    /// The colour. Default: opaque black.
-    pub color: Color,
-    /// The fill rule. Default: non-zero.
-    pub fill_rule: FillRule,
-    /// The compositing space. Default: [`BlendSpace::Srgb`].
-    pub blend: BlendSpace,
-    /// Flattening tolerance in pixels. Default: [`crate::flatten::DEFAULT_TOLERANCE`].
-    pub tolerance: f64,
-}
-
-impl Default for Paint {
-    fn default() -> Self {
-        Paint {
-            color: Color::BLACK,
-            fill_rule: FillRule::NonZero,
-            blend: BlendSpace::Srgb,
-            tolerance: crate::flatten::DEFAULT_TOLERANCE,
-        }
-    }
 }
 
 /// Why an image operation failed.
@@ -188,9 +167,10 @@ impl Pixmap {
         fill_from(data, &pattern(c.premultiplied(), row / 4));
     }
 
-    /// Fill a path (in path units, mapped to pixels by `transform`) with the paint's colour,
-    /// fill rule, compositing space and flattening tolerance. Every pixel gets the exact area of
-    /// the (flattened) shape inside it as coverage.
+    /// Fill a path (in path units, mapped to pixels by `transform`) with a paint, under a
+    /// fill rule, through an optional clip mask of the pixmap's size. Every pixel gets the
+    /// exact area of the (flattened) shape inside it as coverage, times the mask's value
+    /// there (or 255 where its centre is inside, when the paint is not anti-aliased).
     ///
     /// ```
     /// use casteljau::{Affine, Color, FillRule, Paint, Path, Pixmap};
@@ -198,18 +178,261 @@ impl Pixmap {
     /// // A 10 × 10 square in path units, scaled 2× onto a 40 × 40 pixmap and moved right.
     /// let square = Path::from_svg("M 0 0 h 10 v 10 h -10 Z").unwrap();
     /// let mut pixmap = Pixmap::new(40, 40).unwrap();
-    /// let paint = Paint { color: Color::BLACK, fill_rule: FillRule::EvenOdd, ..Paint::default() };
     /// let t = Affine::translate(10.5, 0.0) * Affine::scale(2.0, 2.0);
-    /// pixmap.fill_path(&square, &paint, &t).unwrap();
+    /// pixmap.fill_path(&square, &Paint::default(), FillRule::EvenOdd, &t, None).unwrap();
     /// assert_eq!(pixmap.pixel(20, 10), Some([0, 0, 0, 255]));
     /// // The left edge at x = 10.5 covers half of column 10: alpha round(255 × ½).
     /// assert_eq!(pixmap.pixel(10, 10), Some([0, 0, 0, 128]));
     /// assert_eq!(pixmap.pixel(5, 10), Some([0, 0, 0, 0]));
     /// ```
+    ///
+    /// Errors: a transform or tolerance that is not finite; a mask of another size.
     pub fn fill_path(
         &mut self,
         path: &Path,
         paint: &Paint,
+        rule: FillRule,
+        transform: &Affine,
+        clip: Option<&Mask>,
+    ) -> Result<(), RasterError> {
+        self.fill_shaded(path, paint, rule, transform, transform, clip)
+    }
+
+    /// [`Pixmap::fill_path`] with the shader mapped to pixels by its own transform (a
+    /// hairline's outline is in pixels, its paint in the path's units).
+    fn fill_shaded(
+        &mut self,
+        path: &Path,
+        paint: &Paint,
+        rule: FillRule,
+        transform: &Affine,
+        shader_to_device: &Affine,
+        clip: Option<&Mask>,
+    ) -> Result<(), RasterError> {
+        let (w, h) = (self.width, self.height);
+        if let Some(m) = clip {
+            m.check_size(w, h)?;
+        }
+        if !shader_to_device.is_finite() {
+            return Err(RasterError::NonFinite);
+        }
+        match paint.solid_over() {
+            Some(color) if clip.is_none() => {
+                self.fill_solid(path, color, paint.blend, rule, paint.tolerance, transform)
+            }
+            _ => {
+                let Some(inv) = paint.shader.device_to_local(shader_to_device) else {
+                    // A shader squashed flat paints nothing.
+                    return Ok(());
+                };
+                let mut painter = Painter {
+                    px: self.data.get_mut(),
+                    width: w as usize,
+                    shader: &paint.shader,
+                    inv,
+                    mode: paint.blend_mode,
+                    space: paint.blend,
+                    clip,
+                    src: Vec::new(),
+                };
+                crate::raster::fill_path_painted(
+                    path,
+                    transform,
+                    rule,
+                    paint.tolerance,
+                    paint.anti_alias,
+                    w,
+                    h,
+                    &mut painter,
+                )
+            }
+        }
+    }
+
+    /// Stroke a path: fill its stroke outline ([`Path::stroke`], made in path units, so a
+    /// transform that stretches unevenly gives an elliptical pen, as SVG says) with a paint,
+    /// through an optional clip mask. A width of 0 is a hairline one device pixel wide.
+    ///
+    /// ```
+    /// use casteljau::stroke::{LineCap, Stroke};
+    /// use casteljau::{Affine, Color, Paint, Path, Pixmap};
+    ///
+    /// let mut pixmap = Pixmap::new(20, 20).unwrap();
+    /// let line = Path::from_svg("M 2 10 H 18").unwrap();
+    /// let stroke = Stroke { width: 2.0, line_cap: LineCap::Round, ..Stroke::default() };
+    /// pixmap.stroke_path(&line, &Paint::solid(Color::WHITE), &stroke, &Affine::IDENTITY, None)
+    ///     .unwrap();
+    /// assert_eq!(pixmap.pixel(10, 9), Some([255, 255, 255, 255]));
+    /// assert_eq!(pixmap.pixel(10, 8), Some([0, 0, 0, 0]));
+    /// ```
+    ///
+    /// Errors: as [`Path::stroke`] and [`Pixmap::fill_path`].
+    pub fn stroke_path(
+        &mut self,
+        path: &Path,
+        paint: &Paint,
+        stroke: &Stroke,
+        transform: &Affine,
+        clip: Option<&Mask>,
+    ) -> Result<(), StrokeError> {
+        stroke.check()?;
+        if !transform.is_finite() {
+            return Err(StrokeError::Raster(RasterError::NonFinite));
+        }
+        let (w, h) = (self.width as f64, self.height as f64);
+        let corners = [(0.0, 0.0), (w, 0.0), (w, h), (0.0, h)].map(|(x, y)| Point::new(x, y));
+        let outline;
+        let to_device;
+        if stroke.width == 0.0 {
+            // A hairline: the (dashed) path moved to pixels, stroked 1 px wide there.
+            let dashed = match &stroke.dash {
+                Some(_) => path.stroke_dashes(stroke)?,
+                None => path.clone(),
+            };
+            let hair = Stroke {
+                width: 1.0,
+                dash: None,
+                ..stroke.clone()
+            };
+            outline = dashed
+                .transform(transform)?
+                .stroke_within(&hair, 1.0, Some(corners))?;
+            to_device = Affine::IDENTITY;
+        } else {
+            let scale = transform.max_scale();
+            if scale == 0.0 {
+                return Ok(());
+            }
+            let image = transform.inverse().map(|inv| corners.map(|p| inv * p));
+            outline = path.stroke_within(stroke, scale, image)?;
+            to_device = *transform;
+        }
+        Ok(self.fill_shaded(
+            &outline,
+            paint,
+            FillRule::NonZero,
+            &to_device,
+            transform,
+            clip,
+        )?)
+    }
+
+    /// Fill a rectangle (in path units, mapped to pixels by `transform`).
+    ///
+    /// ```
+    /// use casteljau::{Affine, Color, Paint, Pixmap, Rect};
+    ///
+    /// let mut pixmap = Pixmap::new(4, 4).unwrap();
+    /// let r = Rect::new(1.0, 1.0, 3.0, 2.5);
+    /// pixmap.fill_rect(r, &Paint::solid(Color::BLACK), &Affine::IDENTITY, None).unwrap();
+    /// assert_eq!(pixmap.pixel(1, 1), Some([0, 0, 0, 255]));
+    /// assert_eq!(pixmap.pixel(1, 2), Some([0, 0, 0, 128]));
+    /// ```
+    ///
+    /// Errors: as [`Pixmap::fill_path`], and for a rectangle that is not finite.
+    pub fn fill_rect(
+        &mut self,
+        rect: Rect,
+        paint: &Paint,
+        transform: &Affine,
+        clip: Option<&Mask>,
+    ) -> Result<(), RasterError> {
+        let mut b = crate::path::PathBuilder::new();
+        b.move_to(rect.x0, rect.y0)
+            .line_to(rect.x1, rect.y0)
+            .line_to(rect.x1, rect.y1)
+            .line_to(rect.x0, rect.y1)
+            .close();
+        let path = b.finish().map_err(|_| RasterError::NonFinite)?;
+        self.fill_path(&path, paint, FillRule::NonZero, transform, clip)
+    }
+
+    /// Draw a pixmap (an image, or a layer drawn on its own) whose top-left corner is at
+    /// `(x, y)` in path units, mapped to pixels by `transform`: its pixels sampled as
+    /// `paint.quality` says, times `paint.opacity`, blended by `paint.blend_mode`, through an
+    /// optional clip mask. The image's edges are the exact area of its transformed rectangle;
+    /// at whole-pixel translations each pixel is the image's own.
+    ///
+    /// A layer is a transparent pixmap drawn into, then drawn with this: SVG's group
+    /// `opacity`, `mix-blend-mode` and `mask` (a mask made with [`Mask::from_pixmap`]).
+    ///
+    /// ```
+    /// use casteljau::paint::{BlendMode, PixmapPaint};
+    /// use casteljau::{Affine, Color, Pixmap};
+    ///
+    /// let mut layer = Pixmap::new(2, 2).unwrap();
+    /// layer.fill(Color::rgba(255, 0, 0, 255));
+    /// let mut pixmap = Pixmap::new(4, 4).unwrap();
+    /// pixmap.fill(Color::WHITE);
+    /// let paint = PixmapPaint { opacity: 0.5, blend_mode: BlendMode::Multiply, ..PixmapPaint::default() };
+    /// pixmap.draw_pixmap(1, 1, &layer, &paint, &Affine::IDENTITY, None).unwrap();
+    /// // Red multiplied onto white, at half opacity: (255, 128, 128).
+    /// assert_eq!(pixmap.pixel(1, 1), Some([255, 128, 128, 255]));
+    /// assert_eq!(pixmap.pixel(0, 0), Some([255, 255, 255, 255]));
+    /// ```
+    ///
+    /// Errors: as [`Pixmap::fill_path`], and for an opacity that is not finite.
+    pub fn draw_pixmap(
+        &mut self,
+        x: i32,
+        y: i32,
+        pixmap: &Pixmap,
+        paint: &PixmapPaint,
+        transform: &Affine,
+        clip: Option<&Mask>,
+    ) -> Result<(), RasterError> {
+        let at = Affine::translate(x as f64, y as f64);
+        let quality = match *transform * at {
+            Affine([1.0, 0.0, 0.0, 1.0, e, f]) if e.fract() == 0.0 && f.fract() == 0.0 => {
+                crate::paint::FilterQuality::Nearest
+            }
+            _ => paint.quality,
+        };
+        let shader = crate::paint::Pattern::new(
+            pixmap,
+            crate::paint::SpreadMode::Pad,
+            quality,
+            paint.opacity,
+            at,
+        )
+        .map_err(|_| RasterError::NonFinite)?;
+        let fill = Paint {
+            shader,
+            blend_mode: paint.blend_mode,
+            blend: paint.blend,
+            ..Paint::default()
+        };
+        let r = Rect::new(
+            x as f64,
+            y as f64,
+            x as f64 + pixmap.width as f64,
+            y as f64 + pixmap.height as f64,
+        );
+        self.fill_rect(r, &fill, transform, clip)
+    }
+
+    /// Multiply every pixel by a mask of the same size (`value / 255`): how a layer is masked
+    /// before it is drawn.
+    ///
+    /// Errors: a mask of another size.
+    pub fn apply_mask(&mut self, mask: &Mask) -> Result<(), RasterError> {
+        mask.check_size(self.width, self.height)?;
+        for (p, &m) in self.bytes_mut().chunks_exact_mut(4).zip(&mask.data) {
+            for c in p {
+                *c = div255(*c as u32 * m as u32);
+            }
+        }
+        Ok(())
+    }
+
+    /// Fill a path in one colour, source-over, anti-aliased: the fast compositor.
+    fn fill_solid(
+        &mut self,
+        path: &Path,
+        color: Color,
+        blend: BlendSpace,
+        rule: FillRule,
+        tolerance: f64,
         transform: &Affine,
     ) -> Result<(), RasterError> {
         let (w, h) = (self.width, self.height);
@@ -223,21 +446,13 @@ impl Pixmap {
             zero,
             data: &mut data,
             width: w as usize,
-            color: paint.color,
-            blend: paint.blend,
+            color,
+            blend,
             pattern: Vec::new(),
             append: len >= crate::raster::memory::APPEND_FROM,
             len,
         };
-        let done = fill_path_into(
-            path,
-            transform,
-            paint.fill_rule,
-            paint.tolerance,
-            w,
-            h,
-            &mut sink,
-        );
+        let done = fill_path_into(path, transform, rule, tolerance, w, h, &mut sink);
         self.data.put(data);
         done
     }
@@ -548,12 +763,17 @@ fn blend16(p: &mut [u8; 64], c: &[u8; 16], src: [u16; 4]) {
     *p = out;
 }
 
-/// [`blend16`] for one pixel `p` (4 bytes), coverage `cv`.
+/// [`blend16`] for one pixel `p` (4 bytes), coverage `cv`: `s·c + p·(1 − αs·c)` with `c =
+/// cv / 255`, rounded once (`(255·s·cv + p·(65025 − αs·cv)) / 65025`, at most 33,162,750:
+/// 32-bit lanes), so a pixel is within 1/255 of the exact source-over of the premultiplied
+/// colour (half of that from the colour's own rounding).
 #[inline(always)]
 fn blend1(p: &mut [u8], cv: u16, src: [u16; 4]) {
-    let inv = 255 - div255_16(src[3] * cv);
+    let cv = cv as u32;
+    let inv = 65025 - src[3] as u32 * cv;
     for k in 0..4 {
-        p[k] = (div255_16(src[k] * cv) + div255_16(p[k] as u16 * inv)) as u8;
+        let x = 255 * src[k] as u32 * cv + p[k] as u32 * inv;
+        p[k] = ((x + 32512) / 65025) as u8;
     }
 }
 

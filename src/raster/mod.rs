@@ -50,6 +50,7 @@
 //! assert!(evenodd.data.iter().all(|&c| c == 0));
 //! ```
 
+mod aliased;
 mod bands;
 mod boundary;
 mod clip;
@@ -81,7 +82,7 @@ pub use proof::{winding_is_zero_or_one, BezierPiece};
 pub(crate) use road::fill_contours;
 pub use road::Scratch;
 pub(crate) use road::{fill_outline, proof_pays, with_scratch, Lines, OutlineProof};
-pub(crate) use road::{fill_path_into, fill_path_rows};
+pub(crate) use road::{fill_path_into, fill_path_painted, fill_path_rows};
 pub(crate) use rows::Rasterizer;
 pub(crate) use rows::SpanSink;
 
@@ -111,6 +112,13 @@ pub enum RasterError {
     /// A transform or tolerance is not finite, or a point is not once transformed (it
     /// overflows).
     NonFinite,
+    /// A mask's size is not the image's.
+    MaskSize {
+        /// The image's width and height.
+        expected: (u32, u32),
+        /// The mask's.
+        got: (u32, u32),
+    },
     /// A pixel buffer's length does not match its size.
     WrongLength {
         /// Bytes needed.
@@ -133,6 +141,11 @@ impl fmt::Display for RasterError {
                     "pixel data of {got} bytes for an image that needs {expected}"
                 )
             }
+            RasterError::MaskSize { expected, got } => write!(
+                f,
+                "a mask of {}×{} for an image of {}×{}",
+                got.0, got.1, expected.0, expected.1
+            ),
             RasterError::NonFinite => write!(
                 f,
                 "transform or tolerance is not finite, or a point overflows under the transform"
@@ -203,6 +216,115 @@ impl Mask {
             0
         }
     }
+    /// The mask of a path (mapped to pixels by `transform`): the exact area of the path in
+    /// each pixel when `anti_alias`, else 255 where a pixel's centre is inside.
+    ///
+    /// ```
+    /// use casteljau::{Affine, FillRule, Mask, Path};
+    ///
+    /// let half = Path::from_svg("M 0 0 H 2.5 V 4 H 0 Z").unwrap();
+    /// let m = Mask::from_path(4, 4, &half, FillRule::NonZero, true, &Affine::IDENTITY).unwrap();
+    /// assert_eq!((m.get(1, 1), m.get(2, 1), m.get(3, 1)), (255, 128, 0));
+    /// let crisp = Mask::from_path(4, 4, &half, FillRule::NonZero, false, &Affine::IDENTITY)
+    ///     .unwrap();
+    /// assert_eq!((crisp.get(1, 1), crisp.get(2, 1), crisp.get(3, 1)), (255, 0, 0));
+    /// ```
+    pub fn from_path(
+        width: u32,
+        height: u32,
+        path: &Path,
+        rule: FillRule,
+        anti_alias: bool,
+        transform: &Affine,
+    ) -> Result<Mask, RasterError> {
+        if anti_alias {
+            return fill_mask(path, transform, rule, width, height);
+        }
+        let mut m = Mask::new(width, height)?;
+        let w = width as usize;
+        fill_path_painted(
+            path,
+            transform,
+            rule,
+            DEFAULT_TOLERANCE,
+            false,
+            width,
+            height,
+            &mut SpanSink(
+                |y: u32, x0: u32, cov: &[u8]| {
+                    let o = y as usize * w + x0 as usize;
+                    m.data[o..o + cov.len()].copy_from_slice(cov);
+                },
+                Vec::new(),
+            ),
+        )?;
+        Ok(m)
+    }
+
+    /// The mask of a pixmap: its alpha, or its luminance (SVG's `mask-type: luminance`,
+    /// `0.2125 R + 0.7154 G + 0.0721 B` of the premultiplied sRGB-encoded values, which is
+    /// the straight colour's luminance times alpha).
+    pub fn from_pixmap(pixmap: &crate::image::Pixmap, kind: MaskType) -> Mask {
+        let data = pixmap
+            .data()
+            .chunks_exact(4)
+            .map(|p| match kind {
+                MaskType::Alpha => p[3],
+                MaskType::Luminance => {
+                    let l = 0.2125 * p[0] as f32 + 0.7154 * p[1] as f32 + 0.0721 * p[2] as f32;
+                    (l + 0.5).min(255.0) as u8
+                }
+            })
+            .collect();
+        Mask {
+            width: pixmap.width(),
+            height: pixmap.height(),
+            data,
+        }
+    }
+
+    /// Intersect with another mask of the same size: each value becomes the product of the
+    /// two, `a · b / 255` rounded.
+    ///
+    /// ```
+    /// use casteljau::Mask;
+    ///
+    /// let mut a = Mask::new(2, 1).unwrap();
+    /// a.data.copy_from_slice(&[255, 128]);
+    /// let mut b = a.clone();
+    /// b.data.copy_from_slice(&[64, 128]);
+    /// a.intersect(&b).unwrap();
+    /// assert_eq!(a.data, [64, 64]);
+    /// assert!(a.intersect(&Mask::new(1, 1).unwrap()).is_err());
+    /// ```
+    pub fn intersect(&mut self, other: &Mask) -> Result<(), RasterError> {
+        self.check_size(other.width, other.height)?;
+        for (a, &b) in self.data.iter_mut().zip(&other.data) {
+            *a = crate::image::div255(*a as u32 * b as u32);
+        }
+        Ok(())
+    }
+
+    /// An error unless this mask is `width × height`.
+    pub(crate) fn check_size(&self, width: u32, height: u32) -> Result<(), RasterError> {
+        if (self.width, self.height) != (width, height) {
+            return Err(RasterError::MaskSize {
+                expected: (self.width, self.height),
+                got: (width, height),
+            });
+        }
+        Ok(())
+    }
+}
+
+/// Which values of a pixmap a mask is made of.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash)]
+pub enum MaskType {
+    /// Alpha.
+    #[default]
+    Alpha,
+    /// Luminance times alpha.
+    Luminance,
 }
 
 /// Coverage of an accumulated winding integral under a fill rule.

@@ -10,6 +10,7 @@
 //! | a proved path in an image over 2¹⁹ px | the same, flattened once and its lines binned into bands of 2¹⁷ px ([`super::bands`]) | cells stay in cache | `lines_given_again_to_each_band_miss_no_band` |
 //! | not proved; contours only cross | the boundary of the inside ([`super::boundary`]): crossings exact on an integer grid, only the pieces between inside and outside accumulated | overlapping glyph contours, self-crossing paths | `polygons_crossing_all_over_are_exact` |
 //! | contours touch other than by crossing, after the boundary's second try | the per-pixel proof ([`super::dense::DenseRasterizer`], by contour or by monotone chain), unproved pixels computed one by one ([`super::unproved`]) | what the boundary refuses | `grid_snapped_polygons_are_exact` |
+//! | the paint is not anti-aliased (`crispEdges`) | the aliased road ([`super::aliased`]): each pixel centre inside or not | `shape-rendering="crispEdges"` | `aliased_fill_covers_the_pixels_whose_centres_are_inside` |
 //! | 32 crossing pairs found by the proof, a quarter of a band's rows unproved, or an image over 2²² px | the row rasterizer ([`super::rows`]) | the reference, memory per row | `a_glyph_too_large_for_dense_buffers_takes_the_row_rasterizer` |
 
 use super::bands::{self, Band};
@@ -232,6 +233,29 @@ pub(crate) fn fill_path_into(
             sink,
         )
     })
+}
+
+/// Fill `path` as [`fill_path_into`] does when `anti_alias`, else aliased: 255 where a
+/// pixel's centre is inside, nothing elsewhere ([`super::aliased`]).
+#[allow(clippy::too_many_arguments)]
+pub(crate) fn fill_path_painted(
+    path: &Path,
+    transform: &Affine,
+    rule: FillRule,
+    tolerance: f64,
+    anti_alias: bool,
+    width: u32,
+    height: u32,
+    sink: &mut impl RowSink,
+) -> Result<(), RasterError> {
+    if anti_alias {
+        return fill_path_into(path, transform, rule, tolerance, width, height, sink);
+    }
+    check_size(width, height)?;
+    if !transform.is_finite() || !tolerance.is_finite() {
+        return Err(RasterError::NonFinite);
+    }
+    super::aliased::fill_aliased(path, transform, rule, tolerance, (width, height), sink)
 }
 
 /// The row rasterizer draws the image from row `y0` on (`moved` maps the path to that row at

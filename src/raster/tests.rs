@@ -425,7 +425,13 @@ fn points_that_overflow_under_the_transform_are_an_error() {
     );
     let mut px = casteljau::image::Pixmap::new(8, 8).unwrap();
     assert!(px
-        .fill_path(&p, &casteljau::image::Paint::default(), &t)
+        .fill_path(
+            &p,
+            &casteljau::image::Paint::default(),
+            FillRule::NonZero,
+            &t,
+            None
+        )
         .is_err());
 }
 
@@ -888,10 +894,13 @@ fn pixmaps_new_given_and_over_huge_pages_fill_alike() {
         let plain = vec![0u8; w as usize * h as usize * 4];
         let mut b = casteljau::image::Pixmap::from_data(w, h, plain.clone()).unwrap();
         let mut c = casteljau::image::Pixmap::from_data(w, h, plain).unwrap();
-        a.fill_path(&p, &paint, &Affine::IDENTITY).unwrap();
-        b.fill_path(&p, &paint, &Affine::IDENTITY).unwrap();
-        let m = fill_mask(&p, &Affine::IDENTITY, paint.fill_rule, w, h).unwrap();
-        c.draw_mask(&m, 0, 0, paint.color, paint.blend);
+        let rule = FillRule::NonZero;
+        a.fill_path(&p, &paint, rule, &Affine::IDENTITY, None)
+            .unwrap();
+        b.fill_path(&p, &paint, rule, &Affine::IDENTITY, None)
+            .unwrap();
+        let m = fill_mask(&p, &Affine::IDENTITY, rule, w, h).unwrap();
+        c.draw_mask(&m, 0, 0, casteljau::Color::BLACK, paint.blend);
         assert!(a.data() == b.data(), "{w} × {h}");
         assert!(a.data() == c.data(), "{w} × {h}");
         // The fill covers a good part of it, with partly covered edges.
@@ -928,14 +937,13 @@ proptest! {
             let poly: Vec<Point> =
                 pts.iter().map(|&(x, y)| Point::new(x * w as f64, y * h as f64)).collect();
             let paint = Paint {
-                color: Color::rgba(*c, c.wrapping_mul(7), 200, if *alpha > 128 { 255 } else { *alpha }),
-                fill_rule: if *evenodd { FillRule::EvenOdd } else { FillRule::NonZero },
                 blend: if *linear { BlendSpace::Linear } else { BlendSpace::Srgb },
-                ..Paint::default()
+                ..Paint::solid(Color::rgba(*c, c.wrapping_mul(7), 200, if *alpha > 128 { 255 } else { *alpha }))
             };
+            let rule = if *evenodd { FillRule::EvenOdd } else { FillRule::NonZero };
             let p = polygon_path(&poly);
-            a.fill_path(&p, &paint, &Affine::IDENTITY).unwrap();
-            b.fill_path(&p, &paint, &Affine::IDENTITY).unwrap();
+            a.fill_path(&p, &paint, rule, &Affine::IDENTITY, None).unwrap();
+            b.fill_path(&p, &paint, rule, &Affine::IDENTITY, None).unwrap();
         }
         prop_assert!(a.data() == b.data(), "{} × {}", w, h);
     }

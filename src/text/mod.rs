@@ -7,10 +7,11 @@
 //! each is rasterized at its sub-pixel phase, quantized to [`SUBPIXEL_STEPS`] steps per pixel.
 //!
 //! # Colour
-//! Glyph coverage is linear. [`draw`] composes in linear light by default
-//! ([`BlendSpace::Linear`]): a pixel half covered by black on white emits half the light of
-//! white, which keeps stems the same visual weight at every size. [`BlendSpace::Srgb`] blends
-//! the encoded values instead, as browsers do for text, which looks bolder and darker.
+//! Glyph coverage is linear. [`draw`] composes on the sRGB-encoded values by default
+//! ([`BlendSpace::Srgb`]), as browsers, SVG and every other drawing in casteljau do, which
+//! looks bolder and darker. [`BlendSpace::Linear`] composes in linear light instead: a pixel
+//! half covered by black on white emits half the light of white, which keeps stems the same
+//! visual weight at every size.
 //!
 //! # Example
 //! ```
@@ -391,7 +392,7 @@ pub struct RenderStyle {
     pub padding: u32,
     /// Image width; the text wraps at the width less the padding. Default: fit the text.
     pub width: Option<u32>,
-    /// Compositing space. Default: linear light.
+    /// Compositing space. Default: the sRGB-encoded values.
     pub blend: BlendSpace,
 }
 
@@ -402,7 +403,7 @@ impl Default for RenderStyle {
             background: Color::WHITE,
             padding: 16,
             width: None,
-            blend: BlendSpace::Linear,
+            blend: BlendSpace::Srgb,
         }
     }
 }

@@ -159,13 +159,14 @@ fn golden_text() {
 fn fill(d: &str, w: u32, h: u32, rule: FillRule, t: Affine, color: Color) -> Pixmap {
     let mut p = Pixmap::new(w, h).unwrap();
     p.fill(Color::WHITE);
-    let paint = Paint {
-        color,
-        fill_rule: rule,
-        ..Paint::default()
-    };
-    p.fill_path(&Path::from_svg(d).unwrap(), &paint, &t)
-        .unwrap();
+    p.fill_path(
+        &Path::from_svg(d).unwrap(),
+        &Paint::solid(color),
+        rule,
+        &t,
+        None,
+    )
+    .unwrap();
     p
 }
 

@@ -10,6 +10,7 @@ mod fonts;
 mod glyph_oracle;
 mod glyphs;
 mod golden;
+mod strokes;
 mod surfaces;
 mod tiny_skia_check;
 

@@ -70,9 +70,8 @@ fn a_new_pixmap_fills_as_a_zeroed_one_on_every_road() {
         .into_iter()
         .flat_map(|color| {
             [BlendSpace::Srgb, BlendSpace::Linear].map(|blend| Paint {
-                color,
                 blend,
-                ..Paint::default()
+                ..Paint::solid(color)
             })
         });
     for paint in paints {
@@ -84,16 +83,12 @@ fn a_new_pixmap_fills_as_a_zeroed_one_on_every_road() {
             );
             let (mut a, mut b) = fresh_and_given(w, h);
             let p = Path::from_svg(d).unwrap();
-            let paint = Paint {
-                fill_rule: rule,
-                ..paint
-            };
             for t in [
                 Affine::scale(k, k),
                 Affine::translate(7.5, -3.25) * Affine::scale(k, k),
             ] {
-                a.fill_path(&p, &paint, &t).unwrap();
-                b.fill_path(&p, &paint, &t).unwrap();
+                a.fill_path(&p, &paint, rule, &t, None).unwrap();
+                b.fill_path(&p, &paint, rule, &t, None).unwrap();
                 assert_eq!(a.data().len(), w as usize * h as usize * 4);
                 assert!(a.data() == b.data(), "{d} at {w} × {h}, {paint:?}");
             }
@@ -102,7 +97,13 @@ fn a_new_pixmap_fills_as_a_zeroed_one_on_every_road() {
     let (mut a, b) = fresh_and_given(30, 20);
     let p = Path::from_svg("M 1 1 L 20 1 L 20 20 Z").unwrap();
     assert!(a
-        .fill_path(&p, &Paint::default(), &Affine::scale(f64::NAN, 1.0))
+        .fill_path(
+            &p,
+            &Paint::default(),
+            FillRule::NonZero,
+            &Affine::scale(f64::NAN, 1.0),
+            None
+        )
         .is_err());
     assert_eq!(a, b);
 }
@@ -144,8 +145,14 @@ fn a_small_fill_writes_only_the_pages_it_covers() {
         let Some(before) = crate::raster::memory::smaps_kb(mid, "Rss") else {
             return;
         };
-        px.fill_path(&p, &Paint::default(), &Affine::IDENTITY)
-            .unwrap();
+        px.fill_path(
+            &p,
+            &Paint::default(),
+            FillRule::NonZero,
+            &Affine::IDENTITY,
+            None,
+        )
+        .unwrap();
         let after = crate::raster::memory::smaps_kb(mid, "Rss").unwrap();
         assert!(px.pixel(2001, 2001).unwrap()[3] == 255);
         if after.saturating_sub(before) <= 64 {
@@ -193,8 +200,14 @@ fn half_covered_pixel_blends() {
         .line_to(0.0, 1.0)
         .close();
     let path = b.finish().unwrap();
-    p.fill_path(&path, &Paint::default(), &Affine::IDENTITY)
-        .unwrap();
+    p.fill_path(
+        &path,
+        &Paint::default(),
+        FillRule::NonZero,
+        &Affine::IDENTITY,
+        None,
+    )
+    .unwrap();
     assert_eq!(p.pixel(0, 0), Some([127, 127, 127, 255]));
     assert_eq!(p.pixel(1, 0), Some([255, 255, 255, 255]));
     let mut q = Pixmap::new(1, 1).unwrap();
@@ -203,7 +216,8 @@ fn half_covered_pixel_blends() {
         blend: BlendSpace::Linear,
         ..Paint::default()
     };
-    q.fill_path(&path, &paint, &Affine::IDENTITY).unwrap();
+    q.fill_path(&path, &paint, FillRule::NonZero, &Affine::IDENTITY, None)
+        .unwrap();
     // Coverage 128/255 of black over white leaves 1 − 128/255 = 0.49804 of the light;
     // encoded: 1.055 · 0.49804^(1/2.4) − 0.055 = 0.73405 → 187.2 → 187.
     assert_eq!(q.pixel(0, 0), Some([187, 187, 187, 255]));
@@ -220,11 +234,16 @@ fn png_round_trip() {
 
 /// Source-over through coverage, channel by channel in `f64`: what the 16-bit lanes must
 /// give, bit for bit.
+/// Source-over of premultiplied `src` at coverage `c / 255` onto `d`, in f64, rounded once:
+/// `s·c/255 + d·(1 − αs·c/255²)`.
 fn over(src: [u8; 4], c: u8, d: [u8; 4]) -> [u8; 4] {
-    let r = |x: f64| (x / 255.0).round();
-    let s = src.map(|v| r(v as f64 * c as f64));
-    let inv = 255.0 - s[3];
-    [0, 1, 2, 3].map(|k| (s[k] + r(d[k] as f64 * inv)).min(255.0) as u8)
+    let c = c as f64 / 255.0;
+    let a = src[3] as f64 / 255.0 * c;
+    [0, 1, 2, 3].map(|k| {
+        (src[k] as f64 * c + d[k] as f64 * (1.0 - a))
+            .round()
+            .min(255.0) as u8
+    })
 }
 
 #[test]

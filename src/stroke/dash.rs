@@ -1,0 +1,70 @@
+//! Dashing, by kurbo's dash iterator (arc lengths to 10⁻⁶), with a cap on the dashes made.
+
+use super::{StrokeDash, StrokeError};
+use crate::geom::Point;
+use crate::path::{Path, PathBuilder, PathEl};
+
+/// The longest dash array accepted.
+pub const MAX_DASH_ARRAY: usize = 4096;
+
+/// The most dashes one stroke makes: a pattern that would make more (dashes of 10⁻⁹ along a
+/// path 10⁶ long) is an error, not a gigabyte of outline.
+pub const MAX_DASHES: usize = 1 << 18;
+
+fn to_kurbo(p: Point) -> kurbo::Point {
+    kurbo::Point::new(p.x, p.y)
+}
+
+fn from_kurbo(p: kurbo::Point) -> Point {
+    Point::new(p.x, p.y)
+}
+
+/// The dashes of `path` as open subpaths (a dash across a closed subpath's start is one
+/// subpath).
+pub(super) fn dash(path: &Path, d: &StrokeDash) -> Result<Path, StrokeError> {
+    let els = path.elements().iter().map(|el| match *el {
+        PathEl::MoveTo(p) => kurbo::PathEl::MoveTo(to_kurbo(p)),
+        PathEl::LineTo(p) => kurbo::PathEl::LineTo(to_kurbo(p)),
+        PathEl::QuadTo(a, p) => kurbo::PathEl::QuadTo(to_kurbo(a), to_kurbo(p)),
+        PathEl::CubicTo(a, b, p) => kurbo::PathEl::CurveTo(to_kurbo(a), to_kurbo(b), to_kurbo(p)),
+        PathEl::Close => kurbo::PathEl::ClosePath,
+    });
+    // At least this many dashes (chords are no longer than arcs): refused before dashing
+    // rather than after a quarter of a million.
+    let period: f64 = d.array.iter().sum();
+    let mut chords = 0.0;
+    let mut last = Point::ZERO;
+    for el in path.elements() {
+        match *el {
+            PathEl::MoveTo(p) => last = p,
+            PathEl::LineTo(p) | PathEl::QuadTo(_, p) | PathEl::CubicTo(_, _, p) => {
+                chords += last.distance(p);
+                last = p;
+            }
+            PathEl::Close => {}
+        }
+    }
+    if chords / period * (d.array.len() / 2) as f64 > MAX_DASHES as f64 {
+        return Err(StrokeError::TooManyDashes);
+    }
+    let mut b = PathBuilder::new();
+    let mut dashes = 0usize;
+    for el in kurbo::dash(els, d.offset, &d.array) {
+        match el {
+            kurbo::PathEl::MoveTo(p) => {
+                dashes += 1;
+                if dashes > MAX_DASHES {
+                    return Err(StrokeError::TooManyDashes);
+                }
+                b.push(PathEl::MoveTo(from_kurbo(p)))
+            }
+            kurbo::PathEl::LineTo(p) => b.push(PathEl::LineTo(from_kurbo(p))),
+            kurbo::PathEl::QuadTo(a, p) => b.push(PathEl::QuadTo(from_kurbo(a), from_kurbo(p))),
+            kurbo::PathEl::CurveTo(a, c, p) => {
+                b.push(PathEl::CubicTo(from_kurbo(a), from_kurbo(c), from_kurbo(p)))
+            }
+            kurbo::PathEl::ClosePath => b.push(PathEl::Close),
+        };
+    }
+    Ok(b.finish()?)
+}
