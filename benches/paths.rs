@@ -25,7 +25,8 @@ fn shapes(s: f64) -> Vec<(&'static str, Path, FillRule)> {
     }
     b.close();
     let random = b.finish().unwrap();
-    let circle = casteljau::image::draw::circle_path(Point::new(0.5 * s, 0.5 * s), 0.45 * s).unwrap();
+    let circle =
+        casteljau::image::draw::circle_path(Point::new(0.5 * s, 0.5 * s), 0.45 * s).unwrap();
     let mut b = PathBuilder::new();
     let n = 64;
     for k in 0..n {
@@ -64,12 +65,9 @@ fn shapes(s: f64) -> Vec<(&'static str, Path, FillRule)> {
 
 fn ours(path: &Path, rule: FillRule, size: u32) -> Pixmap {
     let mut px = Pixmap::new(size, size).unwrap();
-    let paint = Paint {
-        color: Color::rgba(20, 60, 200, 255),
-        fill_rule: rule,
-        ..Paint::default()
-    };
-    px.fill_path(path, &paint, &Affine::IDENTITY).unwrap();
+    let paint = Paint::solid(Color::rgba(20, 60, 200, 255));
+    px.fill_path(path, &paint, rule, &Affine::IDENTITY, None)
+        .unwrap();
     px
 }
 

@@ -65,17 +65,14 @@ fn main() {
     }
     b.close();
     let path = b.finish().unwrap();
-    let paint = Paint {
-        color: Color::rgba(20, 60, 200, 255),
-        fill_rule: rule,
-        ..Paint::default()
-    };
+    let paint = Paint::solid(Color::rgba(20, 60, 200, 255));
     let sum = std::env::var("SUM").is_ok();
     let t = std::time::Instant::now();
     let mut n = 0u64;
     for _ in 0..iters {
         let mut p = Pixmap::new(s, s).unwrap();
-        p.fill_path(&path, &paint, &Affine::IDENTITY).unwrap();
+        p.fill_path(&path, &paint, rule, &Affine::IDENTITY, None)
+            .unwrap();
         // One byte read keeps the fill; summing all of them would cost more than the fill
         // (`SUM=1`: a hash of every byte, to check that a change moved no pixel).
         n += if sum {
@@ -89,7 +86,8 @@ fn main() {
     println!("{n} {:?}/fill", t.elapsed() / iters);
     if let Ok(out) = std::env::var("OUT") {
         let mut p = Pixmap::new(s, s).unwrap();
-        p.fill_path(&path, &paint, &Affine::IDENTITY).unwrap();
+        p.fill_path(&path, &paint, rule, &Affine::IDENTITY, None)
+            .unwrap();
         p.save_png(out).unwrap();
     }
 }

@@ -94,16 +94,14 @@ fn main() {
             b.close();
         }
         let path = b.finish().unwrap();
-        let paint = Paint {
-            fill_rule: rule,
-            ..Paint::default()
-        };
+        let paint = Paint::default();
         let mut best = std::time::Duration::MAX;
         let mut sum = 0u64;
         for _ in 0..3 {
             let t = std::time::Instant::now();
             let mut px = Pixmap::new(1024, 1024).unwrap();
-            px.fill_path(&path, &paint, &Affine::IDENTITY).unwrap();
+            px.fill_path(&path, &paint, rule, &Affine::IDENTITY, None)
+                .unwrap();
             best = best.min(t.elapsed());
             sum = px.data().iter().map(|&v| v as u64).sum();
         }

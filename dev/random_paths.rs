@@ -98,12 +98,10 @@ fn main() {
                 return;
             };
             let paint = Paint {
-                color: Color::rgba(10, 20, 30, 200),
-                fill_rule: rule,
                 tolerance,
-                ..Paint::default()
+                ..Paint::solid(Color::rgba(10, 20, 30, 200))
             };
-            let _ = px.fill_path(&p, &paint, &t);
+            let _ = px.fill_path(&p, &paint, rule, &t, None);
         });
         if run.is_err() {
             println!("ESCAPED case {n}: {case}");

@@ -44,7 +44,7 @@ pub(crate) fn to_linear(c: [f32; 4]) -> [f32; 4] {
 }
 
 /// A stored pixel in `[0, 1]`, in the blend space.
-#[inline]
+#[inline(always)]
 fn load(p: &[u8], space: BlendSpace) -> [f32; 4] {
     match space {
         BlendSpace::Srgb => [p[0], p[1], p[2], p[3]].map(|v| v as f32 * (1.0 / 255.0)),
@@ -61,7 +61,7 @@ fn load(p: &[u8], space: BlendSpace) -> [f32; 4] {
 }
 
 /// Store a premultiplied colour of the blend space, rounded, no channel over alpha.
-#[inline]
+#[inline(always)]
 fn store(p: &mut [u8], c: [f32; 4], space: BlendSpace) {
     let a = (c[3].clamp(0.0, 1.0) * 255.0 + 0.5) as u8;
     match space {
@@ -97,6 +97,33 @@ impl Painter<'_, '_> {
             }
         }
         let row = y as usize * self.width;
+        if self.mode == BlendMode::SourceOver && self.space == BlendSpace::Srgb {
+            // Source-over on the encoded values: `s·c + d·(1 − αs·c)`, the same formula as
+            // the general road's, without its steps.
+            for i in 0..n {
+                let x = x0 as usize + i;
+                let m = self.clip.map_or(255, |m| m.data[row + x]) as u32;
+                let c = cov(i) as u32 * m;
+                if c == 0 {
+                    continue;
+                }
+                let cf = c as f32 * (1.0 / 65025.0);
+                let s = self.src[i];
+                let o = (row + x) * 4;
+                let p = &mut self.px[o..o + 4];
+                if cf == 1.0 && s[3] == 1.0 {
+                    store(p, s, BlendSpace::Srgb);
+                    continue;
+                }
+                let k = 1.0 - s[3] * cf;
+                let mut out = [0.0f32; 4];
+                for j in 0..4 {
+                    out[j] = s[j] * cf + p[j] as f32 * (1.0 / 255.0) * k;
+                }
+                store(p, out, BlendSpace::Srgb);
+            }
+            return;
+        }
         for i in 0..n {
             let x = x0 as usize + i;
             let m = self.clip.map_or(255, |m| m.data[row + x]) as u32;

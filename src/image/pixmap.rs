@@ -744,14 +744,6 @@ fn fill_pixels(px: &mut [u8], v: [u8; 4]) {
     }
 }
 
-/// `x / 255` rounded, for `x` ≤ 255 · 255, in 16 bits (no step overflows: `x + 128` is at
-/// most 65,152 and the rounding term at most 254), as [`div255`].
-#[inline(always)]
-fn div255_16(x: u16) -> u16 {
-    let x = x + 128;
-    (x + (x >> 8)) >> 8
-}
-
 /// Source-over of premultiplied `src` through 16 coverages onto 16 pixels, in 16-bit lanes
 /// that vectorize on any x86-64 (no branch per pixel).
 #[inline(always)]

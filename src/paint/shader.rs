@@ -159,6 +159,7 @@ impl Gradient {
 
     /// The colour at `t` (any value; the spread maps it into `[0, 1]`), premultiplied and
     /// sRGB-encoded, in `[0, 1]`.
+    #[inline]
     pub fn color_at(&self, t: f32) -> [f32; 4] {
         let c = self.interpolated(self.spread_t(t));
         match self.interpolation {
@@ -180,7 +181,12 @@ impl Gradient {
         let o = &self.offsets;
         let n = o.len();
         // The first stop past `t`: at a shared offset the later stop wins from there on.
-        let i = o.partition_point(|&v| v <= t);
+        let i = if n <= 16 {
+            // Counted without branches: t jumps about from pixel to pixel in a radial gradient.
+            o.iter().map(|&v| (v <= t) as usize).sum()
+        } else {
+            o.partition_point(|&v| v <= t)
+        };
         if i == 0 {
             return self.colors[0];
         }
@@ -190,7 +196,12 @@ impl Gradient {
         let (t0, t1) = (o[i - 1], o[i]);
         let f = if t1 > t0 { (t - t0) / (t1 - t0) } else { 1.0 };
         let (a, b) = (self.colors[i - 1], self.colors[i]);
-        [0, 1, 2, 3].map(|k| a[k] + (b[k] - a[k]) * f)
+        [
+            a[0] + (b[0] - a[0]) * f,
+            a[1] + (b[1] - a[1]) * f,
+            a[2] + (b[2] - a[2]) * f,
+            a[3] + (b[3] - a[3]) * f,
+        ]
     }
 }
 

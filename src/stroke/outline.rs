@@ -64,6 +64,81 @@ fn crossing(a0: Point, a1: Point, b0: Point, b1: Point) -> Option<Point> {
     (t > 0.0 && t < 1.0 && u > 0.0 && u < 1.0).then(|| a0 + r * t)
 }
 
+/// One step of a contour, from the point the step before ended at.
+#[derive(Clone, Copy, Debug)]
+enum El {
+    Line(Point),
+    Cubic(Point, Point, Point),
+}
+
+impl El {
+    fn end(self) -> Point {
+        match self {
+            El::Line(p) | El::Cubic(_, _, p) => p,
+        }
+    }
+}
+
+/// The points of a contour from `start` through `els`, control points too (whose polygon has
+/// the contour's orientation, for the arcs of at most a quarter turn made here).
+fn hull(start: Point, els: &[El], out: &mut Vec<Point>) {
+    out.clear();
+    out.push(start);
+    for e in els {
+        match *e {
+            El::Line(p) => out.push(p),
+            El::Cubic(a, b, p) => out.extend([a, b, p]),
+        }
+    }
+}
+
+/// `els` from `start` traversed backwards: the steps from their end back to `start`.
+fn reversed(start: Point, els: &[El]) -> Vec<El> {
+    let mut out = Vec::with_capacity(els.len());
+    for i in (0..els.len()).rev() {
+        let to = if i == 0 { start } else { els[i - 1].end() };
+        out.push(match els[i] {
+            El::Line(_) => El::Line(to),
+            El::Cubic(a, b, _) => El::Cubic(b, a, to),
+        });
+    }
+    out
+}
+
+/// The ribbon being built: the contour of the pieces merged so far, which all turn one way.
+///
+/// Pieces sharing an edge add up: a quadrilateral's end edge `a → b` is the next one's start
+/// edge `b → a` reversed, and a join or cap meets the ribbon along a normal segment through
+/// its pivot `p`, so the sum of their boundaries is one contour (the left points forward, a
+/// cap, the right points backward, a cap) whose winding number is the sum of theirs: 1 or
+/// more on their union, 0 elsewhere, when they all turn the same way.
+#[derive(Default)]
+struct Ribbon {
+    /// The left side (`p + n·h`) from its start, forward.
+    a0: Point,
+    left: Vec<El>,
+    /// The right side (`p − n·h`) from its start, forward (traversed backward).
+    b0: Point,
+    right: Vec<El>,
+    /// The end cap, from the last left point to the last right point.
+    end_cap: Vec<El>,
+    /// The start cap, from the first right point to the first left point.
+    start_cap: Vec<El>,
+    /// The orientation every piece shares (the sign of its shoelace area), 0 when empty.
+    sign: f64,
+}
+
+impl Ribbon {
+    fn ends(&self) -> Option<(Point, Point)> {
+        (self.sign != 0.0).then(|| {
+            (
+                self.left.last().map_or(self.a0, |e| e.end()),
+                self.right.last().map_or(self.b0, |e| e.end()),
+            )
+        })
+    }
+}
+
 /// The outline being built.
 struct Outline<'a> {
     b: PathBuilder,
@@ -76,10 +151,15 @@ struct Outline<'a> {
     pieces: usize,
     /// The device image's corners in path units, when known.
     image: Option<[Point; 4]>,
-    /// The ribbon being built: its left and right edges' points, and its orientation.
-    left: Vec<Point>,
-    right: Vec<Point>,
-    sign: f64,
+    ribbon: Ribbon,
+    /// The start cap of the subpath, until its first quadrilateral takes it: the end point
+    /// and the direction out of the path there.
+    pending_cap: Option<(Point, Vec2)>,
+    /// Scratch for orientations.
+    pts: Vec<Point>,
+    /// The largest turn of a piece whose offsets stay within `tol` of its quadrilateral's
+    /// edges: `2 acos(1 − tol / 2h)`.
+    turn_limit: f64,
 }
 
 /// The stroke outline of `path` with half-width `h`, within `tol` (path units).
@@ -98,9 +178,17 @@ pub(super) fn outline(
         eps: tol * 1e-3,
         pieces: 0,
         image,
-        left: Vec::new(),
-        right: Vec::new(),
-        sign: 0.0,
+        ribbon: Ribbon::default(),
+        pending_cap: None,
+        pts: Vec::new(),
+        turn_limit: {
+            let x = 1.0 - 0.5 * tol / h;
+            if x <= -1.0 {
+                f64::INFINITY
+            } else {
+                2.0 * x.acos()
+            }
+        },
     };
     let mut segs: Vec<Seg> = Vec::new();
     let (mut start, mut cur) = (Point::ZERO, Point::ZERO);
@@ -157,46 +245,66 @@ impl Outline<'_> {
         Ok(())
     }
 
-    /// Emit a closed polygon, turned counter-clockwise.
-    fn polygon(&mut self, pts: &[Point]) -> Result<(), StrokeError> {
-        let a = area2(pts);
-        if a.abs() <= self.eps * self.eps || pts.len() < 3 {
+    /// The orientation of the contour from `start` through `els`: the sign of its hull's
+    /// shoelace area, 0 when it has none to speak of.
+    fn sign_of(&mut self, start: Point, els: &[El]) -> f64 {
+        let mut pts = core::mem::take(&mut self.pts);
+        hull(start, els, &mut pts);
+        let a = area2(&pts);
+        self.pts = pts;
+        if a.abs() <= self.eps * self.eps {
+            0.0
+        } else {
+            a.signum()
+        }
+    }
+
+    /// Emit a closed contour from `start` through `els` (`sign` its orientation), turned
+    /// counter-clockwise.
+    fn contour(&mut self, start: Point, els: &[El], sign: f64) -> Result<(), StrokeError> {
+        if sign == 0.0 || els.is_empty() {
             return Ok(());
         }
         self.count()?;
-        let n = pts.len();
-        for i in 0..n {
-            let p = if a > 0.0 { pts[i] } else { pts[n - 1 - i] };
-            if i == 0 {
-                self.b.move_to(p.x, p.y);
-            } else {
-                self.b.line_to(p.x, p.y);
-            }
+        let rev;
+        let (start, els) = if sign < 0.0 {
+            rev = reversed(start, els);
+            (els[els.len() - 1].end(), &rev[..])
+        } else {
+            (start, els)
+        };
+        self.b.move_to(start.x, start.y);
+        for e in els {
+            match *e {
+                El::Line(p) => self.b.line_to(p.x, p.y),
+                El::Cubic(a, c, p) => self.b.cubic_to(a.x, a.y, c.x, c.y, p.x, p.y),
+            };
         }
         self.b.close();
         Ok(())
     }
 
-    /// Emit the sector of the circle of radius `h` about `c` from direction `u` (a unit
-    /// vector) through the angle `sweep` (radians, either sign, at most 2π in size), turned
-    /// counter-clockwise.
-    fn sector(&mut self, c: Point, u: Vec2, sweep: f64) -> Result<(), StrokeError> {
-        if sweep.abs() * self.h <= self.eps {
-            return Ok(());
-        }
-        self.count()?;
-        let (u, sweep) = if sweep < 0.0 {
-            let (s, k) = sweep.sin_cos();
-            (Vec2::new(u.x * k - u.y * s, u.x * s + u.y * k), -sweep)
-        } else {
-            (u, sweep)
-        };
+    /// Emit a piece on its own, turned counter-clockwise.
+    fn piece(&mut self, start: Point, els: &[El]) -> Result<(), StrokeError> {
+        let sign = self.sign_of(start, els);
+        self.contour(start, els, sign)
+    }
+
+    /// Emit a closed polygon on its own.
+    fn polygon(&mut self, pts: &[Point]) -> Result<(), StrokeError> {
+        let els: Vec<El> = pts[1..].iter().map(|&p| El::Line(p)).collect();
+        self.piece(pts[0], &els)
+    }
+
+    /// The arc of radius `h` about `c` from direction `u` (a unit vector) through `sweep`
+    /// (radians, either sign, at most 2π in size), as cubics within `tol / 4` of the circle.
+    fn arc(&self, c: Point, u: Vec2, sweep: f64) -> Vec<El> {
         // The standard cubic arc is off the circle by 2.7·10⁻⁴ of the radius over a quarter
         // turn, and by the sixth power of the angle below that.
         let r = self.h;
         let quarter = core::f64::consts::FRAC_PI_2;
         let most = quarter * ((0.25 * self.tol) / (2.7e-4 * r)).powf(1.0 / 6.0).min(1.0);
-        let n = (sweep / most).ceil().clamp(1.0, 4096.0) as usize;
+        let n = (sweep.abs() / most).ceil().clamp(1.0, 4096.0) as usize;
         let step = sweep / n as f64;
         let k = 4.0 / 3.0 * (step / 4.0).tan() * r;
         let a0 = u.y.atan2(u.x);
@@ -204,34 +312,65 @@ impl Outline<'_> {
             let (s, cs) = a.sin_cos();
             (c + Vec2::new(cs, s) * r, Vec2::new(-s, cs))
         };
-        self.b.move_to(c.x, c.y);
-        let (p0, _) = at(a0);
-        self.b.line_to(p0.x, p0.y);
-        for i in 0..n {
-            let (p, t) = at(a0 + step * i as f64);
-            let (q, tq) = at(a0 + step * (i + 1) as f64);
-            let (c1, c2) = (p + t * k, q - tq * k);
-            self.b.cubic_to(c1.x, c1.y, c2.x, c2.y, q.x, q.y);
+        (0..n)
+            .map(|i| {
+                let (p, t) = at(a0 + step * i as f64);
+                let (q, tq) = at(a0 + step * (i + 1) as f64);
+                El::Cubic(p + t * k, q - tq * k, q)
+            })
+            .collect()
+    }
+
+    /// Emit the sector of radius `h` about `c` from direction `u` through `sweep`, on its own.
+    fn sector(&mut self, c: Point, u: Vec2, sweep: f64) -> Result<(), StrokeError> {
+        if sweep.abs() * self.h <= self.eps {
+            return Ok(());
         }
-        self.b.close();
+        let mut els = vec![El::Line(c + u * self.h)];
+        els.extend(self.arc(c, u, sweep));
+        let sign = sweep.signum();
+        self.contour(c, &els, sign)
+    }
+
+    /// End the ribbon being built and emit the start cap still waiting for one.
+    fn flush(&mut self) -> Result<(), StrokeError> {
+        self.flush_ribbon()?;
+        if let Some((p, e)) = self.pending_cap.take() {
+            let els = self.cap_els(p, e);
+            self.piece(p + normal(e) * self.h, &els)?;
+        }
         Ok(())
     }
 
-    /// End the ribbon being built.
-    fn flush(&mut self) -> Result<(), StrokeError> {
-        if self.left.len() >= 2 {
-            let mut pts = core::mem::take(&mut self.left);
-            pts.extend(self.right.iter().rev());
-            self.polygon(&pts)?;
-            self.left = pts;
+    /// End the ribbon being built: emit it (two rings when it closed on itself).
+    fn flush_ribbon(&mut self) -> Result<(), StrokeError> {
+        let r = core::mem::take(&mut self.ribbon);
+        let Some((a1, b1)) = r.ends() else {
+            return Ok(());
+        };
+        if r.end_cap.is_empty() && a1 == r.a0 && b1 == r.b0 {
+            // A closed subpath in one ribbon: its outer and inner rings, the seam between them
+            // (the first normal segment, crossed both ways) left out.
+            self.contour(r.a0, &r.left, r.sign)?;
+            let back = reversed(r.b0, &r.right);
+            return self.contour(b1, &back, r.sign);
         }
-        self.left.clear();
-        self.right.clear();
-        Ok(())
+        // Left forward, the end cap (or the normal segment across), right backward, the start
+        // cap (or the segment across, which closes the contour).
+        let mut els = r.left;
+        if r.end_cap.is_empty() {
+            els.push(El::Line(b1));
+        } else {
+            els.extend(r.end_cap);
+        }
+        els.extend(reversed(r.b0, &r.right));
+        els.extend(r.start_cap);
+        self.contour(r.a0, &els, r.sign)
     }
 
     /// The quadrilateral between the normal segments at `p0` (direction `d0`) and `p1`
-    /// (direction `d1`).
+    /// (direction `d1`): merged into the ribbon when it goes on from its end and turns its
+    /// way; its two triangles on their own when the normals cross.
     fn quad(&mut self, p0: Point, d0: Vec2, p1: Point, d1: Vec2) -> Result<(), StrokeError> {
         let (n0, n1) = (normal(d0) * self.h, normal(d1) * self.h);
         let (a0, b0, a1, b1) = (p0 + n0, p0 - n0, p1 + n1, p1 - n1);
@@ -246,27 +385,60 @@ impl Outline<'_> {
             self.polygon(&[a0, y, b0])?;
             return self.polygon(&[y, a1, b1]);
         }
-        let sign = area2(&[a0, a1, b1, b0]).signum();
-        let follows = self.left.last() == Some(&a0) && self.right.last() == Some(&b0);
-        if !(follows && sign == self.sign) {
-            self.flush()?;
-            self.left.push(a0);
-            self.right.push(b0);
-            self.sign = sign;
+        let sign = self.sign_of(a0, &[El::Line(a1), El::Line(b1), El::Line(b0)]);
+        if sign == 0.0 {
+            return Ok(());
         }
-        self.left.push(a1);
-        self.right.push(b1);
-        self.count()
+        if self.ribbon.ends() != Some((a0, b0)) || self.ribbon.sign != sign {
+            self.flush_ribbon()?;
+            self.count()?;
+            self.ribbon = Ribbon {
+                a0,
+                b0,
+                sign,
+                ..Ribbon::default()
+            };
+            let mut start_cap = None;
+            if let Some((p, e)) = self.pending_cap.take() {
+                // The subpath's start cap, from the right start point to the left one.
+                let els = self.cap_els(p, e);
+                if self.sign_of(b0, &els) == sign || self.stroke.line_cap == LineCap::Butt {
+                    start_cap = Some(els);
+                } else {
+                    self.piece(b0, &els)?;
+                }
+            }
+            // Without a cap, the segment across from the right start to the left one.
+            self.ribbon.start_cap = start_cap.unwrap_or_else(|| vec![El::Line(a0)]);
+        }
+        self.ribbon.left.push(El::Line(a1));
+        self.ribbon.right.push(El::Line(b1));
+        Ok(())
+    }
+
+    /// A cap's steps at end point `p` facing `e` (a unit vector out of the path): from
+    /// `p + n·h` round the outside to `p − n·h` (`n` the normal of `e`), or straight across
+    /// for a butt cap.
+    fn cap_els(&self, p: Point, e: Vec2) -> Vec<El> {
+        let n = normal(e) * self.h;
+        match self.stroke.line_cap {
+            LineCap::Butt => vec![El::Line(p - n)],
+            LineCap::Square => {
+                let f = e * self.h;
+                vec![El::Line(p + n + f), El::Line(p - n + f), El::Line(p - n)]
+            }
+            LineCap::Round => self.arc(p, normal(e), -core::f64::consts::PI),
+        }
     }
 
     /// The join the stroke asks for at corner `p`, coming in along `d0` and leaving along
-    /// `d1` (unit vectors); false when the turn is too small to draw one.
+    /// `d1` (unit vectors): merged into the ribbon when it turns its way; false when the turn
+    /// is too small to draw one.
     fn join(&mut self, p: Point, d0: Vec2, d1: Vec2) -> Result<bool, StrokeError> {
         let (cross, dot) = (d0.cross(d1), d0.dot(d1));
         if cross.abs() * self.h <= self.eps && dot > 0.0 {
             return Ok(false);
         }
-        self.flush()?;
         let h = self.h;
         // The outer side: away from the turn (either side when the path turns right round).
         let s = if cross > 0.0 { -1.0 } else { 1.0 };
@@ -274,25 +446,46 @@ impl Outline<'_> {
         let (o0, o1) = (p + u0 * h, p + u1 * h);
         let m = (u0 + u1).normalize().unwrap_or(d0);
         let cos_half = ((1.0 + dot) * 0.5).max(0.0).sqrt();
-        match self.stroke.line_join {
-            LineJoin::Bevel => self.polygon(&[p, o0, o1])?,
-            LineJoin::Round => self.sector(p, u0, 2.0 * u0.cross(m).atan2(u0.dot(m)))?,
+        // From the outer point of the segment in to that of the segment out.
+        let els = match self.stroke.line_join {
+            LineJoin::Bevel => vec![El::Line(o1)],
+            LineJoin::Round => self.arc(p, u0, 2.0 * u0.cross(m).atan2(u0.dot(m))),
             LineJoin::Miter | LineJoin::MiterClip => {
                 let limit = self.stroke.miter_limit;
                 if cos_half * limit >= 1.0 {
-                    let tip = p + m * (h / cos_half);
-                    self.polygon(&[p, o0, tip, o1])?
+                    vec![El::Line(p + m * (h / cos_half)), El::Line(o1)]
                 } else if self.stroke.line_join == LineJoin::Miter {
-                    self.polygon(&[p, o0, o1])?
+                    vec![El::Line(o1)]
                 } else {
                     // Cut across the bisector at `limit · h` from the corner.
                     let reach = limit * h;
                     let c0 = o0 + d0 * ((reach - (o0 - p).dot(m)) / d0.dot(m).max(1e-300));
                     let c1 = o1 - d1 * ((reach - (o1 - p).dot(m)) / (-d1).dot(m).max(1e-300));
-                    self.polygon(&[p, o0, c0, c1, o1])?
+                    vec![El::Line(c0), El::Line(c1), El::Line(o1)]
                 }
             }
+        };
+        // The join as a piece: from the pivot out to `o0`, round to `o1`, back to the pivot.
+        let mut piece = vec![El::Line(o0)];
+        piece.extend(els.iter().copied());
+        let sign = self.sign_of(p, &piece);
+        let (ia, ib) = (p + normal(d0) * h, p - normal(d0) * h);
+        let (oa, ob) = (p + normal(d1) * h, p - normal(d1) * h);
+        // On the left side the join runs forward; on the right, backward (the right side is
+        // traversed from its end), which turns it the other way.
+        let side_sign = if s > 0.0 { sign } else { -sign };
+        if sign != 0.0 && self.ribbon.ends() == Some((ia, ib)) && self.ribbon.sign == side_sign {
+            if s > 0.0 {
+                self.ribbon.left.extend(els);
+                self.ribbon.right.extend([El::Line(p), El::Line(ob)]);
+            } else {
+                self.ribbon.right.extend(els);
+                self.ribbon.left.extend([El::Line(p), El::Line(oa)]);
+            }
+            return Ok(true);
         }
+        self.flush()?;
+        self.contour(p, &piece, sign)?;
         Ok(true)
     }
 
@@ -311,18 +504,21 @@ impl Outline<'_> {
         Ok(true)
     }
 
-    /// The cap at an open end `p`, facing `e` (a unit vector pointing out of the path).
+    /// The end cap at `p`, facing `e` (a unit vector out of the path): merged into the
+    /// ribbon when it turns its way.
     fn cap(&mut self, p: Point, e: Vec2) -> Result<(), StrokeError> {
-        self.flush()?;
         let n = normal(e) * self.h;
-        match self.stroke.line_cap {
-            LineCap::Butt => Ok(()),
-            LineCap::Square => {
-                let f = e * self.h;
-                self.polygon(&[p + n, p + n + f, p - n + f, p - n])
+        let els = self.cap_els(p, e);
+        if self.stroke.line_cap != LineCap::Butt {
+            let sign = self.sign_of(p + n, &els);
+            if self.ribbon.ends() == Some((p + n, p - n)) && self.ribbon.sign == sign {
+                self.ribbon.end_cap = els;
+            } else {
+                self.flush()?;
+                self.contour(p + n, &els, sign)?;
             }
-            LineCap::Round => self.sector(p, normal(e), -core::f64::consts::PI),
         }
+        self.flush()
     }
 
     /// A subpath of zero length at `p`: a disc or a square (along the x axis) of side `2h`,
@@ -348,7 +544,7 @@ impl Outline<'_> {
         pts[1..]
             .iter()
             .map(|&q| q - pts[0])
-            .find(|v| v.length() > self.eps)
+            .find(|v| v.length_squared() > self.eps * self.eps)
             .and_then(Vec2::normalize)
     }
 
@@ -359,7 +555,7 @@ impl Outline<'_> {
             .iter()
             .rev()
             .map(|&q| last - q)
-            .find(|v| v.length() > self.eps)
+            .find(|v| v.length_squared() > self.eps * self.eps)
             .and_then(Vec2::normalize)
     }
 
@@ -384,6 +580,12 @@ impl Outline<'_> {
                 self.dot(start)
             };
         }
+        let (first, d_first, _) = dirs[0];
+        let (last, _, d_last) = dirs[dirs.len() - 1];
+        if !closed {
+            // Taken by the first ribbon, whose start it closes.
+            self.pending_cap = Some((ends(first).0, -d_first));
+        }
         let mut cur: Option<Vec2> = None;
         for &(s, d0, d1) in &dirs {
             let (p0, _) = ends(s);
@@ -401,13 +603,10 @@ impl Outline<'_> {
             }
             cur = Some(d1);
         }
-        let (first, d_first, _) = dirs[0];
-        let (last, _, d_last) = dirs[dirs.len() - 1];
         if closed {
             self.join(ends(first).0, d_last, d_first)?;
             self.flush()
         } else {
-            self.cap(ends(first).0, -d_first)?;
             self.cap(ends(last).1, d_last)
         }
     }
@@ -426,16 +625,16 @@ impl Outline<'_> {
     /// A cubic's pieces, halved until flat enough; `cur` is the direction the stroke has
     /// reached.
     fn cubic(&mut self, c: CubicBez, depth: u32, cur: &mut Vec2) -> Result<(), StrokeError> {
+        // The control polygon's length in the L¹ norm, at least its Euclidean length.
+        let l1 = |v: Vec2| v.x.abs() + v.y.abs();
+        let size = l1(c.p1 - c.p0) + l1(c.p2 - c.p1) + l1(c.p3 - c.p2);
         let pts = [c.p0, c.p1, c.p2, c.p3];
-        let size = c.p0.distance(c.p1) + c.p1.distance(c.p2) + c.p2.distance(c.p3);
-        let (Some(d0), Some(d1)) = (self.start_dir(&pts), self.end_dir(&pts)) else {
-            // A point: nothing to sweep along.
-            return Ok(());
-        };
         if size <= self.eps {
             // Too small to cut: the direction jumps here.
-            self.sweep(c.p0, *cur, d1)?;
-            *cur = d1;
+            if let Some(d1) = self.end_dir(&pts) {
+                self.sweep(c.p0, *cur, d1)?;
+                *cur = d1;
+            }
             return Ok(());
         }
         if depth < MAX_DEPTH && !self.flat_enough(&c) {
@@ -443,6 +642,10 @@ impl Outline<'_> {
             self.cubic(l, depth + 1, cur)?;
             return self.cubic(r, depth + 1, cur);
         }
+        let (Some(d0), Some(d1)) = (self.start_dir(&pts), self.end_dir(&pts)) else {
+            // A point: nothing to sweep along.
+            return Ok(());
+        };
         let d0 = if self.sweep(c.p0, *cur, d0)? {
             d0
         } else {
@@ -454,35 +657,49 @@ impl Outline<'_> {
     }
 
     /// Whether a piece is within `tol / 2` of its chord and turns little enough for its
-    /// offsets to be within `tol` of the quadrilateral's edges.
+    /// offsets to be within `tol` of the quadrilateral's edges: by an angle `θ` with `h · (1 −
+    /// cos θ/2) ≤ tol / 2`. The directions along a piece lie in the cone of its control
+    /// polygon's legs, which turn by at most the sum of the tangents of the angles between
+    /// them (each under a right angle).
     fn flat_enough(&self, c: &CubicBez) -> bool {
         let chord = c.p3 - c.p0;
-        let len = chord.length();
-        let dist = if len > self.eps {
-            ((c.p1 - c.p0).cross(chord).abs()).max((c.p2 - c.p0).cross(chord).abs()) / len
-        } else {
-            c.p0.distance(c.p1).max(c.p0.distance(c.p2))
-        };
-        if dist > 0.5 * self.tol {
+        let len2 = chord.length_squared();
+        let (half, eps2) = (0.5 * self.tol, self.eps * self.eps);
+        if len2 > eps2 {
+            let m = (c.p1 - c.p0)
+                .cross(chord)
+                .abs()
+                .max((c.p2 - c.p0).cross(chord).abs());
+            if m * m > half * half * len2 {
+                return false;
+            }
+        } else if (c.p1 - c.p0)
+            .length_squared()
+            .max((c.p2 - c.p0).length_squared())
+            > half * half
+        {
             return false;
         }
-        // The directions along the piece lie in the cone of its control polygon's legs.
         let legs = [c.p1 - c.p0, c.p2 - c.p1, c.p3 - c.p2];
         let mut turn = 0.0;
         let mut prev: Option<Vec2> = None;
         for v in legs {
-            if v.length() <= self.eps {
+            if v.length_squared() <= eps2 {
                 continue;
             }
             if let Some(p) = prev {
-                turn += p.cross(v).atan2(p.dot(v)).abs();
+                let d = p.dot(v);
+                if d <= 0.0 {
+                    return false;
+                }
+                turn += p.cross(v).abs() / d;
             }
             prev = Some(v);
         }
         if turn > MAX_TURN {
             return false;
         }
-        self.h * (1.0 - (0.5 * turn).cos()) <= 0.5 * self.tol || self.beyond_image(c)
+        turn <= self.turn_limit || self.beyond_image(c)
     }
 }
 

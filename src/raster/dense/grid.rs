@@ -420,12 +420,14 @@ pub(super) fn evenodd_u8(s: f32) -> u8 {
 }
 
 /// Make a buffer of zeros at least `n` long: grown with zeros, or cut back (and its memory
-/// returned) when it is over four times `n` and over a million entries. The entries kept are
-/// zero already (every user clears what it wrote).
+/// returned) when it is over four times `n` and over 2²¹ entries (a picture's many fills,
+/// large and small in turn, keep the buffer of a band of a 1024² image, 2²⁰ cells, rather than
+/// free it and fault it in again at each large one). The entries kept are zero already (every user clears what it
+/// wrote).
 pub(super) fn fit<T: Copy + Default>(v: &mut Vec<T>, n: usize) {
     if v.len() < n {
         v.resize(n, T::default());
-    } else if v.len() > 4 * n && v.len() > 1 << 20 {
+    } else if v.len() > 4 * n && v.len() > 1 << 21 {
         v.truncate(n);
         v.shrink_to_fit();
     }

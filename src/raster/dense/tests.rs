@@ -467,10 +467,10 @@ fn buffers_of_a_big_image_are_given_back() {
         out
     };
     let fresh = tri(&mut DenseRasterizer::new(), 10.0, 10);
-    tri(&mut d, 1100.0, 1100);
-    assert!(d.state.capacity() > 1 << 20);
+    tri(&mut d, 1500.0, 1500);
+    assert!(d.state.capacity() > 1 << 21);
     assert_eq!(tri(&mut d, 10.0, 10), fresh);
-    assert!(d.state.capacity() < 1 << 20 && d.grid.acc.capacity() < 1 << 20);
+    assert!(d.state.capacity() < 1 << 21 && d.grid.acc.capacity() < 1 << 21);
 }
 
 #[test]

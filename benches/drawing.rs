@@ -1,0 +1,273 @@
+//! The drawing API against tiny-skia 0.12 in the same run, at 1024 × 1024: a random
+//! 1,000-segment polyline stroked 3 wide with round joins, a dashed circle of radius 400, the
+//! Ghostscript tiger's 240 paths as fills and strokes, and full-image linear and two-point
+//! conical gradients.
+
+mod common;
+mod tiger;
+use casteljau::geom::{Affine, Point, Rect};
+use casteljau::image::{Color, Pixmap};
+use casteljau::paint::{Gradient, GradientStop, LinearGradient, Paint, RadialGradient, Shader};
+use casteljau::path::{Path, PathBuilder};
+use casteljau::raster::FillRule;
+use casteljau::stroke::{LineCap, LineJoin, Stroke, StrokeDash};
+use common::*;
+use criterion::{criterion_group, Criterion};
+
+const SIZE: u32 = 1024;
+
+fn polyline() -> Path {
+    let mut r = Rng(0x9E37_79B9_7F4A_7C15);
+    let mut b = PathBuilder::new();
+    let s = SIZE as f64;
+    b.move_to(s * (0.05 + 0.9 * r.next()), s * (0.05 + 0.9 * r.next()));
+    for _ in 0..1000 {
+        b.line_to(s * (0.05 + 0.9 * r.next()), s * (0.05 + 0.9 * r.next()));
+    }
+    b.finish().unwrap()
+}
+
+fn circle() -> Path {
+    casteljau::image::draw::circle_path(Point::new(512.0, 512.0), 400.0).unwrap()
+}
+
+fn ts_color(c: Color) -> tiny_skia::Color {
+    tiny_skia::Color::from_rgba8(c.r, c.g, c.b, c.a)
+}
+
+fn ts_paint(c: Color) -> tiny_skia::Paint<'static> {
+    let mut p = tiny_skia::Paint::default();
+    p.set_color(ts_color(c));
+    p.anti_alias = true;
+    p
+}
+
+/// The rows: a name, ours, tiny-skia's.
+type Row = (&'static str, Box<dyn FnMut()>, Box<dyn FnMut()>);
+
+fn rows() -> Vec<Row> {
+    let mut v: Vec<Row> = Vec::new();
+    let blue = Color::rgba(20, 60, 200, 255);
+    // The polyline.
+    let (p, sp) = (polyline(), skia_path(&polyline()).unwrap());
+    let stroke = Stroke {
+        width: 3.0,
+        line_join: LineJoin::Round,
+        ..Stroke::default()
+    };
+    let ts_stroke = tiny_skia::Stroke {
+        width: 3.0,
+        line_join: tiny_skia::LineJoin::Round,
+        ..tiny_skia::Stroke::default()
+    };
+    v.push((
+        "polyline, round joins",
+        Box::new(move || {
+            let mut px = Pixmap::new(SIZE, SIZE).unwrap();
+            px.stroke_path(&p, &Paint::solid(blue), &stroke, &Affine::IDENTITY, None)
+                .unwrap();
+            std::hint::black_box(px);
+        }),
+        Box::new(move || {
+            let mut px = tiny_skia::Pixmap::new(SIZE, SIZE).unwrap();
+            px.stroke_path(
+                &sp,
+                &ts_paint(blue),
+                &ts_stroke,
+                tiny_skia::Transform::identity(),
+                None,
+            );
+            std::hint::black_box(px);
+        }),
+    ));
+    // The dashed circle.
+    let (c, sc) = (circle(), skia_path(&circle()).unwrap());
+    let stroke = Stroke {
+        width: 4.0,
+        line_cap: LineCap::Round,
+        dash: StrokeDash::new(&[20.0, 10.0], 0.0).unwrap(),
+        ..Stroke::default()
+    };
+    let ts_stroke = tiny_skia::Stroke {
+        width: 4.0,
+        line_cap: tiny_skia::LineCap::Round,
+        dash: tiny_skia::StrokeDash::new(vec![20.0, 10.0], 0.0),
+        ..tiny_skia::Stroke::default()
+    };
+    v.push((
+        "dashed circle r 400",
+        Box::new(move || {
+            let mut px = Pixmap::new(SIZE, SIZE).unwrap();
+            px.stroke_path(&c, &Paint::solid(blue), &stroke, &Affine::IDENTITY, None)
+                .unwrap();
+            std::hint::black_box(px);
+        }),
+        Box::new(move || {
+            let mut px = tiny_skia::Pixmap::new(SIZE, SIZE).unwrap();
+            px.stroke_path(
+                &sc,
+                &ts_paint(blue),
+                &ts_stroke,
+                tiny_skia::Transform::identity(),
+                None,
+            );
+            std::hint::black_box(px);
+        }),
+    ));
+    // The tiger.
+    let (t, paths) = tiger::tiger(SIZE);
+    let ts_t = {
+        let [a, b, c, d, e, f] = t.coeffs();
+        tiny_skia::Transform::from_row(a as f32, b as f32, c as f32, d as f32, e as f32, f as f32)
+    };
+    let ts_paths: Vec<_> = paths.iter().map(|p| skia_path(&p.path)).collect();
+    let fills: Vec<_> = paths.iter().map(|p| p.fill).collect();
+    let strokes: Vec<_> = paths.iter().map(|p| p.stroke).collect();
+    let (fills2, strokes2) = (fills.clone(), strokes.clone());
+    v.push((
+        "tiger, 240 paths",
+        Box::new(move || {
+            let mut px = Pixmap::new(SIZE, SIZE).unwrap();
+            for p in &paths {
+                if let Some(c) = p.fill {
+                    px.fill_path(&p.path, &Paint::solid(c), FillRule::NonZero, &t, None)
+                        .unwrap();
+                }
+                if let Some((c, w)) = p.stroke {
+                    let s = Stroke {
+                        width: w,
+                        ..Stroke::default()
+                    };
+                    px.stroke_path(&p.path, &Paint::solid(c), &s, &t, None)
+                        .unwrap();
+                }
+            }
+            std::hint::black_box(px);
+        }),
+        Box::new(move || {
+            let mut px = tiny_skia::Pixmap::new(SIZE, SIZE).unwrap();
+            for ((p, f), s) in ts_paths.iter().zip(&fills2).zip(&strokes2) {
+                let Some(p) = p else { continue };
+                if let Some(c) = f {
+                    px.fill_path(p, &ts_paint(*c), tiny_skia::FillRule::Winding, ts_t, None);
+                }
+                if let Some((c, w)) = s {
+                    let st = tiny_skia::Stroke {
+                        width: *w as f32,
+                        ..tiny_skia::Stroke::default()
+                    };
+                    px.stroke_path(p, &ts_paint(*c), &st, ts_t, None);
+                }
+            }
+            std::hint::black_box(px);
+        }),
+    ));
+    // Gradients over the whole image.
+    let stops = || {
+        Gradient::new(vec![
+            GradientStop::new(0.0, Color::rgba(255, 0, 0, 255)),
+            GradientStop::new(0.5, Color::rgba(255, 220, 0, 255)),
+            GradientStop::new(1.0, Color::rgba(0, 60, 255, 255)),
+        ])
+        .unwrap()
+    };
+    let ts_stops = || {
+        vec![
+            tiny_skia::GradientStop::new(0.0, tiny_skia::Color::from_rgba8(255, 0, 0, 255)),
+            tiny_skia::GradientStop::new(0.5, tiny_skia::Color::from_rgba8(255, 220, 0, 255)),
+            tiny_skia::GradientStop::new(1.0, tiny_skia::Color::from_rgba8(0, 60, 255, 255)),
+        ]
+    };
+    let pt = |x: f64, y: f64| Point::new(x, y);
+    let tp = |x: f32, y: f32| tiny_skia::Point::from_xy(x, y);
+    let shaders: [(&'static str, Shader<'static>, tiny_skia::Shader<'static>); 2] = [
+        (
+            "linear gradient",
+            LinearGradient::new(pt(0.0, 0.0), pt(1024.0, 300.0), stops(), Affine::IDENTITY)
+                .unwrap(),
+            tiny_skia::LinearGradient::new(
+                tp(0.0, 0.0),
+                tp(1024.0, 300.0),
+                ts_stops(),
+                tiny_skia::SpreadMode::Pad,
+                tiny_skia::Transform::identity(),
+            )
+            .unwrap(),
+        ),
+        (
+            "radial gradient",
+            RadialGradient::new(
+                pt(400.0, 380.0),
+                0.0,
+                pt(512.0, 512.0),
+                500.0,
+                stops(),
+                Affine::IDENTITY,
+            )
+            .unwrap(),
+            tiny_skia::RadialGradient::new(
+                tp(400.0, 380.0),
+                0.0,
+                tp(512.0, 512.0),
+                500.0,
+                ts_stops(),
+                tiny_skia::SpreadMode::Pad,
+                tiny_skia::Transform::identity(),
+            )
+            .unwrap(),
+        ),
+    ];
+    for (name, ours, theirs) in shaders {
+        let rect = Rect::new(0.0, 0.0, SIZE as f64, SIZE as f64);
+        let ts_rect = tiny_skia::Rect::from_xywh(0.0, 0.0, SIZE as f32, SIZE as f32).unwrap();
+        v.push((
+            name,
+            Box::new(move || {
+                let mut px = Pixmap::new(SIZE, SIZE).unwrap();
+                px.fill_rect(rect, &Paint::shader(ours.clone()), &Affine::IDENTITY, None)
+                    .unwrap();
+                std::hint::black_box(px);
+            }),
+            Box::new(move || {
+                let mut px = tiny_skia::Pixmap::new(SIZE, SIZE).unwrap();
+                let mut p = tiny_skia::Paint::default();
+                p.shader = theirs.clone();
+                px.fill_rect(ts_rect, &p, tiny_skia::Transform::identity(), None);
+                std::hint::black_box(px);
+            }),
+        ));
+    }
+    v
+}
+
+fn bench(c: &mut Criterion) {
+    let mut g = c.benchmark_group("drawing/1024");
+    for (name, mut ours, mut theirs) in rows() {
+        g.bench_function(format!("casteljau/{name}"), |b| b.iter(&mut ours));
+        g.bench_function(format!("tiny-skia/{name}"), |b| b.iter(&mut theirs));
+    }
+    g.finish();
+}
+
+fn summary() {
+    println!("\ndrawing summary at {SIZE} px: time per drawing (including the image allocation), ratios > 1: ours faster");
+    println!(
+        "{:<24} | {:>10} {:>10} | {:>8}",
+        "row", "ours", "tiny-skia", "ts/ours"
+    );
+    for (name, mut ours, mut theirs) in rows() {
+        let r = times_side_by_side(&mut [&mut *ours, &mut *theirs], 3, 9);
+        println!(
+            "{name:<24} | {:>10} {:>10} | {:>8.2}",
+            fmt(r[0]),
+            fmt(r[1]),
+            r[1].as_secs_f64() / r[0].as_secs_f64()
+        );
+    }
+}
+
+criterion_group!(benches, bench);
+
+fn main() {
+    run(benches, summary);
+}

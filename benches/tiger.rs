@@ -1,0 +1,66 @@
+//! The Ghostscript tiger (`data/Ghostscript_Tiger.svg`) as paths and paints, for the drawing
+//! bench and `dev/draw_loop.rs`.
+
+use casteljau::geom::Affine;
+use casteljau::image::Color;
+use casteljau::path::Path;
+
+/// One drawing of the tiger: its path, fill and stroke (colour and width).
+pub struct TigerPath {
+    pub path: Path,
+    pub fill: Option<Color>,
+    pub stroke: Option<(Color, f64)>,
+}
+
+/// The value of attribute `name` in tag `tag`.
+fn attr<'a>(tag: &'a str, name: &str) -> Option<&'a str> {
+    let key = format!(" {name}=\"");
+    let i = tag.find(&key)? + key.len();
+    Some(&tag[i..i + tag[i..].find('"')?])
+}
+
+fn color(s: &str) -> Option<Color> {
+    if s == "none" {
+        return None;
+    }
+    Color::parse(s).ok()
+}
+
+/// The tiger's paths with their group's paint (the file's one shape: an outer group with a
+/// transform, then a group per path holding `fill`, `stroke` and `stroke-width`).
+pub fn tiger(size: u32) -> (Affine, Vec<TigerPath>) {
+    let svg = std::fs::read_to_string(format!(
+        "{}/../benches/data/Ghostscript_Tiger.svg",
+        env!("CARGO_MANIFEST_DIR")
+    ))
+    .unwrap();
+    let mut outer = Affine::IDENTITY;
+    let mut out = Vec::new();
+    let mut group = "";
+    for tag in svg.split('<').map(|t| t.split('>').next().unwrap()) {
+        if tag.starts_with("g ") {
+            if let Some(m) = attr(tag, "transform") {
+                let v: Vec<f64> = m
+                    .trim_start_matches("matrix(")
+                    .trim_end_matches(')')
+                    .split(',')
+                    .map(|x| x.trim().parse().unwrap())
+                    .collect();
+                outer = Affine([v[0], v[1], v[2], v[3], v[4], v[5]]);
+            } else {
+                group = tag;
+            }
+        } else if tag.starts_with("path ") {
+            let path = Path::from_svg(attr(tag, "d").unwrap()).unwrap();
+            let fill = attr(group, "fill").and_then(color);
+            let stroke = attr(group, "stroke").and_then(color).map(|c| {
+                let w = attr(group, "stroke-width").map_or(1.0, |w| w.parse().unwrap());
+                (c, w)
+            });
+            out.push(TigerPath { path, fill, stroke });
+        }
+    }
+    // The 200 × 200 view box onto the image.
+    let view = Affine::scale(size as f64 / 200.0, size as f64 / 200.0);
+    (view * outer, out)
+}
