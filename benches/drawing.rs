@@ -230,8 +230,10 @@ fn rows() -> Vec<Row> {
             }),
             Box::new(move || {
                 let mut px = tiny_skia::Pixmap::new(SIZE, SIZE).unwrap();
-                let mut p = tiny_skia::Paint::default();
-                p.shader = theirs.clone();
+                let p = tiny_skia::Paint {
+                    shader: theirs.clone(),
+                    ..Default::default()
+                };
                 px.fill_rect(ts_rect, &p, tiny_skia::Transform::identity(), None);
                 std::hint::black_box(px);
             }),

@@ -178,6 +178,40 @@ fn best_of<T>(n: usize, mut f: impl FnMut() -> T) -> (T, f64) {
     (last, best)
 }
 
+/// casteljau's path of a kurbo path, and back.
+fn to_ours(p: &BezPath) -> casteljau::path::Path {
+    use casteljau::path::PathEl as E;
+    let q = |p: Point| casteljau::geom::Point::new(p.x, p.y);
+    let els = p
+        .elements()
+        .iter()
+        .map(|e| match *e {
+            PathEl::MoveTo(a) => E::MoveTo(q(a)),
+            PathEl::LineTo(a) => E::LineTo(q(a)),
+            PathEl::QuadTo(a, b) => E::QuadTo(q(a), q(b)),
+            PathEl::CurveTo(a, b, c) => E::CubicTo(q(a), q(b), q(c)),
+            PathEl::ClosePath => E::Close,
+        })
+        .collect();
+    casteljau::path::Path::from_elements(els).unwrap()
+}
+
+fn from_ours(p: &casteljau::path::Path) -> BezPath {
+    use casteljau::path::PathEl as E;
+    let k = |p: casteljau::geom::Point| Point::new(p.x, p.y);
+    let mut b = BezPath::new();
+    for e in p.elements() {
+        match *e {
+            E::MoveTo(a) => b.move_to(k(a)),
+            E::LineTo(a) => b.line_to(k(a)),
+            E::QuadTo(a, c) => b.quad_to(k(a), k(c)),
+            E::CubicTo(a, c, d) => b.curve_to(k(a), k(c), k(d)),
+            E::Close => b.close_path(),
+        }
+    }
+    b
+}
+
 fn main() {
     // Inputs in pixels: a circle of radius 400, 200 random cubics (the paths bench's kind), a
     // 1,000-segment random polyline, and a cubic whose curvature radius drops under w/2.
@@ -228,8 +262,8 @@ fn main() {
         .unwrap_or(1.0);
     println!("kurbo's tolerance {tol} px; tiny-skia's resolution scale {scale}");
     println!(
-        "{:<26} {:>5} | {:>8} {:>9} {:>8} {:>8} | {:>8} {:>9} {:>8} {:>8}",
-        "input", "w", "kurbo n", "time", "out", "in", "skia n", "time", "out", "in"
+        "{:<26} {:>5} | {:>8} {:>9} {:>8} {:>8} | {:>8} {:>9} {:>8} {:>8} | {:>8} {:>9} {:>8} {:>8}",
+        "input", "w", "kurbo n", "time", "out", "in", "skia n", "time", "out", "in", "ours n", "time", "out", "in"
     );
     for (name, input, widths) in cases {
         for &w in widths {
@@ -248,14 +282,27 @@ fn main() {
             let sp = to_skia(input);
             let (s, st) = best_of(20, || sp.stroke(&ts, scale).expect("a stroke"));
             let s = from_skia(&s);
+            // casteljau's stroker at its default (0.005 px at resolution scale 1).
+            let ours_in = to_ours(input);
+            let stroke = casteljau::stroke::Stroke {
+                width: w,
+                line_cap: casteljau::stroke::LineCap::Round,
+                line_join: casteljau::stroke::LineJoin::Round,
+                ..Default::default()
+            };
+            let (o, ot) = best_of(20, || ours_in.stroke(&stroke, 1.0).unwrap());
+            let o = from_ours(&o);
             let (ko, ki) = errors(input, &k, w);
             let (so, si) = errors(input, &s, w);
+            let (oo, oi) = errors(input, &o, w);
             println!(
-                "{name:<26} {w:>5} | {:>8} {:>7.0}µs {ko:>8.4} {ki:>8.4} | {:>8} {:>7.0}µs {so:>8.4} {si:>8.4}",
+                "{name:<26} {w:>5} | {:>8} {:>7.0}µs {ko:>8.4} {ki:>8.4} | {:>8} {:>7.0}µs {so:>8.4} {si:>8.4} | {:>8} {:>7.0}µs {oo:>8.4} {oi:>8.4}",
                 count(&k),
                 kt * 1e6,
                 count(&s),
-                st * 1e6
+                st * 1e6,
+                count(&o),
+                ot * 1e6
             );
         }
     }

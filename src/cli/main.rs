@@ -36,7 +36,7 @@ enum Command {
     Glyph(glyph::Args),
     /// List the faces of a font file and what they hold.
     Info(info::Args),
-    /// Fill SVG path data into a PNG.
+    /// Fill and stroke SVG path data into a PNG.
     Path(path::Args),
     /// Plot a Bézier curve or spline with its control polygon, and print joint continuity.
     Curve(curve::Args),

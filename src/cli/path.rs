@@ -31,7 +31,7 @@ pub struct Args {
     #[arg(long)]
     stroke: Option<String>,
     /// Stroke width in path units; 0 is a hairline, one pixel wide.
-    #[arg(long, default_value_t = 1.0)]
+    #[arg(long, default_value_t = 1.0, allow_hyphen_values = true)]
     stroke_width: f64,
     /// The ends of open subpaths.
     #[arg(long, value_enum, default_value_t = CapArg::Butt)]
@@ -40,16 +40,16 @@ pub struct Args {
     #[arg(long, value_enum, default_value_t = JoinArg::Miter)]
     line_join: JoinArg,
     /// The longest miter, in half widths (at least 1).
-    #[arg(long, default_value_t = 4.0)]
+    #[arg(long, default_value_t = 4.0, allow_hyphen_values = true)]
     miter_limit: f64,
     /// Dash and gap lengths, e.g. "6 3" (an odd list repeats), in path units.
-    #[arg(long)]
+    #[arg(long, allow_hyphen_values = true)]
     dash: Option<String>,
     /// How far into the dash pattern the path starts (any sign).
     #[arg(long, default_value_t = 0.0, allow_hyphen_values = true)]
     dash_offset: f64,
     /// Opacity of the fill and stroke together (a layer), 0 to 1.
-    #[arg(long, default_value_t = 1.0)]
+    #[arg(long, default_value_t = 1.0, allow_hyphen_values = true)]
     opacity: f32,
     /// Pixels covered when their centres are inside, without anti-aliasing.
     #[arg(long)]

@@ -664,11 +664,12 @@ impl RowSink for Compositor<'_> {
         if self.zero && self.blend == BlendSpace::Srgb {
             // One value over zeros: one pixel blended, the rest copies of it.
             let mut v = [0u8; 4];
-            blend1(
-                &mut v,
-                cov as u16,
-                self.color.premultiplied().map(u16::from),
-            );
+            let src = self.color.premultiplied().map(u16::from);
+            if src[3] == 255 {
+                blend1::<true>(&mut v, cov as u16, src);
+            } else {
+                blend1::<false>(&mut v, cov as u16, src);
+            }
             fill_pixels(&mut self.data[r], v);
             return;
         }
@@ -696,17 +697,27 @@ fn extend_composited(v: &mut Vec<u8>, cov: &[u8], color: Color, blend: BlendSpac
         composite_span(&mut v[start..], cov, color, blend);
         return;
     }
+    if color.premultiplied()[3] == 255 {
+        extend_blocks::<true>(v, cov, color)
+    } else {
+        extend_blocks::<false>(v, cov, color)
+    }
+}
+
+/// [`extend_composited`] in sRGB, for an opaque colour or not.
+#[inline(always)]
+fn extend_blocks<const OPAQUE: bool>(v: &mut Vec<u8>, cov: &[u8], color: Color) {
     let src16 = color.premultiplied().map(u16::from);
     v.reserve(cov.len() * 4);
     let mut blocks = cov.chunks_exact(16);
     for c in &mut blocks {
         let mut b = [0u8; 64];
-        blend16(&mut b, c.try_into().unwrap(), src16);
+        blend16::<OPAQUE>(&mut b, c.try_into().unwrap(), src16);
         v.extend_from_slice(&b);
     }
     for &c in blocks.remainder() {
         let mut p = [0u8; 4];
-        blend1(&mut p, c as u16, src16);
+        blend1::<OPAQUE>(&mut p, c as u16, src16);
         v.extend_from_slice(&p);
     }
 }
@@ -744,23 +755,41 @@ fn fill_pixels(px: &mut [u8], v: [u8; 4]) {
     }
 }
 
-/// Source-over of premultiplied `src` through 16 coverages onto 16 pixels, in 16-bit lanes
-/// that vectorize on any x86-64 (no branch per pixel).
+/// Source-over of premultiplied `src` through 16 coverages onto 16 pixels ([`blend1`] each),
+/// with `OPAQUE` for an opaque colour: in 16-bit lanes that vectorize on any x86-64 (no branch
+/// per pixel).
 #[inline(always)]
-fn blend16(p: &mut [u8; 64], c: &[u8; 16], src: [u16; 4]) {
+fn blend16<const OPAQUE: bool>(p: &mut [u8; 64], c: &[u8; 16], src: [u16; 4]) {
     let mut out = *p;
     for (o, &cv) in out.chunks_exact_mut(4).zip(c) {
-        blend1(o, cv as u16, src);
+        blend1::<OPAQUE>(o, cv as u16, src);
     }
     *p = out;
 }
 
-/// [`blend16`] for one pixel `p` (4 bytes), coverage `cv`: `s·c + p·(1 − αs·c)` with `c =
-/// cv / 255`, rounded once (`(255·s·cv + p·(65025 − αs·cv)) / 65025`, at most 33,162,750:
-/// 32-bit lanes), so a pixel is within 1/255 of the exact source-over of the premultiplied
-/// colour (half of that from the colour's own rounding).
+/// `x / 255` rounded, for `x` ≤ 255 · 255, in 16 bits (no step overflows: `x + 128` is at
+/// most 65,153 and the rounding term at most 254), as [`div255`].
 #[inline(always)]
-fn blend1(p: &mut [u8], cv: u16, src: [u16; 4]) {
+fn div255_16(x: u16) -> u16 {
+    let x = x + 128;
+    (x + (x >> 8)) >> 8
+}
+
+/// Source-over for one pixel `p` (4 bytes), coverage `cv`: `s·c + p·(1 − αs·c)` with `c =
+/// cv / 255`, within 1/255 of the exact source-over of the premultiplied colour. An opaque
+/// colour (`OPAQUE`) as `div255(s·cv) + div255(p·(255 − cv))`: two roundings of at most ½, in
+/// 16 bits. A translucent one rounded once, `(255·s·cv + p·(65025 − αs·cv)) / 65025` (at most
+/// 33,162,750: 32 bits), half of the 1/255 from the colour's own rounding; as the opaque
+/// formula, with `255 − αs·cv/255` rounded too, it would reach 1.5/255.
+#[inline(always)]
+fn blend1<const OPAQUE: bool>(p: &mut [u8], cv: u16, src: [u16; 4]) {
+    if OPAQUE {
+        let inv = 255 - cv;
+        for k in 0..4 {
+            p[k] = (div255_16(src[k] * cv) + div255_16(p[k] as u16 * inv)) as u8;
+        }
+        return;
+    }
     let cv = cv as u32;
     let inv = 65025 - src[3] as u32 * cv;
     for k in 0..4 {
@@ -774,8 +803,17 @@ fn blend1(p: &mut [u8], cv: u16, src: [u16; 4]) {
 /// block of coverage 0 stays zero, unwritten): the same bytes either way.
 #[inline(always)]
 fn composite_srgb<const ZERO: bool>(px: &mut [u8], cov: &[u8], color: Color) {
+    if color.premultiplied()[3] == 255 {
+        composite_blocks::<ZERO, true>(px, cov, color)
+    } else {
+        composite_blocks::<ZERO, false>(px, cov, color)
+    }
+}
+
+/// [`composite_srgb`] for an opaque colour or not.
+#[inline(always)]
+fn composite_blocks<const ZERO: bool, const OPAQUE: bool>(px: &mut [u8], cov: &[u8], color: Color) {
     let src = color.premultiplied();
-    let opaque = src[3] == 255;
     let src16 = src.map(u16::from);
     let n = cov.len().min(px.len() / 4);
     let whole = n / 16 * 16;
@@ -784,17 +822,17 @@ fn composite_srgb<const ZERO: bool>(px: &mut [u8], cov: &[u8], color: Color) {
         if c.iter().all(|&v| v == 0) {
             continue;
         }
-        if opaque && c.iter().all(|&v| v == 255) {
+        if OPAQUE && c.iter().all(|&v| v == 255) {
             fill_pixels(p, src);
             continue;
         }
         let p: &mut [u8; 64] = p.try_into().unwrap();
         if ZERO {
             let mut b = [0u8; 64];
-            blend16(&mut b, c.try_into().unwrap(), src16);
+            blend16::<OPAQUE>(&mut b, c.try_into().unwrap(), src16);
             *p = b;
         } else {
-            blend16(p, c.try_into().unwrap(), src16);
+            blend16::<OPAQUE>(p, c.try_into().unwrap(), src16);
         }
     }
     // The last pixels one by one, as in a block. Uncovered ones are not written: a write, even
@@ -804,10 +842,10 @@ fn composite_srgb<const ZERO: bool>(px: &mut [u8], cov: &[u8], color: Color) {
         if c != 0 {
             if ZERO {
                 let mut b = [0u8; 4];
-                blend1(&mut b, c as u16, src16);
+                blend1::<OPAQUE>(&mut b, c as u16, src16);
                 p.copy_from_slice(&b);
             } else {
-                blend1(p, c as u16, src16);
+                blend1::<OPAQUE>(p, c as u16, src16);
             }
         }
     }

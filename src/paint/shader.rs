@@ -249,6 +249,8 @@ impl LinearGradient {
     /// // Pixel 64's centre is at t = 64.5 / 256.
     /// assert_eq!(pixmap.pixel(64, 0), Some([64, 64, 64, 255]));
     /// ```
+    // As tiny-skia's: a degenerate gradient is a solid colour, so this makes a `Shader`.
+    #[allow(clippy::new_ret_no_self)]
     pub fn new(
         start: Point,
         end: Point,
@@ -304,6 +306,7 @@ impl RadialGradient {
     /// // Half way out: t = ½.
     /// assert_eq!(shader.color_at(Point::new(70.0, 50.0)), [0.5, 0.5, 0.5, 1.0]);
     /// ```
+    #[allow(clippy::new_ret_no_self)]
     pub fn new(
         start: Point,
         start_radius: f64,
@@ -401,6 +404,7 @@ impl<'a> Pattern<'a> {
     /// `[0, 1]`).
     ///
     /// Errors: an opacity or transform that is not finite.
+    #[allow(clippy::new_ret_no_self)]
     pub fn new(
         pixmap: &'a Pixmap,
         spread: SpreadMode,

@@ -7,6 +7,11 @@ use crate::path::{Path, PathBuilder, PathEl};
 /// The longest dash array accepted.
 pub const MAX_DASH_ARRAY: usize = 4096;
 
+/// The longest segment dashed (the length of its control polygon, in the path's units):
+/// arc lengths are found to 10⁻⁶ by halving the curve's parameter, which takes more halvings
+/// than a 64-bit count holds past about 10¹².
+pub const MAX_DASHED_SEGMENT: f64 = 1e10;
+
 /// The most dashes one stroke makes: a pattern that would make more (dashes of 10⁻⁹ along a
 /// path 10⁶ long) is an error, not a gigabyte of outline.
 pub const MAX_DASHES: usize = 1 << 18;
@@ -33,16 +38,27 @@ pub(super) fn dash(path: &Path, d: &StrokeDash) -> Result<Path, StrokeError> {
     // rather than after a quarter of a million.
     let period: f64 = d.array.iter().sum();
     let mut chords = 0.0;
-    let mut last = Point::ZERO;
+    let (mut last, mut start) = (Point::ZERO, Point::ZERO);
     for el in path.elements() {
-        match *el {
-            PathEl::MoveTo(p) => last = p,
-            PathEl::LineTo(p) | PathEl::QuadTo(_, p) | PathEl::CubicTo(_, _, p) => {
-                chords += last.distance(p);
-                last = p;
+        let legs = match *el {
+            PathEl::MoveTo(p) => {
+                (last, start) = (p, p);
+                continue;
             }
-            PathEl::Close => {}
+            PathEl::LineTo(p) => last.distance(p),
+            PathEl::QuadTo(a, p) => last.distance(a) + a.distance(p),
+            PathEl::CubicTo(a, b, p) => last.distance(a) + a.distance(b) + b.distance(p),
+            PathEl::Close => last.distance(start),
+        };
+        if legs.is_nan() || legs > MAX_DASHED_SEGMENT {
+            return Err(StrokeError::DashedSegmentTooLong);
         }
+        let end = match *el {
+            PathEl::LineTo(p) | PathEl::QuadTo(_, p) | PathEl::CubicTo(_, _, p) => p,
+            _ => start,
+        };
+        chords += last.distance(end);
+        last = end;
     }
     if chords / period * (d.array.len() / 2) as f64 > MAX_DASHES as f64 {
         return Err(StrokeError::TooManyDashes);

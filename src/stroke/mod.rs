@@ -45,7 +45,10 @@ use crate::geom::Point;
 use crate::path::{Path, PathError};
 use core::fmt;
 
-pub use dash::{MAX_DASHES, MAX_DASH_ARRAY};
+pub use dash::{MAX_DASHED_SEGMENT, MAX_DASHES, MAX_DASH_ARRAY};
+
+/// The widest stroke accepted, in the path's units: past it the pen's square overflows.
+pub const MAX_WIDTH: f64 = 1e15;
 pub use outline::MAX_PIECES;
 
 /// The stroke outline's tolerance in device pixels at resolution scale 1: the outline lies
@@ -141,8 +144,8 @@ impl StrokeDash {
 /// How a path is stroked.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Stroke {
-    /// The pen's width in the path's units; 0 is a hairline, one device pixel wide.
-    /// Default: 1.
+    /// The pen's width in the path's units, from 0 to [`MAX_WIDTH`]; 0 is a hairline, one
+    /// device pixel wide. Default: 1.
     pub width: f64,
     /// The ends of open subpaths. Default: [`LineCap::Butt`].
     pub line_cap: LineCap,
@@ -169,8 +172,8 @@ impl Default for Stroke {
 impl Stroke {
     /// Check the numbers: a finite width of at least 0 and a finite miter limit of at least 1.
     pub(crate) fn check(&self) -> Result<(), StrokeError> {
-        if !self.width.is_finite() || self.width < 0.0 {
-            return Err(StrokeError::NonFinite("width"));
+        if !(0.0..=MAX_WIDTH).contains(&self.width) {
+            return Err(StrokeError::Width(self.width));
         }
         if !self.miter_limit.is_finite() || self.miter_limit < 1.0 {
             return Err(StrokeError::MiterLimit(self.miter_limit));
@@ -182,8 +185,12 @@ impl Stroke {
 /// Why a stroke could not be made.
 #[derive(Clone, Debug, PartialEq)]
 pub enum StrokeError {
-    /// A width, dash length, dash offset or scale that is NaN, infinite or negative.
+    /// A dash length, dash offset or scale that is NaN or infinite.
     NonFinite(&'static str),
+    /// A width that is NaN, negative or over [`MAX_WIDTH`].
+    Width(f64),
+    /// A segment to dash whose control points span more than [`MAX_DASHED_SEGMENT`].
+    DashedSegmentTooLong,
     /// A miter limit under 1 or not finite.
     MiterLimit(f64),
     /// A dash array longer than [`MAX_DASH_ARRAY`].
@@ -202,9 +209,15 @@ pub enum StrokeError {
 impl fmt::Display for StrokeError {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         match self {
-            StrokeError::NonFinite(what) => {
-                write!(f, "stroke {what} must be a finite number, not negative")
-            }
+            StrokeError::NonFinite(what) => write!(f, "stroke {what} must be a finite number"),
+            StrokeError::Width(w) => write!(
+                f,
+                "stroke width {w} must be a number from 0 to {MAX_WIDTH:e}"
+            ),
+            StrokeError::DashedSegmentTooLong => write!(
+                f,
+                "a segment to dash is longer than {MAX_DASHED_SEGMENT:e} (its control points)"
+            ),
             StrokeError::MiterLimit(v) => {
                 write!(f, "miter limit {v} must be a finite number of at least 1")
             }
@@ -251,8 +264,9 @@ impl Path {
     /// (a hairline) is stroked 1 path unit wide here; [`crate::Pixmap::stroke_path`] makes it
     /// one device pixel.
     ///
-    /// Errors: a width, dash or scale that is not finite, a miter limit under 1, more than
-    /// [`MAX_DASHES`] dashes or [`MAX_PIECES`] pieces.
+    /// Errors: a width over [`MAX_WIDTH`], a dash or scale that is not finite, a miter limit
+    /// under 1, more than [`MAX_DASHES`] dashes or [`MAX_PIECES`] elements, a dashed segment
+    /// longer than [`MAX_DASHED_SEGMENT`].
     ///
     /// ```
     /// use casteljau::stroke::{LineJoin, Stroke};

@@ -20,8 +20,8 @@ use crate::curve::CubicBez;
 use crate::geom::{Point, Vec2};
 use crate::path::{Path, PathBuilder, PathEl};
 
-/// The most pieces (ribbon quadrilaterals, triangles, joins and caps) one outline holds.
-pub const MAX_PIECES: usize = 1 << 22;
+/// The most elements (lines and cubic arcs) one outline holds: some 120 MB.
+pub const MAX_PIECES: usize = 1 << 21;
 
 /// The deepest halving of one curve.
 const MAX_DEPTH: u32 = 16;
@@ -237,8 +237,8 @@ pub(super) fn outline(
 }
 
 impl Outline<'_> {
-    fn count(&mut self) -> Result<(), StrokeError> {
-        self.pieces += 1;
+    fn count(&mut self, elements: usize) -> Result<(), StrokeError> {
+        self.pieces += elements;
         if self.pieces > MAX_PIECES {
             return Err(StrokeError::TooComplex);
         }
@@ -265,7 +265,7 @@ impl Outline<'_> {
         if sign == 0.0 || els.is_empty() {
             return Ok(());
         }
-        self.count()?;
+        self.count(els.len() + 2)?;
         let rev;
         let (start, els) = if sign < 0.0 {
             rev = reversed(start, els);
@@ -391,7 +391,6 @@ impl Outline<'_> {
         }
         if self.ribbon.ends() != Some((a0, b0)) || self.ribbon.sign != sign {
             self.flush_ribbon()?;
-            self.count()?;
             self.ribbon = Ribbon {
                 a0,
                 b0,
@@ -413,7 +412,8 @@ impl Outline<'_> {
         }
         self.ribbon.left.push(El::Line(a1));
         self.ribbon.right.push(El::Line(b1));
-        Ok(())
+        // Counted as they come, not at the end: a ribbon may be long.
+        self.count(2)
     }
 
     /// A cap's steps at end point `p` facing `e` (a unit vector out of the path): from

@@ -580,3 +580,126 @@ fn a_curve_that_overflows_is_bad_input_regression() {
     );
     assert!(e.contains("overflows"), "{e}");
 }
+
+#[test]
+fn path_strokes_dashes_gradients_and_opacity() {
+    // A 4 px wide round-capped line across a 40 × 20 image, dashed 6 on 4 off from x = 5,
+    // over a gradient-filled square at half opacity.
+    let out = tmp("stroke.png");
+    let st = bin()
+        .args([
+            "path",
+            "M 5 10 H 35",
+            "--size",
+            "40x20",
+            "--fill",
+            "none",
+            "--stroke",
+            "black",
+            "--stroke-width",
+            "4",
+            "--line-cap",
+            "butt",
+            "--dash",
+            "6 4",
+            "-o",
+        ])
+        .arg(&out)
+        .status()
+        .unwrap();
+    assert!(st.success());
+    let img = casteljau::Pixmap::load_png(&out).unwrap();
+    // Dashes at x 5..11, 15..21, 25..31; gaps between; rows 8..12.
+    for (x, on) in [
+        (7, true),
+        (12, false),
+        (17, true),
+        (23, false),
+        (29, true),
+        (33, false),
+    ] {
+        assert_eq!(
+            img.pixel(x, 9).unwrap()[3],
+            if on { 255 } else { 0 },
+            "x {x}"
+        );
+    }
+    assert_eq!(img.pixel(7, 7).unwrap()[3], 0);
+    let st = bin()
+        .args([
+            "path",
+            "M 0 0 H 20 V 20 H 0 Z",
+            "--gradient",
+            "linear:0,0,20,0:0=black,1=white",
+            "--opacity",
+            "0.5",
+            "--background",
+            "white",
+            "-o",
+        ])
+        .arg(&out)
+        .status()
+        .unwrap();
+    assert!(st.success());
+    let img = casteljau::Pixmap::load_png(&out).unwrap();
+    // Pixel 0's centre is at t = 0.5/20: grey 6.4, half over white: 130.7.
+    assert_eq!(img.pixel(0, 5), Some([131, 131, 131, 255]));
+    // Pixel 19: t = 0.975, grey 248.6, half over white: 251.8.
+    assert_eq!(img.pixel(19, 5).unwrap()[0], 252);
+}
+
+#[test]
+fn bad_stroke_and_paint_options_are_one_line_errors() {
+    let out = tmp("bad.png");
+    let o = out.to_str().unwrap();
+    for (args, says) in [
+        (
+            vec!["--stroke", "black", "--stroke-width", "nan"],
+            "stroke-width",
+        ),
+        (
+            vec!["--stroke", "black", "--stroke-width", "-2"],
+            "stroke-width",
+        ),
+        (
+            vec!["--stroke", "black", "--miter-limit", "0.5"],
+            "miter-limit",
+        ),
+        (vec!["--stroke", "black", "--dash", "4 x"], "--dash"),
+        (vec!["--stroke", "black", "--dash", "inf 2"], "--dash"),
+        (vec!["--stroke", "black", "--line-join", "pointy"], "pointy"),
+        (vec!["--stroke", "black", "--line-cap", "flat"], "flat"),
+        (vec!["--stroke", "nocolour"], "nocolour"),
+        (vec!["--gradient", "linear:0,0,1:0=red"], "linear takes"),
+        (
+            vec!["--gradient", "conic:0,0,1,1:0=red"],
+            "linear or radial",
+        ),
+        (vec!["--gradient", "radial:5,5,-1:0=red"], "radius"),
+        (vec!["--gradient", "linear:0,0,1,1:"], "stop"),
+        (vec!["--gradient", "linear:0,0,1,1:0=red:spiral"], "spread"),
+        (vec!["--opacity", "2"], "opacity"),
+    ] {
+        let mut all = vec!["path", "M 1 1 H 9 V 9 Z", "--size", "10x10", "-o", o];
+        all.extend(args.iter().copied());
+        let err = fails(&all, 2);
+        assert!(err.contains(says), "{args:?}: {err}");
+    }
+    // Dashes too small to count along a long path: refused, not made.
+    let err = fails(
+        &[
+            "path",
+            "M 0 0 H 1000000",
+            "--size",
+            "10x10",
+            "--stroke",
+            "black",
+            "--dash",
+            "1e-9 1e-9",
+            "-o",
+            o,
+        ],
+        2,
+    );
+    assert!(err.contains("dashes"), "{err}");
+}

@@ -762,7 +762,7 @@ fn random_polyline() -> impl Strategy<Value = (Vec<Point>, bool)> {
             let mut v: Vec<Point> = Vec::new();
             for (x, y) in pts {
                 let p = Point::new(x, y);
-                if v.last().is_none_or(|q| q.distance(p) > 1.0) {
+                if v.last().map_or(true, |q| q.distance(p) > 1.0) {
                     v.push(p);
                 }
             }
@@ -814,4 +814,52 @@ fn fills_under_either_rule_are_the_same_for_strokes() {
     let exact = polyline_region(&pts, true, &s).coverage(&Affine::IDENTITY, W as usize, W as usize);
     let (d, x, y) = worst(&m.data, &exact, W as usize);
     assert!(d <= 3.0, "{d:.2}/255 off at ({x}, {y})");
+}
+
+/// Found by `dev/random_strokes` (cases 23 and 41): dashing a curve whose control points reach
+/// 10³⁰⁰ panicked inside kurbo's arc-length solver (a shift past 64 bits). Such segments are
+/// refused before dashing.
+#[test]
+fn dashing_a_curve_with_huge_control_points_is_an_error_regression() {
+    use casteljau::stroke::StrokeError;
+    let path = Path::from_svg("M 10 10 C 137772.7 3.4e38 -1e300 1e30 148.7 0").unwrap();
+    let s = Stroke {
+        width: 1.0,
+        dash: StrokeDash::new(&[7.0, 7.0], 1e20).unwrap(),
+        ..Stroke::default()
+    };
+    assert_eq!(path.stroke(&s, 1.0), Err(StrokeError::DashedSegmentTooLong));
+    let mut px = Pixmap::new(20, 20).unwrap();
+    let t = Affine::scale(0.01, 0.01);
+    assert!(px
+        .stroke_path(&path, &Paint::default(), &s, &t, None)
+        .is_err());
+}
+
+/// Found by `dev/random_strokes` (case 27): a width of 10³⁰⁰ made joins of 4,096 cubic arcs
+/// each and took a minute. Widths past `MAX_WIDTH` (10¹⁵) are refused.
+#[test]
+fn a_width_past_the_largest_is_an_error_regression() {
+    use casteljau::stroke::StrokeError;
+    let path =
+        Path::from_svg("M 10 10 h 98.5 M 89 463622.1 V 288.523 S 154.866 -10 0 189").unwrap();
+    let s = Stroke {
+        width: 1e300,
+        line_join: LineJoin::MiterClip,
+        miter_limit: 1e6,
+        dash: StrokeDash::new(&[1e30, 1.0], 2.5).unwrap(),
+        ..Stroke::default()
+    };
+    assert_eq!(path.stroke(&s, 1.0), Err(StrokeError::Width(1e300)));
+    // The largest accepted, round: bounded arcs, the image covered where it should be.
+    let s = Stroke {
+        width: casteljau::stroke::MAX_WIDTH,
+        line_join: LineJoin::Round,
+        line_cap: LineCap::Round,
+        ..Stroke::default()
+    };
+    let mut px = Pixmap::new(16, 16).unwrap();
+    px.stroke_path(&path, &Paint::default(), &s, &Affine::IDENTITY, None)
+        .unwrap();
+    assert!(px.data().chunks_exact(4).all(|p| p[3] == 255));
 }

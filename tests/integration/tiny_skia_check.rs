@@ -218,3 +218,356 @@ fn corpus_total_coverage_agrees_within_one_percent() {
         "corpus coverage ratio {ratio}"
     );
 }
+
+/// tiny-skia's path for one of ours (f32 coordinates).
+fn ts_path(path: &Path) -> tiny_skia::Path {
+    let mut pb = tiny_skia::PathBuilder::new();
+    for el in path.elements() {
+        match *el {
+            PathEl::MoveTo(p) => pb.move_to(p.x as f32, p.y as f32),
+            PathEl::LineTo(p) => pb.line_to(p.x as f32, p.y as f32),
+            PathEl::QuadTo(a, p) => pb.quad_to(a.x as f32, a.y as f32, p.x as f32, p.y as f32),
+            PathEl::CubicTo(a, b, p) => pb.cubic_to(
+                a.x as f32, a.y as f32, b.x as f32, b.y as f32, p.x as f32, p.y as f32,
+            ),
+            PathEl::Close => pb.close(),
+        }
+    }
+    pb.finish().unwrap()
+}
+
+/// Mean and largest |difference| in 1/255 over the pixels either covers, and the ratio of
+/// the total coverages.
+fn agreement(a: &[u8], b: &[u8]) -> (f64, u8, f64) {
+    let (mut sum, mut n, mut max, mut ta, mut tb) = (0u64, 0u64, 0u8, 0u64, 0u64);
+    for (&x, &y) in a.iter().zip(b) {
+        ta += x as u64;
+        tb += y as u64;
+        if x != 0 || y != 0 {
+            let d = x.abs_diff(y);
+            sum += d as u64;
+            n += 1;
+            max = max.max(d);
+        }
+    }
+    (
+        sum as f64 / n.max(1) as f64,
+        max,
+        ta as f64 / tb.max(1) as f64,
+    )
+}
+
+/// Strokes: the same polylines and circles stroked by both, every join and cap, dashed or
+/// not. Both outlines are polygons (tiny-skia's of lines; ours within 0.005 px), so they
+/// differ by tiny-skia's 4× vertical supersampling, as fills do: measured 2026-12-18 at
+/// most 2.9/255 on average over covered pixels, coverage totals within 0.4 %. The bounds
+/// are those of the fill corpus (7.5) and 1 %.
+#[test]
+fn strokes_agree_with_tiny_skia() {
+    use casteljau::stroke::{LineCap, LineJoin, Stroke, StrokeDash};
+    let paths = [
+        "M 10 80 L 30 12 L 48 78 L 70 30 L 90 50",
+        "M 20 20 L 80 20 L 80 80 L 20 80 Z",
+        "M 50 50 m 35 0 a 35 35 0 1 0 -70 0 a 35 35 0 1 0 70 0",
+    ];
+    let (w, h) = (100, 100);
+    let mut worst = (0.0f64, 0.0f64);
+    for d in paths {
+        let path = Path::from_svg(d).unwrap();
+        let tp = ts_path(&path);
+        for (cap, tcap) in [
+            (LineCap::Butt, tiny_skia::LineCap::Butt),
+            (LineCap::Round, tiny_skia::LineCap::Round),
+            (LineCap::Square, tiny_skia::LineCap::Square),
+        ] {
+            for (join, tjoin) in [
+                (LineJoin::Miter, tiny_skia::LineJoin::Miter),
+                (LineJoin::MiterClip, tiny_skia::LineJoin::MiterClip),
+                (LineJoin::Round, tiny_skia::LineJoin::Round),
+                (LineJoin::Bevel, tiny_skia::LineJoin::Bevel),
+            ] {
+                for dashed in [false, true] {
+                    let s = Stroke {
+                        width: 6.0,
+                        line_cap: cap,
+                        line_join: join,
+                        miter_limit: 3.0,
+                        dash: if dashed {
+                            StrokeDash::new(&[17.0, 6.0], 3.0).unwrap()
+                        } else {
+                            None
+                        },
+                    };
+                    let ts = tiny_skia::Stroke {
+                        width: 6.0,
+                        line_cap: tcap,
+                        line_join: tjoin,
+                        miter_limit: 3.0,
+                        dash: if dashed {
+                            tiny_skia::StrokeDash::new(vec![17.0, 6.0], 3.0)
+                        } else {
+                            None
+                        },
+                    };
+                    let mut ours = casteljau::Pixmap::new(w, h).unwrap();
+                    ours.stroke_path(
+                        &path,
+                        &casteljau::Paint::default(),
+                        &s,
+                        &Affine::IDENTITY,
+                        None,
+                    )
+                    .unwrap();
+                    let ours: Vec<u8> = ours.data().chunks_exact(4).map(|p| p[3]).collect();
+                    let mut theirs = tiny_skia::Mask::new(w, h).unwrap();
+                    // tiny-skia's path stroker does not dash: its pixmap dashes first.
+                    let dashed_tp = match &ts.dash {
+                        Some(d) => tp.dash(d, 1.0).unwrap(),
+                        None => tp.clone(),
+                    };
+                    let outline = dashed_tp.stroke(&ts, 1.0).unwrap();
+                    theirs.fill_path(
+                        &outline,
+                        tiny_skia::FillRule::Winding,
+                        true,
+                        tiny_skia::Transform::identity(),
+                    );
+                    let (mean, _, ratio) = agreement(&ours, theirs.data());
+                    worst = (worst.0.max(mean), worst.1.max((ratio - 1.0).abs()));
+                    assert!(
+                        mean <= MAX_MEAN_DIFF && (ratio - 1.0).abs() <= 0.01,
+                        "{d} {s:?}: mean {mean:.2}/255, coverage ratio {ratio:.4}"
+                    );
+                }
+            }
+        }
+    }
+    eprintln!(
+        "strokes vs tiny-skia: worst mean {:.2}/255, worst coverage ratio off by {:.4}",
+        worst.0, worst.1
+    );
+}
+
+/// Gradients: both evaluate at pixel centres; linear and two-point conical, every spread,
+/// against tiny-skia's within 2/255 in every pixel (tiny-skia's f32 pipeline; measured
+/// 2026-12-18: at most 1).
+#[test]
+fn gradients_agree_with_tiny_skia() {
+    use casteljau::paint::{Gradient, GradientStop, LinearGradient, RadialGradient, SpreadMode};
+    use casteljau::{Color, Paint, Pixmap, Point, Rect};
+    let stops = [
+        (0.0, [255, 0, 0, 255]),
+        (0.3, [0, 0, 255, 255]),
+        (1.0, [0, 200, 40, 255]),
+    ];
+    let (w, h) = (96u32, 64u32);
+    let mut worst = 0u8;
+    for (spread, tspread) in [
+        (SpreadMode::Pad, tiny_skia::SpreadMode::Pad),
+        (SpreadMode::Reflect, tiny_skia::SpreadMode::Reflect),
+        (SpreadMode::Repeat, tiny_skia::SpreadMode::Repeat),
+    ] {
+        let g = Gradient::new(
+            stops
+                .iter()
+                .map(|&(o, c)| GradientStop::new(o, Color::rgba(c[0], c[1], c[2], c[3])))
+                .collect(),
+        )
+        .unwrap()
+        .with_spread(spread);
+        let ts_stops = || {
+            stops
+                .iter()
+                .map(|&(o, c)| {
+                    tiny_skia::GradientStop::new(
+                        o as f32,
+                        tiny_skia::Color::from_rgba8(c[0], c[1], c[2], c[3]),
+                    )
+                })
+                .collect::<Vec<_>>()
+        };
+        let pt = |x: f64, y: f64| Point::new(x, y);
+        let tp = |x: f32, y: f32| tiny_skia::Point::from_xy(x, y);
+        let id = tiny_skia::Transform::identity();
+        let cases = [
+            (
+                LinearGradient::new(pt(10.0, 5.0), pt(40.0, 30.0), g.clone(), Affine::IDENTITY)
+                    .unwrap(),
+                tiny_skia::LinearGradient::new(
+                    tp(10.0, 5.0),
+                    tp(40.0, 30.0),
+                    ts_stops(),
+                    tspread,
+                    id,
+                )
+                .unwrap(),
+            ),
+            (
+                RadialGradient::new(
+                    pt(40.0, 30.0),
+                    0.0,
+                    pt(48.0, 32.0),
+                    20.0,
+                    g.clone(),
+                    Affine::IDENTITY,
+                )
+                .unwrap(),
+                tiny_skia::RadialGradient::new(
+                    tp(40.0, 30.0),
+                    0.0,
+                    tp(48.0, 32.0),
+                    20.0,
+                    ts_stops(),
+                    tspread,
+                    id,
+                )
+                .unwrap(),
+            ),
+        ];
+        for (ours, theirs) in cases {
+            let mut a = Pixmap::new(w, h).unwrap();
+            a.fill_rect(
+                Rect::new(0.0, 0.0, w as f64, h as f64),
+                &Paint::shader(ours),
+                &Affine::IDENTITY,
+                None,
+            )
+            .unwrap();
+            let mut b = tiny_skia::Pixmap::new(w, h).unwrap();
+            let p = tiny_skia::Paint {
+                shader: theirs,
+                ..Default::default()
+            };
+            b.fill_rect(
+                tiny_skia::Rect::from_xywh(0.0, 0.0, w as f32, h as f32).unwrap(),
+                &p,
+                id,
+                None,
+            );
+            let d = a
+                .data()
+                .iter()
+                .zip(b.data())
+                .map(|(x, y)| x.abs_diff(*y))
+                .max()
+                .unwrap();
+            worst = worst.max(d);
+            assert!(d <= 2, "{spread:?}: {d}/255");
+        }
+    }
+    eprintln!("gradients vs tiny-skia: worst {worst}/255");
+}
+
+/// Blend modes: a translucent colour over a ramp of colours and alphas in every mode both
+/// have, against tiny-skia's within 3/255 (its low-precision pipeline rounds on 8 bits).
+/// The non-separable modes differ on purpose: tiny-skia's are off the W3C formulas, which
+/// ours follow (`paint::tests`). At destination (0, 222, 195, 222) under luminosity the
+/// formula gives green 196.3 (by hand: `SetLum(Cb, Lum(Cs))` clipped to (0, 0.766, 0.673)),
+/// ours 196, tiny-skia 208; hue is 3 off. Those are bounded by 12 here.
+#[test]
+fn blend_modes_agree_with_tiny_skia() {
+    use casteljau::{BlendMode, Color, Paint, Pixmap, Rect};
+    let pairs = [
+        (BlendMode::Clear, tiny_skia::BlendMode::Clear),
+        (BlendMode::Source, tiny_skia::BlendMode::Source),
+        (BlendMode::Destination, tiny_skia::BlendMode::Destination),
+        (BlendMode::SourceOver, tiny_skia::BlendMode::SourceOver),
+        (
+            BlendMode::DestinationOver,
+            tiny_skia::BlendMode::DestinationOver,
+        ),
+        (BlendMode::SourceIn, tiny_skia::BlendMode::SourceIn),
+        (
+            BlendMode::DestinationIn,
+            tiny_skia::BlendMode::DestinationIn,
+        ),
+        (BlendMode::SourceOut, tiny_skia::BlendMode::SourceOut),
+        (
+            BlendMode::DestinationOut,
+            tiny_skia::BlendMode::DestinationOut,
+        ),
+        (BlendMode::SourceAtop, tiny_skia::BlendMode::SourceAtop),
+        (
+            BlendMode::DestinationAtop,
+            tiny_skia::BlendMode::DestinationAtop,
+        ),
+        (BlendMode::Xor, tiny_skia::BlendMode::Xor),
+        (BlendMode::Plus, tiny_skia::BlendMode::Plus),
+        (BlendMode::Modulate, tiny_skia::BlendMode::Modulate),
+        (BlendMode::Screen, tiny_skia::BlendMode::Screen),
+        (BlendMode::Overlay, tiny_skia::BlendMode::Overlay),
+        (BlendMode::Darken, tiny_skia::BlendMode::Darken),
+        (BlendMode::Lighten, tiny_skia::BlendMode::Lighten),
+        (BlendMode::ColorDodge, tiny_skia::BlendMode::ColorDodge),
+        (BlendMode::ColorBurn, tiny_skia::BlendMode::ColorBurn),
+        (BlendMode::HardLight, tiny_skia::BlendMode::HardLight),
+        (BlendMode::SoftLight, tiny_skia::BlendMode::SoftLight),
+        (BlendMode::Difference, tiny_skia::BlendMode::Difference),
+        (BlendMode::Exclusion, tiny_skia::BlendMode::Exclusion),
+        (BlendMode::Multiply, tiny_skia::BlendMode::Multiply),
+        (BlendMode::Hue, tiny_skia::BlendMode::Hue),
+        (BlendMode::Saturation, tiny_skia::BlendMode::Saturation),
+        (BlendMode::Color, tiny_skia::BlendMode::Color),
+        (BlendMode::Luminosity, tiny_skia::BlendMode::Luminosity),
+    ];
+    let (w, h) = (64u32, 16u32);
+    // A destination of every hue, lightness and alpha: premultiplied bytes.
+    let mut dst = Vec::new();
+    for y in 0..h {
+        for x in 0..w {
+            let a = 40 + (y * 13) as u8;
+            let c = [(x * 4) as u8, (255 - x * 3) as u8, (y * 16) as u8];
+            dst.extend(c.map(|v| ((v as u32 * a as u32 + 127) / 255) as u8));
+            dst.push(a);
+        }
+    }
+    let mut worst = (0u8, BlendMode::Clear);
+    for (mode, tmode) in pairs {
+        let mut a = Pixmap::from_data(w, h, dst.clone()).unwrap();
+        let paint = Paint {
+            blend_mode: mode,
+            ..Paint::solid(Color::rgba(200, 120, 30, 180))
+        };
+        a.fill_rect(
+            Rect::new(0.0, 0.0, w as f64, h as f64),
+            &paint,
+            &Affine::IDENTITY,
+            None,
+        )
+        .unwrap();
+        let mut b =
+            tiny_skia::Pixmap::from_vec(dst.clone(), tiny_skia::IntSize::from_wh(w, h).unwrap())
+                .unwrap();
+        let mut p = tiny_skia::Paint::default();
+        p.set_color_rgba8(200, 120, 30, 180);
+        p.blend_mode = tmode;
+        // tiny-skia 0.12's low-precision overlay and hard light overflow a u16 (a panic where
+        // overflow is checked): its high-precision pipeline for those.
+        p.force_hq_pipeline = matches!(mode, BlendMode::Overlay | BlendMode::HardLight);
+        b.fill_rect(
+            tiny_skia::Rect::from_xywh(0.0, 0.0, w as f32, h as f32).unwrap(),
+            &p,
+            tiny_skia::Transform::identity(),
+            None,
+        );
+        let d = a
+            .data()
+            .iter()
+            .zip(b.data())
+            .map(|(x, y)| x.abs_diff(*y))
+            .max()
+            .unwrap();
+        if d > worst.0 && !matches!(mode, BlendMode::Hue | BlendMode::Luminosity) {
+            worst = (d, mode);
+        }
+        let non_separable = matches!(
+            mode,
+            BlendMode::Hue | BlendMode::Saturation | BlendMode::Color | BlendMode::Luminosity
+        );
+        assert!(d <= if non_separable { 12 } else { 3 }, "{mode:?}: {d}/255");
+    }
+    eprintln!(
+        "blend modes vs tiny-skia, hue and luminosity aside: worst {}/255 ({:?})",
+        worst.0, worst.1
+    );
+}

@@ -232,18 +232,25 @@ fn png_round_trip() {
     assert!(Pixmap::decode_png(b"not a png").is_err());
 }
 
-/// Source-over through coverage, channel by channel in `f64`: what the 16-bit lanes must
-/// give, bit for bit.
-/// Source-over of premultiplied `src` at coverage `c / 255` onto `d`, in f64, rounded once:
-/// `s·c/255 + d·(1 − αs·c/255²)`.
+/// Source-over of premultiplied `src` at coverage `c / 255` onto `d` as the compositor
+/// specifies it, bit for bit: an opaque colour as `round(s·c/255) + round(d·(255 − c)/255)`, a
+/// translucent one rounded once, `round(s·c/255 + d·(1 − αs·c/255²))`. Either is within 1/255
+/// of the exact value, which this checks too.
 fn over(src: [u8; 4], c: u8, d: [u8; 4]) -> [u8; 4] {
-    let c = c as f64 / 255.0;
-    let a = src[3] as f64 / 255.0 * c;
-    [0, 1, 2, 3].map(|k| {
-        (src[k] as f64 * c + d[k] as f64 * (1.0 - a))
-            .round()
-            .min(255.0) as u8
-    })
+    let cf = c as f64 / 255.0;
+    let a = src[3] as f64 / 255.0 * cf;
+    let out = [0, 1, 2, 3].map(|k| {
+        if src[3] == 255 {
+            (src[k] as f64 * cf).round() + (d[k] as f64 * (255.0 - c as f64) / 255.0).round()
+        } else {
+            (src[k] as f64 * cf + d[k] as f64 * (1.0 - a)).round()
+        }
+    });
+    for k in 0..4 {
+        let exact = src[k] as f64 * cf + d[k] as f64 * (1.0 - a);
+        assert!((out[k] - exact).abs() <= 1.0, "{src:?} at {c} over {d:?}");
+    }
+    out.map(|v| v.min(255.0) as u8)
 }
 
 #[test]

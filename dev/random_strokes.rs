@@ -1,0 +1,128 @@
+//! Robustness: random paths stroked with random strokes (widths from 0 to 10⁹ and NaN, every
+//! cap and join, miter limits, dashes of every kind) under random transforms into random
+//! pixmaps, through a random clip, to find what panics, hangs or runs away with memory.
+//!
+//! `cargo run --release --manifest-path dev/Cargo.toml --bin random_strokes -- FIRST COUNT`
+//! strokes cases `FIRST .. FIRST + COUNT` (paths as `random_paths` makes them: every SVG
+//! command, huge and tiny numbers). Reported: `PANIC case N at FILE:LINE`, `ESCAPED case N:
+//! ...` when a panic got out of the library, `SLOW case N` past two seconds; `V=1` prints
+//! every case before it runs.
+use casteljau::geom::Affine;
+use casteljau::image::{Color, Paint, Pixmap};
+use casteljau::path::Path;
+use casteljau::raster::Mask;
+use casteljau::stroke::{LineCap, LineJoin, Stroke, StrokeDash};
+use std::sync::atomic::{AtomicU64, Ordering};
+
+fn number(r: &mut impl FnMut() -> u64) -> f64 {
+    match r() % 12 {
+        0 => (r() % 2000) as f64 / 7.0 - 100.0,
+        1 => 1e30,
+        2 => -1e300,
+        3 => 1e-300,
+        4 => 0.0,
+        5 => (r() % 100_000) as f64 * 13.1,
+        6 => 3.4e38,
+        7 => (r() % 300) as f64,
+        8 => (r() % 300) as f64 + (r() % 1000) as f64 / 1000.0,
+        9 => (r() % 300) as f64 + 0.5,
+        10 => -((r() % 50) as f64),
+        _ => (r() % 256) as f64 * 0.999_999,
+    }
+}
+
+fn main() {
+    let a: Vec<String> = std::env::args().collect();
+    let first: u64 = a[1].parse().expect("FIRST");
+    let count: u64 = a[2].parse().expect("COUNT");
+    static CASE: AtomicU64 = AtomicU64::new(0);
+    std::panic::set_hook(Box::new(|info| {
+        let at = info.location().map(|l| l.to_string()).unwrap_or_default();
+        println!("PANIC case {} at {at}", CASE.load(Ordering::Relaxed));
+    }));
+    let verbose = std::env::var_os("V").is_some();
+    let cmds = "MLHVCSQTAZmlhvcsqtaz";
+    let args = [2, 2, 1, 1, 6, 4, 4, 2, 7, 0, 2, 2, 1, 1, 6, 4, 4, 2, 7, 0];
+    for n in first..first + count {
+        CASE.store(n, Ordering::Relaxed);
+        let mut x = n.wrapping_mul(0x9E37_79B9_7F4A_7C15) | 1;
+        let mut rnd = move || {
+            x ^= x << 13;
+            x ^= x >> 7;
+            x ^= x << 17;
+            x
+        };
+        let mut d = String::from("M 10 10");
+        for _ in 0..1 + rnd() % 24 {
+            let k = (rnd() % cmds.len() as u64) as usize;
+            let c = cmds.as_bytes()[k] as char;
+            d.push(' ');
+            d.push(c);
+            for j in 0..args[k] {
+                d.push(' ');
+                if c.eq_ignore_ascii_case(&'a') && (j == 3 || j == 4) {
+                    d.push(if rnd() % 2 == 0 { '0' } else { '1' });
+                } else {
+                    d.push_str(&format!("{}", number(&mut rnd)));
+                }
+            }
+        }
+        let (w, h) = (1 + (rnd() % 200) as u32, 1 + (rnd() % 200) as u32);
+        let t = match rnd() % 7 {
+            0 => Affine::IDENTITY,
+            1 => Affine([1e-300, 0.0, 0.0, 1e-300, 0.0, 0.0]),
+            2 => Affine([1e30, 0.0, 0.0, 1e30, 0.0, 0.0]),
+            3 => Affine([0.7, 0.7, -0.7, 0.7, 50.0, -20.0]),
+            4 => Affine([3.0, 0.0, 0.0, -0.2, 0.0, 100.0]),
+            5 => Affine([1.0, 0.0, 0.0, 0.0, 0.0, 0.0]),
+            _ => Affine([0.01, 0.0, 0.0, 0.01, 0.0, 0.0]),
+        };
+        let width = [0.0, 1.0, 3.5, 40.0, 1e9, 1e-9, f64::NAN, 1e300][(rnd() % 8) as usize];
+        let dash = match rnd() % 6 {
+            0 => vec![5.0, 3.0],
+            1 => vec![0.0, 4.0],
+            2 => vec![1e-3, 1e-3],
+            3 => vec![7.0],
+            4 => vec![1e30, 1.0],
+            _ => vec![],
+        };
+        let offset = [0.0, -13.5, 1e20, 2.5][(rnd() % 4) as usize];
+        let stroke = Stroke {
+            width,
+            line_cap: [LineCap::Butt, LineCap::Round, LineCap::Square][(rnd() % 3) as usize],
+            line_join: [
+                LineJoin::Miter,
+                LineJoin::MiterClip,
+                LineJoin::Round,
+                LineJoin::Bevel,
+            ][(rnd() % 4) as usize],
+            miter_limit: [1.0, 4.0, 1e6, 0.5][(rnd() % 4) as usize],
+            dash: StrokeDash::new(&dash, offset).ok().flatten(),
+        };
+        let clip = rnd() % 3 == 0;
+        let case = format!(
+            "{d} size {w}x{h} transform {:?} {stroke:?} clip {clip}",
+            t.0
+        );
+        if verbose {
+            println!("case {n}: {case}");
+        }
+        let start = std::time::Instant::now();
+        let run = std::panic::catch_unwind(|| {
+            let (Ok(p), Ok(mut px)) = (Path::from_svg(&d), Pixmap::new(w, h)) else {
+                return;
+            };
+            let mask = Mask::new(w, h).unwrap();
+            let paint = Paint::solid(Color::rgba(10, 20, 30, 200));
+            let _ = px.stroke_path(&p, &paint, &stroke, &t, clip.then_some(&mask));
+            let _ = p.stroke(&stroke, 1.0);
+        });
+        if run.is_err() {
+            println!("ESCAPED case {n}: {case}");
+        }
+        let took = start.elapsed();
+        if took.as_secs_f64() > 2.0 {
+            println!("SLOW case {n} ({took:?}): {case}");
+        }
+    }
+}
