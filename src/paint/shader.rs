@@ -340,7 +340,7 @@ impl RadialGradient {
     }
 
     /// `t` at a point of the gradient's space, or `None` where no circle passes.
-    #[inline]
+    #[inline(always)]
     fn t_at(&self, p: Point) -> Option<f64> {
         let cd = self.end - self.start;
         let dr = self.end_radius - self.start_radius;
@@ -404,6 +404,26 @@ impl<'a> Pattern<'a> {
     /// `[0, 1]`).
     ///
     /// Errors: an opacity or transform that is not finite.
+    ///
+    /// ```
+    /// use casteljau::paint::{FilterQuality, Paint, Pattern, SpreadMode};
+    /// use casteljau::{Affine, Color, Pixmap, Rect};
+    ///
+    /// // A 2 × 2 checker, repeated and scaled 4×: 4 px squares.
+    /// let mut tile = Pixmap::new(2, 2).unwrap();
+    /// tile.fill_rect(Rect::new(0.0, 0.0, 1.0, 1.0), &Paint::solid(Color::BLACK),
+    ///     &Affine::IDENTITY, None).unwrap();
+    /// tile.fill_rect(Rect::new(1.0, 1.0, 2.0, 2.0), &Paint::solid(Color::BLACK),
+    ///     &Affine::IDENTITY, None).unwrap();
+    /// let shader = Pattern::new(&tile, SpreadMode::Repeat, FilterQuality::Nearest, 1.0,
+    ///     Affine::scale(4.0, 4.0)).unwrap();
+    /// let mut pixmap = Pixmap::new(16, 16).unwrap();
+    /// pixmap.fill_rect(Rect::new(0.0, 0.0, 16.0, 16.0), &Paint::shader(shader),
+    ///     &Affine::IDENTITY, None).unwrap();
+    /// assert_eq!(pixmap.pixel(1, 1).unwrap()[3], 255);
+    /// assert_eq!(pixmap.pixel(5, 1).unwrap()[3], 0);
+    /// assert_eq!(pixmap.pixel(9, 1).unwrap()[3], 255);
+    /// ```
     #[allow(clippy::new_ret_no_self)]
     pub fn new(
         pixmap: &'a Pixmap,
@@ -574,10 +594,19 @@ impl Shader<'_> {
                     *o = g.gradient.color_at((t0 + dt * i as f64) as f32);
                 }
             }
-            _ => {
+            Shader::RadialGradient(g) => {
                 for (i, o) in out.iter_mut().enumerate() {
                     let q = Point::new(p0.x + a * i as f64, p0.y + b * i as f64);
-                    *o = self.color_at_local(q);
+                    *o = match g.t_at(q) {
+                        Some(t) => g.gradient.color_at(t as f32),
+                        None => [0.0; 4],
+                    };
+                }
+            }
+            Shader::Pattern(pat) => {
+                for (i, o) in out.iter_mut().enumerate() {
+                    let q = Point::new(p0.x + a * i as f64, p0.y + b * i as f64);
+                    *o = pat.sample(q);
                 }
             }
         }

@@ -264,6 +264,16 @@ impl Mask {
     /// The mask of a pixmap: its alpha, or its luminance (SVG's `mask-type: luminance`,
     /// `0.2125 R + 0.7154 G + 0.0721 B` of the premultiplied sRGB-encoded values, which is
     /// the straight colour's luminance times alpha).
+    ///
+    /// ```
+    /// use casteljau::{Color, Mask, MaskType, Pixmap};
+    ///
+    /// let mut px = Pixmap::new(1, 1).unwrap();
+    /// px.fill(Color::rgba(255, 255, 255, 128));
+    /// assert_eq!(Mask::from_pixmap(&px, MaskType::Alpha).data, [128]);
+    /// // White at half alpha: luminance 1 times alpha ½.
+    /// assert_eq!(Mask::from_pixmap(&px, MaskType::Luminance).data, [128]);
+    /// ```
     pub fn from_pixmap(pixmap: &crate::image::Pixmap, kind: MaskType) -> Mask {
         let data = pixmap
             .data()
