@@ -14,23 +14,8 @@ use casteljau::path::Path;
 use casteljau::raster::FillRule;
 use std::sync::atomic::{AtomicU64, Ordering};
 
-/// One random number as SVG path data writes it.
-fn number(r: &mut impl FnMut() -> u64) -> String {
-    match r() % 12 {
-        0 => format!("{}", (r() % 2000) as f64 / 7.0 - 100.0),
-        1 => "1e30".into(),
-        2 => "-1e300".into(),
-        3 => "1e-300".into(),
-        4 => "0".into(),
-        5 => format!("{}", (r() % 100_000) as f64 * 13.1),
-        6 => "3.4e38".into(),
-        7 => format!("{}", r() % 300),
-        8 => format!("{}.{}", r() % 300, r() % 1000),
-        9 => format!("{}", (r() % 300) as f64 + 0.5),
-        10 => format!("-{}", r() % 50),
-        _ => format!("{}", (r() % 256) as f64 * 0.999_999),
-    }
-}
+#[path = "path_data.rs"]
+mod path_data;
 
 fn main() {
     let a: Vec<String> = std::env::args().collect();
@@ -42,8 +27,6 @@ fn main() {
         println!("PANIC case {} at {at}", CASE.load(Ordering::Relaxed));
     }));
     let verbose = std::env::var_os("V").is_some();
-    let cmds = "MLHVCSQTAZmlhvcsqtaz";
-    let args = [2, 2, 1, 1, 6, 4, 4, 2, 7, 0, 2, 2, 1, 1, 6, 4, 4, 2, 7, 0];
     for n in first..first + count {
         CASE.store(n, Ordering::Relaxed);
         // xorshift64 from the case's number.
@@ -54,22 +37,7 @@ fn main() {
             x ^= x << 17;
             x
         };
-        let mut d = String::from("M 10 10");
-        for _ in 0..1 + rnd() % 40 {
-            let k = (rnd() % cmds.len() as u64) as usize;
-            let c = cmds.as_bytes()[k] as char;
-            d.push(' ');
-            d.push(c);
-            for j in 0..args[k] {
-                d.push(' ');
-                if c.eq_ignore_ascii_case(&'a') && (j == 3 || j == 4) {
-                    // The arc's flags.
-                    d.push(if rnd() % 2 == 0 { '0' } else { '1' });
-                } else {
-                    d.push_str(&number(&mut rnd));
-                }
-            }
-        }
+        let d = path_data::commands(&mut rnd, 40);
         let (w, h) = (1 + (rnd() % 300) as u32, 1 + (rnd() % 300) as u32);
         let t = match rnd() % 6 {
             0 => Affine::IDENTITY,

@@ -14,22 +14,8 @@ use casteljau::raster::Mask;
 use casteljau::stroke::{LineCap, LineJoin, Stroke, StrokeDash};
 use std::sync::atomic::{AtomicU64, Ordering};
 
-fn number(r: &mut impl FnMut() -> u64) -> f64 {
-    match r() % 12 {
-        0 => (r() % 2000) as f64 / 7.0 - 100.0,
-        1 => 1e30,
-        2 => -1e300,
-        3 => 1e-300,
-        4 => 0.0,
-        5 => (r() % 100_000) as f64 * 13.1,
-        6 => 3.4e38,
-        7 => (r() % 300) as f64,
-        8 => (r() % 300) as f64 + (r() % 1000) as f64 / 1000.0,
-        9 => (r() % 300) as f64 + 0.5,
-        10 => -((r() % 50) as f64),
-        _ => (r() % 256) as f64 * 0.999_999,
-    }
-}
+#[path = "path_data.rs"]
+mod path_data;
 
 fn main() {
     let a: Vec<String> = std::env::args().collect();
@@ -41,8 +27,6 @@ fn main() {
         println!("PANIC case {} at {at}", CASE.load(Ordering::Relaxed));
     }));
     let verbose = std::env::var_os("V").is_some();
-    let cmds = "MLHVCSQTAZmlhvcsqtaz";
-    let args = [2, 2, 1, 1, 6, 4, 4, 2, 7, 0, 2, 2, 1, 1, 6, 4, 4, 2, 7, 0];
     for n in first..first + count {
         CASE.store(n, Ordering::Relaxed);
         let mut x = n.wrapping_mul(0x9E37_79B9_7F4A_7C15) | 1;
@@ -52,21 +36,7 @@ fn main() {
             x ^= x << 17;
             x
         };
-        let mut d = String::from("M 10 10");
-        for _ in 0..1 + rnd() % 24 {
-            let k = (rnd() % cmds.len() as u64) as usize;
-            let c = cmds.as_bytes()[k] as char;
-            d.push(' ');
-            d.push(c);
-            for j in 0..args[k] {
-                d.push(' ');
-                if c.eq_ignore_ascii_case(&'a') && (j == 3 || j == 4) {
-                    d.push(if rnd() % 2 == 0 { '0' } else { '1' });
-                } else {
-                    d.push_str(&format!("{}", number(&mut rnd)));
-                }
-            }
-        }
+        let d = path_data::commands(&mut rnd, 24);
         let (w, h) = (1 + (rnd() % 200) as u32, 1 + (rnd() % 200) as u32);
         let t = match rnd() % 7 {
             0 => Affine::IDENTITY,

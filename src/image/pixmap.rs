@@ -286,7 +286,7 @@ impl Pixmap {
         if stroke.width == 0.0 {
             // A hairline: the (dashed) path moved to pixels, stroked 1 px wide there.
             let dashed = match &stroke.dash {
-                Some(_) => path.stroke_dashes(stroke)?,
+                Some(_) => path.stroke_dashes(stroke, transform.max_scale())?,
                 None => path.clone(),
             };
             let hair = Stroke {

@@ -12,6 +12,12 @@ pub const MAX_DASH_ARRAY: usize = 4096;
 /// than a 64-bit count holds past about 10¹².
 pub const MAX_DASHED_SEGMENT: f64 = 1e10;
 
+/// The shortest period of a dash pattern, in device pixels: a finer pattern is an error. Its
+/// exact coverage is a uniform grey, but it costs the square of its density: a 40 px wide
+/// line dashed every 1/64 px takes a quarter of a second, every 0.002 px fourteen (every 1/16
+/// px, 12 ms).
+pub const MIN_DASH_PERIOD: f64 = 1.0 / 16.0;
+
 /// The most dashes one stroke makes: a pattern that would make more (dashes of 10⁻⁹ along a
 /// path 10⁶ long) is an error, not a gigabyte of outline.
 pub const MAX_DASHES: usize = 1 << 18;
@@ -26,7 +32,7 @@ fn from_kurbo(p: kurbo::Point) -> Point {
 
 /// The dashes of `path` as open subpaths (a dash across a closed subpath's start is one
 /// subpath).
-pub(super) fn dash(path: &Path, d: &StrokeDash) -> Result<Path, StrokeError> {
+pub(super) fn dash(path: &Path, d: &StrokeDash, scale: f64) -> Result<Path, StrokeError> {
     let els = path.elements().iter().map(|el| match *el {
         PathEl::MoveTo(p) => kurbo::PathEl::MoveTo(to_kurbo(p)),
         PathEl::LineTo(p) => kurbo::PathEl::LineTo(to_kurbo(p)),
@@ -37,6 +43,9 @@ pub(super) fn dash(path: &Path, d: &StrokeDash) -> Result<Path, StrokeError> {
     // At least this many dashes (chords are no longer than arcs): refused before dashing
     // rather than after a quarter of a million.
     let period: f64 = d.array.iter().sum();
+    if period * scale < MIN_DASH_PERIOD {
+        return Err(StrokeError::DashesTooFine);
+    }
     let mut chords = 0.0;
     let (mut last, mut start) = (Point::ZERO, Point::ZERO);
     for el in path.elements() {

@@ -45,7 +45,7 @@ use crate::geom::Point;
 use crate::path::{Path, PathError};
 use core::fmt;
 
-pub use dash::{MAX_DASHED_SEGMENT, MAX_DASHES, MAX_DASH_ARRAY};
+pub use dash::{MAX_DASHED_SEGMENT, MAX_DASHES, MAX_DASH_ARRAY, MIN_DASH_PERIOD};
 
 /// The widest stroke accepted, in the path's units: past it the pen's square overflows.
 pub const MAX_WIDTH: f64 = 1e15;
@@ -191,6 +191,8 @@ pub enum StrokeError {
     Width(f64),
     /// A segment to dash whose control points span more than [`MAX_DASHED_SEGMENT`].
     DashedSegmentTooLong,
+    /// A dash pattern whose period is under [`MIN_DASH_PERIOD`] device pixels.
+    DashesTooFine,
     /// A miter limit under 1 or not finite.
     MiterLimit(f64),
     /// A dash array longer than [`MAX_DASH_ARRAY`].
@@ -213,6 +215,10 @@ impl fmt::Display for StrokeError {
             StrokeError::Width(w) => write!(
                 f,
                 "stroke width {w} must be a number from 0 to {MAX_WIDTH:e}"
+            ),
+            StrokeError::DashesTooFine => write!(
+                f,
+                "the dash pattern repeats in under {MIN_DASH_PERIOD} px (it would be a grey line)"
             ),
             StrokeError::DashedSegmentTooLong => write!(
                 f,
@@ -266,7 +272,8 @@ impl Path {
     ///
     /// Errors: a width over [`MAX_WIDTH`], a dash or scale that is not finite, a miter limit
     /// under 1, more than [`MAX_DASHES`] dashes or [`MAX_PIECES`] elements, a dashed segment
-    /// longer than [`MAX_DASHED_SEGMENT`].
+    /// longer than [`MAX_DASHED_SEGMENT`], a dash pattern repeating in under
+    /// [`MIN_DASH_PERIOD`] device pixels.
     ///
     /// ```
     /// use casteljau::stroke::{LineJoin, Stroke};
@@ -283,10 +290,16 @@ impl Path {
     }
 
     /// The dashes of this path as [`Stroke::dash`] makes them (this path when there is no
-    /// dash pattern), open subpaths to stroke.
-    pub fn stroke_dashes(&self, stroke: &Stroke) -> Result<Path, StrokeError> {
+    /// dash pattern), open subpaths to stroke; `resolution_scale` as for [`Path::stroke`].
+    ///
+    /// Errors: as [`Path::stroke`]'s for dashes.
+    pub fn stroke_dashes(
+        &self,
+        stroke: &Stroke,
+        resolution_scale: f64,
+    ) -> Result<Path, StrokeError> {
         match &stroke.dash {
-            Some(d) => dash::dash(self, d),
+            Some(d) => dash::dash(self, d, resolution_scale),
             None => Ok(self.clone()),
         }
     }
@@ -313,7 +326,7 @@ impl Path {
         let dashed;
         let path = match &stroke.dash {
             Some(_) => {
-                dashed = self.stroke_dashes(stroke)?;
+                dashed = self.stroke_dashes(stroke, resolution_scale)?;
                 &dashed
             }
             None => self,

@@ -701,5 +701,5 @@ fn bad_stroke_and_paint_options_are_one_line_errors() {
         ],
         2,
     );
-    assert!(err.contains("dashes"), "{err}");
+    assert!(err.contains("dash pattern"), "{err}");
 }

@@ -725,10 +725,19 @@ fn bad_strokes_are_errors_and_wide_ones_are_clipped() {
         StrokeDash::new(&vec![1.0; 1_000_000], 0.0),
         Err(StrokeError::DashArrayTooLong(1_000_000))
     ));
-    // Dashes of 10⁻⁹ along 10⁶: refused before any is made.
+    // Dashes of 10⁻⁹ along 10⁶: refused before any is made, as finer than 1/16 px; dashes of
+    // 0.05 along it, as more than the most.
     let long = Path::from_svg("M 0 0 H 1000000").unwrap();
     let s = Stroke {
         dash: StrokeDash::new(&[1e-9, 1e-9], 0.0).unwrap(),
+        ..Stroke::default()
+    };
+    assert_eq!(
+        p.stroke_path(&long, &paint, &s, &id, None),
+        Err(StrokeError::DashesTooFine)
+    );
+    let s = Stroke {
+        dash: StrokeDash::new(&[0.05, 0.05], 0.0).unwrap(),
         ..Stroke::default()
     };
     assert_eq!(
@@ -862,4 +871,54 @@ fn a_width_past_the_largest_is_an_error_regression() {
     px.stroke_path(&path, &Paint::default(), &s, &Affine::IDENTITY, None)
         .unwrap();
     assert!(px.data().chunks_exact(4).all(|p| p[3] == 255));
+}
+
+/// Found by `dev/random_strokes` (case 2438 of its second generator): a 40 px wide line dashed
+/// every 0.002 px (75,895 dashes, each 0.001 px long) took 11 s in release: its exact coverage
+/// is a uniform grey, at the square of the density. Patterns finer than 1/16 device pixel are
+/// refused; at 1/16 the same line takes milliseconds, and is exactly half covered.
+#[test]
+fn a_dash_pattern_finer_than_a_sixteenth_of_a_pixel_is_an_error_regression() {
+    use casteljau::stroke::StrokeError;
+    let path = Path::from_svg("M 10 10 H 161.791").unwrap();
+    let stroke = |period: f64| Stroke {
+        width: 40.0,
+        line_join: LineJoin::MiterClip,
+        miter_limit: 1e6,
+        dash: StrokeDash::new(&[period / 2.0, period / 2.0], 0.0).unwrap(),
+        ..Stroke::default()
+    };
+    let mut px = Pixmap::new(108, 65).unwrap();
+    assert_eq!(
+        px.stroke_path(
+            &path,
+            &Paint::default(),
+            &stroke(0.002),
+            &Affine::IDENTITY,
+            None
+        ),
+        Err(StrokeError::DashesTooFine)
+    );
+    // The period is in device pixels: the same pattern drawn 32 times larger is drawn.
+    px.stroke_path(
+        &path,
+        &Paint::default(),
+        &stroke(1.0 / 16.0),
+        &Affine::IDENTITY,
+        None,
+    )
+    .unwrap();
+    assert_eq!(px.pixel(50, 10).unwrap()[3], 128);
+    // 0.064 px a period: 15.6 of them a pixel, about half covered.
+    let small = Path::from_svg("M 0.3 0.3 H 5").unwrap();
+    let mut px = Pixmap::new(108, 65).unwrap();
+    px.stroke_path(
+        &small,
+        &Paint::default(),
+        &stroke(0.002),
+        &Affine::scale(32.0, 32.0),
+        None,
+    )
+    .unwrap();
+    assert!(px.pixel(50, 10).unwrap()[3].abs_diff(128) <= 5);
 }

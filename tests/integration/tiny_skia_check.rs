@@ -22,19 +22,7 @@ const MAX_MEAN_DIFF: f64 = 7.5;
 const MIN_AREA_FOR_RATIO: u64 = 1000;
 
 pub fn tiny_skia_mask(path: &Path, rule: FillRule, w: u32, h: u32) -> Option<Vec<u8>> {
-    let mut pb = tiny_skia::PathBuilder::new();
-    for el in path.elements() {
-        match *el {
-            PathEl::MoveTo(p) => pb.move_to(p.x as f32, p.y as f32),
-            PathEl::LineTo(p) => pb.line_to(p.x as f32, p.y as f32),
-            PathEl::QuadTo(a, p) => pb.quad_to(a.x as f32, a.y as f32, p.x as f32, p.y as f32),
-            PathEl::CubicTo(a, b, p) => pb.cubic_to(
-                a.x as f32, a.y as f32, b.x as f32, b.y as f32, p.x as f32, p.y as f32,
-            ),
-            PathEl::Close => pb.close(),
-        }
-    }
-    let tp = pb.finish()?;
+    let tp = ts_path(path)?;
     let mut m = tiny_skia::Mask::new(w, h)?;
     let fr = match rule {
         FillRule::NonZero => tiny_skia::FillRule::Winding,
@@ -219,8 +207,8 @@ fn corpus_total_coverage_agrees_within_one_percent() {
     );
 }
 
-/// tiny-skia's path for one of ours (f32 coordinates).
-fn ts_path(path: &Path) -> tiny_skia::Path {
+/// tiny-skia's path for one of ours (f32 coordinates), or `None` when it has none.
+fn ts_path(path: &Path) -> Option<tiny_skia::Path> {
     let mut pb = tiny_skia::PathBuilder::new();
     for el in path.elements() {
         match *el {
@@ -233,7 +221,7 @@ fn ts_path(path: &Path) -> tiny_skia::Path {
             PathEl::Close => pb.close(),
         }
     }
-    pb.finish().unwrap()
+    pb.finish()
 }
 
 /// Mean and largest |difference| in 1/255 over the pixels either covers, and the ratio of
@@ -274,7 +262,7 @@ fn strokes_agree_with_tiny_skia() {
     let mut worst = (0.0f64, 0.0f64);
     for d in paths {
         let path = Path::from_svg(d).unwrap();
-        let tp = ts_path(&path);
+        let tp = ts_path(&path).unwrap();
         for (cap, tcap) in [
             (LineCap::Butt, tiny_skia::LineCap::Butt),
             (LineCap::Round, tiny_skia::LineCap::Round),
@@ -570,4 +558,145 @@ fn blend_modes_agree_with_tiny_skia() {
         "blend modes vs tiny-skia, hue and luminosity aside: worst {}/255 ({:?})",
         worst.0, worst.1
     );
+}
+
+/// Crisp edges, clip masks and images: an aliased star (both cover a pixel when its centre is
+/// inside; pixels whose centres lie within 1/32 px of an edge are left out: tiny-skia puts the
+/// edges' points on a grid of 1/64 px, and measured 2026-12-18 decided four such pixels apart,
+/// (31, 5) among them, whose centre is 0.003 px outside the edge by hand; ours are checked
+/// exactly against the half-planes in `paint::tests`), a fill through an anti-aliased clip mask (both multiply coverage by the
+/// mask: within the fills' own difference), and an image drawn scaled 3× with bilinear
+/// filtering (within 2/255 in every pixel away from the image's edges).
+#[test]
+fn crisp_edges_clips_and_images_agree_with_tiny_skia() {
+    use casteljau::{Color, Mask, Paint, Pixmap, PixmapPaint};
+    let (w, h) = (64u32, 64u32);
+    let star =
+        Path::from_svg("M 32.3 3.1 L 50.7 58.2 L 3.4 23.9 L 61.2 24.1 L 13.8 58.8 Z").unwrap();
+    let tp = ts_path(&star).unwrap();
+    // Aliased.
+    let mut ours = Pixmap::new(w, h).unwrap();
+    let paint = Paint {
+        anti_alias: false,
+        ..Paint::default()
+    };
+    ours.fill_path(&star, &paint, FillRule::NonZero, &Affine::IDENTITY, None)
+        .unwrap();
+    let mut theirs = tiny_skia::Mask::new(w, h).unwrap();
+    theirs.fill_path(
+        &tp,
+        tiny_skia::FillRule::Winding,
+        false,
+        tiny_skia::Transform::identity(),
+    );
+    let lines: Vec<(Point, Point)> = {
+        let p: Vec<Point> = star
+            .elements()
+            .iter()
+            .filter_map(|e| match *e {
+                PathEl::MoveTo(p) | PathEl::LineTo(p) => Some(p),
+                _ => None,
+            })
+            .collect();
+        (0..p.len()).map(|i| (p[i], p[(i + 1) % p.len()])).collect()
+    };
+    let near_edge = |x: u32, y: u32| {
+        let c = Point::new(x as f64 + 0.5, y as f64 + 0.5);
+        lines.iter().any(|&(a, b)| {
+            let d = b - a;
+            let t = ((c - a).dot(d) / d.dot(d)).clamp(0.0, 1.0);
+            (c - (a + d * t)).length() < 1.0 / 32.0
+        })
+    };
+    let mut differ = 0;
+    for y in 0..h {
+        for x in 0..w {
+            let a = ours.pixel(x, y).unwrap()[3];
+            let b = theirs.data()[(y * w + x) as usize];
+            if a != b && !near_edge(x, y) {
+                differ += 1;
+            }
+        }
+    }
+    assert_eq!(differ, 0, "aliased pixels that differ");
+    // Through a clip mask: a disc's anti-aliased mask, the star filled through it.
+    let disc = Path::from_svg("M 52 32 A 20 20 0 1 0 12 32 A 20 20 0 1 0 52 32 Z").unwrap();
+    let clip = Mask::from_path(w, h, &disc, FillRule::NonZero, true, &Affine::IDENTITY).unwrap();
+    let mut ours = Pixmap::new(w, h).unwrap();
+    ours.fill_path(
+        &star,
+        &Paint::default(),
+        FillRule::NonZero,
+        &Affine::IDENTITY,
+        Some(&clip),
+    )
+    .unwrap();
+    let mut ts_clip = tiny_skia::Mask::new(w, h).unwrap();
+    ts_clip.fill_path(
+        &ts_path(&disc).unwrap(),
+        tiny_skia::FillRule::Winding,
+        true,
+        tiny_skia::Transform::identity(),
+    );
+    let mut ts_px = tiny_skia::Pixmap::new(w, h).unwrap();
+    ts_px.fill_path(
+        &tp,
+        &tiny_skia::Paint::default(),
+        tiny_skia::FillRule::Winding,
+        tiny_skia::Transform::identity(),
+        Some(&ts_clip),
+    );
+    let a: Vec<u8> = ours.data().chunks_exact(4).map(|p| p[3]).collect();
+    let b: Vec<u8> = ts_px.data().chunks_exact(4).map(|p| p[3]).collect();
+    let (mean, _, ratio) = agreement(&a, &b);
+    assert!(
+        mean <= MAX_MEAN_DIFF && (ratio - 1.0).abs() <= 0.01,
+        "clipped: mean {mean:.2}, ratio {ratio:.4}"
+    );
+    // An image scaled 3×, bilinear.
+    let img_data: Vec<u8> = (0..8 * 8)
+        .flat_map(|i: u32| {
+            let (x, y) = (i % 8, i / 8);
+            [(x * 30) as u8, (y * 30) as u8, 128, 255]
+        })
+        .collect();
+    let img = Pixmap::from_data(8, 8, img_data.clone()).unwrap();
+    let mut ours = Pixmap::new(w, h).unwrap();
+    ours.fill(Color::WHITE);
+    ours.draw_pixmap(
+        0,
+        0,
+        &img,
+        &PixmapPaint::default(),
+        &Affine::scale(3.0, 3.0),
+        None,
+    )
+    .unwrap();
+    let ts_img =
+        tiny_skia::Pixmap::from_vec(img_data, tiny_skia::IntSize::from_wh(8, 8).unwrap()).unwrap();
+    let mut ts_px = tiny_skia::Pixmap::new(w, h).unwrap();
+    ts_px.fill(tiny_skia::Color::WHITE);
+    let pp = tiny_skia::PixmapPaint {
+        quality: tiny_skia::FilterQuality::Bilinear,
+        ..Default::default()
+    };
+    ts_px.draw_pixmap(
+        0,
+        0,
+        ts_img.as_ref(),
+        &pp,
+        tiny_skia::Transform::from_scale(3.0, 3.0),
+        None,
+    );
+    let mut worst = 0u8;
+    for y in 2..22 {
+        for x in 2..22 {
+            let o = ((y * w + x) * 4) as usize;
+            for k in 0..4 {
+                worst = worst.max(ours.data()[o + k].abs_diff(ts_px.data()[o + k]));
+            }
+        }
+    }
+    eprintln!("images vs tiny-skia: worst {worst}/255 inside");
+    assert!(worst <= 2, "image: {worst}/255");
 }
