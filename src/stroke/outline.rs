@@ -622,6 +622,32 @@ impl Outline<'_> {
         self.h * (MAX_TURN * 0.5).cos() > far + size + self.tol
     }
 
+    /// Whether the piece's control points lie more than `h` beyond one edge of the device
+    /// image (whose corners are known in path units), so that its normal segments do too.
+    fn outside_image(&self, c: &CubicBez) -> bool {
+        let Some(q) = self.image else {
+            return false;
+        };
+        // The image's orientation in path units: its edges' outer sides.
+        let turn = (q[1] - q[0]).cross(q[2] - q[1]);
+        if turn == 0.0 || !turn.is_finite() {
+            return false;
+        }
+        (0..4).any(|i| {
+            let (a, b) = (q[i], q[(i + 1) % 4]);
+            let e = b - a;
+            let len = e.length();
+            if len == 0.0 || !len.is_finite() {
+                return false;
+            }
+            // Positive outside: on the side away from the image's turn.
+            let out = |p: Point| -e.cross(p - a) * turn.signum() / len;
+            [c.p0, c.p1, c.p2, c.p3]
+                .iter()
+                .all(|&p| out(p) > self.h + self.tol)
+        })
+    }
+
     /// A cubic's pieces, halved until flat enough; `cur` is the direction the stroke has
     /// reached.
     fn cubic(&mut self, c: CubicBez, depth: u32, cur: &mut Vec2) -> Result<(), StrokeError> {
@@ -662,6 +688,11 @@ impl Outline<'_> {
     /// polygon's legs, which turn by at most the sum of the tangents of the angles between
     /// them (each under a right angle).
     fn flat_enough(&self, c: &CubicBez) -> bool {
+        if self.outside_image(c) {
+            // Every point of its quadrilateral lies beyond one edge of the image, in a half-plane
+            // no pixel is in: however coarse, the pieces' union there changes no pixel's winding.
+            return true;
+        }
         let chord = c.p3 - c.p0;
         let len2 = chord.length_squared();
         let (half, eps2) = (0.5 * self.tol, self.eps * self.eps);
