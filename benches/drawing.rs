@@ -4,32 +4,16 @@
 //! conical gradients.
 
 mod common;
-mod tiger;
+mod drawing_inputs;
 use casteljau::geom::{Affine, Point, Rect};
 use casteljau::image::{Color, Pixmap};
-use casteljau::paint::{Gradient, GradientStop, LinearGradient, Paint, RadialGradient, Shader};
-use casteljau::path::{Path, PathBuilder};
+use casteljau::paint::{LinearGradient, Paint, RadialGradient, Shader};
 use casteljau::raster::FillRule;
 use casteljau::stroke::{LineCap, LineJoin, Stroke, StrokeDash};
 use common::*;
 use criterion::{criterion_group, Criterion};
 
 const SIZE: u32 = 1024;
-
-fn polyline() -> Path {
-    let mut r = Rng(0x9E37_79B9_7F4A_7C15);
-    let mut b = PathBuilder::new();
-    let s = SIZE as f64;
-    b.move_to(s * (0.05 + 0.9 * r.next()), s * (0.05 + 0.9 * r.next()));
-    for _ in 0..1000 {
-        b.line_to(s * (0.05 + 0.9 * r.next()), s * (0.05 + 0.9 * r.next()));
-    }
-    b.finish().unwrap()
-}
-
-fn circle() -> Path {
-    casteljau::image::draw::circle_path(Point::new(512.0, 512.0), 400.0).unwrap()
-}
 
 fn ts_color(c: Color) -> tiny_skia::Color {
     tiny_skia::Color::from_rgba8(c.r, c.g, c.b, c.a)
@@ -49,7 +33,8 @@ fn rows() -> Vec<Row> {
     let mut v: Vec<Row> = Vec::new();
     let blue = Color::rgba(20, 60, 200, 255);
     // The polyline.
-    let (p, sp) = (polyline(), skia_path(&polyline()).unwrap());
+    let p = drawing_inputs::polyline(SIZE);
+    let sp = skia_path(&p).unwrap();
     let stroke = Stroke {
         width: 3.0,
         line_join: LineJoin::Round,
@@ -81,7 +66,8 @@ fn rows() -> Vec<Row> {
         }),
     ));
     // The dashed circle.
-    let (c, sc) = (circle(), skia_path(&circle()).unwrap());
+    let c = drawing_inputs::circle();
+    let sc = skia_path(&c).unwrap();
     let stroke = Stroke {
         width: 4.0,
         line_cap: LineCap::Round,
@@ -115,7 +101,7 @@ fn rows() -> Vec<Row> {
         }),
     ));
     // The tiger.
-    let (t, paths) = tiger::tiger(SIZE);
+    let (t, paths) = drawing_inputs::tiger(SIZE);
     let ts_t = {
         let [a, b, c, d, e, f] = t.coeffs();
         tiny_skia::Transform::from_row(a as f32, b as f32, c as f32, d as f32, e as f32, f as f32)
@@ -163,20 +149,17 @@ fn rows() -> Vec<Row> {
         }),
     ));
     // Gradients over the whole image.
-    let stops = || {
-        Gradient::new(vec![
-            GradientStop::new(0.0, Color::rgba(255, 0, 0, 255)),
-            GradientStop::new(0.5, Color::rgba(255, 220, 0, 255)),
-            GradientStop::new(1.0, Color::rgba(0, 60, 255, 255)),
-        ])
-        .unwrap()
-    };
+    let stops = drawing_inputs::stops;
     let ts_stops = || {
-        vec![
-            tiny_skia::GradientStop::new(0.0, tiny_skia::Color::from_rgba8(255, 0, 0, 255)),
-            tiny_skia::GradientStop::new(0.5, tiny_skia::Color::from_rgba8(255, 220, 0, 255)),
-            tiny_skia::GradientStop::new(1.0, tiny_skia::Color::from_rgba8(0, 60, 255, 255)),
-        ]
+        drawing_inputs::STOPS
+            .iter()
+            .map(|&(o, c)| {
+                tiny_skia::GradientStop::new(
+                    o as f32,
+                    tiny_skia::Color::from_rgba8(c[0], c[1], c[2], c[3]),
+                )
+            })
+            .collect::<Vec<_>>()
     };
     let pt = |x: f64, y: f64| Point::new(x, y);
     let tp = |x: f32, y: f32| tiny_skia::Point::from_xy(x, y);

@@ -5,13 +5,12 @@
 //! `cargo build --release --manifest-path dev/Cargo.toml && perf record -g
 //! dev/target/release/draw_loop tiger 50`
 
-#[path = "../benches/tiger.rs"]
-mod tiger;
+#[path = "../benches/drawing_inputs.rs"]
+mod drawing_inputs;
 
 use casteljau::geom::{Affine, Point, Rect};
 use casteljau::image::{Color, Pixmap};
-use casteljau::paint::{Gradient, GradientStop, LinearGradient, Paint, RadialGradient};
-use casteljau::path::PathBuilder;
+use casteljau::paint::{LinearGradient, Paint, RadialGradient};
 use casteljau::raster::FillRule;
 use casteljau::stroke::{LineCap, LineJoin, Stroke, StrokeDash};
 
@@ -23,36 +22,10 @@ fn main() {
         .unwrap_or(20);
     let blue = Paint::solid(Color::rgba(20, 60, 200, 255));
     let id = Affine::IDENTITY;
-    let stops = || {
-        Gradient::new(vec![
-            GradientStop::new(0.0, Color::rgba(255, 0, 0, 255)),
-            GradientStop::new(0.5, Color::rgba(255, 220, 0, 255)),
-            GradientStop::new(1.0, Color::rgba(0, 60, 255, 255)),
-        ])
-        .unwrap()
-    };
+    let stops = drawing_inputs::stops;
     let draw: Box<dyn Fn(&mut Pixmap)> = match row.as_str() {
         "polyline" => {
-            // The bench's generator: xorshift from the same seed.
-            let mut s = 0x9E37_79B9_7F4A_7C15u64;
-            let mut next = move || {
-                s ^= s << 13;
-                s ^= s >> 7;
-                s ^= s << 17;
-                (s >> 11) as f64 / (1u64 << 53) as f64
-            };
-            let mut b = PathBuilder::new();
-            b.move_to(
-                1024.0 * (0.05 + 0.9 * next()),
-                1024.0 * (0.05 + 0.9 * next()),
-            );
-            for _ in 0..1000 {
-                b.line_to(
-                    1024.0 * (0.05 + 0.9 * next()),
-                    1024.0 * (0.05 + 0.9 * next()),
-                );
-            }
-            let p = b.finish().unwrap();
+            let p = drawing_inputs::polyline(1024);
             let s = Stroke {
                 width: 3.0,
                 line_join: LineJoin::Round,
@@ -61,7 +34,7 @@ fn main() {
             Box::new(move |px| px.stroke_path(&p, &blue, &s, &id, None).unwrap())
         }
         "dashed" => {
-            let c = casteljau::image::draw::circle_path(Point::new(512.0, 512.0), 400.0).unwrap();
+            let c = drawing_inputs::circle();
             let s = Stroke {
                 width: 4.0,
                 line_cap: LineCap::Round,
@@ -71,7 +44,7 @@ fn main() {
             Box::new(move |px| px.stroke_path(&c, &blue, &s, &id, None).unwrap())
         }
         "tiger" => {
-            let (t, paths) = tiger::tiger(1024);
+            let (t, paths) = drawing_inputs::tiger(1024);
             // TIGER=fill or TIGER=stroke draws only those.
             let only = std::env::var("TIGER").unwrap_or_default();
             let (fills, strokes) = (only != "stroke", only != "fill");
@@ -94,7 +67,7 @@ fn main() {
         }
         "tiger-outline" => {
             // The tiger's stroke outlines alone (no fill), and their size.
-            let (t, paths) = tiger::tiger(1024);
+            let (t, paths) = drawing_inputs::tiger(1024);
             let scale = t.max_scale();
             let els: usize = paths
                 .iter()

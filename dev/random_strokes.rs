@@ -12,31 +12,13 @@ use casteljau::image::{Color, Paint, Pixmap};
 use casteljau::path::Path;
 use casteljau::raster::Mask;
 use casteljau::stroke::{LineCap, LineJoin, Stroke, StrokeDash};
-use std::sync::atomic::{AtomicU64, Ordering};
 
 #[path = "path_data.rs"]
 mod path_data;
 
 fn main() {
-    let a: Vec<String> = std::env::args().collect();
-    let first: u64 = a[1].parse().expect("FIRST");
-    let count: u64 = a[2].parse().expect("COUNT");
-    static CASE: AtomicU64 = AtomicU64::new(0);
-    std::panic::set_hook(Box::new(|info| {
-        let at = info.location().map(|l| l.to_string()).unwrap_or_default();
-        println!("PANIC case {} at {at}", CASE.load(Ordering::Relaxed));
-    }));
-    let verbose = std::env::var_os("V").is_some();
-    for n in first..first + count {
-        CASE.store(n, Ordering::Relaxed);
-        let mut x = n.wrapping_mul(0x9E37_79B9_7F4A_7C15) | 1;
-        let mut rnd = move || {
-            x ^= x << 13;
-            x ^= x >> 7;
-            x ^= x << 17;
-            x
-        };
-        let d = path_data::commands(&mut rnd, 24);
+    path_data::run_cases(2.0, |_, rnd| {
+        let d = path_data::commands(rnd, 24);
         let (w, h) = (1 + (rnd() % 200) as u32, 1 + (rnd() % 200) as u32);
         let t = match rnd() % 7 {
             0 => Affine::IDENTITY,
@@ -74,11 +56,7 @@ fn main() {
             "{d} size {w}x{h} transform {:?} {stroke:?} clip {clip}",
             t.0
         );
-        if verbose {
-            println!("case {n}: {case}");
-        }
-        let start = std::time::Instant::now();
-        let run = std::panic::catch_unwind(|| {
+        let run = move || {
             let (Ok(p), Ok(mut px)) = (Path::from_svg(&d), Pixmap::new(w, h)) else {
                 return;
             };
@@ -86,13 +64,7 @@ fn main() {
             let paint = Paint::solid(Color::rgba(10, 20, 30, 200));
             let _ = px.stroke_path(&p, &paint, &stroke, &t, clip.then_some(&mask));
             let _ = p.stroke(&stroke, 1.0);
-        });
-        if run.is_err() {
-            println!("ESCAPED case {n}: {case}");
-        }
-        let took = start.elapsed();
-        if took.as_secs_f64() > 2.0 {
-            println!("SLOW case {n} ({took:?}): {case}");
-        }
-    }
+        };
+        (case, run)
+    });
 }

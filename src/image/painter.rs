@@ -97,19 +97,22 @@ impl Painter<'_, '_> {
             }
         }
         let row = y as usize * self.width;
+        let clip = self.clip;
+        // Pixel `i`'s coverage times the clip's value there, in `[0, 1]`; `None` for 0.
+        let cover = |i: usize| {
+            let m = clip.map_or(255, |m| m.data[row + x0 as usize + i]) as u32;
+            let c = cov(i) as u32 * m;
+            (c != 0).then(|| c as f32 * (1.0 / 65025.0))
+        };
         if self.mode == BlendMode::SourceOver && self.space == BlendSpace::Srgb {
-            // Source-over on the encoded values: `s·c + d·(1 − αs·c)`, the same formula as
-            // the general road's, without its steps.
+            // Source-over on the encoded values: `s·c + d·(1 − αs·c)`, the formula of the
+            // general road below, without its steps.
             for i in 0..n {
-                let x = x0 as usize + i;
-                let m = self.clip.map_or(255, |m| m.data[row + x]) as u32;
-                let c = cov(i) as u32 * m;
-                if c == 0 {
+                let Some(cf) = cover(i) else {
                     continue;
-                }
-                let cf = c as f32 * (1.0 / 65025.0);
+                };
                 let s = self.src[i];
-                let o = (row + x) * 4;
+                let o = (row + x0 as usize + i) * 4;
                 let p = &mut self.px[o..o + 4];
                 if cf == 1.0 && s[3] == 1.0 {
                     store(p, s, BlendSpace::Srgb);
@@ -125,17 +128,13 @@ impl Painter<'_, '_> {
             return;
         }
         for i in 0..n {
-            let x = x0 as usize + i;
-            let m = self.clip.map_or(255, |m| m.data[row + x]) as u32;
-            let c = cov(i) as u32 * m;
-            if c == 0 {
+            let Some(cf) = cover(i) else {
                 continue;
-            }
-            let o = (row + x) * 4;
+            };
+            let o = (row + x0 as usize + i) * 4;
             let p = &mut self.px[o..o + 4];
             let d = load(p, self.space);
             let r = self.mode.blend(self.src[i], d);
-            let cf = c as f32 * (1.0 / 65025.0);
             let out = [0, 1, 2, 3].map(|k| d[k] + (r[k] - d[k]) * cf);
             store(p, out, self.space);
         }

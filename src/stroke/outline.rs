@@ -259,13 +259,22 @@ impl Outline<'_> {
         }
     }
 
-    /// Emit a closed contour from `start` through `els` (`sign` its orientation), turned
-    /// counter-clockwise.
+    /// Emit a closed contour on its own from `start` through `els` (`sign` its orientation),
+    /// turned counter-clockwise, its elements counted.
     fn contour(&mut self, start: Point, els: &[El], sign: f64) -> Result<(), StrokeError> {
         if sign == 0.0 || els.is_empty() {
             return Ok(());
         }
         self.count(els.len() + 2)?;
+        self.emit(start, els, sign);
+        Ok(())
+    }
+
+    /// Emit a closed contour whose elements were counted as they came (a ribbon's).
+    fn emit(&mut self, start: Point, els: &[El], sign: f64) {
+        if sign == 0.0 || els.is_empty() {
+            return;
+        }
         let rev;
         let (start, els) = if sign < 0.0 {
             rev = reversed(start, els);
@@ -281,7 +290,6 @@ impl Outline<'_> {
             };
         }
         self.b.close();
-        Ok(())
     }
 
     /// Emit a piece on its own, turned counter-clockwise.
@@ -351,9 +359,10 @@ impl Outline<'_> {
         if r.end_cap.is_empty() && a1 == r.a0 && b1 == r.b0 {
             // A closed subpath in one ribbon: its outer and inner rings, the seam between them
             // (the first normal segment, crossed both ways) left out.
-            self.contour(r.a0, &r.left, r.sign)?;
+            self.emit(r.a0, &r.left, r.sign);
             let back = reversed(r.b0, &r.right);
-            return self.contour(b1, &back, r.sign);
+            self.emit(b1, &back, r.sign);
+            return Ok(());
         }
         // Left forward, the end cap (or the normal segment across), right backward, the start
         // cap (or the segment across, which closes the contour).
@@ -365,7 +374,8 @@ impl Outline<'_> {
         }
         els.extend(reversed(r.b0, &r.right));
         els.extend(r.start_cap);
-        self.contour(r.a0, &els, r.sign)
+        self.emit(r.a0, &els, r.sign);
+        Ok(())
     }
 
     /// The quadrilateral between the normal segments at `p0` (direction `d0`) and `p1`
@@ -402,6 +412,7 @@ impl Outline<'_> {
                 // The subpath's start cap, from the right start point to the left one.
                 let els = self.cap_els(p, e);
                 if self.sign_of(b0, &els) == sign || self.stroke.line_cap == LineCap::Butt {
+                    self.count(els.len())?;
                     start_cap = Some(els);
                 } else {
                     self.piece(b0, &els)?;
@@ -475,6 +486,7 @@ impl Outline<'_> {
         // traversed from its end), which turns it the other way.
         let side_sign = if s > 0.0 { sign } else { -sign };
         if sign != 0.0 && self.ribbon.ends() == Some((ia, ib)) && self.ribbon.sign == side_sign {
+            self.count(els.len() + 2)?;
             if s > 0.0 {
                 self.ribbon.left.extend(els);
                 self.ribbon.right.extend([El::Line(p), El::Line(ob)]);
@@ -512,6 +524,7 @@ impl Outline<'_> {
         if self.stroke.line_cap != LineCap::Butt {
             let sign = self.sign_of(p + n, &els);
             if self.ribbon.ends() == Some((p + n, p - n)) && self.ribbon.sign == sign {
+                self.count(els.len())?;
                 self.ribbon.end_cap = els;
             } else {
                 self.flush()?;

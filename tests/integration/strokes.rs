@@ -803,9 +803,9 @@ proptest! {
 }
 
 #[test]
-fn fills_under_either_rule_are_the_same_for_strokes() {
-    // The outline's pieces all wind counter-clockwise: non-zero gives their union; a test that
-    // a self-overlapping stroke is not hollowed where its pieces overlap.
+fn a_self_crossing_stroke_is_not_hollowed_where_its_pieces_overlap() {
+    // The outline's pieces all wind counter-clockwise: non-zero gives their union, with no
+    // hole where pieces of opposite turn would cancel.
     let path = Path::from_svg("M 10 10 L 60 60 L 60 10 L 10 60 Z").unwrap();
     let s = Stroke {
         width: 9.0,

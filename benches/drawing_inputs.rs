@@ -1,9 +1,51 @@
-//! The Ghostscript tiger (`data/Ghostscript_Tiger.svg`) as paths and paints, for the drawing
-//! bench and `dev/draw_loop.rs`.
+//! The drawing bench's inputs, which `dev/draw_loop.rs` draws too: a random polyline, a circle,
+//! gradient stops, and the Ghostscript tiger (`data/Ghostscript_Tiger.svg`) as paths and paints.
 
-use casteljau::geom::Affine;
+use casteljau::geom::{Affine, Point};
 use casteljau::image::Color;
-use casteljau::path::Path;
+use casteljau::paint::{Gradient, GradientStop};
+use casteljau::path::{Path, PathBuilder};
+
+/// A polyline of 1,000 random segments across a `size` × `size` image (xorshift, one seed).
+pub fn polyline(size: u32) -> Path {
+    let mut s = 0x9E37_79B9_7F4A_7C15u64;
+    let mut next = move || {
+        s ^= s << 13;
+        s ^= s >> 7;
+        s ^= s << 17;
+        (s >> 11) as f64 / (1u64 << 53) as f64
+    };
+    let z = size as f64;
+    let mut b = PathBuilder::new();
+    b.move_to(z * (0.05 + 0.9 * next()), z * (0.05 + 0.9 * next()));
+    for _ in 0..1000 {
+        b.line_to(z * (0.05 + 0.9 * next()), z * (0.05 + 0.9 * next()));
+    }
+    b.finish().unwrap()
+}
+
+/// The circle of radius 400 about (512, 512).
+pub fn circle() -> Path {
+    casteljau::image::draw::circle_path(Point::new(512.0, 512.0), 400.0).unwrap()
+}
+
+/// Three stops: red, yellow at the middle, blue.
+pub const STOPS: [(f64, [u8; 4]); 3] = [
+    (0.0, [255, 0, 0, 255]),
+    (0.5, [255, 220, 0, 255]),
+    (1.0, [0, 60, 255, 255]),
+];
+
+/// [`STOPS`] as a gradient.
+pub fn stops() -> Gradient {
+    Gradient::new(
+        STOPS
+            .iter()
+            .map(|&(o, c)| GradientStop::new(o, Color::rgba(c[0], c[1], c[2], c[3])))
+            .collect(),
+    )
+    .unwrap()
+}
 
 /// One drawing of the tiger: its path, fill and stroke (colour and width).
 pub struct TigerPath {
