@@ -79,6 +79,7 @@ pub mod path;
 pub mod raster;
 pub mod stroke;
 pub mod surface;
+pub mod svg;
 pub mod text;
 
 pub use font::{Font, GlyphBitmap, GlyphId};

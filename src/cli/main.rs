@@ -16,6 +16,7 @@ mod glyph;
 mod info;
 mod path;
 mod surface;
+mod svg;
 mod text;
 
 use clap::{Parser, Subcommand};
@@ -42,6 +43,8 @@ enum Command {
     Curve(curve::Args),
     /// Compare two PNGs as pixels: exit 0 when they match, 1 when they differ, 2 for bad input.
     Diff(diff::Args),
+    /// Render SVG documents to PNG: one file, or every .svg and .svgz in a folder.
+    Svg(svg::Args),
     /// Render Bézier patches from a .bpt file: shaded, wireframe, control net, OBJ export.
     Surface(surface::Args),
 }
@@ -88,6 +91,7 @@ fn run() {
         Command::Path(a) => path::run(a),
         Command::Curve(a) => curve::run(a),
         Command::Surface(a) => surface::run(a),
+        Command::Svg(a) => svg::run(a),
         Command::Diff(a) => match diff::run(a) {
             Ok(code) => std::process::exit(code),
             Err(e) => Err(e),

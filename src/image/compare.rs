@@ -196,3 +196,95 @@ mod tests {
         assert!(compare(&a, &small, 0, 0).is_err());
     }
 }
+
+/// The scoring rule of the SVG conformance suite (resvg's references; see
+/// `tests/fixtures/svg-suite/README.md`): a picture passes when the mean, over pixels, of
+/// the largest premultiplied channel difference is at most `max_mean`, and at most
+/// `max_big_fraction` of the pixels differ by more than `big` in some channel. Units are
+/// 1/255 of a channel. The defaults (2, 96, 0.5 %) let a different but correct anti-aliasing
+/// pass and catch pictures that are wrong.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct SuiteRule {
+    /// The largest mean difference.
+    pub max_mean: f64,
+    /// The difference that counts as big.
+    pub big: f64,
+    /// The largest fraction of pixels with a big difference.
+    pub max_big_fraction: f64,
+}
+
+impl Default for SuiteRule {
+    fn default() -> Self {
+        SuiteRule {
+            max_mean: 2.0,
+            big: 96.0,
+            max_big_fraction: 0.005,
+        }
+    }
+}
+
+/// What [`suite_score`] found.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct SuiteScore {
+    /// The mean of the largest premultiplied channel difference per pixel, in 1/255.
+    pub mean: f64,
+    /// The fraction of pixels with a difference over [`SuiteRule::big`].
+    pub big_fraction: f64,
+    /// Whether both are within the rule.
+    pub passes: bool,
+}
+
+/// Score straight (not premultiplied) RGBA8 pixels, as PNGs decode, against a reference of
+/// the same size by the suite's rule. Each pixel is premultiplied in floating point first
+/// (`c · a / 255`, unrounded), so the score is the same as the suite's own script gives.
+///
+/// ```
+/// use casteljau::image::compare::{suite_score, SuiteRule};
+///
+/// let reference = [0, 128, 0, 255].repeat(100);
+/// let mut ours = reference.clone();
+/// ours[3] = 0; // one pixel of a hundred transparent: big, and 255/100 on the mean
+/// let s = suite_score(&reference, &ours, SuiteRule::default()).unwrap();
+/// assert_eq!((s.mean, s.big_fraction), (2.55, 0.01));
+/// assert!(!s.passes);
+/// ```
+///
+/// Errors: slices of different lengths, or not whole pixels.
+pub fn suite_score(
+    expected: &[u8],
+    actual: &[u8],
+    rule: SuiteRule,
+) -> Result<SuiteScore, SizeMismatch> {
+    let n = expected.len() / 4;
+    if expected.len() != actual.len() || expected.len() % 4 != 0 {
+        return Err(SizeMismatch {
+            expected: (n as u32, 1),
+            actual: ((actual.len() / 4) as u32, 1),
+        });
+    }
+    let premul = |p: &[u8]| {
+        let a = p[3] as f64 / 255.0;
+        [
+            p[0] as f64 * a,
+            p[1] as f64 * a,
+            p[2] as f64 * a,
+            p[3] as f64,
+        ]
+    };
+    let (mut sum, mut big) = (0.0f64, 0usize);
+    for (e, a) in expected.chunks_exact(4).zip(actual.chunks_exact(4)) {
+        let (e, a) = (premul(e), premul(a));
+        let d = (0..4).map(|k| (e[k] - a[k]).abs()).fold(0.0, f64::max);
+        sum += d;
+        if d > rule.big {
+            big += 1;
+        }
+    }
+    let n = n.max(1) as f64;
+    let (mean, big_fraction) = (sum / n, big as f64 / n);
+    Ok(SuiteScore {
+        mean,
+        big_fraction,
+        passes: mean <= rule.max_mean && big_fraction <= rule.max_big_fraction,
+    })
+}

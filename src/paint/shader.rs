@@ -73,6 +73,8 @@ pub struct Gradient {
     given: Vec<Color>,
     spread: SpreadMode,
     interpolation: ColorInterpolation,
+    /// Whether colours are interpolated before alpha multiplies them (SVG's gradients).
+    straight: bool,
 }
 
 impl Gradient {
@@ -100,18 +102,23 @@ impl Gradient {
             given: stops.iter().map(|s| s.color).collect(),
             spread: SpreadMode::Pad,
             interpolation: ColorInterpolation::Srgb,
+            straight: false,
         };
         g.colors = g.given.iter().map(|&c| g.stop_color(c)).collect();
         Ok(g)
     }
 
-    /// A colour as a stop holds it: premultiplied, in the interpolation space.
+    /// A colour as a stop holds it: premultiplied (unless interpolated straight), in the
+    /// interpolation space.
     fn stop_color(&self, c: Color) -> [f32; 4] {
         let a = c.a as f32 / 255.0;
         let rgb = [c.r, c.g, c.b].map(|v| match self.interpolation {
             ColorInterpolation::Srgb => v as f32 / 255.0,
             ColorInterpolation::LinearRgb => crate::image::srgb_to_linear(v),
         });
+        if self.straight {
+            return [rgb[0], rgb[1], rgb[2], a];
+        }
         [rgb[0] * a, rgb[1] * a, rgb[2] * a, a]
     }
 
@@ -126,6 +133,92 @@ impl Gradient {
         self.interpolation = interpolation;
         self.colors = self.given.iter().map(|&c| self.stop_color(c)).collect();
         self
+    }
+
+    /// The same stops with colour and alpha interpolated apart, the colour multiplied by the
+    /// alpha afterwards (`straight = true`): how SVG's gradients are drawn by browsers and
+    /// resvg, where a stop of transparent white fades to black through grey, not through
+    /// black's own shade. The default, `false`, interpolates premultiplied colours, as CSS
+    /// gradients and Skia's own shaders do.
+    ///
+    /// ```
+    /// use casteljau::paint::{Gradient, GradientStop};
+    /// use casteljau::Color;
+    ///
+    /// let stops = vec![
+    ///     GradientStop::new(0.0, Color::rgba(255, 255, 255, 0)),
+    ///     GradientStop::new(1.0, Color::BLACK),
+    /// ];
+    /// let pre = Gradient::new(stops.clone()).unwrap();
+    /// let straight = Gradient::new(stops).unwrap().with_straight_alpha(true);
+    /// // Half way: alpha ½ both ways; the colour is black, or grey ½ times alpha ½.
+    /// assert_eq!(pre.color_at(0.5), [0.0, 0.0, 0.0, 0.5]);
+    /// assert_eq!(straight.color_at(0.5), [0.25, 0.25, 0.25, 0.5]);
+    /// ```
+    pub fn with_straight_alpha(mut self, straight: bool) -> Gradient {
+        self.straight = straight;
+        self.colors = self.given.iter().map(|&c| self.stop_color(c)).collect();
+        self
+    }
+
+    /// What a radial gradient between two equal circles paints, as Skia (and so Chrome)
+    /// paints it: padded, the first stop's colour inside the circle and the last stop's
+    /// outside (a circle of radius 0: the last colour everywhere); repeated or reflected,
+    /// the gradient's mean colour.
+    fn equal_circles(&self, centre: Point, radius: f64, transform: Affine) -> Shader<'static> {
+        let n = self.given.len();
+        match self.spread {
+            SpreadMode::Pad if radius > 0.0 => {
+                let (first, last) = (self.given[0], self.given[n - 1]);
+                let edge = Gradient {
+                    offsets: vec![0.0, 1.0, 1.0],
+                    colors: Vec::new(),
+                    given: vec![first, first, last],
+                    ..self.clone()
+                };
+                let edge = Gradient {
+                    colors: edge.given.iter().map(|&c| edge.stop_color(c)).collect(),
+                    ..edge
+                };
+                Shader::RadialGradient(RadialGradient {
+                    start: centre,
+                    start_radius: 0.0,
+                    end: centre,
+                    end_radius: radius,
+                    gradient: edge,
+                    transform,
+                })
+            }
+            SpreadMode::Pad => Shader::Solid(self.last_color()),
+            SpreadMode::Repeat | SpreadMode::Reflect => {
+                // The mean of the piecewise-linear colour over t in [0, 1], premultiplied.
+                let mut sum = [0.0f32; 4];
+                let mut t0 = 0.0f32;
+                let mut c0 = self.color_at(0.0);
+                let steps = self.offsets.iter().copied().chain([1.0]);
+                for t in steps {
+                    let c = self.color_at(t);
+                    for k in 0..4 {
+                        sum[k] += (t - t0) * (c0[k] + c[k]) / 2.0;
+                    }
+                    (t0, c0) = (t, c);
+                }
+                let a = sum[3].clamp(0.0, 1.0);
+                let ch = |v: f32| {
+                    if a > 0.0 {
+                        (v / a * 255.0).round().clamp(0.0, 255.0) as u8
+                    } else {
+                        0
+                    }
+                };
+                Shader::Solid(Color::rgba(
+                    ch(sum[0]),
+                    ch(sum[1]),
+                    ch(sum[2]),
+                    (a * 255.0).round() as u8,
+                ))
+            }
+        }
     }
 
     /// The last stop's colour: what a degenerate gradient paints, as SVG says.
@@ -162,6 +255,16 @@ impl Gradient {
     #[inline]
     pub fn color_at(&self, t: f32) -> [f32; 4] {
         let c = self.interpolated(self.spread_t(t));
+        if self.straight {
+            let a = c[3];
+            return match self.interpolation {
+                ColorInterpolation::Srgb => [c[0] * a, c[1] * a, c[2] * a, a],
+                ColorInterpolation::LinearRgb => {
+                    let e = |v: f32| encode_f32(v.clamp(0.0, 1.0)) * a;
+                    [e(c[0]), e(c[1]), e(c[2]), a]
+                }
+            };
+        }
         match self.interpolation {
             ColorInterpolation::Srgb => c,
             ColorInterpolation::LinearRgb => {
@@ -287,8 +390,9 @@ pub struct RadialGradient {
 }
 
 impl RadialGradient {
-    /// A two-point conical gradient. Circles that are the same (or an end radius of 0 with
-    /// the same centres) make the last stop's colour, as SVG says.
+    /// A two-point conical gradient. Circles that are the same paint as Skia (and Chrome)
+    /// paint them: padded, the first stop's colour inside and the last outside; repeated or
+    /// reflected, the gradient's mean colour; of radius 0, the last stop's colour.
     ///
     /// Errors: coordinates, radii or a transform that are not finite, or a negative radius.
     ///
@@ -326,8 +430,11 @@ impl RadialGradient {
         if start_radius < 0.0 || end_radius < 0.0 {
             return Err(PaintError::NonFinite("gradient radius"));
         }
-        if (start == end && start_radius == end_radius) || gradient.offsets.len() == 1 {
+        if gradient.offsets.len() == 1 {
             return Ok(Shader::Solid(gradient.last_color()));
+        }
+        if start == end && start_radius == end_radius {
+            return Ok(gradient.equal_circles(start, end_radius, transform));
         }
         Ok(Shader::RadialGradient(RadialGradient {
             start,
@@ -386,6 +493,11 @@ pub enum FilterQuality {
     /// Catmull-Rom cubic over the sixteen nearest (interpolating; clamped to
     /// premultiplied colours).
     Bicubic,
+    /// Mitchell-Netravali cubic (B = C = ⅓) over the sixteen nearest: smoother than
+    /// Catmull-Rom, with less ringing at hard edges, and not interpolating. What Chrome and
+    /// tiny-skia use for high-quality image scaling, and SVG's `image-rendering:
+    /// optimizeQuality` here.
+    Mitchell,
 }
 
 /// A pattern: a pixmap repeated (or padded) over the plane, with its own transform.
@@ -483,10 +595,14 @@ impl<'a> Pattern<'a> {
                     top + (bot - top) * fy
                 })
             }
-            FilterQuality::Bicubic => {
+            FilterQuality::Bicubic | FilterQuality::Mitchell => {
                 let (u, v) = (p.x - 0.5, p.y - 0.5);
                 let (i, j) = (u.floor(), v.floor());
-                let (wx, wy) = (catmull_rom((u - i) as f32), catmull_rom((v - j) as f32));
+                let weights = match self.quality {
+                    FilterQuality::Mitchell => mitchell,
+                    _ => catmull_rom,
+                };
+                let (wx, wy) = (weights((u - i) as f32), weights((v - j) as f32));
                 let (i, j) = (i as i64, j as i64);
                 let mut out = [0.0f32; 4];
                 for (dy, wy) in wy.iter().enumerate() {
@@ -520,6 +636,16 @@ fn catmull_rom(f: f32) -> [f32; 4] {
         0.5 * (-3.0 * f3 + 4.0 * f2 + f),
         0.5 * (f3 - f2),
     ]
+}
+
+/// The Mitchell-Netravali (B = C = ⅓) weights of the four samples around a point `f` past
+/// the second: samples at distances `1 + f`, `f`, `1 − f` and `2 − f`.
+#[inline]
+fn mitchell(f: f32) -> [f32; 4] {
+    // k(x) = (7x³ − 12x² + 16/3) / 6 for x < 1, (−7/3 x³ + 12x² − 20x + 32/3) / 6 for x < 2.
+    let near = |x: f32| ((7.0 * x - 12.0) * x * x + 16.0 / 3.0) / 6.0;
+    let far = |x: f32| (((-7.0 / 3.0 * x + 12.0) * x - 20.0) * x + 32.0 / 3.0) / 6.0;
+    [far(1.0 + f), near(f), near(1.0 - f), far(2.0 - f)]
 }
 
 /// What colour each pixel of a fill gets.

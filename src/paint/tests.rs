@@ -497,7 +497,7 @@ fn masks_from_pixmaps_take_alpha_or_luminance() {
 #[test]
 fn pixmaps_draw_exactly_at_whole_pixels_and_smoothly_between() {
     // A 3 × 2 image drawn at (1, 1): the same pixels. A horizontal ramp drawn scaled 4×:
-    // bilinear and Catmull-Rom reproduce a linear ramp between the centres.
+    // bilinear, Catmull-Rom and Mitchell reproduce a linear ramp between the centres.
     let img = Pixmap::from_data(
         3,
         2,
@@ -520,7 +520,11 @@ fn pixmaps_draw_exactly_at_whole_pixels_and_smoothly_between() {
         .flat_map(|i| [i * 30, i * 30, i * 30, 255])
         .collect();
     let ramp = Pixmap::from_data(8, 1, ramp).unwrap();
-    for quality in [FilterQuality::Bilinear, FilterQuality::Bicubic] {
+    for quality in [
+        FilterQuality::Bilinear,
+        FilterQuality::Bicubic,
+        FilterQuality::Mitchell,
+    ] {
         let mut px = Pixmap::new(32, 4).unwrap();
         let paint = PixmapPaint {
             quality,
@@ -529,10 +533,10 @@ fn pixmaps_draw_exactly_at_whole_pixels_and_smoothly_between() {
         px.draw_pixmap(0, 0, &ramp, &paint, &Affine::scale(4.0, 4.0), None)
             .unwrap();
         // Device x + ½ is image u = (x + ½)/4; between centres 0.5 and 7.5 the ramp is
-        // 30·(u − ½) (Catmull-Rom reaches one pixel further on each side, where the padded
+        // 30·(u − ½) (the cubics reach one pixel further on each side, where the padded
         // edge bends it: from centre 1.5 to 6.5).
         let xs = match quality {
-            FilterQuality::Bicubic => 6..26,
+            FilterQuality::Bicubic | FilterQuality::Mitchell => 6..26,
             _ => 2..30,
         };
         for x in xs {

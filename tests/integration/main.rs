@@ -12,6 +12,7 @@ mod glyphs;
 mod golden;
 mod strokes;
 mod surfaces;
+mod svg_suite;
 mod tiny_skia_check;
 
 /// Proptest's settings for these tests: `cases` cases, with the failures found kept at `path`,

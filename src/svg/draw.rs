@@ -1,0 +1,652 @@
+//! Drawing a usvg tree with casteljau's drawing model: each node in document order, groups
+//! that need it on layers of their own.
+
+use super::Warning;
+use crate::geom::{Affine, Point, Rect};
+use crate::image::{Color, Pixmap};
+use crate::paint::{
+    BlendMode, FilterQuality, Gradient, GradientStop, LinearGradient, Paint, Pattern, PixmapPaint,
+    RadialGradient, Shader, SpreadMode,
+};
+use crate::path::{Path, PathBuilder};
+use crate::raster::{FillRule, Mask, MaskType};
+use crate::stroke::{LineCap, LineJoin, Stroke, StrokeDash};
+use std::collections::HashSet;
+use usvg::tiny_skia_path::PathSegment;
+
+/// The largest side of a pattern tile or a decoded image, in pixels.
+const MAX_TILE_SIDE: u32 = 1 << 14;
+/// The most pixels in a pattern tile (a 64 MiB pixmap).
+const MAX_TILE_PIXELS: f64 = (1u64 << 24) as f64;
+
+/// What one render collects on its way down the tree.
+pub(super) struct Context {
+    /// Warnings, in document order.
+    pub warnings: Vec<Warning>,
+    /// Filters already warned about (one warning per filter).
+    filters_seen: HashSet<String>,
+    /// Layers open now, each inside the last.
+    layers: usize,
+    /// Whether the layer limit was reported.
+    layers_warned: bool,
+}
+
+impl Context {
+    pub(super) fn new() -> Context {
+        Context {
+            warnings: Vec::new(),
+            filters_seen: HashSet::new(),
+            layers: 0,
+            layers_warned: false,
+        }
+    }
+
+    pub(super) fn warn(&mut self, message: String) {
+        self.warnings.push(Warning { message });
+    }
+}
+
+/// usvg's transform (tiny-skia's order: `sx ky kx sy tx ty`) as ours.
+pub(super) fn affine(t: usvg::Transform) -> Affine {
+    Affine([t.sx, t.ky, t.kx, t.sy, t.tx, t.ty].map(f64::from))
+}
+
+/// A usvg path as ours (the same segments, in the same user units).
+fn path_of(data: &usvg::tiny_skia_path::Path) -> Option<Path> {
+    let mut b = PathBuilder::new();
+    for seg in data.segments() {
+        match seg {
+            PathSegment::MoveTo(p) => b.move_to(p.x.into(), p.y.into()),
+            PathSegment::LineTo(p) => b.line_to(p.x.into(), p.y.into()),
+            PathSegment::QuadTo(c, p) => b.quad_to(c.x.into(), c.y.into(), p.x.into(), p.y.into()),
+            PathSegment::CubicTo(c1, c2, p) => b.cubic_to(
+                c1.x.into(),
+                c1.y.into(),
+                c2.x.into(),
+                c2.y.into(),
+                p.x.into(),
+                p.y.into(),
+            ),
+            PathSegment::Close => b.close(),
+        };
+    }
+    b.finish().ok()
+}
+
+/// Draw a group's children.
+pub(super) fn children(
+    group: &usvg::Group,
+    transform: Affine,
+    pixmap: &mut Pixmap,
+    ctx: &mut Context,
+) {
+    for node in group.children() {
+        node_into(node, transform, pixmap, ctx);
+    }
+}
+
+fn node_into(node: &usvg::Node, transform: Affine, pixmap: &mut Pixmap, ctx: &mut Context) {
+    match node {
+        usvg::Node::Group(g) => group_into(g, transform, pixmap, ctx),
+        usvg::Node::Path(p) => path_into(p, transform, pixmap, ctx),
+        usvg::Node::Image(i) => image_into(i, transform, pixmap, ctx),
+        usvg::Node::Text(t) => group_into(t.flattened(), transform, pixmap, ctx),
+    }
+}
+
+/// The device pixels a rectangle (in the space `transform` maps from) touches, grown by 2 px
+/// for anti-aliased edges and cut to the pixmap: `(x, y, w, h)`, or `None` when empty.
+fn device_box(r: Rect, transform: Affine, w: u32, h: u32) -> Option<(i32, i32, u32, u32)> {
+    let corners = [(r.x0, r.y0), (r.x1, r.y0), (r.x1, r.y1), (r.x0, r.y1)]
+        .map(|(x, y)| transform * Point::new(x, y));
+    let x0 = corners.iter().map(|p| p.x).fold(f64::INFINITY, f64::min);
+    let x1 = corners
+        .iter()
+        .map(|p| p.x)
+        .fold(f64::NEG_INFINITY, f64::max);
+    let y0 = corners.iter().map(|p| p.y).fold(f64::INFINITY, f64::min);
+    let y1 = corners
+        .iter()
+        .map(|p| p.y)
+        .fold(f64::NEG_INFINITY, f64::max);
+    if !(x0.is_finite() && x1.is_finite() && y0.is_finite() && y1.is_finite()) {
+        return None;
+    }
+    let l = (x0.floor() - 2.0).max(0.0);
+    let t = (y0.floor() - 2.0).max(0.0);
+    let r = (x1.ceil() + 2.0).min(w as f64);
+    let b = (y1.ceil() + 2.0).min(h as f64);
+    (r > l && b > t).then(|| (l as i32, t as i32, (r - l) as u32, (b - t) as u32))
+}
+
+fn group_into(group: &usvg::Group, transform: Affine, pixmap: &mut Pixmap, ctx: &mut Context) {
+    let transform = transform * affine(group.transform());
+    for f in group.filters() {
+        if ctx.filters_seen.insert(f.id().to_string()) {
+            ctx.warn(format!(
+                "filter '{}' is not supported: the elements it applies to are drawn without it",
+                f.id()
+            ));
+        }
+    }
+    if !group.should_isolate() {
+        children(group, transform, pixmap, ctx);
+        return;
+    }
+    if ctx.layers >= super::MAX_LAYER_DEPTH {
+        if !ctx.layers_warned {
+            ctx.layers_warned = true;
+            ctx.warn(format!(
+                "groups nested more than {} layers deep are drawn without their opacity, blend mode, clip and mask",
+                super::MAX_LAYER_DEPTH
+            ));
+        }
+        children(group, transform, pixmap, ctx);
+        return;
+    }
+    // A layer of its own: the group's pixels within the pixmap (nothing outside can show:
+    // there are no filters to move pixels in).
+    let (w, h) = (pixmap.width(), pixmap.height());
+    let bounds = if group.filters().is_empty() {
+        match group.layer_bounding_box() {
+            Some(b) => b.to_rect(),
+            None => return,
+        }
+    } else {
+        // Drawn without its filter: the filter region does not bound the children.
+        match group
+            .bounding_box()
+            .or_else(|| Some(group.layer_bounding_box()?.to_rect()))
+        {
+            Some(b) => b,
+            None => return,
+        }
+    };
+    let r = Rect::new(
+        bounds.left().into(),
+        bounds.top().into(),
+        bounds.right().into(),
+        bounds.bottom().into(),
+    );
+    let Some((x, y, lw, lh)) = device_box(r, transform, w, h) else {
+        return;
+    };
+    let Ok(mut layer) = Pixmap::new(lw, lh) else {
+        return;
+    };
+    let shift = Affine::translate(-(x as f64), -(y as f64)) * transform;
+    ctx.layers += 1;
+    children(group, shift, &mut layer, ctx);
+    ctx.layers -= 1;
+    if let Some(clip) = group.clip_path() {
+        if let Some(mask) = clip_mask(clip, shift, lw, lh, ctx) {
+            let _ = layer.apply_mask(&mask);
+        }
+    }
+    if let Some(mask) = group.mask() {
+        apply_svg_mask(mask, shift, &mut layer, ctx);
+    }
+    let paint = PixmapPaint {
+        opacity: group.opacity().get(),
+        blend_mode: blend_mode(group.blend_mode()),
+        quality: FilterQuality::Nearest,
+        ..PixmapPaint::default()
+    };
+    if let Err(e) = pixmap.draw_pixmap(x, y, &layer, &paint, &Affine::IDENTITY, None) {
+        ctx.warn(format!("group '{}' not drawn: {e}", group.id()));
+    }
+}
+
+/// The coverage of a `clipPath` (the union of its children, each clipped by its own clip
+/// path, intersected with the clip path's own clip path) in a `w × h` layer.
+fn clip_mask(
+    clip: &usvg::ClipPath,
+    transform: Affine,
+    w: u32,
+    h: u32,
+    ctx: &mut Context,
+) -> Option<Mask> {
+    let t = transform * affine(clip.transform());
+    let mut mask = Mask::new(w, h).ok()?;
+    clip_children(clip.root(), t, &mut mask, ctx);
+    if let Some(outer) = clip.clip_path() {
+        if let Some(m) = clip_mask(outer, transform, w, h, ctx) {
+            let _ = mask.intersect(&m);
+        }
+    }
+    Some(mask)
+}
+
+/// `a ∪ b` of two coverages: `a + b − a·b`.
+fn union(into: &mut Mask, other: &Mask) {
+    for (a, &b) in into.data.iter_mut().zip(&other.data) {
+        let (x, y) = (*a as u32, b as u32);
+        *a = (x + y - (x * y + 127) / 255) as u8;
+    }
+}
+
+fn clip_children(group: &usvg::Group, transform: Affine, mask: &mut Mask, ctx: &mut Context) {
+    for node in group.children() {
+        match node {
+            usvg::Node::Path(p) => {
+                if !p.is_visible() {
+                    continue;
+                }
+                let Some(fill) = p.fill() else { continue };
+                let Some(path) = path_of(p.data()) else {
+                    continue;
+                };
+                let aa = p.rendering_mode().use_shape_antialiasing();
+                match Mask::from_path(
+                    mask.width,
+                    mask.height,
+                    &path,
+                    fill_rule(fill.rule()),
+                    aa,
+                    &transform,
+                ) {
+                    Ok(m) => union(mask, &m),
+                    Err(e) => ctx.warn(format!("clip path '{}' not drawn: {e}", p.id())),
+                }
+            }
+            usvg::Node::Text(t) => clip_children(t.flattened(), transform, mask, ctx),
+            usvg::Node::Group(g) => {
+                let t = transform * affine(g.transform());
+                match g.clip_path() {
+                    Some(clip) => {
+                        let Ok(mut inner) = Mask::new(mask.width, mask.height) else {
+                            continue;
+                        };
+                        clip_children(g, t, &mut inner, ctx);
+                        if let Some(m) = clip_mask(clip, t, mask.width, mask.height, ctx) {
+                            let _ = inner.intersect(&m);
+                        }
+                        union(mask, &inner);
+                    }
+                    None => clip_children(g, t, mask, ctx),
+                }
+            }
+            usvg::Node::Image(_) => {}
+        }
+    }
+}
+
+/// Multiply a layer by an SVG `mask`: its content drawn within its rectangle, as alpha or
+/// luminance, times the mask's own mask.
+fn apply_svg_mask(mask: &usvg::Mask, transform: Affine, layer: &mut Pixmap, ctx: &mut Context) {
+    let (w, h) = (layer.width(), layer.height());
+    if mask.root().children().is_empty() {
+        layer.fill(Color::TRANSPARENT);
+        return;
+    }
+    let Ok(mut content) = Pixmap::new(w, h) else {
+        return;
+    };
+    children(mask.root(), transform, &mut content, ctx);
+    let r = mask.rect();
+    let rect = Rect::new(
+        r.left().into(),
+        r.top().into(),
+        r.right().into(),
+        r.bottom().into(),
+    );
+    if let Some(region) = rect_path(rect)
+        .ok()
+        .and_then(|p| Mask::from_path(w, h, &p, FillRule::NonZero, true, &transform).ok())
+    {
+        let _ = content.apply_mask(&region);
+    }
+    if let Some(inner) = mask.mask() {
+        apply_svg_mask(inner, transform, layer, ctx);
+    }
+    let kind = match mask.kind() {
+        usvg::MaskType::Luminance => MaskType::Luminance,
+        usvg::MaskType::Alpha => MaskType::Alpha,
+    };
+    let _ = layer.apply_mask(&Mask::from_pixmap(&content, kind));
+}
+
+fn rect_path(r: Rect) -> Result<Path, ()> {
+    let mut b = PathBuilder::new();
+    b.move_to(r.x0, r.y0)
+        .line_to(r.x1, r.y0)
+        .line_to(r.x1, r.y1)
+        .line_to(r.x0, r.y1)
+        .close();
+    b.finish().map_err(|_| ())
+}
+
+fn fill_rule(r: usvg::FillRule) -> FillRule {
+    match r {
+        usvg::FillRule::NonZero => FillRule::NonZero,
+        usvg::FillRule::EvenOdd => FillRule::EvenOdd,
+    }
+}
+
+pub(super) fn blend_mode(m: usvg::BlendMode) -> BlendMode {
+    use usvg::BlendMode as B;
+    match m {
+        B::Normal => BlendMode::SourceOver,
+        B::Multiply => BlendMode::Multiply,
+        B::Screen => BlendMode::Screen,
+        B::Overlay => BlendMode::Overlay,
+        B::Darken => BlendMode::Darken,
+        B::Lighten => BlendMode::Lighten,
+        B::ColorDodge => BlendMode::ColorDodge,
+        B::ColorBurn => BlendMode::ColorBurn,
+        B::HardLight => BlendMode::HardLight,
+        B::SoftLight => BlendMode::SoftLight,
+        B::Difference => BlendMode::Difference,
+        B::Exclusion => BlendMode::Exclusion,
+        B::Hue => BlendMode::Hue,
+        B::Saturation => BlendMode::Saturation,
+        B::Color => BlendMode::Color,
+        B::Luminosity => BlendMode::Luminosity,
+        B::PlusLighter => BlendMode::Plus,
+    }
+}
+
+fn path_into(p: &usvg::Path, transform: Affine, pixmap: &mut Pixmap, ctx: &mut Context) {
+    if !p.is_visible() {
+        return;
+    }
+    let Some(path) = path_of(p.data()) else {
+        return;
+    };
+    let aa = p.rendering_mode().use_shape_antialiasing();
+    let fill_first = p.paint_order() == usvg::PaintOrder::FillAndStroke;
+    if fill_first {
+        fill_into(p, &path, aa, transform, pixmap, ctx);
+    }
+    if let Some(s) = p.stroke() {
+        stroke_into(p, s, &path, aa, transform, pixmap, ctx);
+    }
+    if !fill_first {
+        fill_into(p, &path, aa, transform, pixmap, ctx);
+    }
+}
+
+fn fill_into(
+    p: &usvg::Path,
+    path: &Path,
+    aa: bool,
+    transform: Affine,
+    pixmap: &mut Pixmap,
+    ctx: &mut Context,
+) {
+    let Some(fill) = p.fill() else { return };
+    let tile;
+    let shader = match shader_of(fill.paint(), fill.opacity().get(), transform, ctx) {
+        Some(Painted::Shader(s)) => s,
+        Some(Painted::Tile(px, t, opacity)) => {
+            tile = px;
+            match Pattern::new(
+                &tile,
+                SpreadMode::Repeat,
+                FilterQuality::Bicubic,
+                opacity,
+                t,
+            ) {
+                Ok(s) => s,
+                Err(_) => return,
+            }
+        }
+        None => return,
+    };
+    let paint = Paint {
+        anti_alias: aa,
+        ..Paint::shader(shader)
+    };
+    if let Err(e) = pixmap.fill_path(path, &paint, fill_rule(fill.rule()), &transform, None) {
+        ctx.warn(format!("path '{}' not filled: {e}", p.id()));
+    }
+}
+
+fn stroke_into(
+    p: &usvg::Path,
+    s: &usvg::Stroke,
+    path: &Path,
+    aa: bool,
+    transform: Affine,
+    pixmap: &mut Pixmap,
+    ctx: &mut Context,
+) {
+    let dash = match s.dasharray() {
+        Some(a) => {
+            let a: Vec<f64> = a.iter().map(|&v| v.into()).collect();
+            match StrokeDash::new(&a, s.dashoffset().into()) {
+                Ok(d) => d,
+                Err(e) => {
+                    ctx.warn(format!("path '{}' not stroked: {e}", p.id()));
+                    return;
+                }
+            }
+        }
+        None => None,
+    };
+    let stroke = Stroke {
+        width: s.width().get().into(),
+        line_cap: match s.linecap() {
+            usvg::LineCap::Butt => LineCap::Butt,
+            usvg::LineCap::Round => LineCap::Round,
+            usvg::LineCap::Square => LineCap::Square,
+        },
+        line_join: match s.linejoin() {
+            usvg::LineJoin::Miter => LineJoin::Miter,
+            usvg::LineJoin::MiterClip => LineJoin::MiterClip,
+            usvg::LineJoin::Round => LineJoin::Round,
+            usvg::LineJoin::Bevel => LineJoin::Bevel,
+        },
+        miter_limit: f64::from(s.miterlimit().get()).max(1.0),
+        dash,
+    };
+    let tile;
+    let shader = match shader_of(s.paint(), s.opacity().get(), transform, ctx) {
+        Some(Painted::Shader(s)) => s,
+        Some(Painted::Tile(px, t, opacity)) => {
+            tile = px;
+            match Pattern::new(
+                &tile,
+                SpreadMode::Repeat,
+                FilterQuality::Bicubic,
+                opacity,
+                t,
+            ) {
+                Ok(s) => s,
+                Err(_) => return,
+            }
+        }
+        None => return,
+    };
+    let paint = Paint {
+        anti_alias: aa,
+        ..Paint::shader(shader)
+    };
+    if let Err(e) = pixmap.stroke_path(path, &paint, &stroke, &transform, None) {
+        ctx.warn(format!("path '{}' not stroked: {e}", p.id()));
+    }
+}
+
+/// A paint server made ready: a shader, or a pattern's tile with its transform (in user
+/// units) and opacity, which the caller borrows into a shader.
+enum Painted {
+    Shader(Shader<'static>),
+    Tile(Pixmap, Affine, f32),
+}
+
+fn color_of(c: usvg::Color, opacity: f32) -> Color {
+    Color::rgba(c.red, c.green, c.blue, (opacity * 255.0).round() as u8)
+}
+
+fn gradient_of(g: &usvg::BaseGradient, opacity: f32) -> Option<Gradient> {
+    let stops = g
+        .stops()
+        .iter()
+        .map(|s| {
+            GradientStop::new(
+                s.offset().get().into(),
+                color_of(s.color(), s.opacity().get() * opacity),
+            )
+        })
+        .collect();
+    let spread = match g.spread_method() {
+        usvg::SpreadMethod::Pad => SpreadMode::Pad,
+        usvg::SpreadMethod::Reflect => SpreadMode::Reflect,
+        usvg::SpreadMethod::Repeat => SpreadMode::Repeat,
+    };
+    // SVG interpolates colour and alpha apart, as browsers and resvg draw it.
+    Some(
+        Gradient::new(stops)
+            .ok()?
+            .with_spread(spread)
+            .with_straight_alpha(true),
+    )
+}
+
+fn shader_of(
+    paint: &usvg::Paint,
+    opacity: f32,
+    transform: Affine,
+    ctx: &mut Context,
+) -> Option<Painted> {
+    let pt = |x: f32, y: f32| Point::new(x.into(), y.into());
+    match paint {
+        usvg::Paint::Color(c) => Some(Painted::Shader(Shader::Solid(color_of(*c, opacity)))),
+        usvg::Paint::LinearGradient(lg) => {
+            let g = gradient_of(lg, opacity)?;
+            let s = LinearGradient::new(
+                pt(lg.x1(), lg.y1()),
+                pt(lg.x2(), lg.y2()),
+                g,
+                affine(lg.transform()),
+            );
+            s.ok().map(Painted::Shader)
+        }
+        usvg::Paint::RadialGradient(rg) => {
+            let g = gradient_of(rg, opacity)?;
+            let s = RadialGradient::new(
+                pt(rg.fx(), rg.fy()),
+                rg.fr().get().into(),
+                pt(rg.cx(), rg.cy()),
+                rg.r().get().into(),
+                g,
+                affine(rg.transform()),
+            );
+            s.ok().map(Painted::Shader)
+        }
+        usvg::Paint::Pattern(pattern) => {
+            let (tile, t) = pattern_tile(pattern, transform, ctx)?;
+            Some(Painted::Tile(tile, t, opacity))
+        }
+    }
+}
+
+/// The stretch of a transform along each axis: `(|T·x̂|, |T·ŷ|)`.
+fn axis_scales(t: Affine) -> (f64, f64) {
+    let [a, b, c, d, _, _] = t.0;
+    (a.hypot(b), c.hypot(d))
+}
+
+/// A pattern's tile drawn at the device resolution, and the transform that maps its pixels
+/// into the user space of the shape it paints.
+fn pattern_tile(
+    pattern: &usvg::Pattern,
+    transform: Affine,
+    ctx: &mut Context,
+) -> Option<(Pixmap, Affine)> {
+    let pt = affine(pattern.transform());
+    let (sx, sy) = axis_scales(transform * pt);
+    let rect = pattern.rect();
+    let tw = (f64::from(rect.width()) * sx).round();
+    let th = (f64::from(rect.height()) * sy).round();
+    if !(tw >= 1.0 && th >= 1.0) {
+        return None;
+    }
+    if tw > MAX_TILE_SIDE as f64 || th > MAX_TILE_SIDE as f64 || tw * th > MAX_TILE_PIXELS {
+        ctx.warn(format!(
+            "pattern '{}' not drawn: its tile would be {tw} × {th} px (at most {MAX_TILE_SIDE} a side)",
+            pattern.id()
+        ));
+        return None;
+    }
+    let mut tile = Pixmap::new(tw as u32, th as u32).ok()?;
+    children(pattern.root(), Affine::scale(sx, sy), &mut tile, ctx);
+    let to_user = pt
+        * Affine::translate(rect.x().into(), rect.y().into())
+        * Affine::scale(1.0 / sx, 1.0 / sy);
+    Some((tile, to_user))
+}
+
+fn image_into(image: &usvg::Image, transform: Affine, pixmap: &mut Pixmap, ctx: &mut Context) {
+    if !image.is_visible() {
+        return;
+    }
+    let quality = match image.rendering_mode() {
+        usvg::ImageRendering::OptimizeQuality | usvg::ImageRendering::HighQuality => {
+            FilterQuality::Mitchell
+        }
+        usvg::ImageRendering::Smooth => FilterQuality::Bilinear,
+        usvg::ImageRendering::OptimizeSpeed
+        | usvg::ImageRendering::CrispEdges
+        | usvg::ImageRendering::Pixelated => FilterQuality::Nearest,
+    };
+    let data = match image.kind() {
+        usvg::ImageKind::SVG(tree) => {
+            // A nested document, on a layer of its own as an image is.
+            let Ok(mut layer) = Pixmap::new(pixmap.width(), pixmap.height()) else {
+                return;
+            };
+            children(tree.root(), transform, &mut layer, ctx);
+            let _ = pixmap.draw_pixmap(
+                0,
+                0,
+                &layer,
+                &PixmapPaint::default(),
+                &Affine::IDENTITY,
+                None,
+            );
+            return;
+        }
+        usvg::ImageKind::PNG(d)
+        | usvg::ImageKind::JPEG(d)
+        | usvg::ImageKind::GIF(d)
+        | usvg::ImageKind::WEBP(d) => d,
+    };
+    let raster = match decode_image(data) {
+        Ok(r) => r,
+        Err(e) => {
+            ctx.warn(format!("image '{}' not drawn: {e}", image.id()));
+            return;
+        }
+    };
+    let paint = PixmapPaint {
+        quality,
+        ..PixmapPaint::default()
+    };
+    if let Err(e) = pixmap.draw_pixmap(0, 0, &raster, &paint, &transform, None) {
+        ctx.warn(format!("image '{}' not drawn: {e}", image.id()));
+    }
+}
+
+/// Decode a PNG, JPEG, GIF (its first frame) or WebP image into a premultiplied pixmap, with
+/// limits on its size.
+pub(super) fn decode_image(data: &[u8]) -> Result<Pixmap, String> {
+    let mut reader = image::ImageReader::new(std::io::Cursor::new(data))
+        .with_guessed_format()
+        .map_err(|e| e.to_string())?;
+    let mut limits = image::Limits::default();
+    limits.max_image_width = Some(MAX_TILE_SIDE);
+    limits.max_image_height = Some(MAX_TILE_SIDE);
+    limits.max_alloc = Some(256 << 20);
+    reader.limits(limits);
+    let rgba = reader.decode().map_err(|e| e.to_string())?.into_rgba8();
+    let (w, h) = rgba.dimensions();
+    let mut data = rgba.into_raw();
+    for p in data.chunks_exact_mut(4) {
+        let a = p[3] as u32;
+        for c in &mut p[..3] {
+            *c = ((*c as u32 * a + 127) / 255) as u8;
+        }
+    }
+    Pixmap::from_data(w, h, data).map_err(|e| e.to_string())
+}

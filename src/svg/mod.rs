@@ -1,0 +1,449 @@
+//! SVG documents: parsed by [usvg] into a tree of paths, images and groups, and drawn with
+//! casteljau's own drawing model, shape by shape with exact-area coverage.
+//!
+//! usvg resolves CSS, `use`, `symbol`, nested `svg`, units, `viewBox`, markers and text (into
+//! paths, shaped with fonts from a [`Fonts`] database). [`render`] draws its tree:
+//! - groups, with opacity, blend mode, isolation, clip path, mask and transform (a group that
+//!   needs it is drawn on a layer of its own, then composited);
+//! - paths, with fill, stroke, `paint-order` and `shape-rendering` (`crispEdges` is
+//!   [`Paint::anti_alias`](crate::Paint::anti_alias) off);
+//! - paint servers: linear and two-point radial gradients, in sRGB as browsers draw them,
+//!   and patterns (a tile drawn at the device resolution, repeated, bicubic);
+//! - images: PNG, JPEG, GIF and WebP, and nested SVG documents;
+//! - text, as usvg's paths.
+//!
+//! Filters are not drawn: an element with a filter is drawn without it, and the render
+//! returns one [`Warning`] naming the filter.
+//!
+//! # Conventions
+//! Document units are mapped to pixels by the document's own `viewBox` and size, then by the
+//! caller's transform (y down, origin at the top-left corner). Colours are sRGB-encoded and
+//! blend on the encoded values, as browsers blend; the pixmap is premultiplied.
+//!
+//! # Safety of untrusted documents
+//! - Files are read only from the document's folder ([`Options::resources_dir`]) and below,
+//!   symbolic links resolved first, unless [`Options::allow_external_files`]. Nothing is
+//!   fetched from the network. A nested SVG image reads no files at all.
+//! - Documents and svgz are limited to [`MAX_SVG_BYTES`] (inflated), image files to
+//!   [`resources::MAX_IMAGE_FILE_BYTES`], output images to [`MAX_SIDE`] a side and
+//!   [`crate::raster::MAX_PIXELS`] in all, checked before any pixel is allocated.
+//! - Nesting is bounded by usvg (1,024 elements deep; `use` cycles are dropped) and by
+//!   [`MAX_LAYER_DEPTH`] layers.
+//!
+//! # Example
+//! ```
+//! use casteljau::svg::{self, Options};
+//!
+//! let svg = br##"<svg xmlns="http://www.w3.org/2000/svg" width="20" height="10">
+//!     <rect width="10" height="10" fill="#0000ff"/>
+//! </svg>"##;
+//! let out = svg::render_data(svg, &Options::default()).unwrap();
+//! assert_eq!((out.pixmap.width(), out.pixmap.height()), (20, 10));
+//! assert_eq!(out.pixmap.pixel(5, 5), Some([0, 0, 255, 255]));
+//! assert_eq!(out.pixmap.pixel(15, 5), Some([0, 0, 0, 0]));
+//! assert!(out.warnings.is_empty());
+//! ```
+
+mod draw;
+pub mod resources;
+
+pub use usvg;
+
+use crate::geom::Affine;
+use crate::image::{Color, Pixmap};
+use crate::raster::{RasterError, MAX_PIXELS};
+use core::fmt;
+use std::path::PathBuf;
+use std::sync::Arc;
+
+/// The largest output width or height, in pixels.
+pub const MAX_SIDE: u32 = 1 << 15;
+/// The largest document, in bytes (an svgz inflated).
+pub const MAX_SVG_BYTES: usize = 64 << 20;
+/// The deepest nesting of layers (groups with opacity, blend modes, clips or masks, each
+/// inside the last); a group deeper than this is drawn without its layer, with a warning.
+pub const MAX_LAYER_DEPTH: usize = 64;
+
+/// Something a document asked for that was not drawn as asked.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct Warning {
+    /// What, and why.
+    pub message: String,
+}
+
+impl fmt::Display for Warning {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        f.write_str(&self.message)
+    }
+}
+
+/// Why a document could not be drawn.
+#[derive(Clone, Debug, PartialEq)]
+pub enum SvgError {
+    /// Not well-formed XML, at a 1-based line and column.
+    Xml {
+        /// Line.
+        line: u32,
+        /// Column.
+        column: u32,
+        /// What is wrong there.
+        message: String,
+    },
+    /// Not an SVG document (not UTF-8, or not an `svg` root), or one usvg refused.
+    NotSvg(String),
+    /// A width, height or `viewBox` that is zero or negative.
+    ZeroSize,
+    /// An output size over [`MAX_SIDE`] a side or [`MAX_PIXELS`] in all.
+    TooLarge {
+        /// The width asked for.
+        width: f64,
+        /// The height asked for.
+        height: f64,
+    },
+    /// A zoom or size that is not a finite positive number.
+    BadScale(String),
+    /// A document larger than [`MAX_SVG_BYTES`].
+    TooLargeFile {
+        /// Its size.
+        bytes: usize,
+    },
+    /// svgz that inflates past its limit.
+    TooLargeInflated {
+        /// The limit, in bytes.
+        limit: usize,
+    },
+    /// svgz that is not valid gzip.
+    Gzip(String),
+    /// The pixmap could not be made.
+    Raster(RasterError),
+}
+
+impl fmt::Display for SvgError {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self {
+            SvgError::Xml {
+                line,
+                column,
+                message,
+            } => write!(f, "{line}:{column}: {message}"),
+            SvgError::NotSvg(m) => write!(f, "not an SVG document: {m}"),
+            SvgError::ZeroSize => {
+                f.write_str("the document's width, height or viewBox is zero or negative")
+            }
+            SvgError::TooLarge { width, height } => write!(
+                f,
+                "the image would be {width} × {height} px: at most {MAX_SIDE} a side and {MAX_PIXELS} pixels"
+            ),
+            SvgError::BadScale(m) => f.write_str(m),
+            SvgError::TooLargeFile { bytes } => {
+                write!(f, "the document is {bytes} bytes: at most {MAX_SVG_BYTES}")
+            }
+            SvgError::TooLargeInflated { limit } => {
+                write!(f, "the svgz inflates to more than {limit} bytes")
+            }
+            SvgError::Gzip(m) => write!(f, "malformed svgz: {m}"),
+            SvgError::Raster(e) => write!(f, "{e}"),
+        }
+    }
+}
+
+impl std::error::Error for SvgError {}
+
+impl From<RasterError> for SvgError {
+    fn from(e: RasterError) -> Self {
+        SvgError::Raster(e)
+    }
+}
+
+/// The fonts text is shaped with: font files and folders, the system's fonts, and the
+/// families the generic names (`serif`, …) stand for.
+#[derive(Clone, Debug, Default, PartialEq)]
+pub struct FontSources {
+    /// Folders whose fonts are loaded (recursively).
+    pub dirs: Vec<PathBuf>,
+    /// Font files.
+    pub files: Vec<PathBuf>,
+    /// Whether the system's fonts are loaded too.
+    pub system: bool,
+    /// The `serif` family.
+    pub serif: Option<String>,
+    /// The `sans-serif` family.
+    pub sans_serif: Option<String>,
+    /// The `cursive` family.
+    pub cursive: Option<String>,
+    /// The `fantasy` family.
+    pub fantasy: Option<String>,
+    /// The `monospace` family.
+    pub monospace: Option<String>,
+}
+
+/// A font database for text in documents, loaded when text first needs a font, and shared
+/// by every document it is given to (clones share it).
+#[derive(Clone)]
+pub struct Fonts(Arc<usvg::FontdbResolver>);
+
+impl fmt::Debug for Fonts {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        f.write_str("Fonts { .. }")
+    }
+}
+
+impl Default for Fonts {
+    /// No fonts: text is not drawn.
+    fn default() -> Self {
+        Fonts::new(FontSources::default())
+    }
+}
+
+impl Fonts {
+    /// A database of these sources.
+    pub fn new(sources: FontSources) -> Fonts {
+        Fonts(Arc::new(usvg::FontdbResolver::new(move || {
+            let mut db = fontdb::Database::new();
+            if sources.system {
+                db.load_system_fonts();
+            }
+            for d in &sources.dirs {
+                db.load_fonts_dir(d);
+            }
+            for f in &sources.files {
+                let _ = db.load_font_file(f);
+            }
+            if let Some(f) = &sources.serif {
+                db.set_serif_family(f);
+            }
+            if let Some(f) = &sources.sans_serif {
+                db.set_sans_serif_family(f);
+            }
+            if let Some(f) = &sources.cursive {
+                db.set_cursive_family(f);
+            }
+            if let Some(f) = &sources.fantasy {
+                db.set_fantasy_family(f);
+            }
+            if let Some(f) = &sources.monospace {
+                db.set_monospace_family(f);
+            }
+            db
+        })))
+    }
+}
+
+/// How big the output image is.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum Fit {
+    /// The document's own size, in pixels at [`Options::dpi`], rounded.
+    Original,
+    /// The document's size times a factor.
+    Zoom(f64),
+    /// This width, the height keeping the aspect ratio (rounded up), as resvg sizes.
+    Width(u32),
+    /// This height, the width keeping the aspect ratio (rounded up).
+    Height(u32),
+}
+
+/// How a document is read and drawn by [`parse`] and [`render_data`].
+#[derive(Clone, Debug)]
+pub struct Options {
+    /// The folder relative references are resolved in, and the only one files are read from
+    /// (unless `allow_external_files`). `None`: no file is read.
+    pub resources_dir: Option<PathBuf>,
+    /// Read image files outside `resources_dir` too. Default: false.
+    pub allow_external_files: bool,
+    /// Pixels per inch, for `in`, `cm`, `pt` and the like. Default: 96.
+    pub dpi: f32,
+    /// The family of text that names none. Default: `Times New Roman`, as resvg's.
+    pub font_family: String,
+    /// The fonts. Default: none.
+    pub fonts: Fonts,
+    /// The output size. Default: the document's own.
+    pub fit: Fit,
+    /// Painted under the document. Default: transparent.
+    pub background: Color,
+}
+
+impl Default for Options {
+    fn default() -> Self {
+        Options {
+            resources_dir: None,
+            allow_external_files: false,
+            dpi: 96.0,
+            font_family: "Times New Roman".to_string(),
+            fonts: Fonts::default(),
+            fit: Fit::Original,
+            background: Color::TRANSPARENT,
+        }
+    }
+}
+
+/// A parsed document and what its parsing reported.
+pub struct Document {
+    /// usvg's tree.
+    pub tree: usvg::Tree,
+    /// References that were not followed, and the like.
+    pub warnings: Vec<Warning>,
+}
+
+impl fmt::Debug for Document {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        f.debug_struct("Document")
+            .field("size", &self.tree.size())
+            .field("warnings", &self.warnings)
+            .finish()
+    }
+}
+
+/// Parse an SVG or svgz document.
+///
+/// Errors: malformed XML (with its line and column), not an SVG, a zero or negative size,
+/// a document or svgz over [`MAX_SVG_BYTES`].
+///
+/// ```
+/// use casteljau::svg::{parse, Options, SvgError};
+///
+/// let doc = parse(br#"<svg xmlns="http://www.w3.org/2000/svg" width="8" height="4"/>"#,
+///     &Options::default()).unwrap();
+/// assert_eq!(doc.tree.size().width(), 8.0);
+/// let e = parse(b"<svg xmlns='http://www.w3.org/2000/svg'>\n  <rect", &Options::default());
+/// assert!(matches!(e, Err(SvgError::Xml { line: 2, .. })));
+/// ```
+pub fn parse(data: &[u8], options: &Options) -> Result<Document, SvgError> {
+    if data.len() > MAX_SVG_BYTES {
+        return Err(SvgError::TooLargeFile { bytes: data.len() });
+    }
+    let inflated;
+    let data = if resources::is_gzip(data) {
+        inflated = resources::inflate(data, MAX_SVG_BYTES)?;
+        &inflated[..]
+    } else {
+        data
+    };
+    let opts = usvg::Options {
+        resources_dir: options.resources_dir.clone(),
+        dpi: options.dpi,
+        font_family: options.font_family.clone(),
+        ..usvg::Options::default()
+    };
+    let sandbox = resources::Sandbox::new(
+        options.resources_dir.as_deref(),
+        options.allow_external_files,
+    );
+    let resolvers = sandbox.resolvers(&*options.fonts.0);
+    let tree = usvg::Tree::from_data(data, &opts, &resolvers).map_err(|e| match e {
+        usvg::Error::ParsingFailed(x) => {
+            let pos = x.pos();
+            let message = x.to_string();
+            // roxmltree ends its message with the position, which is given apart.
+            let suffix = format!(" at {}:{}", pos.row, pos.col);
+            SvgError::Xml {
+                line: pos.row,
+                column: pos.col,
+                message: message
+                    .strip_suffix(&suffix)
+                    .unwrap_or(&message)
+                    .to_string(),
+            }
+        }
+        usvg::Error::InvalidSize => SvgError::ZeroSize,
+        usvg::Error::NotAnUtf8Str => SvgError::NotSvg("not UTF-8 text".into()),
+        other => SvgError::NotSvg(other.to_string()),
+    })?;
+    drop(resolvers);
+    let warnings = sandbox.warnings.into_inner().unwrap_or_default();
+    Ok(Document { tree, warnings })
+}
+
+/// The output size for a document: `(width, height)` in pixels.
+///
+/// Errors: a zoom or size that is not positive, or an image over [`MAX_SIDE`] a side or
+/// [`MAX_PIXELS`] in all.
+pub fn output_size(tree: &usvg::Tree, fit: Fit) -> Result<(u32, u32), SvgError> {
+    let (w, h) = (tree.size().width() as f64, tree.size().height() as f64);
+    let (iw, ih) = (w.round().max(1.0), h.round().max(1.0));
+    let (ow, oh) = match fit {
+        Fit::Original => (iw, ih),
+        Fit::Zoom(z) => {
+            if !(z.is_finite() && z > 0.0) {
+                return Err(SvgError::BadScale(format!(
+                    "zoom {z}: must be a positive number"
+                )));
+            }
+            ((iw * z).round(), (ih * z).round())
+        }
+        Fit::Width(tw) if tw > 0 => (tw as f64, (tw as f64 * ih / iw).ceil()),
+        Fit::Height(th) if th > 0 => ((th as f64 * iw / ih).ceil(), th as f64),
+        _ => {
+            return Err(SvgError::BadScale(
+                "a width or height must be at least 1".into(),
+            ))
+        }
+    };
+    let too_large = || SvgError::TooLarge {
+        width: ow,
+        height: oh,
+    };
+    if !(ow >= 1.0 && oh >= 1.0) || ow > MAX_SIDE as f64 || oh > MAX_SIDE as f64 {
+        return Err(too_large());
+    }
+    if ow * oh > MAX_PIXELS as f64 {
+        return Err(too_large());
+    }
+    Ok((ow as u32, oh as u32))
+}
+
+/// Draw a document's tree onto a pixmap, its user units mapped to pixels by `transform`
+/// (for a document of its own size, [`Affine::IDENTITY`]). Returns what was not drawn as
+/// asked: filters, and shapes the drawing API refused (each named).
+///
+/// ```
+/// use casteljau::svg::{parse, render, Options};
+/// use casteljau::{Affine, Pixmap};
+///
+/// let doc = parse(br#"<svg xmlns="http://www.w3.org/2000/svg" width="4" height="4">
+///     <circle cx="2" cy="2" r="2" fill="red" opacity="0.5"/></svg>"#, &Options::default())
+///     .unwrap();
+/// let mut pixmap = Pixmap::new(8, 8).unwrap();
+/// let warnings = render(&doc.tree, &Affine::scale(2.0, 2.0), &mut pixmap);
+/// assert!(warnings.is_empty());
+/// // The centre, at half opacity: red 255 × ½ premultiplied.
+/// assert_eq!(pixmap.pixel(4, 4), Some([128, 0, 0, 128]));
+/// ```
+pub fn render(tree: &usvg::Tree, transform: &Affine, pixmap: &mut Pixmap) -> Vec<Warning> {
+    let mut ctx = draw::Context::new();
+    if !transform.is_finite() {
+        ctx.warn("the transform is not finite: nothing drawn".into());
+        return ctx.warnings;
+    }
+    draw::children(tree.root(), *transform, pixmap, &mut ctx);
+    ctx.warnings
+}
+
+/// A drawn document.
+#[derive(Debug)]
+pub struct Rendered {
+    /// The picture, premultiplied.
+    pub pixmap: Pixmap,
+    /// Everything parsing and drawing reported, in order.
+    pub warnings: Vec<Warning>,
+}
+
+/// Parse and draw a document at the size [`Options::fit`] says, on
+/// [`Options::background`].
+///
+/// Errors: as [`parse`] and [`output_size`].
+pub fn render_data(data: &[u8], options: &Options) -> Result<Rendered, SvgError> {
+    let doc = parse(data, options)?;
+    let (w, h) = output_size(&doc.tree, options.fit)?;
+    let mut pixmap = Pixmap::new(w, h)?;
+    if options.background != Color::TRANSPARENT {
+        pixmap.fill(options.background);
+    }
+    let size = doc.tree.size();
+    let t = Affine::scale(
+        w as f64 / size.width() as f64,
+        h as f64 / size.height() as f64,
+    );
+    let mut warnings = doc.warnings;
+    warnings.extend(render(&doc.tree, &t, &mut pixmap));
+    Ok(Rendered { pixmap, warnings })
+}
