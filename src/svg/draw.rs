@@ -25,6 +25,9 @@ pub(super) struct Context {
     pub warnings: Vec<Warning>,
     /// Filters already warned about (one warning per filter).
     filters_seen: HashSet<String>,
+    /// The filters met, in order, and how many elements they were on.
+    filter_ids: Vec<String>,
+    filtered: usize,
     /// Layers open now, each inside the last.
     layers: usize,
     /// Whether the layer limit was reported.
@@ -36,9 +39,30 @@ impl Context {
         Context {
             warnings: Vec::new(),
             filters_seen: HashSet::new(),
+            filter_ids: Vec::new(),
+            filtered: 0,
             layers: 0,
             layers_warned: false,
         }
+    }
+
+    /// The warnings, with one for all the filters left out.
+    pub(super) fn finish(mut self) -> Vec<Warning> {
+        if !self.filter_ids.is_empty() {
+            let names: Vec<String> = self.filter_ids.iter().map(|f| format!("'{f}'")).collect();
+            let n = self.filtered;
+            self.warn(format!(
+                "filters are not supported: {n} element{} drawn without {} ({})",
+                if n == 1 { "" } else { "s" },
+                if n == 1 {
+                    "its filter"
+                } else {
+                    "their filters"
+                },
+                names.join(", ")
+            ));
+        }
+        self.warnings
     }
 
     pub(super) fn warn(&mut self, message: String) {
@@ -122,12 +146,11 @@ fn device_box(r: Rect, transform: Affine, w: u32, h: u32) -> Option<(i32, i32, u
 fn group_into(group: &usvg::Group, transform: Affine, pixmap: &mut Pixmap, ctx: &mut Context) {
     let transform = transform * affine(group.transform());
     for f in group.filters() {
-        if ctx.filters_seen.insert(f.id().to_string()) {
-            ctx.warn(format!(
-                "filter '{}' is not supported: the elements it applies to are drawn without it",
-                f.id()
-            ));
+        if !ctx.filters_seen.contains(f.id()) {
+            ctx.filters_seen.insert(f.id().to_string());
+            ctx.filter_ids.push(f.id().to_string());
         }
+        ctx.filtered += 1;
     }
     if !group.should_isolate() {
         children(group, transform, pixmap, ctx);

@@ -13,7 +13,8 @@
 //! - text, as usvg's paths.
 //!
 //! Filters are not drawn: an element with a filter is drawn without it, and the render
-//! returns one [`Warning`] naming the filter.
+//! returns one [`Warning`] naming the filters (as usvg names them: a filter used by several
+//! elements may be copied, the copies named `filter1`, `filter2`, …).
 //!
 //! # Conventions
 //! Document units are mapped to pixels by the document's own `viewBox` and size, then by the
@@ -27,8 +28,9 @@
 //! - Documents and svgz are limited to [`MAX_SVG_BYTES`] (inflated), image files to
 //!   [`resources::MAX_IMAGE_FILE_BYTES`], output images to [`MAX_SIDE`] a side and
 //!   [`crate::raster::MAX_PIXELS`] in all, checked before any pixel is allocated.
-//! - Nesting is bounded by usvg (1,024 elements deep; `use` cycles are dropped) and by
-//!   [`MAX_LAYER_DEPTH`] layers.
+//! - XML is limited to [`MAX_XML_NODES`] nodes; usvg limits a document to 1,000,000
+//!   elements nested at most 1,024 deep, and refuses `use` cycles; layers nest at most
+//!   [`MAX_LAYER_DEPTH`] deep.
 //!
 //! # Example
 //! ```
@@ -60,6 +62,8 @@ use std::sync::Arc;
 pub const MAX_SIDE: u32 = 1 << 15;
 /// The largest document, in bytes (an svgz inflated).
 pub const MAX_SVG_BYTES: usize = 64 << 20;
+/// The most XML nodes (elements, text, comments) a document may have.
+pub const MAX_XML_NODES: u32 = 1 << 22;
 /// The deepest nesting of layers (groups with opacity, blend modes, clips or masks, each
 /// inside the last); a group deeper than this is drawn without its layer, with a warning.
 pub const MAX_LAYER_DEPTH: usize = 64;
@@ -114,6 +118,8 @@ pub enum SvgError {
     },
     /// svgz that is not valid gzip.
     Gzip(String),
+    /// A document past a limit on its elements or their nesting.
+    Limit(String),
     /// The pixmap could not be made.
     Raster(RasterError),
 }
@@ -142,6 +148,7 @@ impl fmt::Display for SvgError {
                 write!(f, "the svgz inflates to more than {limit} bytes")
             }
             SvgError::Gzip(m) => write!(f, "malformed svgz: {m}"),
+            SvgError::Limit(m) => write!(f, "too complex: {m}"),
             SvgError::Raster(e) => write!(f, "{e}"),
         }
     }
@@ -318,6 +325,27 @@ pub fn parse(data: &[u8], options: &Options) -> Result<Document, SvgError> {
     } else {
         data
     };
+    let text = std::str::from_utf8(data).map_err(|_| SvgError::NotSvg("not UTF-8 text".into()))?;
+    let xml_options = usvg::roxmltree::ParsingOptions {
+        allow_dtd: true,
+        nodes_limit: MAX_XML_NODES,
+        ..Default::default()
+    };
+    let xml =
+        usvg::roxmltree::Document::parse_with_options(text, xml_options).map_err(|e| match e {
+            // roxmltree gives no position for the end: it is where the text ends.
+            usvg::roxmltree::Error::UnexpectedEndOfStream => {
+                let line = text.split('\n').count() as u32;
+                let last = text.rsplit('\n').next().unwrap_or("");
+                SvgError::Xml {
+                    line,
+                    column: last.chars().count() as u32 + 1,
+                    message: e.to_string(),
+                }
+            }
+            e => xml_error(e),
+        })?;
+    check_root(&xml)?;
     let opts = usvg::Options {
         resources_dir: options.resources_dir.clone(),
         dpi: options.dpi,
@@ -329,28 +357,63 @@ pub fn parse(data: &[u8], options: &Options) -> Result<Document, SvgError> {
         options.allow_external_files,
     );
     let resolvers = sandbox.resolvers(&*options.fonts.0);
-    let tree = usvg::Tree::from_data(data, &opts, &resolvers).map_err(|e| match e {
-        usvg::Error::ParsingFailed(x) => {
-            let pos = x.pos();
-            let message = x.to_string();
-            // roxmltree ends its message with the position, which is given apart.
-            let suffix = format!(" at {}:{}", pos.row, pos.col);
-            SvgError::Xml {
-                line: pos.row,
-                column: pos.col,
-                message: message
-                    .strip_suffix(&suffix)
-                    .unwrap_or(&message)
-                    .to_string(),
-            }
-        }
+    let tree = usvg::Tree::from_xmltree(&xml, &opts, &resolvers).map_err(|e| match e {
+        usvg::Error::ParsingFailed(usvg::roxmltree::Error::NodesLimitReached)
+        | usvg::Error::ElementsLimitReached => SvgError::Limit(
+            "more than 1,000,000 elements, elements nested more than 1,024 deep, or `use` \
+             elements that refer to each other in a cycle"
+                .into(),
+        ),
+        usvg::Error::ParsingFailed(x) => xml_error(x),
         usvg::Error::InvalidSize => SvgError::ZeroSize,
-        usvg::Error::NotAnUtf8Str => SvgError::NotSvg("not UTF-8 text".into()),
         other => SvgError::NotSvg(other.to_string()),
     })?;
     drop(resolvers);
     let warnings = sandbox.warnings.into_inner().unwrap_or_default();
     Ok(Document { tree, warnings })
+}
+
+/// An XML error with its position given apart (roxmltree ends its message with it).
+fn xml_error(x: usvg::roxmltree::Error) -> SvgError {
+    if let usvg::roxmltree::Error::NodesLimitReached = x {
+        return SvgError::Limit(format!("more than {MAX_XML_NODES} XML nodes"));
+    }
+    let pos = x.pos();
+    let message = x.to_string();
+    let suffix = format!(" at {}:{}", pos.row, pos.col);
+    SvgError::Xml {
+        line: pos.row,
+        column: pos.col,
+        message: message
+            .strip_suffix(&suffix)
+            .unwrap_or(&message)
+            .to_string(),
+    }
+}
+
+/// The root is an `svg` element, and its `viewBox`, if any, is not empty: SVG says a zero or
+/// negative `viewBox` size disables rendering, which usvg would take as no `viewBox`.
+fn check_root(xml: &usvg::roxmltree::Document) -> Result<(), SvgError> {
+    let root = xml.root_element();
+    if root.tag_name().name() != "svg" {
+        return Err(SvgError::NotSvg(format!(
+            "the root element is <{}>, not <svg>",
+            root.tag_name().name()
+        )));
+    }
+    if let Some(vb) = root.attribute("viewBox") {
+        let nums: Vec<f64> = vb
+            .split(|c: char| c == ',' || c.is_whitespace())
+            .filter(|t| !t.is_empty())
+            .filter_map(|t| t.parse().ok())
+            .collect();
+        if let [_, _, w, h] = nums[..] {
+            if w <= 0.0 || h <= 0.0 {
+                return Err(SvgError::ZeroSize);
+            }
+        }
+    }
+    Ok(())
 }
 
 /// The output size for a document: `(width, height)` in pixels.
@@ -415,7 +478,7 @@ pub fn render(tree: &usvg::Tree, transform: &Affine, pixmap: &mut Pixmap) -> Vec
         return ctx.warnings;
     }
     draw::children(tree.root(), *transform, pixmap, &mut ctx);
-    ctx.warnings
+    ctx.finish()
 }
 
 /// A drawn document.

@@ -703,3 +703,128 @@ fn bad_stroke_and_paint_options_are_one_line_errors() {
     );
     assert!(err.contains("dash pattern"), "{err}");
 }
+
+#[test]
+fn svg_renders_a_document_at_the_size_asked() {
+    let dir = tmp("svg-one");
+    let _ = std::fs::create_dir_all(&dir);
+    let doc = dir.with_extension("svg");
+    std::fs::write(
+        &doc,
+        r#"<svg xmlns="http://www.w3.org/2000/svg" viewBox="0 0 20 10"><rect width="10" height="10" fill="blue"/></svg>"#,
+    )
+    .unwrap();
+    let out = tmp("svg-one.png");
+    let o = bin()
+        .arg("svg")
+        .arg(&doc)
+        .arg("-o")
+        .arg(&out)
+        .args(["--width", "300", "--background", "white"])
+        .output()
+        .unwrap();
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let img = casteljau::image::Pixmap::load_png(&out).unwrap();
+    assert_eq!((img.width(), img.height()), (300, 150));
+    assert_eq!(img.pixel(10, 10), Some([0, 0, 255, 255]));
+    assert_eq!(img.pixel(290, 10), Some([255, 255, 255, 255]));
+    let o = bin()
+        .arg("svg")
+        .arg(&doc)
+        .arg("-o")
+        .arg(&out)
+        .args(["--zoom", "0.5"])
+        .output()
+        .unwrap();
+    assert!(o.status.success());
+    let img = casteljau::image::Pixmap::load_png(&out).unwrap();
+    assert_eq!((img.width(), img.height()), (10, 5));
+    assert_eq!(img.pixel(9, 0), Some([0, 0, 0, 0]));
+}
+
+#[test]
+fn svg_bad_input_is_one_line_with_status_2() {
+    let put = |name: &str, body: &[u8]| {
+        let p = tmp(name);
+        std::fs::write(&p, body).unwrap();
+        p.display().to_string()
+    };
+    let out = tmp("svg-bad.png").display().to_string();
+    let malformed = put(
+        "malformed.svg",
+        b"<svg xmlns='http://www.w3.org/2000/svg'>\n  <rect\n",
+    );
+    let e = fails(&["svg", &malformed, "-o", &out], 2);
+    assert!(e.contains(&format!("{malformed}:3:1: ")), "{e}");
+    let cases: Vec<(String, &str)> = vec![
+        (put("png.svg", b"\x89PNG\r\n\x1a\n\0\0"), "not UTF-8"),
+        (put("html.svg", b"<html/>"), "not <svg>"),
+        (
+            put(
+                "zero.svg",
+                br#"<svg xmlns="http://www.w3.org/2000/svg" width="0" height="9"/>"#,
+            ),
+            "zero or negative",
+        ),
+        (
+            put(
+                "huge.svg",
+                br#"<svg xmlns="http://www.w3.org/2000/svg" width="1e9" height="1e9"/>"#,
+            ),
+            "at most 32768 a side",
+        ),
+        (tmp("absent.svg").display().to_string(), "cannot read"),
+    ];
+    for (file, says) in &cases {
+        let e = fails(&["svg", file, "-o", &out], 2);
+        assert!(e.contains(says), "{file}: {e}");
+        assert!(e.contains(file.as_str()), "{file}: {e}");
+    }
+    let ok = put(
+        "ok.svg",
+        br#"<svg xmlns="http://www.w3.org/2000/svg" width="4" height="4"/>"#,
+    );
+    for bad in [
+        &["--zoom", "0"][..],
+        &["--zoom", "nan"],
+        &["--width", "0"],
+        &["--dpi", "-1"],
+    ] {
+        let mut args = vec!["svg", ok.as_str(), "-o", out.as_str()];
+        args.extend_from_slice(bad);
+        fails(&args, 2);
+    }
+    fails(&["svg", &ok, "-o", &out, "--width", "5", "--zoom", "2"], 2);
+}
+
+#[test]
+fn svg_folder_renders_every_file_and_reports_the_bad_one() {
+    let dir = tmp("svg-batch-in");
+    let _ = std::fs::remove_dir_all(&dir);
+    std::fs::create_dir_all(dir.join("sub")).unwrap();
+    let good = br#"<svg xmlns="http://www.w3.org/2000/svg" width="4" height="4"><rect width="4" height="4"/></svg>"#;
+    std::fs::write(dir.join("a.svg"), good).unwrap();
+    std::fs::write(dir.join("sub/b.svg"), good).unwrap();
+    std::fs::write(dir.join("sub/bad.svg"), b"<svg").unwrap();
+    std::fs::write(dir.join("notes.txt"), b"not a document").unwrap();
+    let out = tmp("svg-batch-out");
+    let _ = std::fs::remove_dir_all(&out);
+    let o = bin()
+        .arg("svg")
+        .arg(&dir)
+        .arg("-o")
+        .arg(&out)
+        .output()
+        .unwrap();
+    let err = String::from_utf8_lossy(&o.stderr);
+    assert_eq!(o.status.code(), Some(1), "{err}");
+    assert!(!err.contains("panicked"), "{err}");
+    assert!(err.contains("bad.svg:1:"), "{err}");
+    assert!(err.contains("3 files, 2 rendered, 1 failed"), "{err}");
+    for f in ["a.png", "sub/b.png"] {
+        let img = casteljau::image::Pixmap::load_png(out.join(f)).unwrap();
+        assert_eq!(img.pixel(1, 1), Some([0, 0, 0, 255]), "{f}");
+    }
+    assert!(!out.join("sub/bad.png").exists());
+    assert!(!out.join("notes.png").exists());
+}

@@ -12,6 +12,7 @@ mod glyphs;
 mod golden;
 mod strokes;
 mod surfaces;
+mod svg_documents;
 mod svg_suite;
 mod tiny_skia_check;
 

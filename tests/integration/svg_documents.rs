@@ -1,0 +1,301 @@
+//! SVG documents through the library: what is drawn, what is refused, and what an untrusted
+//! document may read (only files in its own folder, never the network).
+
+use casteljau::svg::{self, Fit, Options, SvgError};
+use std::io::Write;
+use std::path::{Path, PathBuf};
+
+fn tmp(name: &str) -> PathBuf {
+    let d = Path::new(env!("CARGO_TARGET_TMPDIR"))
+        .join("svg")
+        .join(name);
+    let _ = std::fs::remove_dir_all(&d);
+    std::fs::create_dir_all(&d).unwrap();
+    d
+}
+
+/// A 4 × 4 opaque red PNG, written by our own encoder.
+fn red_png(path: &Path) {
+    let mut p = casteljau::Pixmap::new(4, 4).unwrap();
+    p.fill(casteljau::Color::rgba(255, 0, 0, 255));
+    p.save_png(path).unwrap();
+}
+
+/// A document showing `href` as a 10 × 10 image, rendered from the folder `dir`.
+fn render_image(dir: &Path, href: &str, allow: bool) -> svg::Rendered {
+    let doc = format!(
+        r#"<svg xmlns="http://www.w3.org/2000/svg" xmlns:xlink="http://www.w3.org/1999/xlink"
+            width="10" height="10"><image width="10" height="10" xlink:href="{href}"/></svg>"#
+    );
+    let opts = Options {
+        resources_dir: Some(dir.to_path_buf()),
+        allow_external_files: allow,
+        ..Options::default()
+    };
+    svg::render_data(doc.as_bytes(), &opts).unwrap()
+}
+
+fn centre(r: &svg::Rendered) -> [u8; 4] {
+    r.pixmap.pixel(5, 5).unwrap()
+}
+
+#[test]
+fn images_are_read_from_the_documents_folder_and_below_only() {
+    let root = tmp("sandbox");
+    let doc_dir = root.join("doc");
+    std::fs::create_dir_all(doc_dir.join("img")).unwrap();
+    red_png(&doc_dir.join("img/inside.png"));
+    red_png(&root.join("secret.png"));
+
+    // Below its folder: read.
+    let r = render_image(&doc_dir, "img/inside.png", false);
+    assert_eq!(centre(&r), [255, 0, 0, 255]);
+    assert!(r.warnings.is_empty(), "{:?}", r.warnings);
+
+    // Above it, by `..`, by an absolute path, by a symbolic link inside: not read, and said.
+    let abs = root.join("secret.png");
+    #[cfg(unix)]
+    std::os::unix::fs::symlink(&abs, doc_dir.join("link.png")).unwrap();
+    let mut hrefs = vec!["../secret.png".to_string(), abs.display().to_string()];
+    if cfg!(unix) {
+        hrefs.push("link.png".into());
+    }
+    for href in &hrefs {
+        let r = render_image(&doc_dir, href, false);
+        assert_eq!(centre(&r), [0, 0, 0, 0], "{href} was read");
+        assert_eq!(r.warnings.len(), 1, "{href}: {:?}", r.warnings);
+        assert!(
+            r.warnings[0].message.contains("outside the SVG's folder"),
+            "{}",
+            r.warnings[0]
+        );
+        // Unless asked.
+        let r = render_image(&doc_dir, href, true);
+        assert_eq!(
+            centre(&r),
+            [255, 0, 0, 255],
+            "{href} with external files allowed"
+        );
+    }
+
+    // A system file: refused (and never read: the message says where it is, not what).
+    let r = render_image(&doc_dir, "/etc/passwd", false);
+    assert_eq!(centre(&r), [0, 0, 0, 0]);
+    assert!(r.warnings[0].message.contains("outside"));
+    let r = render_image(&doc_dir, "../../../../../../../../etc/passwd", false);
+    assert!(r.warnings[0].message.contains("outside"));
+
+    // The network: never, even when external files are allowed.
+    for url in [
+        "http://127.0.0.1:9/x.png",
+        "https://example.com/x.png",
+        "file:///etc/passwd",
+    ] {
+        let r = render_image(&doc_dir, url, true);
+        assert_eq!(centre(&r), [0, 0, 0, 0]);
+        assert!(r.warnings[0].message.contains("URL"), "{}", r.warnings[0]);
+    }
+
+    // Without a folder (a document from memory), no file at all.
+    let doc =
+        br#"<svg xmlns="http://www.w3.org/2000/svg" xmlns:xlink="http://www.w3.org/1999/xlink"
+        width="10" height="10"><image width="10" height="10" xlink:href="inside.png"/></svg>"#;
+    let r = svg::render_data(doc, &Options::default()).unwrap();
+    assert_eq!(centre(&r), [0, 0, 0, 0]);
+    assert!(r.warnings[0].message.contains("no folder"));
+}
+
+#[test]
+fn a_nested_svg_image_reads_no_files() {
+    // inner.svg (in the folder) shows a PNG that is also in the folder; SVG says an image's
+    // own references are not followed.
+    let dir = tmp("nested");
+    red_png(&dir.join("red.png"));
+    std::fs::write(
+        dir.join("inner.svg"),
+        r#"<svg xmlns="http://www.w3.org/2000/svg" xmlns:xlink="http://www.w3.org/1999/xlink"
+            width="10" height="10"><rect width="5" height="10" fill="blue"/>
+            <image x="5" width="5" height="10" xlink:href="red.png"/></svg>"#,
+    )
+    .unwrap();
+    let r = render_image(&dir, "inner.svg", false);
+    assert_eq!(r.pixmap.pixel(2, 5), Some([0, 0, 255, 255]));
+    assert_eq!(r.pixmap.pixel(7, 5), Some([0, 0, 0, 0]));
+}
+
+/// `bytes` of `fill` inside a document, gzipped.
+fn svgz_of(filler: usize) -> Vec<u8> {
+    let mut z = flate2::write::GzEncoder::new(Vec::new(), flate2::Compression::best());
+    z.write_all(br#"<svg xmlns="http://www.w3.org/2000/svg" width="4" height="4"><rect width="4" height="4"/>"#)
+        .unwrap();
+    let spaces = vec![b' '; 1 << 20];
+    let mut left = filler;
+    while left > 0 {
+        let n = left.min(spaces.len());
+        z.write_all(&spaces[..n]).unwrap();
+        left -= n;
+    }
+    z.write_all(b"</svg>").unwrap();
+    z.finish().unwrap()
+}
+
+#[test]
+fn svgz_is_inflated_under_a_limit() {
+    let small = svgz_of(1000);
+    let r = svg::render_data(&small, &Options::default()).unwrap();
+    assert_eq!(r.pixmap.pixel(2, 2), Some([0, 0, 0, 255]));
+    // A gzip bomb: 65 MiB of spaces in some 64 KiB. Refused once the limit is passed.
+    let bomb = svgz_of(svg::MAX_SVG_BYTES + (1 << 20));
+    assert!(bomb.len() < 1 << 18, "{}", bomb.len());
+    let e = svg::render_data(&bomb, &Options::default()).unwrap_err();
+    assert!(matches!(e, SvgError::TooLargeInflated { .. }), "{e}");
+    // Not gzip after the magic number.
+    let e = svg::render_data(&[0x1f, 0x8b, 1, 2, 3], &Options::default()).unwrap_err();
+    assert!(matches!(e, SvgError::Gzip(_)), "{e}");
+}
+
+#[test]
+fn sizes_are_checked_before_anything_is_allocated() {
+    let doc = |w: &str, h: &str| {
+        format!(r#"<svg xmlns="http://www.w3.org/2000/svg" width="{w}" height="{h}"/>"#)
+    };
+    let o = Options::default();
+    for (w, h) in [("0", "10"), ("10", "-3"), ("0", "0")] {
+        let e = svg::render_data(doc(w, h).as_bytes(), &o).unwrap_err();
+        assert_eq!(e, SvgError::ZeroSize, "{w} × {h}");
+    }
+    let e = svg::render_data(
+        br#"<svg xmlns="http://www.w3.org/2000/svg" viewBox="0 0 0 10"/>"#,
+        &o,
+    )
+    .unwrap_err();
+    assert_eq!(e, SvgError::ZeroSize);
+    let e = svg::render_data(doc("1e9", "1e9").as_bytes(), &o).unwrap_err();
+    assert!(matches!(e, SvgError::TooLarge { .. }), "{e}");
+    // The limit is per side and in all: 2¹⁵ a side passes alone, not squared.
+    let tall = svg::parse(doc("1", "32768").as_bytes(), &o).unwrap();
+    assert_eq!(svg::output_size(&tall.tree, Fit::Original), Ok((1, 32768)));
+    let side = svg::parse(doc("32768", "32768").as_bytes(), &o).unwrap();
+    assert!(svg::output_size(&side.tree, Fit::Original).is_err());
+    assert!(svg::output_size(&tall.tree, Fit::Zoom(2.0)).is_err());
+    assert!(svg::output_size(&tall.tree, Fit::Zoom(f64::NAN)).is_err());
+    assert!(svg::output_size(&tall.tree, Fit::Width(0)).is_err());
+    // resvg's sizing: the width given, the height scaled and rounded up.
+    let d = svg::parse(doc("200", "101").as_bytes(), &o).unwrap();
+    assert_eq!(svg::output_size(&d.tree, Fit::Width(300)), Ok((300, 152)));
+    assert_eq!(svg::output_size(&d.tree, Fit::Height(50)), Ok((100, 50)));
+}
+
+#[test]
+fn malformed_documents_say_where() {
+    let o = Options::default();
+    let e = svg::parse(
+        b"<svg xmlns='http://www.w3.org/2000/svg'>\n <rect width='1'\n</svg>",
+        &o,
+    )
+    .unwrap_err();
+    match e {
+        SvgError::Xml { line, column, .. } => assert_eq!((line, column), (3, 1)),
+        e => panic!("{e}"),
+    }
+    let e = svg::parse(b"<html/>", &o).unwrap_err();
+    assert_eq!(
+        e.to_string(),
+        "not an SVG document: the root element is <html>, not <svg>"
+    );
+    assert!(matches!(
+        svg::parse(&[0xff, 0xfe, 0], &o),
+        Err(SvgError::NotSvg(_))
+    ));
+}
+
+#[test]
+fn deep_nesting_and_use_cycles_are_bounded() {
+    let o = Options::default();
+    // 10⁵ nested groups: refused by usvg's depth limit (no stack overflow).
+    let n = 100_000;
+    let deep = format!(
+        r#"<svg xmlns="http://www.w3.org/2000/svg" width="4" height="4">{}<rect width="4" height="4"/>{}</svg>"#,
+        r#"<g opacity="0.9">"#.repeat(n),
+        "</g>".repeat(n)
+    );
+    assert!(matches!(
+        svg::render_data(deep.as_bytes(), &o),
+        Err(SvgError::Limit(_))
+    ));
+    // 1,000 nested layers (within usvg's limit): drawn, layers past the 64th flattened with a
+    // warning, in bounded memory.
+    let n = 1000;
+    let layers = format!(
+        r#"<svg xmlns="http://www.w3.org/2000/svg" width="4" height="4">{}<rect width="4" height="4"/>{}</svg>"#,
+        r#"<g opacity="0.999">"#.repeat(n),
+        "</g>".repeat(n)
+    );
+    let r = svg::render_data(layers.as_bytes(), &o).unwrap();
+    assert_eq!(r.warnings.len(), 1);
+    assert!(r.pixmap.pixel(2, 2).unwrap()[3] > 200);
+    // `use` elements referring to each other.
+    let cycle = br##"<svg xmlns="http://www.w3.org/2000/svg" xmlns:xlink="http://www.w3.org/1999/xlink"
+        width="4" height="4"><g id="a"><use xlink:href="#b"/></g><g id="b"><use xlink:href="#a"/></g></svg>"##;
+    assert!(svg::render_data(cycle, &o).is_err());
+    // 2³⁰ copies by doubling `use`s: refused, quickly.
+    let mut laughs = String::from(
+        r#"<svg xmlns="http://www.w3.org/2000/svg" xmlns:xlink="http://www.w3.org/1999/xlink" width="4" height="4"><defs><rect id="l0" width="1" height="1"/>"#,
+    );
+    for i in 1..30 {
+        laughs += &format!(
+            r##"<g id="l{i}"><use xlink:href="#l{0}"/><use xlink:href="#l{0}"/></g>"##,
+            i - 1
+        );
+    }
+    laughs += r##"</defs><use xlink:href="#l29"/></svg>"##;
+    assert!(matches!(
+        svg::render_data(laughs.as_bytes(), &o),
+        Err(SvgError::Limit(_))
+    ));
+}
+
+#[test]
+fn a_filter_is_left_out_with_one_warning_naming_it() {
+    let doc = br##"<svg xmlns="http://www.w3.org/2000/svg" width="10" height="10">
+        <filter id="blur"><feGaussianBlur stdDeviation="2"/></filter>
+        <rect width="5" height="10" fill="blue" filter="url(#blur)"/>
+        <rect x="5" width="5" height="10" fill="blue" filter="url(#blur)"/></svg>"##;
+    let r = svg::render_data(doc, &Options::default()).unwrap();
+    assert_eq!(r.warnings.len(), 1, "{:?}", r.warnings);
+    assert!(
+        r.warnings[0].message.contains("'blur'"),
+        "{}",
+        r.warnings[0]
+    );
+    assert!(
+        r.warnings[0].message.contains("2 elements"),
+        "{}",
+        r.warnings[0]
+    );
+    // Drawn as if it had none.
+    assert_eq!(r.pixmap.pixel(2, 5), Some([0, 0, 255, 255]));
+    assert_eq!(r.pixmap.pixel(7, 5), Some([0, 0, 255, 255]));
+}
+
+#[test]
+fn shapes_are_exact_area_and_the_background_is_under_them() {
+    // A circle of radius 4 at (5, 5), 10 × 10 px, on white: its total coverage (the sum of
+    // 1 − red/255 over the pixels) is the disc's area, 16π, to the flattening and rounding.
+    let doc = br##"<svg xmlns="http://www.w3.org/2000/svg" width="10" height="10">
+        <circle cx="5" cy="5" r="4" fill="#000"/></svg>"##;
+    let opts = Options {
+        background: casteljau::Color::WHITE,
+        ..Options::default()
+    };
+    let r = svg::render_data(doc, &opts).unwrap();
+    let area: f64 = r
+        .pixmap
+        .data()
+        .chunks(4)
+        .map(|p| 1.0 - p[0] as f64 / 255.0)
+        .sum();
+    let exact = 16.0 * std::f64::consts::PI;
+    assert!((area - exact).abs() < 0.2, "{area} vs {exact}");
+    assert_eq!(r.pixmap.pixel(0, 0), Some([255, 255, 255, 255]));
+}
