@@ -498,14 +498,7 @@ impl Pixmap {
     /// Straight-alpha RGBA bytes (what PNG stores).
     pub fn to_straight_rgba(&self) -> Vec<u8> {
         let mut out = self.bytes().to_vec();
-        for px in out.chunks_exact_mut(4) {
-            let a = px[3] as u32;
-            if a != 0 && a != 255 {
-                for c in &mut px[..3] {
-                    *c = ((*c as u32 * 255 + a / 2) / a).min(255) as u8;
-                }
-            }
-        }
+        unpremultiply(&mut out);
         out
     }
 
@@ -516,26 +509,26 @@ impl Pixmap {
         Ok(out)
     }
 
-    /// Encode as PNG (8-bit RGBA) into a writer. An opaque image is encoded from its own bytes
-    /// (premultiplied and straight alpha agree there); others through a straight-alpha copy.
+    /// Encode as PNG (8-bit RGBA, straight alpha) into a writer, a row at a time: the
+    /// memory it takes beyond the pixmap is one row and the encoder's window, whatever the
+    /// image's size.
     pub fn write_png(&self, w: impl std::io::Write) -> Result<(), ImageError> {
-        use image::ImageEncoder;
-        let opaque = self.bytes().chunks_exact(4).all(|px| px[3] == 255);
-        let straight;
-        let bytes = if opaque {
-            self.bytes()
-        } else {
-            straight = self.to_straight_rgba();
-            &straight
-        };
-        image::codecs::png::PngEncoder::new(w)
-            .write_image(
-                bytes,
-                self.width,
-                self.height,
-                image::ExtendedColorType::Rgba8,
-            )
-            .map_err(|e| ImageError::Codec(e.to_string()))
+        let codec = |e: png::EncodingError| ImageError::Codec(e.to_string());
+        let mut enc = png::Encoder::new(w, self.width, self.height);
+        enc.set_color(png::ColorType::Rgba);
+        enc.set_depth(png::BitDepth::Eight);
+        // fdeflate: several times faster than zlib levels, files within some 10 % of them.
+        enc.set_compression(png::Compression::Fast);
+        let mut writer = enc.write_header().map_err(codec)?;
+        let mut stream = writer.stream_writer().map_err(codec)?;
+        let stride = self.width as usize * 4;
+        let mut row = vec![0u8; stride];
+        for src in self.bytes().chunks_exact(stride) {
+            row.copy_from_slice(src);
+            unpremultiply(&mut row);
+            std::io::Write::write_all(&mut stream, &row).map_err(ImageError::Io)?;
+        }
+        stream.finish().map_err(codec)
     }
 
     /// Write a PNG file, streaming the encoder's output to it.
@@ -565,6 +558,19 @@ impl Pixmap {
     /// Read a PNG file.
     pub fn load_png(path: impl AsRef<std::path::Path>) -> Result<Pixmap, ImageError> {
         Pixmap::decode_png(&std::fs::read(path).map_err(ImageError::Io)?)
+    }
+}
+
+/// Premultiplied RGBA8 to straight, in place: each colour channel times 255 over alpha,
+/// rounded.
+fn unpremultiply(px: &mut [u8]) {
+    for px in px.chunks_exact_mut(4) {
+        let a = px[3] as u32;
+        if a != 0 && a != 255 {
+            for c in &mut px[..3] {
+                *c = ((*c as u32 * 255 + a / 2) / a).min(255) as u8;
+            }
+        }
     }
 }
 

@@ -194,10 +194,11 @@ impl Gradient {
                 // The mean of the piecewise-linear colour over t in [0, 1], premultiplied.
                 let mut sum = [0.0f32; 4];
                 let mut t0 = 0.0f32;
-                let mut c0 = self.color_at(0.0);
+                let at = |t: f32| self.output(self.interpolated(t));
+                let mut c0 = at(0.0);
                 let steps = self.offsets.iter().copied().chain([1.0]);
                 for t in steps {
-                    let c = self.color_at(t);
+                    let c = at(t);
                     for k in 0..4 {
                         sum[k] += (t - t0) * (c0[k] + c[k]) / 2.0;
                     }
@@ -254,7 +255,13 @@ impl Gradient {
     /// sRGB-encoded, in `[0, 1]`.
     #[inline]
     pub fn color_at(&self, t: f32) -> [f32; 4] {
-        let c = self.interpolated(self.spread_t(t));
+        self.output(self.interpolated(self.spread_t(t)))
+    }
+
+    /// An interpolated colour as [`Gradient::color_at`] gives it: premultiplied,
+    /// sRGB-encoded.
+    #[inline]
+    fn output(&self, c: [f32; 4]) -> [f32; 4] {
         if self.straight {
             let a = c[3];
             return match self.interpolation {

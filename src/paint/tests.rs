@@ -397,17 +397,40 @@ fn linear_light_interpolation_decodes_the_stops() {
 }
 
 #[test]
-fn degenerate_gradients_paint_the_last_stop_and_bad_ones_are_errors() {
+fn degenerate_gradients_paint_as_svg_and_skia_do_and_bad_ones_are_errors() {
     let p = Point::new(5.0, 5.0);
     let last = Color::rgba(0, 200, 40, 255);
     assert_eq!(
         LinearGradient::new(p, p, bw(), Affine::IDENTITY).unwrap(),
         Shader::Solid(last)
     );
+    // Equal circles, as Skia and Chrome paint them (and the resvg suite's
+    // `radialGradient/fr=0.5` reference shows): padded, the first stop inside and the last
+    // outside; of radius 0, the last stop; repeated or reflected, the mean of the stops.
+    let equal = RadialGradient::new(p, 3.0, p, 3.0, bw(), Affine::IDENTITY).unwrap();
+    let first = Color::rgba(255, 0, 0, 255)
+        .premultiplied()
+        .map(|v| v as f32 / 255.0);
+    let last_f = last.premultiplied().map(|v| v as f32 / 255.0);
+    assert_eq!(equal.color_at(Point::new(6.0, 5.0)), first);
+    assert_eq!(equal.color_at(Point::new(9.0, 5.0)), last_f);
     assert_eq!(
-        RadialGradient::new(p, 3.0, p, 3.0, bw(), Affine::IDENTITY).unwrap(),
+        RadialGradient::new(p, 0.0, p, 0.0, bw(), Affine::IDENTITY).unwrap(),
         Shader::Solid(last)
     );
+    // Black to white, repeated: the mean is mid grey, ½ · 255 rounded.
+    for spread in [SpreadMode::Repeat, SpreadMode::Reflect] {
+        let ramp = Gradient::new(vec![
+            GradientStop::new(0.0, Color::BLACK),
+            GradientStop::new(1.0, Color::WHITE),
+        ])
+        .unwrap()
+        .with_spread(spread);
+        assert_eq!(
+            RadialGradient::new(p, 3.0, p, 3.0, ramp, Affine::IDENTITY).unwrap(),
+            Shader::Solid(Color::rgba(128, 128, 128, 255))
+        );
+    }
     let one = Gradient::new(vec![GradientStop::new(0.3, Color::WHITE)]).unwrap();
     assert_eq!(
         LinearGradient::new(p, Point::new(9.0, 9.0), one, Affine::IDENTITY).unwrap(),

@@ -398,29 +398,14 @@ fn fill_into(
     ctx: &mut Context,
 ) {
     let Some(fill) = p.fill() else { return };
-    let tile;
-    let shader = match shader_of(fill.paint(), fill.opacity().get(), transform, ctx) {
-        Some(Painted::Shader(s)) => s,
-        Some(Painted::Tile(px, t, opacity)) => {
-            tile = px;
-            match Pattern::new(
-                &tile,
-                SpreadMode::Repeat,
-                FilterQuality::Bicubic,
-                opacity,
-                t,
-            ) {
-                Ok(s) => s,
-                Err(_) => return,
-            }
-        }
-        None => return,
+    let Some(painted) = shader_of(fill.paint(), fill.opacity().get(), transform, ctx) else {
+        return;
     };
-    let paint = Paint {
-        anti_alias: aa,
-        ..Paint::shader(shader)
-    };
-    if let Err(e) = pixmap.fill_path(path, &paint, fill_rule(fill.rule()), &transform, None) {
+    let rule = fill_rule(fill.rule());
+    let done = painted.paint(aa, |paint| {
+        pixmap.fill_path(path, paint, rule, &transform, None)
+    });
+    if let Some(Err(e)) = done {
         ctx.warn(format!("path '{}' not filled: {e}", p.id()));
     }
 }
@@ -463,29 +448,13 @@ fn stroke_into(
         miter_limit: f64::from(s.miterlimit().get()).max(1.0),
         dash,
     };
-    let tile;
-    let shader = match shader_of(s.paint(), s.opacity().get(), transform, ctx) {
-        Some(Painted::Shader(s)) => s,
-        Some(Painted::Tile(px, t, opacity)) => {
-            tile = px;
-            match Pattern::new(
-                &tile,
-                SpreadMode::Repeat,
-                FilterQuality::Bicubic,
-                opacity,
-                t,
-            ) {
-                Ok(s) => s,
-                Err(_) => return,
-            }
-        }
-        None => return,
+    let Some(painted) = shader_of(s.paint(), s.opacity().get(), transform, ctx) else {
+        return;
     };
-    let paint = Paint {
-        anti_alias: aa,
-        ..Paint::shader(shader)
-    };
-    if let Err(e) = pixmap.stroke_path(path, &paint, &stroke, &transform, None) {
+    let done = painted.paint(aa, |paint| {
+        pixmap.stroke_path(path, paint, &stroke, &transform, None)
+    });
+    if let Some(Err(e)) = done {
         ctx.warn(format!("path '{}' not stroked: {e}", p.id()));
     }
 }
@@ -494,7 +463,27 @@ fn stroke_into(
 /// units) and opacity, which the caller borrows into a shader.
 enum Painted {
     Shader(Shader<'static>),
-    Tile(Pixmap, Affine, f32),
+    /// A pattern's tile, the transform from its pixels to user units, its opacity and how
+    /// it is sampled.
+    Tile(Pixmap, Affine, f32, FilterQuality),
+}
+
+impl Painted {
+    /// Run `draw` with this as a paint (`None` when the pattern cannot be made one).
+    fn paint<R>(self, anti_alias: bool, draw: impl FnOnce(&Paint) -> R) -> Option<R> {
+        let tile;
+        let shader = match self {
+            Painted::Shader(s) => s,
+            Painted::Tile(px, t, opacity, quality) => {
+                tile = px;
+                Pattern::new(&tile, SpreadMode::Repeat, quality, opacity, t).ok()?
+            }
+        };
+        Some(draw(&Paint {
+            anti_alias,
+            ..Paint::shader(shader)
+        }))
+    }
 }
 
 fn color_of(c: usvg::Color, opacity: f32) -> Color {
@@ -558,8 +547,8 @@ fn shader_of(
             s.ok().map(Painted::Shader)
         }
         usvg::Paint::Pattern(pattern) => {
-            let (tile, t) = pattern_tile(pattern, transform, ctx)?;
-            Some(Painted::Tile(tile, t, opacity))
+            let (tile, t, quality) = pattern_tile(pattern, transform, ctx)?;
+            Some(Painted::Tile(tile, t, opacity, quality))
         }
     }
 }
@@ -570,13 +559,20 @@ fn axis_scales(t: Affine) -> (f64, f64) {
     (a.hypot(b), c.hypot(d))
 }
 
-/// A pattern's tile drawn at the device resolution, and the transform that maps its pixels
-/// into the user space of the shape it paints.
+/// A pattern's tile drawn at the device resolution, the transform that maps its pixels into
+/// the user space of the shape it paints, and how it is to be sampled.
+///
+/// The tile's pixels span the pattern's rectangle exactly (its size is the device size
+/// rounded, and the content is scaled to fit), so the period is the pattern's own however
+/// often it repeats. Where the tile's pixels land on device pixels one for one but a
+/// fraction of a pixel off (a pattern at `x = 5` in a document drawn 1.5×), the content is
+/// drawn that fraction off inside the tile instead, wrapping round, so that the tile is
+/// sampled pixel for pixel and its edges are the content's exact coverage, not a resampling.
 fn pattern_tile(
     pattern: &usvg::Pattern,
     transform: Affine,
     ctx: &mut Context,
-) -> Option<(Pixmap, Affine)> {
+) -> Option<(Pixmap, Affine, FilterQuality)> {
     let pt = affine(pattern.transform());
     let (sx, sy) = axis_scales(transform * pt);
     let rect = pattern.rect();
@@ -592,12 +588,75 @@ fn pattern_tile(
         ));
         return None;
     }
-    let mut tile = Pixmap::new(tw as u32, th as u32).ok()?;
-    children(pattern.root(), Affine::scale(sx, sy), &mut tile, ctx);
+    let (kx, ky) = (tw / f64::from(rect.width()), th / f64::from(rect.height()));
     let to_user = pt
         * Affine::translate(rect.x().into(), rect.y().into())
-        * Affine::scale(1.0 / sx, 1.0 / sy);
-    Some((tile, to_user))
+        * Affine::scale(1.0 / kx, 1.0 / ky);
+    let mut tile = Pixmap::new(tw as u32, th as u32).ok()?;
+    let content = Affine::scale(kx, ky);
+    let [a, b, c, d, e, f] = (transform * to_user).0;
+    let one = |v: f64| (v - 1.0).abs() < 1e-9;
+    let zero = |v: f64| v.abs() < 1e-9;
+    if !(one(a) && one(d) && zero(b) && zero(c)) {
+        children(pattern.root(), content, &mut tile, ctx);
+        return Some((tile, to_user, FilterQuality::Bicubic));
+    }
+    let frac = |v: f64| {
+        let r = v - v.round();
+        if zero(r) {
+            0.0
+        } else {
+            v - v.floor()
+        }
+    };
+    let (fx, fy) = (frac(e), frac(f));
+    if fx == 0.0 && fy == 0.0 {
+        children(pattern.root(), content, &mut tile, ctx);
+        return Some((tile, to_user, FilterQuality::Nearest));
+    }
+    // The content drawn (fx, fy) further on, on a pixmap one pixel larger on each axis that
+    // moved, then wrapped round: what passes the tile's far edge is added at its near edge.
+    // Exact where the content keeps within its tile (else it would have to be cut there at
+    // a fraction of a pixel): otherwise the tile is resampled.
+    let inside = pattern.root().layer_bounding_box().is_some_and(|b| {
+        let (w, h) = (f64::from(rect.width()), f64::from(rect.height()));
+        let eps = 1e-6 * (w + h);
+        f64::from(b.left()) >= -eps
+            && f64::from(b.top()) >= -eps
+            && f64::from(b.right()) <= w + eps
+            && f64::from(b.bottom()) <= h + eps
+    });
+    if !inside {
+        children(pattern.root(), content, &mut tile, ctx);
+        return Some((tile, to_user, FilterQuality::Bicubic));
+    }
+    let (w, h) = (tile.width() as usize, tile.height() as usize);
+    let (ww, wh) = (w + (fx > 0.0) as usize, h + (fy > 0.0) as usize);
+    let mut wide = Pixmap::new(ww as u32, wh as u32).ok()?;
+    children(
+        pattern.root(),
+        Affine::translate(fx, fy) * content,
+        &mut wide,
+        ctx,
+    );
+    let src = wide.data();
+    let mut data = vec![0u8; w * h * 4];
+    for y in 0..wh {
+        for x in 0..ww {
+            let (tx, ty) = (x % w, y % h);
+            let s = &src[(y * ww + x) * 4..][..4];
+            let d = &mut data[(ty * w + tx) * 4..][..4];
+            for k in 0..4 {
+                d[k] = d[k].saturating_add(s[k]);
+            }
+        }
+    }
+    let tile = Pixmap::from_data(w as u32, h as u32, data).ok()?;
+    Some((
+        tile,
+        to_user * Affine::translate(-fx, -fy),
+        FilterQuality::Nearest,
+    ))
 }
 
 fn image_into(image: &usvg::Image, transform: Affine, pixmap: &mut Pixmap, ctx: &mut Context) {

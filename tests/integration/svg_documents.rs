@@ -299,3 +299,62 @@ fn shapes_are_exact_area_and_the_background_is_under_them() {
     assert!((area - exact).abs() < 0.2, "{area} vs {exact}");
     assert_eq!(r.pixmap.pixel(0, 0), Some([255, 255, 255, 255]));
 }
+
+#[test]
+fn a_pattern_a_fraction_of_a_pixel_off_is_its_shapes_drawn_one_by_one() {
+    // A pattern translated by a fraction of a device pixel, against the same shapes drawn
+    // one by one (the fill road, exact by its own oracles): the same pixels, to rounding.
+    // Its tile holds two bars that meet the tile's edges (a grey one across the right and
+    // left edges, a green one across the bottom and top), so the tile's wrap is tested: in
+    // the shapes, each bar is one rectangle across the tiles' seam.
+    for (x, y, width) in [
+        (5.0, 10.0, 300),
+        (0.0, 3.5, 300),
+        (2.3, 7.1, 200),
+        (0.0, 0.0, 300),
+    ] {
+        let mut squares = String::new();
+        for i in -1..8 {
+            for j in -1..8 {
+                let (px, py) = (x + 20.0 * i as f64, y + 20.0 * j as f64);
+                squares += &format!(
+                    r#"<rect x="{}" y="{}" width="12" height="6" fill="grey"/><rect x="{}" y="{}" width="4" height="9" fill="green"/>"#,
+                    px + 12.0,
+                    py + 2.0,
+                    px + 5.0,
+                    py + 14.0
+                );
+            }
+        }
+        let tile = r#"<rect x="12" y="2" width="8" height="6" fill="grey"/><rect width="4" y="2" height="6" fill="grey"/><rect x="5" y="14" width="4" height="6" fill="green"/><rect x="5" width="4" height="3" fill="green"/>"#;
+        let head = r#"<svg xmlns="http://www.w3.org/2000/svg" viewBox="0 0 200 200">"#;
+        let pattern = format!(
+            r#"{head}<pattern id="p" patternUnits="userSpaceOnUse" x="{x}" y="{y}" width="20" height="20">{tile}</pattern><rect x="{x}" y="{y}" width="160" height="160" fill="url(#p)"/></svg>"#
+        );
+        let shapes = format!("{head}{squares}</svg>");
+        let opts = Options {
+            fit: Fit::Width(width),
+            ..Options::default()
+        };
+        let a = svg::render_data(pattern.as_bytes(), &opts).unwrap().pixmap;
+        let b = svg::render_data(shapes.as_bytes(), &opts).unwrap().pixmap;
+        // Inside the filled square (at its edge, the tile's own coverage of a square's edge
+        // is multiplied by the fill's coverage of the same edge: any shader fill does that).
+        let k = width as f64 / 200.0;
+        let (x0, y0) = ((x * k).ceil() as u32, (y * k).ceil() as u32);
+        let (x1, y1) = (
+            ((x + 160.0) * k).floor() as u32,
+            ((y + 160.0) * k).floor() as u32,
+        );
+        for py in y0..y1 {
+            for px in x0..x1 {
+                let (p, q) = (a.pixel(px, py).unwrap(), b.pixel(px, py).unwrap());
+                let d = (0..4).map(|i| p[i].abs_diff(q[i])).max().unwrap();
+                assert!(
+                    d <= 1,
+                    "x {x}, y {y}, {width} px: ({px}, {py}) {p:?} vs {q:?}"
+                );
+            }
+        }
+    }
+}

@@ -1,0 +1,155 @@
+//! SVG documents against resvg 0.51 in the same run, each rendering the same parsed usvg tree
+//! (parsing is not timed): the Ghostscript tiger at 300, 1024, 2048 and 8192 px wide, and the
+//! resvg suite's four chapters at 300 px wide, as one total.
+
+mod common;
+use casteljau::geom::Affine;
+use casteljau::image::Pixmap;
+use casteljau::svg::{self, usvg, Fit, FontSources, Fonts, Options};
+use common::*;
+use criterion::{criterion_group, Criterion};
+use std::path::{Path, PathBuf};
+use std::sync::Arc;
+
+const SUITE: &str = concat!(env!("CARGO_MANIFEST_DIR"), "/../tests/fixtures/svg-suite");
+
+fn tiger() -> usvg::Tree {
+    let path = format!("{}/data/Ghostscript_Tiger.svg", env!("CARGO_MANIFEST_DIR"));
+    svg::parse(&std::fs::read(path).unwrap(), &Options::default())
+        .unwrap()
+        .tree
+}
+
+/// The suite's documents, parsed with its fonts, each with its 300 px size.
+fn suite() -> Vec<(usvg::Tree, (u32, u32))> {
+    fn walk(dir: &Path, out: &mut Vec<PathBuf>) {
+        for e in std::fs::read_dir(dir).unwrap().flatten() {
+            let p = e.path();
+            if p.is_dir() {
+                walk(&p, out);
+            } else if p.extension().is_some_and(|e| e == "svg") {
+                out.push(p);
+            }
+        }
+    }
+    let mut files = Vec::new();
+    walk(&Path::new(SUITE).join("tests"), &mut files);
+    files.sort();
+    let fonts = Fonts::new(FontSources {
+        dirs: vec![PathBuf::from(SUITE).join("fonts")],
+        sans_serif: Some("Noto Sans".into()),
+        serif: Some("Noto Serif".into()),
+        ..FontSources::default()
+    });
+    files
+        .iter()
+        .filter_map(|f| {
+            let opts = Options {
+                resources_dir: f.parent().map(Path::to_path_buf),
+                allow_external_files: true,
+                fonts: fonts.clone(),
+                ..Options::default()
+            };
+            let doc = svg::parse(&std::fs::read(f).unwrap(), &opts).ok()?;
+            let size = svg::output_size(&doc.tree, Fit::Width(300)).ok()?;
+            Some((doc.tree, size))
+        })
+        .collect()
+}
+
+fn scale(tree: &usvg::Tree, (w, h): (u32, u32)) -> (f64, f64) {
+    (
+        w as f64 / tree.size().width() as f64,
+        h as f64 / tree.size().height() as f64,
+    )
+}
+
+fn ours(tree: &usvg::Tree, size: (u32, u32)) -> Pixmap {
+    let (sx, sy) = scale(tree, size);
+    let mut px = Pixmap::new(size.0, size.1).unwrap();
+    let _ = svg::render(tree, &Affine::scale(sx, sy), &mut px);
+    px
+}
+
+fn resvg_render(tree: &usvg::Tree, size: (u32, u32)) -> resvg::tiny_skia::Pixmap {
+    let (sx, sy) = scale(tree, size);
+    let mut px = resvg::tiny_skia::Pixmap::new(size.0, size.1).unwrap();
+    let t = resvg::tiny_skia::Transform::from_scale(sx as f32, sy as f32);
+    resvg::render(tree, t, &mut px.as_mut());
+    px
+}
+
+/// The rows: a name, ours, resvg's.
+type Row = (String, Box<dyn FnMut()>, Box<dyn FnMut()>);
+
+fn rows() -> Vec<Row> {
+    let mut v: Vec<Row> = Vec::new();
+    let tiger = Arc::new(tiger());
+    let widths: &[u32] = if std::env::var_os("SVG_BENCH_LARGE").is_some() {
+        &[300, 1024, 2048, 8192]
+    } else {
+        &[300, 1024, 2048]
+    };
+    for &w in widths {
+        let size = svg::output_size(&tiger, Fit::Width(w)).unwrap();
+        let (a, b) = (tiger.clone(), tiger.clone());
+        v.push((
+            format!("tiger at {w} px"),
+            Box::new(move || {
+                std::hint::black_box(ours(&a, size));
+            }),
+            Box::new(move || {
+                std::hint::black_box(resvg_render(&b, size));
+            }),
+        ));
+    }
+    let suite = Arc::new(suite());
+    let (a, b) = (suite.clone(), suite.clone());
+    v.push((
+        format!("suite, {} files at 300 px", suite.len()),
+        Box::new(move || {
+            for (t, s) in a.iter() {
+                std::hint::black_box(ours(t, *s));
+            }
+        }),
+        Box::new(move || {
+            for (t, s) in b.iter() {
+                std::hint::black_box(resvg_render(t, *s));
+            }
+        }),
+    ));
+    v
+}
+
+fn bench(c: &mut Criterion) {
+    let mut g = c.benchmark_group("svg");
+    g.sample_size(10);
+    for (name, mut ours, mut theirs) in rows() {
+        g.bench_function(format!("casteljau/{name}"), |b| b.iter(&mut ours));
+        g.bench_function(format!("resvg/{name}"), |b| b.iter(&mut theirs));
+    }
+    g.finish();
+}
+
+fn summary() {
+    println!("\nsvg summary: time per render of a parsed tree (including the image allocation), ratios > 1: ours faster");
+    println!(
+        "{:<28} | {:>10} {:>10} | {:>10}",
+        "row", "ours", "resvg", "resvg/ours"
+    );
+    for (name, mut ours, mut theirs) in rows() {
+        let r = times_side_by_side(&mut [&mut *ours, &mut *theirs], 1, 7);
+        println!(
+            "{name:<28} | {:>10} {:>10} | {:>10.2}",
+            fmt(r[0]),
+            fmt(r[1]),
+            r[1].as_secs_f64() / r[0].as_secs_f64()
+        );
+    }
+}
+
+criterion_group!(benches, bench);
+
+fn main() {
+    run(benches, summary);
+}
