@@ -52,7 +52,8 @@ enum Command {
 /// Panic messages held back (see [`main`]).
 static HELD: std::sync::Mutex<Option<String>> = std::sync::Mutex::new(None);
 
-/// ttf-parser and rustybuzz panic on some malformed font tables; the library catches those
+/// ttf-parser and rustybuzz panic on some malformed font tables, and usvg (through
+/// tiny-skia-path) on some malformed documents; the library catches those
 /// panics and returns an error, which is what the user is told. So their messages are not
 /// printed when they happen, only held, and printed should one get past the library after all
 /// (the process then exits with status 101, as for any panic; the default hook prints every
@@ -62,7 +63,10 @@ fn main() {
     std::panic::set_hook(Box::new(move |info| {
         let in_parser = info.location().is_some_and(|l| {
             let file = l.file().replace('\\', "/");
-            file.contains("/ttf-parser-") || file.contains("/rustybuzz-")
+            file.contains("/ttf-parser-")
+                || file.contains("/rustybuzz-")
+                || file.contains("/usvg-")
+                || file.contains("/tiny-skia-path-")
         });
         if let Ok(mut held) = HELD.lock() {
             *held = in_parser.then(|| info.to_string());

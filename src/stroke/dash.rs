@@ -7,9 +7,10 @@ use crate::path::{Path, PathBuilder, PathEl};
 /// The longest dash array accepted.
 pub const MAX_DASH_ARRAY: usize = 4096;
 
-/// The longest segment dashed (the length of its control polygon, in the path's units):
-/// arc lengths are found to 10⁻⁶ by halving the curve's parameter, which takes more halvings
-/// than a 64-bit count holds past about 10¹².
+/// The longest segment dashed (the length of its control polygon, in the path's units), and
+/// the farthest a subpath reaches from its start: arc lengths are found to 10⁻⁶ by halving
+/// the curve's parameter, which takes more halvings than a 64-bit count holds past about
+/// 10¹², and coordinates past this round by more than the 10⁻⁶ sought.
 pub const MAX_DASHED_SEGMENT: f64 = 1e10;
 
 /// The shortest period of a dash pattern, in device pixels: a finer pattern is an error. Its
@@ -22,24 +23,9 @@ pub const MIN_DASH_PERIOD: f64 = 1.0 / 16.0;
 /// path 10⁶ long) is an error, not a gigabyte of outline.
 pub const MAX_DASHES: usize = 1 << 18;
 
-fn to_kurbo(p: Point) -> kurbo::Point {
-    kurbo::Point::new(p.x, p.y)
-}
-
-fn from_kurbo(p: kurbo::Point) -> Point {
-    Point::new(p.x, p.y)
-}
-
 /// The dashes of `path` as open subpaths (a dash across a closed subpath's start is one
 /// subpath).
 pub(super) fn dash(path: &Path, d: &StrokeDash, scale: f64) -> Result<Path, StrokeError> {
-    let els = path.elements().iter().map(|el| match *el {
-        PathEl::MoveTo(p) => kurbo::PathEl::MoveTo(to_kurbo(p)),
-        PathEl::LineTo(p) => kurbo::PathEl::LineTo(to_kurbo(p)),
-        PathEl::QuadTo(a, p) => kurbo::PathEl::QuadTo(to_kurbo(a), to_kurbo(p)),
-        PathEl::CubicTo(a, b, p) => kurbo::PathEl::CurveTo(to_kurbo(a), to_kurbo(b), to_kurbo(p)),
-        PathEl::Close => kurbo::PathEl::ClosePath,
-    });
     // At least this many dashes (chords are no longer than arcs): refused before dashing
     // rather than after a quarter of a million.
     let period: f64 = d.array.iter().sum();
@@ -74,22 +60,61 @@ pub(super) fn dash(path: &Path, d: &StrokeDash, scale: f64) -> Result<Path, Stro
     }
     let mut b = PathBuilder::new();
     let mut dashes = 0usize;
-    for el in kurbo::dash(els, d.offset, &d.array) {
-        match el {
-            kurbo::PathEl::MoveTo(p) => {
-                dashes += 1;
-                if dashes > MAX_DASHES {
-                    return Err(StrokeError::TooManyDashes);
-                }
-                b.push(PathEl::MoveTo(from_kurbo(p)))
-            }
-            kurbo::PathEl::LineTo(p) => b.push(PathEl::LineTo(from_kurbo(p))),
-            kurbo::PathEl::QuadTo(a, p) => b.push(PathEl::QuadTo(from_kurbo(a), from_kurbo(p))),
-            kurbo::PathEl::CurveTo(a, c, p) => {
-                b.push(PathEl::CubicTo(from_kurbo(a), from_kurbo(c), from_kurbo(p)))
-            }
-            kurbo::PathEl::ClosePath => b.push(PathEl::Close),
+    // Each subpath dashed on its own (the pattern restarts at each, as SVG says), moved so
+    // that it starts at the origin: kurbo finds arc lengths to 10⁻⁶ in absolute terms, which
+    // coordinates near 10³⁸ (whose rounding is 10²²) would never reach.
+    let els = path.elements();
+    let mut i = 0;
+    while i < els.len() {
+        let end = els[i + 1..]
+            .iter()
+            .position(|e| matches!(e, PathEl::MoveTo(_)))
+            .map_or(els.len(), |k| i + 1 + k);
+        let sub = &els[i..end];
+        i = end;
+        let origin = match sub[0] {
+            PathEl::MoveTo(p) => p,
+            _ => Point::ZERO,
         };
+        let far = sub.iter().any(|e| {
+            let pts: &[Point] = match e {
+                PathEl::MoveTo(p) | PathEl::LineTo(p) => std::slice::from_ref(p),
+                PathEl::QuadTo(a, p) => &[*a, *p],
+                PathEl::CubicTo(a, c, p) => &[*a, *c, *p],
+                PathEl::Close => &[],
+            };
+            pts.iter()
+                .any(|q| !(q.distance(origin) <= MAX_DASHED_SEGMENT))
+        });
+        if far {
+            return Err(StrokeError::DashedSegmentTooLong);
+        }
+        let to = |p: Point| kurbo::Point::new(p.x - origin.x, p.y - origin.y);
+        let from = |p: kurbo::Point| Point::new(p.x + origin.x, p.y + origin.y);
+        let moved = sub.iter().map(|el| match *el {
+            PathEl::MoveTo(p) => kurbo::PathEl::MoveTo(to(p)),
+            PathEl::LineTo(p) => kurbo::PathEl::LineTo(to(p)),
+            PathEl::QuadTo(a, p) => kurbo::PathEl::QuadTo(to(a), to(p)),
+            PathEl::CubicTo(a, c, p) => kurbo::PathEl::CurveTo(to(a), to(c), to(p)),
+            PathEl::Close => kurbo::PathEl::ClosePath,
+        });
+        for el in kurbo::dash(moved, d.offset, &d.array) {
+            match el {
+                kurbo::PathEl::MoveTo(p) => {
+                    dashes += 1;
+                    if dashes > MAX_DASHES {
+                        return Err(StrokeError::TooManyDashes);
+                    }
+                    b.push(PathEl::MoveTo(from(p)))
+                }
+                kurbo::PathEl::LineTo(p) => b.push(PathEl::LineTo(from(p))),
+                kurbo::PathEl::QuadTo(a, p) => b.push(PathEl::QuadTo(from(a), from(p))),
+                kurbo::PathEl::CurveTo(a, c, p) => {
+                    b.push(PathEl::CubicTo(from(a), from(c), from(p)))
+                }
+                kurbo::PathEl::ClosePath => b.push(PathEl::Close),
+            };
+        }
     }
     Ok(b.finish()?)
 }

@@ -357,7 +357,20 @@ pub fn parse(data: &[u8], options: &Options) -> Result<Document, SvgError> {
         options.allow_external_files,
     );
     let resolvers = sandbox.resolvers(&*options.fonts.0);
-    let tree = usvg::Tree::from_xmltree(&xml, &opts, &resolvers).map_err(|e| match e {
+    // usvg panics on some malformed documents (an image 10³⁸ wide with a height that is not
+    // a length unwraps a size that does not exist); those are errors here, not panics.
+    let converted = std::panic::catch_unwind(std::panic::AssertUnwindSafe(|| {
+        usvg::Tree::from_xmltree(&xml, &opts, &resolvers)
+    }))
+    .map_err(|p| {
+        let why = p
+            .downcast_ref::<&str>()
+            .map(|s| s.to_string())
+            .or_else(|| p.downcast_ref::<String>().cloned())
+            .unwrap_or_default();
+        SvgError::NotSvg(format!("usvg could not convert it ({why})"))
+    })?;
+    let tree = converted.map_err(|e| match e {
         usvg::Error::ParsingFailed(usvg::roxmltree::Error::NodesLimitReached)
         | usvg::Error::ElementsLimitReached => SvgError::Limit(
             "more than 1,000,000 elements, elements nested more than 1,024 deep, or `use` \

@@ -358,3 +358,73 @@ fn a_pattern_a_fraction_of_a_pixel_off_is_its_shapes_drawn_one_by_one() {
         }
     }
 }
+
+/// Regression tests for what `dev/svg_fuzz.rs` found, each named after its mutant.
+#[test]
+fn svg_fuzz_2938_a_dashed_circle_at_1e38_is_dashed_at_once() {
+    // kurbo's arc lengths are absolute (10⁻⁶): at y = 10³⁸ the rounding of every subsegment
+    // (10²²) kept it halving for minutes. Each subpath is now dashed moved to the origin.
+    let doc = br#"<svg viewBox="0 0 200 200" xmlns="http://www.w3.org/2000/svg">
+        <circle cx="100" cy="1e38" r="70" fill="none" stroke="green" stroke-width="10"
+            stroke-dasharray="30, 20, 10, 30, 20, 10"/>
+        <circle cx="1e38" cy="100" r="70" fill="none" stroke="green" stroke-width="10"
+            stroke-dasharray="30, 20, 10"/></svg>"#;
+    let r = svg::render_data(doc, &Options::default()).unwrap();
+    assert!(r.pixmap.data().iter().all(|&b| b == 0));
+    // The same circle in view, dashed: its dashes drawn (moved to the origin and back).
+    let doc = br#"<svg viewBox="0 0 200 200" xmlns="http://www.w3.org/2000/svg">
+        <circle cx="100" cy="100" r="70" fill="none" stroke="green" stroke-width="10"
+            stroke-dasharray="30, 20"/></svg>"#;
+    let r = svg::render_data(doc, &Options::default()).unwrap();
+    // The first dash starts at the circle's rightmost point and runs 30 units clockwise
+    // (y down); the gap after it is from 30 to 50 units of arc.
+    let at = |arc: f64| {
+        let a = arc / 70.0;
+        let (x, y) = (100.0 + 70.0 * a.cos(), 100.0 + 70.0 * a.sin());
+        r.pixmap.pixel(x as u32, y as u32).unwrap()[3]
+    };
+    assert_eq!(at(15.0), 255);
+    assert_eq!(at(40.0), 0);
+    assert_eq!(at(65.0), 255);
+}
+
+/// A mutant that once panicked inside usvg: now an error, not a panic.
+fn usvg_panic_is_an_error(mutant: u32) {
+    let path = format!(
+        "{}/tests/fixtures/svg-fuzz/mutant-{mutant}.svg",
+        env!("CARGO_MANIFEST_DIR")
+    );
+    let e = svg::render_data(&std::fs::read(path).unwrap(), &Options::default()).unwrap_err();
+    assert!(matches!(e, SvgError::NotSvg(_)), "{mutant}: {e}");
+}
+
+#[test]
+fn svg_fuzz_4483_an_image_too_large_to_fit_is_an_error_not_a_panic() {
+    // usvg unwraps the size of an image 10³⁸ wide whose height is not a length.
+    usvg_panic_is_an_error(4483);
+}
+
+#[test]
+fn svg_fuzz_21235_a_self_recursive_mask_mutant_is_an_error_not_a_panic() {
+    usvg_panic_is_an_error(21235);
+}
+
+#[test]
+fn svg_fuzz_22254_a_pattern_in_bounding_box_units_mutant_is_an_error_not_a_panic() {
+    usvg_panic_is_an_error(22254);
+}
+
+#[test]
+fn svg_fuzz_24627_a_mask_on_itself_mutant_is_an_error_not_a_panic() {
+    usvg_panic_is_an_error(24627);
+}
+
+#[test]
+fn svg_fuzz_29616_a_pattern_in_use_mutant_is_an_error_not_a_panic() {
+    usvg_panic_is_an_error(29616);
+}
+
+#[test]
+fn svg_fuzz_41061_an_invalid_pattern_units_mutant_is_an_error_not_a_panic() {
+    usvg_panic_is_an_error(41061);
+}
