@@ -30,11 +30,39 @@ impl Rng {
 }
 
 const VALUES: &[&str] = &[
-    "1e38", "-1e38", "3e38", "1e-38", "0", "-1", "-0.0001", "NaN", "inf", "", "100000",
-    "999999999", "1e9 1e9", "0 0 0 0", "url(#svg1)", "url(#patt1)", "url(#clip1)", "url(#mask1)",
-    "url(#lg1)", "url(#rg1)", "url(#marker1)", "#svg1", "#rect1", "none", "50%", "1000%",
-    "rotate(90) scale(1e6)", "matrix(0 0 0 0 0 0)", "scale(1e-30)", "M 0 0 L 1e38 1e38 Z",
-    "M 0 0 C 1e30 -1e30 -1e30 1e30 5 5", "0.0001 0.0001", "1 0 1 0 1 0 1 0 1 0 1 0 1",
+    "1e38",
+    "-1e38",
+    "3e38",
+    "1e-38",
+    "0",
+    "-1",
+    "-0.0001",
+    "NaN",
+    "inf",
+    "",
+    "100000",
+    "999999999",
+    "1e9 1e9",
+    "0 0 0 0",
+    "url(#svg1)",
+    "url(#patt1)",
+    "url(#clip1)",
+    "url(#mask1)",
+    "url(#lg1)",
+    "url(#rg1)",
+    "url(#marker1)",
+    "#svg1",
+    "#rect1",
+    "none",
+    "50%",
+    "1000%",
+    "rotate(90) scale(1e6)",
+    "matrix(0 0 0 0 0 0)",
+    "scale(1e-30)",
+    "M 0 0 L 1e38 1e38 Z",
+    "M 0 0 C 1e30 -1e30 -1e30 1e30 5 5",
+    "0.0001 0.0001",
+    "1 0 1 0 1 0 1 0 1 0 1 0 1",
 ];
 
 fn mutate(src: &[u8], rng: &mut Rng) -> Vec<u8> {
@@ -69,7 +97,9 @@ fn mutate(src: &[u8], rng: &mut Rng) -> Vec<u8> {
             let opens: Vec<usize> = d
                 .iter()
                 .enumerate()
-                .filter(|(i, &c)| c == b'<' && d.get(i + 1).is_some_and(|c| c.is_ascii_alphabetic()))
+                .filter(|(i, &c)| {
+                    c == b'<' && d.get(i + 1).is_some_and(|c| c.is_ascii_alphabetic())
+                })
                 .map(|(i, _)| i)
                 .collect();
             if let Some(&s) = opens.get(rng.below(opens.len())) {
@@ -124,7 +154,9 @@ fn main() {
         let p = PathBuf::from(&a[2]);
         let data = std::fs::read(&p).unwrap();
         let dir = p.parent().unwrap().to_path_buf();
-        let r = std::panic::catch_unwind(std::panic::AssertUnwindSafe(|| svg::render_data(&data, &options(&dir, &fonts)).map(|_| ())));
+        let r = std::panic::catch_unwind(std::panic::AssertUnwindSafe(|| {
+            svg::render_data(&data, &options(&dir, &fonts)).map(|_| ())
+        }));
         match r {
             Ok(r) => println!("{r:?}"),
             Err(_) => std::process::exit(3),
@@ -133,7 +165,10 @@ fn main() {
     }
     let (first, count): (u64, u64) = (a[1].parse().unwrap(), a[2].parse().unwrap());
     let slow = Duration::from_secs_f64(
-        std::env::var("SLOW_SECONDS").ok().and_then(|s| s.parse().ok()).unwrap_or(2.0),
+        std::env::var("SLOW_SECONDS")
+            .ok()
+            .and_then(|s| s.parse().ok())
+            .unwrap_or(2.0),
     );
     let dump = std::env::var_os("DUMP").map(PathBuf::from);
     let all = files();
@@ -141,7 +176,10 @@ fn main() {
     // run ends with status 4.
     let current = std::sync::Arc::new(std::sync::Mutex::new((first, Instant::now(), Vec::new())));
     let hang = Duration::from_secs_f64(
-        std::env::var("HANG_SECONDS").ok().and_then(|s| s.parse().ok()).unwrap_or(20.0),
+        std::env::var("HANG_SECONDS")
+            .ok()
+            .and_then(|s| s.parse().ok())
+            .unwrap_or(20.0),
     );
     {
         let current = current.clone();
@@ -169,7 +207,9 @@ fn main() {
         let opts = options(file.parent().unwrap(), &fonts);
         *current.lock().unwrap() = (n, Instant::now(), data.clone());
         let t = Instant::now();
-        let r = std::panic::catch_unwind(std::panic::AssertUnwindSafe(|| svg::render_data(&data, &opts).map(|_| ())));
+        let r = std::panic::catch_unwind(std::panic::AssertUnwindSafe(|| {
+            svg::render_data(&data, &opts).map(|_| ())
+        }));
         let el = t.elapsed();
         let name = file.strip_prefix(SUITE).unwrap().display().to_string();
         let keep = |tag: &str| {

@@ -24,6 +24,8 @@ fn main() {
     }
     let el = start.elapsed() / n as u32;
     let px = last.unwrap();
-    let hash = px.data().iter().fold(0xcbf29ce484222325u64, |h, &b| (h ^ b as u64).wrapping_mul(0x100000001b3));
+    let hash = px.data().iter().fold(0xcbf29ce484222325u64, |h, &b| {
+        (h ^ b as u64).wrapping_mul(0x100000001b3)
+    });
     println!("{w}x{h}: {el:?} per render, hash {hash:016x}");
 }
