@@ -82,6 +82,45 @@ pub fn skia_path(p: &casteljau::path::Path) -> Option<tiny_skia::Path> {
     pb.finish()
 }
 
+/// A row of a side-by-side bench: its name, ours, the peer's.
+pub type Row = (String, Box<dyn FnMut()>, Box<dyn FnMut()>);
+
+/// Each row as two criterion benchmarks, `casteljau/NAME` and `PEER/NAME`.
+pub fn bench_rows(
+    g: &mut criterion::BenchmarkGroup<'_, criterion::measurement::WallTime>,
+    peer: &str,
+    rows: Vec<Row>,
+) {
+    for (name, mut ours, mut theirs) in rows {
+        g.bench_function(format!("casteljau/{name}"), |b| b.iter(&mut ours));
+        g.bench_function(format!("{peer}/{name}"), |b| b.iter(&mut theirs));
+    }
+}
+
+/// The summary table: for each row, both times side by side (`iters` calls a batch, `runs`
+/// rounds) and the ratio peer ÷ ours.
+pub fn summary_rows(peer: &str, ratio: &str, rows: Vec<Row>, iters: u32, runs: usize) {
+    let width = rows
+        .iter()
+        .map(|r| r.0.chars().count())
+        .max()
+        .unwrap_or(3)
+        .max(3);
+    println!(
+        "{:<width$} | {:>10} {:>10} | {:>10}",
+        "row", "ours", peer, ratio
+    );
+    for (name, mut ours, mut theirs) in rows {
+        let r = times_side_by_side(&mut [&mut *ours, &mut *theirs], iters, runs);
+        println!(
+            "{name:<width$} | {:>10} {:>10} | {:>10.2}",
+            fmt(r[0]),
+            fmt(r[1]),
+            r[1].as_secs_f64() / r[0].as_secs_f64()
+        );
+    }
+}
+
 /// Run the criterion groups then the ratio summary, or the summary alone with
 /// `--summary-only`.
 pub fn run(benches: fn(), summary: fn()) {

@@ -26,9 +26,6 @@ fn ts_paint(c: Color) -> tiny_skia::Paint<'static> {
     p
 }
 
-/// The rows: a name, ours, tiny-skia's.
-type Row = (&'static str, Box<dyn FnMut()>, Box<dyn FnMut()>);
-
 fn rows() -> Vec<Row> {
     let mut v: Vec<Row> = Vec::new();
     let blue = Color::rgba(20, 60, 200, 255);
@@ -46,7 +43,7 @@ fn rows() -> Vec<Row> {
         ..tiny_skia::Stroke::default()
     };
     v.push((
-        "polyline, round joins",
+        "polyline, round joins".into(),
         Box::new(move || {
             let mut px = Pixmap::new(SIZE, SIZE).unwrap();
             px.stroke_path(&p, &Paint::solid(blue), &stroke, &Affine::IDENTITY, None)
@@ -81,7 +78,7 @@ fn rows() -> Vec<Row> {
         ..tiny_skia::Stroke::default()
     };
     v.push((
-        "dashed circle r 400",
+        "dashed circle r 400".into(),
         Box::new(move || {
             let mut px = Pixmap::new(SIZE, SIZE).unwrap();
             px.stroke_path(&c, &Paint::solid(blue), &stroke, &Affine::IDENTITY, None)
@@ -111,7 +108,7 @@ fn rows() -> Vec<Row> {
     let strokes: Vec<_> = paths.iter().map(|p| p.stroke).collect();
     let (fills2, strokes2) = (fills.clone(), strokes.clone());
     v.push((
-        "tiger, 240 paths",
+        "tiger, 240 paths".into(),
         Box::new(move || {
             let mut px = Pixmap::new(SIZE, SIZE).unwrap();
             for p in &paths {
@@ -204,7 +201,7 @@ fn rows() -> Vec<Row> {
         let rect = Rect::new(0.0, 0.0, SIZE as f64, SIZE as f64);
         let ts_rect = tiny_skia::Rect::from_xywh(0.0, 0.0, SIZE as f32, SIZE as f32).unwrap();
         v.push((
-            name,
+            name.to_string(),
             Box::new(move || {
                 let mut px = Pixmap::new(SIZE, SIZE).unwrap();
                 px.fill_rect(rect, &Paint::shader(ours.clone()), &Affine::IDENTITY, None)
@@ -227,28 +224,13 @@ fn rows() -> Vec<Row> {
 
 fn bench(c: &mut Criterion) {
     let mut g = c.benchmark_group("drawing/1024");
-    for (name, mut ours, mut theirs) in rows() {
-        g.bench_function(format!("casteljau/{name}"), |b| b.iter(&mut ours));
-        g.bench_function(format!("tiny-skia/{name}"), |b| b.iter(&mut theirs));
-    }
+    bench_rows(&mut g, "tiny-skia", rows());
     g.finish();
 }
 
 fn summary() {
     println!("\ndrawing summary at {SIZE} px: time per drawing (including the image allocation), ratios > 1: ours faster");
-    println!(
-        "{:<24} | {:>10} {:>10} | {:>8}",
-        "row", "ours", "tiny-skia", "ts/ours"
-    );
-    for (name, mut ours, mut theirs) in rows() {
-        let r = times_side_by_side(&mut [&mut *ours, &mut *theirs], 3, 9);
-        println!(
-            "{name:<24} | {:>10} {:>10} | {:>8.2}",
-            fmt(r[0]),
-            fmt(r[1]),
-            r[1].as_secs_f64() / r[0].as_secs_f64()
-        );
-    }
+    summary_rows("tiny-skia", "ts/ours", rows(), 3, 9);
 }
 
 criterion_group!(benches, bench);

@@ -22,19 +22,7 @@ fn tiger() -> usvg::Tree {
 
 /// The suite's documents, parsed with its fonts, each with its 300 px size.
 fn suite() -> Vec<(usvg::Tree, (u32, u32))> {
-    fn walk(dir: &Path, out: &mut Vec<PathBuf>) {
-        for e in std::fs::read_dir(dir).unwrap().flatten() {
-            let p = e.path();
-            if p.is_dir() {
-                walk(&p, out);
-            } else if p.extension().is_some_and(|e| e == "svg") {
-                out.push(p);
-            }
-        }
-    }
-    let mut files = Vec::new();
-    walk(&Path::new(SUITE).join("tests"), &mut files);
-    files.sort();
+    let files = svg::find_documents(&Path::new(SUITE).join("tests")).unwrap();
     let fonts = Fonts::new(FontSources {
         dirs: vec![PathBuf::from(SUITE).join("fonts")],
         sans_serif: Some("Noto Sans".into()),
@@ -79,9 +67,6 @@ fn resvg_render(tree: &usvg::Tree, size: (u32, u32)) -> resvg::tiny_skia::Pixmap
     px
 }
 
-/// The rows: a name, ours, resvg's.
-type Row = (String, Box<dyn FnMut()>, Box<dyn FnMut()>);
-
 fn rows() -> Vec<Row> {
     let mut v: Vec<Row> = Vec::new();
     let tiger = Arc::new(tiger());
@@ -124,28 +109,13 @@ fn rows() -> Vec<Row> {
 fn bench(c: &mut Criterion) {
     let mut g = c.benchmark_group("svg");
     g.sample_size(10);
-    for (name, mut ours, mut theirs) in rows() {
-        g.bench_function(format!("casteljau/{name}"), |b| b.iter(&mut ours));
-        g.bench_function(format!("resvg/{name}"), |b| b.iter(&mut theirs));
-    }
+    bench_rows(&mut g, "resvg", rows());
     g.finish();
 }
 
 fn summary() {
     println!("\nsvg summary: time per render of a parsed tree (including the image allocation), ratios > 1: ours faster");
-    println!(
-        "{:<28} | {:>10} {:>10} | {:>10}",
-        "row", "ours", "resvg", "resvg/ours"
-    );
-    for (name, mut ours, mut theirs) in rows() {
-        let r = times_side_by_side(&mut [&mut *ours, &mut *theirs], 1, 7);
-        println!(
-            "{name:<28} | {:>10} {:>10} | {:>10.2}",
-            fmt(r[0]),
-            fmt(r[1]),
-            r[1].as_secs_f64() / r[0].as_secs_f64()
-        );
-    }
+    summary_rows("resvg", "resvg/ours", rows(), 1, 7);
 }
 
 criterion_group!(benches, bench);

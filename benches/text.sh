@@ -21,17 +21,7 @@ seq = [rng.choice(words) for _ in range(1000)]
 open(sys.argv[1] + "/para.txt", "w").write(" ".join(seq) + "\n")
 open(sys.argv[1] + "/lines.txt", "w").write("\n".join(" ".join(seq[i:i + 12]) for i in range(0, 1000, 12)) + "\n")
 PY
-measure() { # name, command...
-  local name=$1; shift
-  local times=() mem=0
-  for _ in 1 2 3 4 5; do
-    /usr/bin/time -o "$tmp/time" -f "%e %M" "$@" >/dev/null 2>&1
-    local out; out=$(tail -1 "$tmp/time")
-    times+=("${out% *}"); mem=${out#* }
-  done
-  local med; med=$(printf '%s\n' "${times[@]}" | sort -n | sed -n 3p)
-  printf '%-34s %8s s %8s KiB\n' "$name" "$med" "$mem"
-}
+source benches/measure.sh
 echo "1,000 words at 16 px, DejaVu Sans: median wall time of 5 runs, peak RSS"
 measure "casteljau, lines given" $bin text "$(cat "$tmp/lines.txt")" -f $font --font-size 16 --background white -o "$tmp/c1.png"
 measure "casteljau, wrapped at 800 px" $bin text "$(cat "$tmp/para.txt")" -f $font --font-size 16 --width 800 --background white -o "$tmp/c2.png"

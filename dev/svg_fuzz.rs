@@ -115,23 +115,6 @@ fn mutate(src: &[u8], rng: &mut Rng) -> Vec<u8> {
     d
 }
 
-fn files() -> Vec<PathBuf> {
-    let mut out = Vec::new();
-    let mut stack = vec![Path::new(SUITE).join("tests")];
-    while let Some(d) = stack.pop() {
-        for e in std::fs::read_dir(d).unwrap().flatten() {
-            let p = e.path();
-            if p.is_dir() {
-                stack.push(p);
-            } else if p.extension().is_some_and(|e| e == "svg") {
-                out.push(p);
-            }
-        }
-    }
-    out.sort();
-    out
-}
-
 fn options(dir: &Path, fonts: &Fonts) -> Options {
     Options {
         resources_dir: Some(dir.to_path_buf()),
@@ -171,7 +154,7 @@ fn main() {
             .unwrap_or(2.0),
     );
     let dump = std::env::var_os("DUMP").map(PathBuf::from);
-    let all = files();
+    let all = svg::find_documents(&Path::new(SUITE).join("tests")).unwrap();
     // A watchdog: a render past `HANG_SECONDS` (20) is reported, its mutant written, and the
     // run ends with status 4.
     let current = std::sync::Arc::new(std::sync::Mutex::new((first, Instant::now(), Vec::new())));

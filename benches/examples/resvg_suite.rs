@@ -22,18 +22,7 @@ fn main() {
     db.set_monospace_family("Noto Mono");
     let db = Arc::new(db);
     let fonts = usvg::FontdbResolver::new(move || db);
-    let mut files = Vec::new();
-    let mut stack = vec![Path::new(SUITE).join("tests")];
-    while let Some(d) = stack.pop() {
-        for e in std::fs::read_dir(d).unwrap().flatten() {
-            let p = e.path();
-            if p.is_dir() {
-                stack.push(p);
-            } else if p.extension().is_some_and(|e| e == "svg") {
-                files.push(p);
-            }
-        }
-    }
+    let files = casteljau::svg::find_documents(&Path::new(SUITE).join("tests")).unwrap();
     for f in files {
         let opt = usvg::Options {
             resources_dir: f.parent().map(Path::to_path_buf),

@@ -159,38 +159,12 @@ fn one(input: &Path, output: &Path, options: &Options) -> Result<Vec<svg::Warnin
     Ok(rendered.warnings)
 }
 
-/// Every `.svg` and `.svgz` under `dir`, sorted.
-fn documents(dir: &Path) -> Result<Vec<PathBuf>, CliError> {
-    let mut found = Vec::new();
-    let mut stack = vec![dir.to_path_buf()];
-    while let Some(d) = stack.pop() {
-        let entries = std::fs::read_dir(&d)
-            .map_err(|e| CliError::input(format!("cannot read '{}': {e}", d.display())))?;
-        for entry in entries.flatten() {
-            let p = entry.path();
-            let Ok(kind) = entry.file_type() else {
-                continue;
-            };
-            if kind.is_dir() {
-                stack.push(p);
-            } else if p
-                .extension()
-                .and_then(|e| e.to_str())
-                .is_some_and(|e| e.eq_ignore_ascii_case("svg") || e.eq_ignore_ascii_case("svgz"))
-            {
-                found.push(p);
-            }
-        }
-    }
-    found.sort();
-    Ok(found)
-}
-
 /// Render a folder in parallel: a progress bar on a terminal, one line per failure, a
 /// summary; status 1 when any file failed.
 fn batch(dir: &Path, out: &Path, options: &Options) -> CliResult {
     use rayon::prelude::*;
-    let files = documents(dir)?;
+    let files = svg::find_documents(dir)
+        .map_err(|e| CliError::input(format!("cannot read '{}': {e}", dir.display())))?;
     let start = Instant::now();
     let bar = if std::io::stderr().is_terminal() {
         indicatif::ProgressBar::new(files.len() as u64)

@@ -83,8 +83,10 @@ pub(super) fn dash(path: &Path, d: &StrokeDash, scale: f64) -> Result<Path, Stro
                 PathEl::CubicTo(a, c, p) => &[*a, *c, *p],
                 PathEl::Close => &[],
             };
-            pts.iter()
-                .any(|q| !(q.distance(origin) <= MAX_DASHED_SEGMENT))
+            pts.iter().any(|q| {
+                let d = q.distance(origin);
+                d.is_nan() || d > MAX_DASHED_SEGMENT
+            })
         });
         if far {
             return Err(StrokeError::DashedSegmentTooLong);

@@ -140,7 +140,7 @@ fn device_box(r: Rect, transform: Affine, w: u32, h: u32) -> Option<(i32, i32, u
     let t = (y0.floor() - 2.0).max(0.0);
     let r = (x1.ceil() + 2.0).min(w as f64);
     let b = (y1.ceil() + 2.0).min(h as f64);
-    (r > l && b > t).then(|| (l as i32, t as i32, (r - l) as u32, (b - t) as u32))
+    (r > l && b > t).then_some((l as i32, t as i32, (r - l) as u32, (b - t) as u32))
 }
 
 fn group_into(group: &usvg::Group, transform: Affine, pixmap: &mut Pixmap, ctx: &mut Context) {

@@ -333,8 +333,9 @@ pub fn parse(data: &[u8], options: &Options) -> Result<Document, SvgError> {
     };
     let xml =
         usvg::roxmltree::Document::parse_with_options(text, xml_options).map_err(|e| match e {
-            // roxmltree gives no position for the end: it is where the text ends.
-            usvg::roxmltree::Error::UnexpectedEndOfStream => {
+            // roxmltree gives no position for these: they are where the text ends.
+            usvg::roxmltree::Error::UnexpectedEndOfStream
+            | usvg::roxmltree::Error::UnclosedRootNode => {
                 let line = text.split('\n').count() as u32;
                 let last = text.rsplit('\n').next().unwrap_or("");
                 SvgError::Xml {
@@ -494,6 +495,34 @@ pub fn render(tree: &usvg::Tree, transform: &Affine, pixmap: &mut Pixmap) -> Vec
     ctx.finish()
 }
 
+/// Every `.svg` and `.svgz` file under a folder (its subfolders too), sorted: what
+/// `casteljau svg DIR` renders.
+///
+/// Errors: a folder that cannot be read.
+pub fn find_documents(dir: &std::path::Path) -> std::io::Result<Vec<PathBuf>> {
+    let mut found = Vec::new();
+    let mut stack = vec![dir.to_path_buf()];
+    while let Some(d) = stack.pop() {
+        for entry in std::fs::read_dir(&d)?.flatten() {
+            let p = entry.path();
+            let Ok(kind) = entry.file_type() else {
+                continue;
+            };
+            if kind.is_dir() {
+                stack.push(p);
+            } else if p
+                .extension()
+                .and_then(|e| e.to_str())
+                .is_some_and(|e| e.eq_ignore_ascii_case("svg") || e.eq_ignore_ascii_case("svgz"))
+            {
+                found.push(p);
+            }
+        }
+    }
+    found.sort();
+    Ok(found)
+}
+
 /// A drawn document.
 #[derive(Debug)]
 pub struct Rendered {
@@ -523,3 +552,6 @@ pub fn render_data(data: &[u8], options: &Options) -> Result<Rendered, SvgError>
     warnings.extend(render(&doc.tree, &t, &mut pixmap));
     Ok(Rendered { pixmap, warnings })
 }
+
+#[cfg(test)]
+mod tests;

@@ -29,18 +29,7 @@ fn fonts() -> Fonts {
 
 /// Every test: its name (path under the suite, without `.svg`).
 fn names() -> Vec<String> {
-    fn walk(dir: &Path, out: &mut Vec<PathBuf>) {
-        for e in std::fs::read_dir(dir).unwrap().flatten() {
-            let p = e.path();
-            if p.is_dir() {
-                walk(&p, out);
-            } else if p.extension().is_some_and(|e| e == "svg") {
-                out.push(p);
-            }
-        }
-    }
-    let mut files = Vec::new();
-    walk(&Path::new(SUITE).join("tests"), &mut files);
+    let files = svg::find_documents(&Path::new(SUITE).join("tests")).unwrap();
     let mut names: Vec<String> = files
         .iter()
         .map(|p| {
