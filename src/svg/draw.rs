@@ -178,7 +178,7 @@ fn group_into(group: &usvg::Group, transform: Affine, pixmap: &mut Pixmap, ctx: 
     } else {
         // Drawn without its filter: the filter region does not bound the children.
         match group
-            .bounding_box()
+            .stroke_bounding_box()
             .or_else(|| Some(group.layer_bounding_box()?.to_rect()))
         {
             Some(b) => b,
@@ -705,7 +705,13 @@ fn image_into(image: &usvg::Image, transform: Affine, pixmap: &mut Pixmap, ctx: 
         quality,
         ..PixmapPaint::default()
     };
-    if let Err(e) = pixmap.draw_pixmap(0, 0, &raster, &paint, &transform, None) {
+    // The image's size is its pixels' in usvg's tree; scaled should a decoder disagree.
+    let size = image.size();
+    let fit = Affine::scale(
+        f64::from(size.width()) / raster.width() as f64,
+        f64::from(size.height()) / raster.height() as f64,
+    );
+    if let Err(e) = pixmap.draw_pixmap(0, 0, &raster, &paint, &(transform * fit), None) {
         ctx.warn(format!("image '{}' not drawn: {e}", image.id()));
     }
 }
