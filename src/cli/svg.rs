@@ -15,22 +15,26 @@ pub struct Args {
     #[arg(short, long)]
     output: PathBuf,
     /// Scale the document to this width in pixels, keeping its aspect ratio.
-    #[arg(long, conflicts_with_all = ["height", "zoom"])]
+    #[arg(short, long, conflicts_with_all = ["height", "zoom"])]
     width: Option<u32>,
     /// Scale the document to this height in pixels, keeping its aspect ratio.
     #[arg(long, conflicts_with = "zoom")]
     height: Option<u32>,
     /// Scale the document by this factor.
-    #[arg(long)]
+    #[arg(short, long)]
     zoom: Option<f64>,
     /// Paint this colour under the document (default: transparent).
     #[arg(long)]
     background: Option<String>,
     /// Load the fonts in this folder (may be given more than once).
-    #[arg(long = "font-dir", value_name = "DIR")]
+    #[arg(long = "font-dir", value_name = "DIR", visible_alias = "use-fonts-dir")]
     font_dirs: Vec<PathBuf>,
     /// Load this font file (may be given more than once).
-    #[arg(long = "font-file", value_name = "FILE")]
+    #[arg(
+        long = "font-file",
+        value_name = "FILE",
+        visible_alias = "use-font-file"
+    )]
     font_files: Vec<PathBuf>,
     /// Do not load the system's fonts (a hermetic render).
     #[arg(long)]

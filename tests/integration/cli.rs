@@ -733,7 +733,7 @@ fn svg_renders_a_document_at_the_size_asked() {
         .arg(&doc)
         .arg("-o")
         .arg(&out)
-        .args(["--zoom", "0.5"])
+        .args(["-z", "0.5"])
         .output()
         .unwrap();
     assert!(o.status.success());
