@@ -567,7 +567,16 @@ impl<'a> Pattern<'a> {
     #[inline]
     fn texel(&self, i: i64, j: i64) -> [f32; 4] {
         let (w, h) = (self.pixmap.width() as i64, self.pixmap.height() as i64);
-        let wrap = |v: i64, n: i64| match self.spread {
+        let (x, y) = (self.wrap(i, w), self.wrap(j, h));
+        let o = ((y * w + x) * 4) as usize;
+        let d = &self.pixmap.data()[o..o + 4];
+        [d[0], d[1], d[2], d[3]].map(|v| v as f32 / 255.0)
+    }
+
+    /// A texel index brought into `0 .. n` by the spread.
+    #[inline(always)]
+    fn wrap(&self, v: i64, n: i64) -> i64 {
+        match self.spread {
             SpreadMode::Pad => v.clamp(0, n - 1),
             SpreadMode::Repeat => v.rem_euclid(n),
             SpreadMode::Reflect => {
@@ -578,11 +587,22 @@ impl<'a> Pattern<'a> {
                     m
                 }
             }
-        };
-        let (x, y) = (wrap(i, w), wrap(j, h));
-        let o = ((y * w + x) * 4) as usize;
-        let d = &self.pixmap.data()[o..o + 4];
-        [d[0], d[1], d[2], d[3]].map(|v| v as f32 / 255.0)
+        }
+    }
+
+    /// [`Pattern::sample`] with nearest pixels along a row whose points step one texel to
+    /// the right from `p0` (an image or a layer drawn at a translation): the same colours,
+    /// without finding the row again for each.
+    fn nearest_row(&self, p0: Point, out: &mut [[f32; 4]]) {
+        let (w, h) = (self.pixmap.width() as i64, self.pixmap.height() as i64);
+        let y = self.wrap(p0.y.floor() as i64, h) as usize;
+        let stride = w as usize * 4;
+        let row = &self.pixmap.data()[y * stride..(y + 1) * stride];
+        for (i, o) in out.iter_mut().enumerate() {
+            let x = self.wrap((p0.x + i as f64).floor() as i64, w) as usize;
+            let d = &row[x * 4..x * 4 + 4];
+            *o = [d[0], d[1], d[2], d[3]].map(|v| v as f32 / 255.0 * self.opacity);
+        }
     }
 
     /// The colour at a point of the pattern's space.
@@ -735,6 +755,11 @@ impl Shader<'_> {
                         None => [0.0; 4],
                     };
                 }
+            }
+            Shader::Pattern(pat)
+                if pat.quality == FilterQuality::Nearest && a == 1.0 && b == 0.0 =>
+            {
+                pat.nearest_row(p0, out)
             }
             Shader::Pattern(pat) => {
                 for (i, o) in out.iter_mut().enumerate() {
