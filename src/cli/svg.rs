@@ -9,9 +9,11 @@ use std::time::Instant;
 
 #[derive(Parser)]
 pub struct Args {
-    /// An .svg or .svgz file, or a folder: every .svg and .svgz under it is rendered.
+    /// An .svg or .svgz file, `-` for standard input (which reads no other file), or a
+    /// folder: every .svg and .svgz under it is rendered.
     input: PathBuf,
-    /// The PNG to write, or for a folder the folder to write into (its tree mirrored).
+    /// The PNG to write (`-` for standard output), or for a folder the folder to write into
+    /// (its tree mirrored).
     #[arg(short, long)]
     output: PathBuf,
     /// Scale the document to this width in pixels, keeping its aspect ratio.
@@ -115,34 +117,61 @@ pub fn run(a: Args) -> CliResult {
         return batch(&a.input, &a.output, &options);
     }
     let warnings = one(&a.input, &a.output, &options)?;
+    let name = match a.input.to_str() {
+        Some("-") => "<stdin>".to_string(),
+        _ => a.input.display().to_string(),
+    };
     for w in warnings {
-        eprintln!("casteljau: warning: {}: {w}", a.input.display());
+        eprintln!("casteljau: warning: {name}: {w}");
     }
     Ok(())
 }
 
 /// Render one file; the warnings, or the error as the user is told it.
 fn one(input: &Path, output: &Path, options: &Options) -> Result<Vec<svg::Warning>, CliError> {
-    let name = input.display();
-    let len = std::fs::metadata(input)
-        .map_err(|e| CliError::input(format!("cannot read '{name}': {e}")))?
-        .len();
-    if len > svg::MAX_SVG_BYTES as u64 {
-        return Err(CliError::input(format!(
-            "{name}: the document is {len} bytes: at most {}",
+    let stdin = input == Path::new("-");
+    let name = if stdin {
+        "<stdin>".to_string()
+    } else {
+        input.display().to_string()
+    };
+    let too_large = |len: u64| {
+        CliError::input(format!(
+            "{name}: the document is {len} bytes or more: at most {}",
             svg::MAX_SVG_BYTES
-        )));
-    }
-    let data =
-        std::fs::read(input).map_err(|e| CliError::input(format!("cannot read '{name}': {e}")))?;
+        ))
+    };
+    let data = if stdin {
+        // Read one byte past the limit, no more.
+        let mut d = Vec::new();
+        std::io::Read::read_to_end(
+            &mut std::io::Read::take(std::io::stdin().lock(), svg::MAX_SVG_BYTES as u64 + 1),
+            &mut d,
+        )
+        .map_err(|e| CliError::input(format!("cannot read standard input: {e}")))?;
+        if d.len() > svg::MAX_SVG_BYTES {
+            return Err(too_large(d.len() as u64));
+        }
+        d
+    } else {
+        let len = std::fs::metadata(input)
+            .map_err(|e| CliError::input(format!("cannot read '{name}': {e}")))?
+            .len();
+        if len > svg::MAX_SVG_BYTES as u64 {
+            return Err(too_large(len));
+        }
+        std::fs::read(input).map_err(|e| CliError::input(format!("cannot read '{name}': {e}")))?
+    };
+    // A document from standard input has no folder: it reads no files.
+    let resources_dir = (!stdin).then(|| {
+        input
+            .parent()
+            .filter(|p| !p.as_os_str().is_empty())
+            .unwrap_or(Path::new("."))
+            .to_path_buf()
+    });
     let options = Options {
-        resources_dir: Some(
-            input
-                .parent()
-                .filter(|p| !p.as_os_str().is_empty())
-                .unwrap_or(Path::new("."))
-                .to_path_buf(),
-        ),
+        resources_dir,
         ..options.clone()
     };
     let rendered = svg::render_data(&data, &options).map_err(|e| {
@@ -156,10 +185,16 @@ fn one(input: &Path, output: &Path, options: &Options) -> Result<Vec<svg::Warnin
             _ => CliError::input(message),
         }
     })?;
-    rendered
-        .pixmap
-        .save_png(output)
-        .map_err(|e| CliError::output(format!("cannot write '{}': {e}", output.display())))?;
+    let written = if output == Path::new("-") {
+        let mut out = std::io::BufWriter::new(std::io::stdout().lock());
+        rendered
+            .pixmap
+            .write_png(&mut out)
+            .and_then(|_| std::io::Write::flush(&mut out).map_err(casteljau::image::ImageError::Io))
+    } else {
+        rendered.pixmap.save_png(output)
+    };
+    written.map_err(|e| CliError::output(format!("cannot write '{}': {e}", output.display())))?;
     Ok(rendered.warnings)
 }
 

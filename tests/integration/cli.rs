@@ -828,3 +828,36 @@ fn svg_folder_renders_every_file_and_reports_the_bad_one() {
     assert!(!out.join("sub/bad.png").exists());
     assert!(!out.join("notes.png").exists());
 }
+
+#[test]
+fn svg_reads_standard_input_and_writes_standard_output() {
+    use std::io::Write;
+    use std::process::Stdio;
+    let mut child = bin()
+        .args(["svg", "-", "-o", "-", "--width", "8"])
+        .stdin(Stdio::piped())
+        .stdout(Stdio::piped())
+        .stderr(Stdio::piped())
+        .spawn()
+        .unwrap();
+    // A document from standard input has no folder: its image reference is not read.
+    child
+        .stdin
+        .take()
+        .unwrap()
+        .write_all(
+            br#"<svg xmlns="http://www.w3.org/2000/svg" xmlns:xlink="http://www.w3.org/1999/xlink" width="4" height="4">
+            <rect width="4" height="4" fill="red"/><image width="4" height="4" xlink:href="Cargo.toml"/></svg>"#,
+        )
+        .unwrap();
+    let out = child.wait_with_output().unwrap();
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert!(out.status.success(), "{err}");
+    assert!(
+        err.contains("<stdin>: 'Cargo.toml' not read: the document has no folder"),
+        "{err}"
+    );
+    let img = casteljau::image::Pixmap::decode_png(&out.stdout).unwrap();
+    assert_eq!((img.width(), img.height()), (8, 8));
+    assert_eq!(img.pixel(4, 4), Some([255, 0, 0, 255]));
+}
