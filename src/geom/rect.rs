@@ -26,6 +26,24 @@ impl Rect {
     pub const fn from_point(p: Point) -> Self {
         Rect::new(p.x, p.y, p.x, p.y)
     }
+    /// The four corners, clockwise on a y-down screen from the top-left:
+    /// `(x0, y0), (x1, y0), (x1, y1), (x0, y1)`.
+    ///
+    /// ```
+    /// use casteljau::{Point, Rect};
+    ///
+    /// let r = Rect::new(1.0, 2.0, 3.0, 4.0);
+    /// assert_eq!(r.corners()[2], Point::new(3.0, 4.0));
+    /// assert_eq!(Rect::from_points(r.corners()), Some(r));
+    /// ```
+    pub fn corners(&self) -> [Point; 4] {
+        [
+            Point::new(self.x0, self.y0),
+            Point::new(self.x1, self.y0),
+            Point::new(self.x1, self.y1),
+            Point::new(self.x0, self.y1),
+        ]
+    }
     /// The smallest rectangle holding every point, or `None` for no points.
     pub fn from_points(pts: impl IntoIterator<Item = Point>) -> Option<Rect> {
         let mut it = pts.into_iter();

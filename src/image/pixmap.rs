@@ -2,7 +2,7 @@
 
 use super::color::{div255, linear_to_srgb, srgb_to_linear, Color};
 use super::painter::Painter;
-use crate::geom::{Affine, Point, Rect};
+use crate::geom::{Affine, Rect};
 use crate::paint::{Paint, PixmapPaint};
 use crate::path::Path;
 use crate::raster::memory::LazyBytes;
@@ -280,7 +280,7 @@ impl Pixmap {
             return Err(StrokeError::Raster(RasterError::NonFinite));
         }
         let (w, h) = (self.width as f64, self.height as f64);
-        let corners = [(0.0, 0.0), (w, 0.0), (w, h), (0.0, h)].map(|(x, y)| Point::new(x, y));
+        let corners = Rect::new(0.0, 0.0, w, h).corners();
         let outline;
         let to_device;
         if stroke.width == 0.0 {
@@ -337,13 +337,8 @@ impl Pixmap {
         transform: &Affine,
         clip: Option<&Mask>,
     ) -> Result<(), RasterError> {
-        let mut b = crate::path::PathBuilder::new();
-        b.move_to(rect.x0, rect.y0)
-            .line_to(rect.x1, rect.y0)
-            .line_to(rect.x1, rect.y1)
-            .line_to(rect.x0, rect.y1)
-            .close();
-        let path = b.finish().map_err(|_| RasterError::NonFinite)?;
+        let path =
+            crate::image::draw::polygon_path(&rect.corners()).ok_or(RasterError::NonFinite)?;
         self.fill_path(&path, paint, FillRule::NonZero, transform, clip)
     }
 
@@ -546,18 +541,24 @@ impl Pixmap {
             .to_rgba8();
         let (w, h) = img.dimensions();
         let mut data = img.into_raw();
-        for px in data.chunks_exact_mut(4) {
-            let a = px[3] as u32;
-            for c in &mut px[..3] {
-                *c = div255(*c as u32 * a);
-            }
-        }
+        premultiply(&mut data);
         Ok(Pixmap::from_data(w, h, data)?)
     }
 
     /// Read a PNG file.
     pub fn load_png(path: impl AsRef<std::path::Path>) -> Result<Pixmap, ImageError> {
         Pixmap::decode_png(&std::fs::read(path).map_err(ImageError::Io)?)
+    }
+}
+
+/// Straight RGBA8 to premultiplied, in place: each colour channel times alpha over 255,
+/// rounded.
+pub(crate) fn premultiply(px: &mut [u8]) {
+    for px in px.chunks_exact_mut(4) {
+        let a = px[3] as u32;
+        for c in &mut px[..3] {
+            *c = div255(*c as u32 * a);
+        }
     }
 }
 

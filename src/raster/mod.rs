@@ -315,6 +315,29 @@ impl Mask {
         Ok(())
     }
 
+    /// Unite with another mask of the same size: each value becomes `a + b − a · b / 255`
+    /// rounded, the coverage of either (a clip path of several shapes).
+    ///
+    /// ```
+    /// use casteljau::Mask;
+    ///
+    /// let mut a = Mask::new(2, 1).unwrap();
+    /// a.data.copy_from_slice(&[255, 128]);
+    /// let mut b = a.clone();
+    /// b.data.copy_from_slice(&[64, 128]);
+    /// a.union(&b).unwrap();
+    /// assert_eq!(a.data, [255, 192]);
+    /// assert!(a.union(&Mask::new(1, 1).unwrap()).is_err());
+    /// ```
+    pub fn union(&mut self, other: &Mask) -> Result<(), RasterError> {
+        self.check_size(other.width, other.height)?;
+        for (a, &b) in self.data.iter_mut().zip(&other.data) {
+            let (x, y) = (*a as u32, b as u32);
+            *a = (x + y - crate::image::div255(x * y) as u32) as u8;
+        }
+        Ok(())
+    }
+
     /// An error unless this mask is `width × height`.
     pub(crate) fn check_size(&self, width: u32, height: u32) -> Result<(), RasterError> {
         if (self.width, self.height) != (width, height) {

@@ -70,6 +70,16 @@ impl Context {
     }
 }
 
+/// usvg's rectangle as ours.
+fn rect_of(r: usvg::Rect) -> Rect {
+    Rect::new(
+        r.left().into(),
+        r.top().into(),
+        r.right().into(),
+        r.bottom().into(),
+    )
+}
+
 /// usvg's transform (tiny-skia's order: `sx ky kx sy tx ty`) as ours.
 pub(super) fn affine(t: usvg::Transform) -> Affine {
     Affine([t.sx, t.ky, t.kx, t.sy, t.tx, t.ty].map(f64::from))
@@ -121,18 +131,7 @@ fn node_into(node: &usvg::Node, transform: Affine, pixmap: &mut Pixmap, ctx: &mu
 /// The device pixels a rectangle (in the space `transform` maps from) touches, grown by 2 px
 /// for anti-aliased edges and cut to the pixmap: `(x, y, w, h)`, or `None` when empty.
 fn device_box(r: Rect, transform: Affine, w: u32, h: u32) -> Option<(i32, i32, u32, u32)> {
-    let corners = [(r.x0, r.y0), (r.x1, r.y0), (r.x1, r.y1), (r.x0, r.y1)]
-        .map(|(x, y)| transform * Point::new(x, y));
-    let x0 = corners.iter().map(|p| p.x).fold(f64::INFINITY, f64::min);
-    let x1 = corners
-        .iter()
-        .map(|p| p.x)
-        .fold(f64::NEG_INFINITY, f64::max);
-    let y0 = corners.iter().map(|p| p.y).fold(f64::INFINITY, f64::min);
-    let y1 = corners
-        .iter()
-        .map(|p| p.y)
-        .fold(f64::NEG_INFINITY, f64::max);
+    let Rect { x0, y0, x1, y1 } = Rect::from_points(r.corners().map(|p| transform * p))?;
     if !(x0.is_finite() && x1.is_finite() && y0.is_finite() && y1.is_finite()) {
         return None;
     }
@@ -185,13 +184,7 @@ fn group_into(group: &usvg::Group, transform: Affine, pixmap: &mut Pixmap, ctx: 
             None => return,
         }
     };
-    let r = Rect::new(
-        bounds.left().into(),
-        bounds.top().into(),
-        bounds.right().into(),
-        bounds.bottom().into(),
-    );
-    let Some((x, y, lw, lh)) = device_box(r, transform, w, h) else {
+    let Some((x, y, lw, lh)) = device_box(rect_of(bounds), transform, w, h) else {
         return;
     };
     let Ok(mut layer) = Pixmap::new(lw, lh) else {
@@ -240,14 +233,6 @@ fn clip_mask(
     Some(mask)
 }
 
-/// `a ∪ b` of two coverages: `a + b − a·b`.
-fn union(into: &mut Mask, other: &Mask) {
-    for (a, &b) in into.data.iter_mut().zip(&other.data) {
-        let (x, y) = (*a as u32, b as u32);
-        *a = (x + y - (x * y + 127) / 255) as u8;
-    }
-}
-
 fn clip_children(group: &usvg::Group, transform: Affine, mask: &mut Mask, ctx: &mut Context) {
     for node in group.children() {
         match node {
@@ -268,7 +253,9 @@ fn clip_children(group: &usvg::Group, transform: Affine, mask: &mut Mask, ctx: &
                     aa,
                     &transform,
                 ) {
-                    Ok(m) => union(mask, &m),
+                    Ok(m) => {
+                        let _ = mask.union(&m);
+                    }
                     Err(e) => ctx.warn(format!("clip path '{}' not drawn: {e}", p.id())),
                 }
             }
@@ -284,7 +271,7 @@ fn clip_children(group: &usvg::Group, transform: Affine, mask: &mut Mask, ctx: &
                         if let Some(m) = clip_mask(clip, t, mask.width, mask.height, ctx) {
                             let _ = inner.intersect(&m);
                         }
-                        union(mask, &inner);
+                        let _ = mask.union(&inner);
                     }
                     None => clip_children(g, t, mask, ctx),
                 }
@@ -306,15 +293,8 @@ fn apply_svg_mask(mask: &usvg::Mask, transform: Affine, layer: &mut Pixmap, ctx:
         return;
     };
     children(mask.root(), transform, &mut content, ctx);
-    let r = mask.rect();
-    let rect = Rect::new(
-        r.left().into(),
-        r.top().into(),
-        r.right().into(),
-        r.bottom().into(),
-    );
-    if let Some(region) = rect_path(rect)
-        .ok()
+    let rect = rect_of(mask.rect().to_rect());
+    if let Some(region) = crate::image::draw::polygon_path(&rect.corners())
         .and_then(|p| Mask::from_path(w, h, &p, FillRule::NonZero, true, &transform).ok())
     {
         let _ = content.apply_mask(&region);
@@ -327,16 +307,6 @@ fn apply_svg_mask(mask: &usvg::Mask, transform: Affine, layer: &mut Pixmap, ctx:
         usvg::MaskType::Alpha => MaskType::Alpha,
     };
     let _ = layer.apply_mask(&Mask::from_pixmap(&content, kind));
-}
-
-fn rect_path(r: Rect) -> Result<Path, ()> {
-    let mut b = PathBuilder::new();
-    b.move_to(r.x0, r.y0)
-        .line_to(r.x1, r.y0)
-        .line_to(r.x1, r.y1)
-        .line_to(r.x0, r.y1)
-        .close();
-    b.finish().map_err(|_| ())
 }
 
 fn fill_rule(r: usvg::FillRule) -> FillRule {
@@ -592,45 +562,46 @@ fn pattern_tile(
     let to_user = pt
         * Affine::translate(rect.x().into(), rect.y().into())
         * Affine::scale(1.0 / kx, 1.0 / ky);
-    let mut tile = Pixmap::new(tw as u32, th as u32).ok()?;
     let content = Affine::scale(kx, ky);
+    // One for one with device pixels, and the fraction of a pixel they are off by.
     let [a, b, c, d, e, f] = (transform * to_user).0;
     let one = |v: f64| (v - 1.0).abs() < 1e-9;
     let zero = |v: f64| v.abs() < 1e-9;
-    if !(one(a) && one(d) && zero(b) && zero(c)) {
-        children(pattern.root(), content, &mut tile, ctx);
-        return Some((tile, to_user, FilterQuality::Bicubic));
-    }
     let frac = |v: f64| {
-        let r = v - v.round();
-        if zero(r) {
+        if zero(v - v.round()) {
             0.0
         } else {
             v - v.floor()
         }
     };
+    let aligned = one(a) && one(d) && zero(b) && zero(c);
     let (fx, fy) = (frac(e), frac(f));
-    if fx == 0.0 && fy == 0.0 {
-        children(pattern.root(), content, &mut tile, ctx);
-        return Some((tile, to_user, FilterQuality::Nearest));
-    }
     // The content drawn (fx, fy) further on, on a pixmap one pixel larger on each axis that
     // moved, then wrapped round: what passes the tile's far edge is added at its near edge.
     // Exact where the content keeps within its tile (else it would have to be cut there at
     // a fraction of a pixel): otherwise the tile is resampled.
-    let inside = pattern.root().layer_bounding_box().is_some_and(|b| {
-        let (w, h) = (f64::from(rect.width()), f64::from(rect.height()));
-        let eps = 1e-6 * (w + h);
-        f64::from(b.left()) >= -eps
-            && f64::from(b.top()) >= -eps
-            && f64::from(b.right()) <= w + eps
-            && f64::from(b.bottom()) <= h + eps
-    });
-    if !inside {
+    let inside = || {
+        pattern.root().layer_bounding_box().is_some_and(|b| {
+            let (w, h) = (f64::from(rect.width()), f64::from(rect.height()));
+            let eps = 1e-6 * (w + h);
+            f64::from(b.left()) >= -eps
+                && f64::from(b.top()) >= -eps
+                && f64::from(b.right()) <= w + eps
+                && f64::from(b.bottom()) <= h + eps
+        })
+    };
+    let shifted = aligned && (fx, fy) != (0.0, 0.0) && inside();
+    if !shifted {
+        let mut tile = Pixmap::new(tw as u32, th as u32).ok()?;
         children(pattern.root(), content, &mut tile, ctx);
-        return Some((tile, to_user, FilterQuality::Bicubic));
+        let quality = if aligned && (fx, fy) == (0.0, 0.0) {
+            FilterQuality::Nearest
+        } else {
+            FilterQuality::Bicubic
+        };
+        return Some((tile, to_user, quality));
     }
-    let (w, h) = (tile.width() as usize, tile.height() as usize);
+    let (w, h) = (tw as usize, th as usize);
     let (ww, wh) = (w + (fx > 0.0) as usize, h + (fy > 0.0) as usize);
     let mut wide = Pixmap::new(ww as u32, wh as u32).ok()?;
     children(
@@ -730,11 +701,6 @@ pub(super) fn decode_image(data: &[u8]) -> Result<Pixmap, String> {
     let rgba = reader.decode().map_err(|e| e.to_string())?.into_rgba8();
     let (w, h) = rgba.dimensions();
     let mut data = rgba.into_raw();
-    for p in data.chunks_exact_mut(4) {
-        let a = p[3] as u32;
-        for c in &mut p[..3] {
-            *c = ((*c as u32 * a + 127) / 255) as u8;
-        }
-    }
+    crate::image::premultiply(&mut data);
     Pixmap::from_data(w, h, data).map_err(|e| e.to_string())
 }

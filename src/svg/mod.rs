@@ -331,21 +331,8 @@ pub fn parse(data: &[u8], options: &Options) -> Result<Document, SvgError> {
         nodes_limit: MAX_XML_NODES,
         ..Default::default()
     };
-    let xml =
-        usvg::roxmltree::Document::parse_with_options(text, xml_options).map_err(|e| match e {
-            // roxmltree gives no position for these: they are where the text ends.
-            usvg::roxmltree::Error::UnexpectedEndOfStream
-            | usvg::roxmltree::Error::UnclosedRootNode => {
-                let line = text.split('\n').count() as u32;
-                let last = text.rsplit('\n').next().unwrap_or("");
-                SvgError::Xml {
-                    line,
-                    column: last.chars().count() as u32 + 1,
-                    message: e.to_string(),
-                }
-            }
-            e => xml_error(e),
-        })?;
+    let xml = usvg::roxmltree::Document::parse_with_options(text, xml_options)
+        .map_err(|e| xml_error(e, text))?;
     check_root(&xml)?;
     let opts = usvg::Options {
         resources_dir: options.resources_dir.clone(),
@@ -378,7 +365,7 @@ pub fn parse(data: &[u8], options: &Options) -> Result<Document, SvgError> {
              elements that refer to each other in a cycle"
                 .into(),
         ),
-        usvg::Error::ParsingFailed(x) => xml_error(x),
+        usvg::Error::ParsingFailed(x) => xml_error(x, text),
         usvg::Error::InvalidSize => SvgError::ZeroSize,
         other => SvgError::NotSvg(other.to_string()),
     })?;
@@ -387,10 +374,23 @@ pub fn parse(data: &[u8], options: &Options) -> Result<Document, SvgError> {
     Ok(Document { tree, warnings })
 }
 
-/// An XML error with its position given apart (roxmltree ends its message with it).
-fn xml_error(x: usvg::roxmltree::Error) -> SvgError {
-    if let usvg::roxmltree::Error::NodesLimitReached = x {
-        return SvgError::Limit(format!("more than {MAX_XML_NODES} XML nodes"));
+/// An XML error in `text` with its position given apart (roxmltree ends its message with
+/// it, and gives none for the end of the text: that is where the text ends).
+fn xml_error(x: usvg::roxmltree::Error, text: &str) -> SvgError {
+    use usvg::roxmltree::Error as E;
+    match x {
+        E::NodesLimitReached => {
+            return SvgError::Limit(format!("more than {MAX_XML_NODES} XML nodes"));
+        }
+        E::UnexpectedEndOfStream | E::UnclosedRootNode => {
+            let last = text.rsplit('\n').next().unwrap_or("");
+            return SvgError::Xml {
+                line: text.split('\n').count() as u32,
+                column: last.chars().count() as u32 + 1,
+                message: x.to_string(),
+            };
+        }
+        _ => {}
     }
     let pos = x.pos();
     let message = x.to_string();
@@ -455,15 +455,12 @@ pub fn output_size(tree: &usvg::Tree, fit: Fit) -> Result<(u32, u32), SvgError> 
             ))
         }
     };
-    let too_large = || SvgError::TooLarge {
-        width: ow,
-        height: oh,
-    };
-    if !(ow >= 1.0 && oh >= 1.0) || ow > MAX_SIDE as f64 || oh > MAX_SIDE as f64 {
-        return Err(too_large());
-    }
-    if ow * oh > MAX_PIXELS as f64 {
-        return Err(too_large());
+    let side = |v: f64| (1.0..=MAX_SIDE as f64).contains(&v);
+    if !(side(ow) && side(oh)) || ow * oh > MAX_PIXELS as f64 {
+        return Err(SvgError::TooLarge {
+            width: ow,
+            height: oh,
+        });
     }
     Ok((ow as u32, oh as u32))
 }
