@@ -37,7 +37,7 @@ fn peers(name: &str) -> Peers {
     }
 }
 
-fn ours(f: &Font<'_>, chars: &[char], px: f32) -> usize {
+fn ours(f: &Font, chars: &[char], px: f32) -> usize {
     let mut n = 0;
     for &c in chars {
         let g = f.glyph_id(c).unwrap();
@@ -48,7 +48,7 @@ fn ours(f: &Font<'_>, chars: &[char], px: f32) -> usize {
 }
 
 /// Cold: the outline decoded from the font for every glyph, no cache.
-fn ours_cold(f: &Font<'_>, chars: &[char], px: f32, r: &mut Scratch) -> usize {
+fn ours_cold(f: &Font, chars: &[char], px: f32, r: &mut Scratch) -> usize {
     let mut n = 0;
     for &c in chars {
         let g = f.glyph_id(c).unwrap();
@@ -62,7 +62,7 @@ fn ours_cold(f: &Font<'_>, chars: &[char], px: f32, r: &mut Scratch) -> usize {
 }
 
 /// Cold zeno: the outline decoded from the font (through ttf-parser, as ours) for every glyph.
-fn zeno_cold(f: &Font<'_>, chars: &[char], px: f32) -> usize {
+fn zeno_cold(f: &Font, chars: &[char], px: f32) -> usize {
     let t = f.pixel_transform(px as f64, 0.0, 0.0);
     let mut n = 0;
     for &c in chars {
@@ -103,7 +103,7 @@ fn ab_glyph_run(f: &ab_glyph::FontRef<'_>, chars: &[char], px: f32) -> usize {
 
 /// Our outline in pixels (y-down) as zeno commands and a tiny-skia path.
 fn outlines(
-    f: &Font<'_>,
+    f: &Font,
     chars: &[char],
     px: f32,
 ) -> (Vec<Vec<zeno::Command>>, Vec<tiny_skia::Path>) {

@@ -144,14 +144,18 @@ pub fn read_file(path: &str) -> Result<Vec<u8>, CliError> {
 }
 
 /// Open face `face` of font data, apply `--var` settings (axis values, or a named instance).
-pub fn open_font<'a>(
-    data: &'a [u8],
+pub fn open_font(
+    data: &std::borrow::Cow<'static, [u8]>,
     name: &str,
     face: u32,
     var: Option<&str>,
-) -> Result<Font<'a>, CliError> {
-    let mut f =
-        Font::from_bytes(data, face).map_err(|e| CliError::input(format!("{name}: {e}")))?;
+) -> Result<Font, CliError> {
+    // The embedded font is used where it lies; a file's bytes are copied into the font.
+    let f = match data {
+        std::borrow::Cow::Borrowed(d) => Font::from_static(d, face),
+        std::borrow::Cow::Owned(d) => Font::from_bytes(d, face),
+    };
+    let mut f = f.map_err(|e| CliError::input(format!("{name}: {e}")))?;
     if let Some(v) = var {
         let r = if v.contains('=') {
             f.set_variations_str(v)

@@ -74,7 +74,7 @@ pub fn run(a: Args) -> CliResult {
 
 /// The enlarged outline view.
 fn outline_view(
-    font: &casteljau::font::Font<'_>,
+    font: &casteljau::font::Font,
     gid: casteljau::font::GlyphId,
     px: f64,
     bm: &casteljau::font::GlyphBitmap,

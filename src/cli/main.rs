@@ -52,8 +52,9 @@ enum Command {
 /// Panic messages held back (see [`main`]).
 static HELD: std::sync::Mutex<Option<String>> = std::sync::Mutex::new(None);
 
-/// ttf-parser and rustybuzz panic on some malformed font tables, and usvg (through
-/// tiny-skia-path) on some malformed documents; the library catches those
+/// usvg (through tiny-skia-path) panics on some malformed documents, and the font crates could
+/// (read-fonts, skrifa and harfrust report errors; none has panicked on the mutated-font fuzz);
+/// the library catches those
 /// panics and returns an error, which is what the user is told. So their messages are not
 /// printed when they happen, only held, and printed should one get past the library after all
 /// (the process then exits with status 101, as for any panic; the default hook prints every
@@ -63,8 +64,9 @@ fn main() {
     std::panic::set_hook(Box::new(move |info| {
         let in_parser = info.location().is_some_and(|l| {
             let file = l.file().replace('\\', "/");
-            file.contains("/ttf-parser-")
-                || file.contains("/rustybuzz-")
+            file.contains("/read-fonts-")
+                || file.contains("/skrifa-")
+                || file.contains("/harfrust-")
                 || file.contains("/usvg-")
                 || file.contains("/tiny-skia-path-")
         });

@@ -50,7 +50,7 @@ enum AlignArg {
 pub fn run(a: Args) -> CliResult {
     let text = arg_or_stdin(&a.text)?;
     let files = a.font.files()?;
-    let mut fonts: Vec<Font<'_>> = Vec::new();
+    let mut fonts: Vec<Font> = Vec::new();
     for (i, f) in files.iter().enumerate() {
         let (face, var) = if i == 0 {
             (a.font.face, a.font.var.as_deref())

@@ -21,7 +21,7 @@ pub struct GlyphBitmap {
     pub data: Vec<u8>,
 }
 
-impl<'a> Font<'a> {
+impl Font {
     /// The transform from font units (y-up) to pixels (y-down) at `px_per_em`, with the pen
     /// origin at `(dx, dy)`.
     pub fn pixel_transform(&self, px_per_em: f64, dx: f64, dy: f64) -> Affine {
@@ -100,6 +100,13 @@ impl<'a> Font<'a> {
         out.clear();
         // A bad size is an error even for a glyph with no outline.
         check_placement(px_per_em, dx, dy)?;
+        if let Some((size, failures)) = self.hinted_size(px_per_em) {
+            // Hinted outlines are in pixels already.
+            let Some(outline) = size.outline(self, glyph, failures)? else {
+                return Ok(());
+            };
+            return rasterize_outline(outline, 1.0, dx, dy, tolerance, scratch, glyph.0, out);
+        }
         let Some(outline) = self.outlines.get(self, glyph)? else {
             return Ok(());
         };

@@ -1,5 +1,5 @@
-//! Fonts: faces parsed by ttf-parser, TrueType (quadratic) and CFF/CFF2 (cubic) outlines,
-//! collections, variable fonts, metrics, and glyph rasterization.
+//! Fonts: faces read by skrifa / read-fonts (fontations), TrueType (quadratic) and CFF/CFF2
+//! (cubic) outlines, collections, variable fonts, metrics, hinting, and glyph rasterization.
 //!
 //! # Units
 //! Metrics from [`Font`] are in font units (y-up, as the font stores them) unless the method
@@ -8,17 +8,15 @@
 //! so a glyph sitting on the baseline has a negative `top`.
 //!
 //! # Untrusted fonts
-//! Fonts are untrusted input. Parsing, outline decoding (depth-limited by ttf-parser for
-//! composites and subroutines) and rasterization never panic; a malformed glyph whose outline
-//! stops midway gives [`FontError::MalformedGlyph`], never a partial picture.
+//! Fonts are untrusted input. Parsing, outline decoding (depth-limited by read-fonts for
+//! composites and subroutines), hinting and rasterization never panic; a malformed glyph whose
+//! outline stops midway gives [`FontError::MalformedGlyph`], never a partial picture, and
+//! hinting instructions that fail give the unhinted glyph.
 //!
-//! ttf-parser and rustybuzz panic on some malformed tables (a CFF2 charstring that pops an
-//! empty stack indexes past its array; a chained-context lookup with a coverage missing
-//! unwraps `None`). The calls that interpret a font's tables go through `guarded` (parsing
-//! the face, decoding an outline, its bounds, an advance, setting a variation, shaping), which
-//! catches such a panic and gives an error instead: a malformed glyph, a face that does not
-//! parse, or [`crate::text::TextError::Shaping`]. The panic's message still goes to the panic
-//! hook (the CLI's hook keeps quiet about these), and under `panic = "abort"` nothing can be
+//! read-fonts and harfrust report malformed tables as errors. The calls that interpret a font's
+//! tables still go through `guarded` (decoding an outline, hinting, shaping), which would turn
+//! a panic into an error: none has been seen on the mutated-font fuzz (`docs/robustness.md`).
+//! A panic's message would go to the panic hook, and under `panic = "abort"` nothing can be
 //! caught.
 //!
 //! # Example
@@ -42,22 +40,35 @@
 //! ```
 
 mod glyph;
+mod hinting;
 mod outline;
 
 pub use glyph::GlyphBitmap;
+pub use hinting::{HintTarget, Hinting};
 pub use outline::{decode_outline, glyph_path, Outline, Verb};
-pub use ttf_parser::GlyphId;
 
 use core::fmt;
-use ttf_parser::Tag;
+use skrifa::raw::types::NameId;
+use skrifa::{ScalerFont, Tag};
+use std::sync::Arc;
+
+/// A glyph's index in its font.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, PartialOrd, Ord, Hash)]
+pub struct GlyphId(pub u16);
+
+impl From<GlyphId> for skrifa::GlyphId {
+    fn from(g: GlyphId) -> Self {
+        skrifa::GlyphId::new(g.0 as u32)
+    }
+}
 
 /// The font every command uses when given none: DejaVu Sans (Bitstream Vera licence, see
 /// `fonts/DejaVuSans-LICENSE.txt`), embedded in the library.
 pub static DEFAULT_FONT: &[u8] = include_bytes!("../../fonts/DejaVuSans.ttf");
 
-/// `f`, a call into ttf-parser or rustybuzz with a font's data, or `None` when it panicked
-/// (see the module's notes on untrusted fonts). Nothing of the call's state outlives it: a
-/// panic leaves only the caller's buffers, which the caller drops.
+/// `f`, a call into read-fonts, skrifa or harfrust with a font's data, or `None` when it
+/// panicked (see the module's notes on untrusted fonts). Nothing of the call's state outlives
+/// it: a panic leaves only the caller's buffers, which the caller drops.
 pub(crate) fn guarded<T>(f: impl FnOnce() -> T) -> Option<T> {
     std::panic::catch_unwind(std::panic::AssertUnwindSafe(f)).ok()
 }
@@ -65,7 +76,7 @@ pub(crate) fn guarded<T>(f: impl FnOnce() -> T) -> Option<T> {
 /// Why a font could not be used.
 #[derive(Clone, Debug, PartialEq)]
 pub enum FontError {
-    /// The data is not a font, or is truncated or malformed (ttf-parser's reason).
+    /// The data is not a font, or is truncated or malformed (read-fonts' reason).
     Parse(String),
     /// The face index is past the last face of the collection.
     FaceIndexOutOfRange {
@@ -166,17 +177,29 @@ pub struct NamedInstance {
     pub coords: Vec<f32>,
 }
 
-/// One face of a font file, ready to shape and rasterize. Borrows the file's bytes.
+/// One face of a font file, at one variation, ready to shape and rasterize.
+///
+/// The font holds its file's bytes: [`Font::from_bytes`] copies them, [`Font::from_vec`] and
+/// [`Font::from_static`] do not. Clones share the bytes, the tables read so far and the outlines
+/// decoded so far.
 #[derive(Clone)]
-pub struct Font<'a> {
-    face: rustybuzz::Face<'a>,
+pub struct Font {
+    font: skrifa::Font,
+    /// Its face in the file.
+    face_index: u32,
     format: OutlineFormat,
+    /// The user coordinates set so far, in the order they were set.
+    variations: Vec<(Tag, f32)>,
+    /// Unhinted, in font units: the outlines' decoder.
+    scaler: Arc<ScalerFont>,
     /// Outlines decoded so far at the current variation (shared by clones until one of them
     /// changes its variation).
-    outlines: std::sync::Arc<outline::OutlineCache>,
+    outlines: Arc<outline::OutlineCache>,
+    /// Hinting, and the hinted outlines per size.
+    hinting: hinting::HintState,
 }
 
-impl fmt::Debug for Font<'_> {
+impl fmt::Debug for Font {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         f.debug_struct("Font")
             .field("family", &self.family_name())
@@ -185,8 +208,8 @@ impl fmt::Debug for Font<'_> {
     }
 }
 
-impl<'a> Font<'a> {
-    /// Parse face `face_index` of a font file or collection. The font borrows `data`.
+impl Font {
+    /// Parse face `face_index` of a font file or collection, copying the bytes.
     ///
     /// ```
     /// use casteljau::font::{Font, FontError, OutlineFormat};
@@ -199,59 +222,95 @@ impl<'a> Font<'a> {
     /// assert!(Font::from_bytes(b"not a font", 0).is_err());
     /// # Ok::<(), Box<dyn std::error::Error>>(())
     /// ```
-    pub fn from_bytes(data: &'a [u8], face_index: u32) -> Result<Font<'a>, FontError> {
-        let count = ttf_parser::fonts_in_collection(data).unwrap_or(1);
+    pub fn from_bytes(data: &[u8], face_index: u32) -> Result<Font, FontError> {
+        Font::from_vec(data.to_vec(), face_index)
+    }
+
+    /// [`Font::from_bytes`] taking the bytes, without a copy.
+    ///
+    /// ```
+    /// use casteljau::font::Font;
+    ///
+    /// let data = std::fs::read(concat!(env!("CARGO_MANIFEST_DIR"), "/fonts/DejaVuSans.ttf"))?;
+    /// let font = Font::from_vec(data, 0)?;
+    /// assert_eq!(font.family_name().as_deref(), Some("DejaVu Sans"));
+    /// # Ok::<(), Box<dyn std::error::Error>>(())
+    /// ```
+    pub fn from_vec(data: Vec<u8>, face_index: u32) -> Result<Font, FontError> {
+        Font::check_index(&data, face_index)?;
+        Font::from_blob(skrifa::font::Blob::from(data), face_index)
+    }
+
+    /// [`Font::from_bytes`] on bytes that live for the whole program, without a copy.
+    pub fn from_static(data: &'static [u8], face_index: u32) -> Result<Font, FontError> {
+        Font::check_index(data, face_index)?;
+        Font::from_blob(skrifa::font::Blob::from(data), face_index)
+    }
+
+    fn check_index(data: &[u8], face_index: u32) -> Result<(), FontError> {
+        let count = Font::face_count(data)?;
         if face_index >= count {
             return Err(FontError::FaceIndexOutOfRange {
                 index: face_index,
                 count,
             });
         }
-        let malformed = || FontError::Parse("malformed tables".into());
-        let face = guarded(|| ttf_parser::Face::parse(data, face_index))
-            .ok_or_else(malformed)?
-            .map_err(|e| FontError::Parse(e.to_string()))?;
-        let t = face.tables();
-        let format = if t.glyf.is_some() {
-            OutlineFormat::TrueType
-        } else if t.cff.is_some() {
-            OutlineFormat::Cff
-        } else if t.cff2.is_some() {
-            OutlineFormat::Cff2
-        } else {
-            return Err(FontError::NoOutlines);
+        Ok(())
+    }
+
+    fn from_blob(blob: skrifa::font::Blob, face_index: u32) -> Result<Font, FontError> {
+        let font = guarded(|| skrifa::Font::new(blob, face_index))
+            .flatten()
+            .ok_or_else(|| FontError::Parse("malformed tables".into()))?;
+        let format = match font.outline_glyphs().underlying_source() {
+            Some(skrifa::OutlineSource::Glyf) => OutlineFormat::TrueType,
+            Some(skrifa::OutlineSource::Cff) => OutlineFormat::Cff,
+            Some(skrifa::OutlineSource::Cff2) => OutlineFormat::Cff2,
+            _ => return Err(FontError::NoOutlines),
         };
         Ok(Font {
-            face: guarded(|| rustybuzz::Face::from_face(face)).ok_or_else(malformed)?,
+            scaler: Arc::new(ScalerFont::force_unhinted(font.clone(), None)),
+            font,
+            face_index,
             format,
+            variations: Vec::new(),
             outlines: Default::default(),
+            hinting: Default::default(),
         })
     }
 
     /// The embedded default font, DejaVu Sans.
-    pub fn default_font() -> Font<'static> {
-        Font::from_bytes(DEFAULT_FONT, 0).expect("the embedded font parses")
+    pub fn default_font() -> Font {
+        Font::from_static(DEFAULT_FONT, 0).expect("the embedded font parses")
     }
 
     /// How many faces a font file holds (1 for a plain font file), or an error for data that
     /// is not a font.
     pub fn face_count(data: &[u8]) -> Result<u32, FontError> {
-        match ttf_parser::fonts_in_collection(data) {
-            Some(n) => Ok(n),
-            None => ttf_parser::Face::parse(data, 0)
-                .map(|_| 1)
-                .map_err(|e| FontError::Parse(e.to_string())),
+        match skrifa::raw::FileRef::new(data) {
+            Ok(skrifa::raw::FileRef::Font(_)) => Ok(1),
+            Ok(skrifa::raw::FileRef::Collection(c)) => Ok(c.len()),
+            Err(e) => Err(FontError::Parse(e.to_string())),
         }
     }
 
-    /// The underlying ttf-parser face (with the variations set).
-    pub fn face(&self) -> &ttf_parser::Face<'a> {
-        &self.face
+    /// The underlying skrifa font, at the variation set.
+    pub fn skrifa_font(&self) -> &skrifa::Font {
+        &self.font
     }
 
-    /// The shaping face.
-    pub(crate) fn shaping_face(&self) -> &rustybuzz::Face<'a> {
-        &self.face
+    /// The bytes of the font's file.
+    pub fn bytes(&self) -> &[u8] {
+        match self.font.source() {
+            skrifa::font::Source::Blob(b) => b.as_ref(),
+            // Fonts are made from bytes only (`from_blob`).
+            skrifa::font::Source::TableFunction(_) => &[],
+        }
+    }
+
+    /// The face's index in its file (0 for a file that is not a collection).
+    pub fn face_index(&self) -> u32 {
+        self.face_index
     }
 
     /// The outline format.
@@ -261,103 +320,122 @@ impl<'a> Font<'a> {
 
     /// The glyph for a character, or `None` when the font does not map it.
     pub fn glyph_id(&self, c: char) -> Option<GlyphId> {
-        self.face.glyph_index(c).filter(|g| g.0 != 0)
+        let g = self.font.charmap().map_unicode(c)?.to_u32();
+        (g != 0).then(|| GlyphId(g.min(u16::MAX as u32) as u16))
     }
 
     /// Units per em.
     pub fn units_per_em(&self) -> u16 {
-        self.face().units_per_em()
+        self.font.units_per_em()
     }
-    /// Ascender, font units (positive, above the baseline).
+    fn line(&self) -> skrifa::font::metrics::LineBox {
+        self.font.metrics().h_line().unwrap_or_default()
+    }
+    /// Ascender, font units (positive, above the baseline), with variations applied (`MVAR`).
     pub fn ascender(&self) -> i16 {
-        self.face.ascender()
+        round_i16(self.line().ascender.to_f64())
     }
     /// Descender, font units (negative, below the baseline).
     pub fn descender(&self) -> i16 {
-        self.face.descender()
+        round_i16(self.line().descender.to_f64())
     }
     /// Line gap, font units.
     pub fn line_gap(&self) -> i16 {
-        self.face.line_gap()
+        round_i16(self.line().line_gap.to_f64())
     }
     /// Number of glyphs.
     pub fn glyph_count(&self) -> u16 {
-        self.face.number_of_glyphs()
+        self.font.num_glyphs().min(u16::MAX as u32) as u16
     }
     /// Horizontal advance of a glyph, font units (with variations applied).
     pub fn advance(&self, glyph: GlyphId) -> f32 {
-        guarded(|| self.face.glyph_hor_advance(glyph))
-            .flatten()
-            .unwrap_or(0) as f32
+        guarded(|| self.font.glyph_metrics().h_advance(glyph.into())).unwrap_or(0.0)
     }
     /// Horizontal advance of a glyph in pixels at `px_per_em`.
     pub fn advance_px(&self, glyph: GlyphId, px_per_em: f64) -> f64 {
         self.advance(glyph) as f64 * px_per_em / self.units_per_em().max(1) as f64
     }
-    /// Bounding box of a glyph's outline, font units, y-up: `(x_min, y_min, x_max, y_max)`.
-    pub fn glyph_bounds(&self, glyph: GlyphId) -> Option<(i16, i16, i16, i16)> {
-        guarded(|| self.face.glyph_bounding_box(glyph))
-            .flatten()
-            .map(|r| (r.x_min, r.y_min, r.x_max, r.y_max))
+    /// Bounding box of a glyph's outline (its points, control points included), font units,
+    /// y-up: `(x_min, y_min, x_max, y_max)`, or `None` for a glyph with no outline.
+    pub fn glyph_bounds(&self, glyph: GlyphId) -> Option<(f32, f32, f32, f32)> {
+        let o = self.outlines.get(self, glyph).ok()??;
+        Some(o.bounds)
     }
 
     /// The family name, when the `name` table has one.
     pub fn family_name(&self) -> Option<String> {
-        self.name(ttf_parser::name_id::TYPOGRAPHIC_FAMILY)
-            .or_else(|| self.name(ttf_parser::name_id::FAMILY))
+        self.name(NameId::TYPOGRAPHIC_FAMILY_NAME.to_u16())
+            .or_else(|| self.name(NameId::FAMILY_NAME.to_u16()))
     }
     /// The style (subfamily) name.
     pub fn style_name(&self) -> Option<String> {
-        self.name(ttf_parser::name_id::TYPOGRAPHIC_SUBFAMILY)
-            .or_else(|| self.name(ttf_parser::name_id::SUBFAMILY))
+        self.name(NameId::TYPOGRAPHIC_SUBFAMILY_NAME.to_u16())
+            .or_else(|| self.name(NameId::SUBFAMILY_NAME.to_u16()))
     }
 
-    /// A name-table entry as text (the first Unicode one).
+    /// A name-table entry as text (the English one, or the first).
     pub fn name(&self, id: u16) -> Option<String> {
-        self.face
-            .names()
-            .into_iter()
-            .filter(|n| n.name_id == id && n.is_unicode())
-            .find_map(|n| n.to_string())
+        let n = self.font.names().get(NameId::new(id))?.english_or_first()?;
+        let s: String = n.name().chars().collect();
+        (!s.is_empty()).then_some(s)
     }
 
     /// The variation axes.
     pub fn axes(&self) -> Vec<Axis> {
-        self.face
-            .variation_axes()
-            .into_iter()
+        self.font
+            .axes()
+            .iter()
             .map(|a| Axis {
-                tag: tag_string(a.tag),
-                min: a.min_value,
-                default: a.def_value,
-                max: a.max_value,
-                name: self.name(a.name_id),
+                tag: tag_string(a.tag()),
+                min: a.min_value(),
+                default: a.default_value(),
+                max: a.max_value(),
+                name: self.name(a.name().to_u16()),
             })
             .collect()
     }
 
     /// Set an axis value (`wght`, 700.0). Values outside the axis range are clamped, as the
-    /// OpenType specification requires. After a [`FontError::Parse`] from here (variation
-    /// tables that make ttf-parser panic) the coordinates are unspecified.
+    /// OpenType specification requires.
     pub fn set_variation(&mut self, tag: &str, value: f32) -> Result<(), FontError> {
-        if !self.face.is_variable() {
+        if self.font.axes().is_empty() {
             return Err(FontError::NotVariable);
         }
         let t = parse_tag(tag).ok_or_else(|| FontError::UnknownAxis(tag.to_string()))?;
         if !value.is_finite() {
             return Err(FontError::UnknownAxis(format!("{tag}={value}")));
         }
-        // ttf-parser accepts tags the font lacks, so check against the axes first.
-        if !self.face.variation_axes().into_iter().any(|a| a.tag == t) {
+        if self.font.axes().get_by_tag(t).is_none() {
             return Err(FontError::UnknownAxis(tag.to_string()));
         }
-        // The cached outlines belong to the old coordinates.
+        self.variations.retain(|v| v.0 != t);
+        self.variations.push((t, value));
+        let font = guarded(|| {
+            self.font
+                .instance_builder()
+                .variations(self.variations.iter())
+                .build()
+        })
+        .ok_or_else(|| FontError::Parse("malformed variation tables".into()))?;
+        self.set_instance(font);
+        Ok(())
+    }
+
+    /// The font moved to another instance: the decoded outlines and the hinted sizes belong to
+    /// the old one.
+    fn set_instance(&mut self, font: skrifa::Font) {
+        self.scaler = Arc::new(ScalerFont::force_unhinted(font.clone(), None));
+        self.font = font;
         self.outlines = Default::default();
-        // ttf-parser's `avar` mapping overflows on some malformed tables (a panic where
-        // overflow is checked).
-        guarded(|| self.face.set_variation(t, value))
-            .ok_or_else(|| FontError::Parse("malformed variation tables (avar)".into()))?
-            .ok_or_else(|| FontError::UnknownAxis(tag.to_string()))
+        self.hinting = self.hinting.cleared();
+    }
+
+    /// The user coordinates set with [`Font::set_variation`], in the order they were set.
+    pub fn variations(&self) -> Vec<(String, f32)> {
+        self.variations
+            .iter()
+            .map(|&(t, v)| (tag_string(t), v))
+            .collect()
     }
 
     /// Set several axes from text such as `wght=700,wdth=90`.
@@ -377,43 +455,17 @@ impl<'a> Font<'a> {
 
     /// The named instances from the `fvar` table.
     pub fn named_instances(&self) -> Vec<NamedInstance> {
-        let Some(data) = self.face.raw_face().table(Tag::from_bytes(b"fvar")) else {
-            return Vec::new();
-        };
-        let rd = |o: usize| -> Option<u16> {
-            Some(u16::from_be_bytes([*data.get(o)?, *data.get(o + 1)?]))
-        };
-        let parse = || -> Option<Vec<NamedInstance>> {
-            let axes_off = rd(4)? as usize;
-            let (axis_count, axis_size) = (rd(8)? as usize, rd(10)? as usize);
-            let (count, size) = (rd(12)? as usize, rd(14)? as usize);
-            if size < 4 + 4 * axis_count {
-                return None;
-            }
-            let start = axes_off + axis_count * axis_size;
-            let mut out = Vec::new();
-            for i in 0..count {
-                let o = start + i * size;
-                let name_id = rd(o)?;
-                let mut coords = Vec::with_capacity(axis_count);
-                for k in 0..axis_count {
-                    let c = o + 4 + 4 * k;
-                    let v = i32::from_be_bytes([
-                        *data.get(c)?,
-                        *data.get(c + 1)?,
-                        *data.get(c + 2)?,
-                        *data.get(c + 3)?,
-                    ]);
-                    coords.push(v as f32 / 65536.0);
-                }
-                let name = self
-                    .name(name_id)
-                    .unwrap_or_else(|| format!("instance {i}"));
-                out.push(NamedInstance { name, coords });
-            }
-            Some(out)
-        };
-        parse().unwrap_or_default()
+        self.font
+            .named_instances()
+            .iter()
+            .enumerate()
+            .map(|(i, inst)| NamedInstance {
+                name: self
+                    .name(inst.subfamily_name().to_u16())
+                    .unwrap_or_else(|| format!("instance {i}")),
+                coords: inst.user_coords().collect(),
+            })
+            .collect()
     }
 
     /// Select a named instance by name (case-insensitive).
@@ -430,6 +482,10 @@ impl<'a> Font<'a> {
     }
 }
 
+fn round_i16(v: f64) -> i16 {
+    v.round().clamp(i16::MIN as f64, i16::MAX as f64) as i16
+}
+
 fn parse_tag(s: &str) -> Option<Tag> {
     let b = s.as_bytes();
     if b.is_empty() || b.len() > 4 || !b.iter().all(|c| c.is_ascii_graphic() || *c == b' ') {
@@ -437,11 +493,11 @@ fn parse_tag(s: &str) -> Option<Tag> {
     }
     let mut t = [b' '; 4];
     t[..b.len()].copy_from_slice(b);
-    Some(Tag::from_bytes(&t))
+    Some(Tag::new(&t))
 }
 
 fn tag_string(t: Tag) -> String {
-    t.to_bytes()
+    t.to_be_bytes()
         .iter()
         .map(|&c| c as char)
         .collect::<String>()

@@ -22,7 +22,7 @@ pub enum Verb {
     Cubic,
 }
 
-/// A glyph outline in font units (y-up), as ttf-parser decodes it: contours of lines and
+/// A glyph outline in font units (y-up), as skrifa draws it: contours of lines and
 /// quadratic or cubic Béziers, every contour closed (a contour ends where the next [`Verb::Move`]
 /// starts, or at the end). Points are finite.
 #[derive(Clone, Debug, Default, PartialEq)]
@@ -247,6 +247,20 @@ impl Outline {
         roots
     }
 
+    /// Every point multiplied by `s` (font units to pixels).
+    pub(crate) fn scale(&mut self, s: f32) {
+        self.scale_translate(s, 0.0);
+    }
+
+    /// Every point multiplied by `s`, then moved right by `dx`.
+    fn scale_translate(&mut self, s: f32, dx: f32) {
+        for p in &mut self.points {
+            *p = (p.0 * s + dx, p.1 * s);
+        }
+        let b = self.bounds;
+        self.bounds = (b.0 * s + dx, b.1 * s, b.2 * s + dx, b.3 * s);
+    }
+
     /// Whether the outline is proved to fill with winding numbers 0 and one other value only.
     pub fn is_proved(&self) -> bool {
         self.proved
@@ -287,7 +301,7 @@ impl Outline {
     }
 }
 
-/// Collects ttf-parser's outline callbacks. A drawing command before any move-to, or a point that
+/// Collects skrifa's outline callbacks. A drawing command before any move-to, or a point that
 /// is not finite, marks the outline malformed.
 struct Collector {
     o: Outline,
@@ -314,7 +328,7 @@ impl Collector {
     }
 }
 
-impl ttf_parser::OutlineBuilder for Collector {
+impl skrifa::PathSink for Collector {
     fn move_to(&mut self, x: f32, y: f32) {
         self.o.verbs.push(Verb::Move);
         self.push(x, y);
@@ -340,11 +354,35 @@ impl ttf_parser::OutlineBuilder for Collector {
     }
 }
 
-/// Decode a glyph's outline from the font (no cache). `Ok(None)` for a glyph with no outline (a
-/// space); an error for one whose outline is malformed.
-pub fn decode_outline(font: &Font<'_>, glyph: GlyphId) -> Result<Option<Outline>, FontError> {
-    // Room for a typical glyph, so that decoding does not grow the buffers step by step.
-    let mut c = Collector {
+/// Draw an outline from one of the font's scalers (font units or pixels, y-up): `Ok(None)`
+/// for one with no contour, an error for one that stops midway or has points that are not
+/// finite.
+pub(crate) fn draw_scaled(
+    o: &skrifa::ScalerOutline<'_>,
+    glyph: GlyphId,
+) -> Result<Option<Outline>, FontError> {
+    let mut c = collector();
+    let drawn = o.draw(skrifa::DrawMemory::Scratch, &mut c).map(|_| ());
+    collected(c, drawn, glyph)
+}
+
+/// Decode a glyph's outline from the font (no cache), in font units as the font stores it:
+/// TrueType points with `gvar` deltas kept fractional, and CFF/CFF2 charstring values as the
+/// 16.16 fixed-point numbers they are, neither rounded to whole units (FreeType's unscaled
+/// outlines, and skrifa's, round both). `Ok(None)` for a glyph with no outline (a space); an
+/// error for one whose outline is malformed.
+pub fn decode_outline(font: &Font, glyph: GlyphId) -> Result<Option<Outline>, FontError> {
+    let decoded = super::guarded(|| match font.format {
+        super::OutlineFormat::TrueType => decode_glyf(font, glyph),
+        super::OutlineFormat::Cff | super::OutlineFormat::Cff2 => decode_charstring(font, glyph),
+    });
+    decoded.unwrap_or(Err(FontError::MalformedGlyph(glyph.0)))
+}
+
+/// A new collector, with room for a typical glyph so that decoding does not grow the buffers
+/// step by step.
+fn collector() -> Collector {
+    Collector {
         o: Outline {
             verbs: Vec::with_capacity(48),
             points: Vec::with_capacity(96),
@@ -352,26 +390,113 @@ pub fn decode_outline(font: &Font<'_>, glyph: GlyphId) -> Result<Option<Outline>
         },
         open: false,
         bad: false,
-    };
-    let Some(result) = super::guarded(|| font.face().outline_glyph(glyph, &mut c)) else {
-        return Err(FontError::MalformedGlyph(glyph.0));
-    };
-    if c.bad {
-        return Err(FontError::MalformedGlyph(glyph.0));
-    }
-    match result {
-        // ttf-parser returns None both for empty glyphs and for outlines it gave up on; an
-        // outline that sent segments before giving up is malformed, not empty.
-        None if !c.o.verbs.is_empty() => Err(FontError::MalformedGlyph(glyph.0)),
-        None => Ok(None),
-        Some(_) if c.o.verbs.is_empty() => Ok(None),
-        Some(_) => Ok(Some(c.o)),
     }
 }
 
+/// The collected outline, or the error of a draw that failed or sent a bad point.
+fn collected<E>(c: Collector, drawn: Result<(), E>, glyph: GlyphId) -> Result<Option<Outline>, FontError> {
+    if drawn.is_err() || c.bad {
+        return Err(FontError::MalformedGlyph(glyph.0));
+    }
+    Ok((!c.o.verbs.is_empty()).then_some(c.o))
+}
+
+/// A TrueType outline, drawn by skrifa in floating point (its HarfBuzz path style: deltas and
+/// component transforms are not rounded).
+fn decode_glyf(font: &Font, glyph: GlyphId) -> Result<Option<Outline>, FontError> {
+    use skrifa::instance::{LocationRef, Size};
+    use skrifa::outline::{pen::PathStyle, DrawSettings};
+    use skrifa::MetadataProvider;
+    let data = skrifa::FontRef::from_index(font.bytes(), font.face_index)
+        .map_err(|e| FontError::Parse(e.to_string()))?;
+    let outlines = data.outline_glyphs();
+    let Some(g) = outlines.get(glyph.into()) else {
+        return Ok(None);
+    };
+    let location = LocationRef::new(font.font.normalized_coords());
+    let settings =
+        DrawSettings::unhinted(Size::unscaled(), location).with_path_style(PathStyle::HarfBuzz);
+    let mut c = collector();
+    let drawn = g.draw(settings, &mut c);
+    // skrifa moves the points by xMin − lsb (phantom point 1, with its deltas), as FreeType
+    // and HarfBuzz do; the outline as stored does not move, so move them back.
+    if let Ok(m) = &drawn {
+        let dx = m.lsb.unwrap_or(0.0);
+        if dx != 0.0 {
+            c.o.scale_translate(1.0, dx);
+        }
+    }
+    collected(c, drawn.map(|_| ()), glyph)
+}
+
+/// A CFF or CFF2 charstring, evaluated by read-fonts, its 16.16 values taken as they are (with
+/// the font matrix, where there is one, applied in `f64`).
+fn decode_charstring(font: &Font, glyph: GlyphId) -> Result<Option<Outline>, FontError> {
+    let outlines = font.font.outline_glyphs();
+    let Some(cff) = outlines.cff_font() else {
+        return Err(FontError::NoOutlines);
+    };
+    let gid: skrifa::GlyphId = glyph.into();
+    if gid.to_u32() >= cff.num_glyphs() {
+        return Ok(None);
+    }
+    let coords = font.font.normalized_coords();
+    let bad = || FontError::MalformedGlyph(glyph.0);
+    let index = cff.subfont_index(gid).ok_or_else(bad)?;
+    let subfont = cff.subfont(index, coords).map_err(|_| bad())?;
+    let t = cff.transform(&subfont, None);
+    let fixed = |v: skrifa::raw::types::Fixed| v.to_bits() as f64 / 65536.0;
+    let m = t.matrix.elements().map(fixed);
+    let identity = t.matrix == skrifa::raw::types::Matrix::IDENTITY;
+    // A scale forced on an "unscaled" draw maps the matrix's em to the font's (26.6: 64 is 1).
+    let k = t.scale.map_or(1.0, |s| fixed(s) / 64.0);
+    let mut sink = Charstring {
+        c: collector(),
+        map: move |x, y| {
+            let (x, y) = (fixed(x), fixed(y));
+            let (x, y) = if identity {
+                (x, y)
+            } else {
+                (m[0] * x + m[2] * y + m[4], m[1] * x + m[3] * y + m[5])
+            };
+            ((x * k) as f32, (y * k) as f32)
+        },
+    };
+    let drawn = cff
+        .evaluate_charstring(&subfont, gid, coords, &mut sink)
+        .map(|_| ());
+    collected(sink.c, drawn, glyph)
+}
+
+/// Charstring commands into a collector, each point mapped to font units by `map`.
+struct Charstring<F> {
+    c: Collector,
+    map: F,
+}
+
+impl<F: Fn(Fixed, Fixed) -> (f32, f32)> skrifa::raw::ps::charstring::CommandSink for Charstring<F> {
+    fn move_to(&mut self, x: Fixed, y: Fixed) {
+        let (x, y) = (self.map)(x, y);
+        skrifa::PathSink::move_to(&mut self.c, x, y);
+    }
+    fn line_to(&mut self, x: Fixed, y: Fixed) {
+        let (x, y) = (self.map)(x, y);
+        skrifa::PathSink::line_to(&mut self.c, x, y);
+    }
+    fn curve_to(&mut self, x1: Fixed, y1: Fixed, x2: Fixed, y2: Fixed, x: Fixed, y: Fixed) {
+        let ((x1, y1), (x2, y2), (x, y)) = ((self.map)(x1, y1), (self.map)(x2, y2), (self.map)(x, y));
+        skrifa::PathSink::curve_to(&mut self.c, x1, y1, x2, y2, x, y);
+    }
+    fn close(&mut self) {
+        skrifa::PathSink::close(&mut self.c);
+    }
+}
+
+use skrifa::raw::types::Fixed;
+
 /// The outline of a glyph in font units, y-up, as the font stores it. `Ok(None)` for a glyph
 /// with no outline (a space); an error for one whose outline is malformed.
-pub fn glyph_path(font: &Font<'_>, glyph: GlyphId) -> Result<Option<Path>, FontError> {
+pub fn glyph_path(font: &Font, glyph: GlyphId) -> Result<Option<Path>, FontError> {
     match decode_outline(font, glyph)? {
         None => Ok(None),
         Some(o) => o
@@ -392,20 +517,30 @@ impl OutlineCache {
     /// The cached outline of `glyph`, decoding it on first use. Errors are not cached.
     pub(crate) fn get<'c>(
         &'c self,
-        font: &Font<'_>,
+        font: &Font,
         glyph: GlyphId,
     ) -> Result<Option<&'c Outline>, FontError> {
+        self.get_with(font.glyph_count(), glyph, || decode_outline(font, glyph))
+    }
+
+    /// [`OutlineCache::get`] for a font of `count` glyphs, decoding with `decode`.
+    pub(crate) fn get_with(
+        &self,
+        count: u16,
+        glyph: GlyphId,
+        decode: impl FnOnce() -> Result<Option<Outline>, FontError>,
+    ) -> Result<Option<&Outline>, FontError> {
         let slots = self
             .slots
-            .get_or_init(|| (0..font.glyph_count()).map(|_| OnceLock::new()).collect());
+            .get_or_init(|| (0..count).map(|_| OnceLock::new()).collect());
         let Some(slot) = slots.get(glyph.0 as usize) else {
-            // Past the last glyph: ttf-parser decides (it reports no outline).
+            // Past the last glyph: the decoder decides (it reports no outline).
             return Ok(None);
         };
         if let Some(o) = slot.get() {
             return Ok(o.as_ref());
         }
-        let mut o = decode_outline(font, glyph)?;
+        let mut o = decode()?;
         if let Some(o) = &mut o {
             o.prove();
             o.roots = o.curve_roots();
@@ -482,7 +617,7 @@ mod tests {
                 open: false,
                 bad: false,
             };
-            use ttf_parser::OutlineBuilder;
+            use skrifa::PathSink;
             c.move_to(0.0, 0.0);
             c.line_to(10.0, 0.0);
             c.line_to(0.0, 10.0);

@@ -31,7 +31,7 @@ impl GlyphCache {
     /// px/em, pen at phase `(px, py)` in `1/SUBPIXEL_STEPS` px.
     pub fn get(
         &mut self,
-        font: &Font<'_>,
+        font: &Font,
         font_index: usize,
         glyph: GlyphId,
         size: f64,

@@ -1,4 +1,4 @@
-//! Text: shaping with rustybuzz, font fallback, line breaking, alignment, and drawing through a
+//! Text: shaping with harfrust, font fallback, line breaking, alignment, and drawing through a
 //! glyph cache.
 //!
 //! # Units
@@ -32,6 +32,9 @@
 mod cache;
 
 pub use cache::GlyphCache;
+/// An OpenType feature setting for shaping (harfrust's), e.g. `-kern` or `+liga`; see
+/// [`parse_features`].
+pub use harfrust::Feature;
 
 use crate::font::{Font, GlyphId};
 use crate::image::{BlendSpace, Color, Pixmap};
@@ -66,7 +69,7 @@ pub struct TextOptions {
     pub line_height: f64,
     /// OpenType features switched on or off, e.g. `-kern`, `+liga`. Default: none (the
     /// shaper's defaults, kerning and standard ligatures on).
-    pub features: Vec<rustybuzz::Feature>,
+    pub features: Vec<Feature>,
 }
 
 impl Default for TextOptions {
@@ -115,19 +118,19 @@ impl fmt::Display for TextError {
 impl std::error::Error for TextError {}
 
 /// Parse a feature list such as `-kern,+liga,ss01`.
-pub fn parse_features(s: &str) -> Result<Vec<rustybuzz::Feature>, TextError> {
+pub fn parse_features(s: &str) -> Result<Vec<Feature>, TextError> {
     s.split(',')
         .map(str::trim)
         .filter(|p| !p.is_empty())
         .map(|p| {
-            // rustybuzz accepts a bare sign, so check the tag: 1 to 4 letters or digits.
+            // The parser accepts a bare sign, so check the tag: 1 to 4 letters or digits.
             let tag: String = p
                 .trim_start_matches(['+', '-'])
                 .chars()
                 .take_while(|c| !matches!(c, '[' | '='))
                 .collect();
             let ok = (1..=4).contains(&tag.len()) && tag.chars().all(|c| c.is_ascii_alphanumeric());
-            let f = p.parse::<rustybuzz::Feature>().ok().filter(|_| ok);
+            let f = p.parse::<Feature>().ok().filter(|_| ok);
             f.ok_or_else(|| TextError::BadFeature(p.to_string()))
         })
         .collect()
@@ -178,7 +181,7 @@ fn prefers_previous_font(c: char) -> bool {
 }
 
 /// Lay out text in the fonts given, first to last for fallback.
-pub fn layout(fonts: &[Font<'_>], text: &str, opts: &TextOptions) -> Result<Layout, TextError> {
+pub fn layout(fonts: &[Font], text: &str, opts: &TextOptions) -> Result<Layout, TextError> {
     let first = fonts.first().ok_or(TextError::NoFont)?;
     if !(opts.size.is_finite() && opts.size > 0.0 && opts.size <= crate::font::MAX_PX_PER_EM) {
         return Err(TextError::InvalidOption("size"));
@@ -194,7 +197,7 @@ pub fn layout(fonts: &[Font<'_>], text: &str, opts: &TextOptions) -> Result<Layo
     if text.chars().all(|c| c.is_whitespace() || c.is_control()) {
         return Err(TextError::NothingToRender);
     }
-    let scale = |f: &Font<'_>| opts.size / f.units_per_em().max(1) as f64;
+    let scale = |f: &Font| opts.size / f.units_per_em().max(1) as f64;
     let s0 = scale(first);
     let ascent = first.ascender() as f64 * s0;
     let descent = -(first.descender() as f64) * s0;
@@ -240,11 +243,11 @@ pub fn layout(fonts: &[Font<'_>], text: &str, opts: &TextOptions) -> Result<Layo
 }
 
 fn shape_paragraph(
-    fonts: &[Font<'_>],
+    fonts: &[Font],
     para: &str,
     opts: &TextOptions,
     missing: &mut Vec<char>,
-    scale: &dyn Fn(&Font<'_>) -> f64,
+    scale: &dyn Fn(&Font) -> f64,
 ) -> Result<Vec<Item>, TextError> {
     // Runs of characters drawn from the same font.
     let mut runs: Vec<(usize, usize, usize)> = Vec::new(); // (font, start, end) byte offsets
@@ -271,16 +274,23 @@ fn shape_paragraph(
         prev = Some(f);
     }
     let mut items = Vec::new();
+    let mut buf = harfrust::Buffer::new();
     for (f, a, b) in runs {
         let font = &fonts[f];
-        let mut buf = rustybuzz::UnicodeBuffer::new();
+        buf.clear();
         buf.push_str(&para[a..b]);
         buf.guess_segment_properties();
-        let shaped =
-            crate::font::guarded(|| rustybuzz::shape(font.shaping_face(), &opts.features, buf));
-        let out = shaped.ok_or_else(|| {
-            TextError::Shaping(font.family_name().unwrap_or_else(|| format!("#{}", f + 1)))
-        })?;
+        let shaped = crate::font::guarded(|| {
+            let shaper = harfrust::ShaperFont::new(font.skrifa_font());
+            let options = harfrust::ShapeOptions::new().features(&opts.features);
+            harfrust::shape(&shaper, &mut buf, options)
+        });
+        if !matches!(shaped, Some(Ok(()))) {
+            return Err(TextError::Shaping(
+                font.family_name().unwrap_or_else(|| format!("#{}", f + 1)),
+            ));
+        }
+        let out = &buf;
         let s = scale(font);
         let run = &para[a..b];
         for (info, pos) in out.glyph_infos().iter().zip(out.glyph_positions()) {
@@ -290,7 +300,7 @@ fn shape_paragraph(
                 .is_some_and(|c| c == ' ' || c == '\u{3000}');
             items.push(Item {
                 font: f,
-                glyph: GlyphId(info.glyph_id as u16),
+                glyph: GlyphId(info.glyph_id.min(u16::MAX as u32) as u16),
                 advance: pos.x_advance as f64 * s,
                 dx: pos.x_offset as f64 * s,
                 dy: pos.y_offset as f64 * s,
@@ -340,7 +350,7 @@ fn break_lines(items: Vec<Item>, wrap: Option<f64>, lines: &mut Vec<(Vec<Item>, 
 #[allow(clippy::too_many_arguments)] // each is a separate input of the draw; none is optional
 pub fn draw(
     target: &mut Pixmap,
-    fonts: &[Font<'_>],
+    fonts: &[Font],
     layout: &Layout,
     size: f64,
     (ox, oy): (f64, f64),
@@ -435,7 +445,7 @@ impl std::error::Error for RenderError {}
 /// `options.wrap_width` is replaced by the width less the padding when `style.width` is set.
 /// Returns the image and the layout (whose `missing` lists characters no font has).
 pub fn render(
-    fonts: &[Font<'_>],
+    fonts: &[Font],
     text: &str,
     options: &TextOptions,
     style: &RenderStyle,

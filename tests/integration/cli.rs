@@ -392,8 +392,8 @@ fn surface_renders_and_rejects_malformed_files() {
     );
 }
 
-/// Fonts that made ttf-parser and rustybuzz panic (see `fonts.rs`): one-line errors with status
-/// 2, and the parsers' panic messages not shown.
+/// Fonts that made ttf-parser and rustybuzz panic (see `fonts.rs`): the broken charstring is a
+/// one-line error with status 2, and the broken `GSUB` lookup is skipped, as HarfBuzz skips it.
 #[test]
 fn fonts_that_made_the_parsers_panic_are_one_line_errors_regression() {
     let write = |name: &str, d: Vec<u8>| {
@@ -417,11 +417,11 @@ fn fonts_that_made_the_parsers_panic_are_one_line_errors_regression() {
     assert!(e.contains("malformed outline"), "{e}");
     let e = fails(&["text", "Ó", "-f", &cff2, "-o", png], 2);
     assert!(e.contains("malformed outline"), "{e}");
-    let e = fails(&["text", "i W", "-f", &gsub, "-o", png], 2);
-    assert!(
-        e.contains("shaping failed") && e.contains("Cantarell"),
-        "{e}"
-    );
+    let out = Command::new(env!("CARGO_BIN_EXE_casteljau"))
+        .args(["text", "i W", "-f", &gsub, "-o", png])
+        .output()
+        .unwrap();
+    assert!(out.status.success() && out.stderr.is_empty(), "{out:?}");
 }
 
 /// A reader that goes away early (`casteljau info F | head -1`) ends the command quietly:

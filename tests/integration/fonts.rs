@@ -286,41 +286,41 @@ fn cff2_charstrings_popping_an_empty_stack_are_malformed_glyphs_regression() {
     }
 }
 
-/// rustybuzz unwraps a missing coverage of a chained-context lookup (one byte of Cantarell's
-/// `GSUB` changed), a panic in release builds too, when it applies that lookup: laying out
-/// "i W" panicked. Caught, it is a shaping error naming the font; text that does not reach
-/// the lookup still lays out.
+/// One byte of Cantarell's `GSUB` changed leaves a chained-context lookup without a coverage.
+/// rustybuzz unwrapped the missing coverage and panicked when it applied that lookup (laying
+/// out "i W"), and the panic was caught as a shaping error. harfrust checks the offset and
+/// skips the broken subtable, as HarfBuzz does: the text lays out, with the glyphs and
+/// positions of the unbroken font, and no panic reaches anything.
 #[test]
-fn a_chained_context_lookup_missing_a_coverage_is_a_shaping_error_regression() {
-    use casteljau::text::{layout, TextError, TextOptions};
+fn a_chained_context_lookup_missing_a_coverage_is_skipped_regression() {
+    use casteljau::text::{layout, TextOptions};
     let d = patched("Cantarell-Regular.otf", 96_203, 255);
-    let fonts = [Font::from_bytes(&d, 0).unwrap()];
+    let broken = [Font::from_bytes(&d, 0).unwrap()];
+    let whole = [Font::from_bytes(&read("Cantarell-Regular.otf"), 0).unwrap()];
     let opts = TextOptions::default();
-    assert_eq!(
-        layout(&fonts, "i W", &opts).err(),
-        Some(TextError::Shaping("Cantarell".into()))
-    );
-    let hello = layout(&fonts, "Hello", &opts).unwrap();
-    assert_eq!(hello.glyphs.len(), 5);
+    for text in ["i W", "Hello"] {
+        let got = layout(&broken, text, &opts).unwrap();
+        assert_eq!(got, layout(&whole, text, &opts).unwrap(), "{text}");
+    }
 }
 
-/// ttf-parser's `avar` mapping adds past `i16` on this map (one byte of Source Sans 3's
-/// changed): a panic where overflow is checked (`cargo test` without `--release`), a wrapped
-/// coordinate in release builds. Either way, no panic reaches the caller, and where it was
-/// caught the error says why.
+/// One byte of Source Sans 3's `avar` changed makes a segment map whose values add past
+/// `i16`: ttf-parser's mapping overflowed (a panic where overflow is checked, a wrapped
+/// coordinate in release builds). skrifa maps it in wider arithmetic: setting the weight
+/// works in every build and glyphs draw. The map sends 900 to −2.0, the value the broken map
+/// holds, outside every region of the font, so the glyphs are the default's.
 #[test]
 fn a_malformed_avar_map_is_an_error_not_an_overflow_regression() {
     let d = patched("SourceSans3VF-Italic.otf", 44_026, 0);
     let mut f = Font::from_bytes(&d, 0).unwrap();
-    let set = f.set_variation("wght", 900.0);
-    if cfg!(debug_assertions) {
-        assert_eq!(
-            set,
-            Err(FontError::Parse("malformed variation tables (avar)".into()))
-        );
-    }
+    f.set_variation("wght", 900.0).unwrap();
+    let c = f.skrifa_font().normalized_coords();
+    assert_eq!(c.iter().map(|c| c.to_bits()).collect::<Vec<_>>(), [-32_768]);
+    let default = Font::from_bytes(&d, 0).unwrap();
     for c in ['o', 'W'] {
-        let b = f.rasterize(f.glyph_id(c).unwrap(), 24.0).unwrap();
+        let g = f.glyph_id(c).unwrap();
+        let b = f.rasterize(g, 24.0).unwrap();
         assert!(b.data.iter().any(|&v| v > 0), "{c}");
+        assert_eq!(b, default.rasterize(g, 24.0).unwrap(), "{c}");
     }
 }

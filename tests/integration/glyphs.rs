@@ -16,7 +16,7 @@ fn font_bytes(name: &str) -> Vec<u8> {
 }
 
 /// Largest |ours − exact| over the glyph's pixels, in 1/255.
-fn max_error(font: &Font<'_>, c: char, px: f64) -> f64 {
+fn max_error(font: &Font, c: char, px: f64) -> f64 {
     let g = font.glyph_id(c).unwrap();
     let bm = font.rasterize(g, px).unwrap();
     let t = Affine::translate(-bm.left as f64, -bm.top as f64) * font.pixel_transform(px, 0.0, 0.0);
@@ -91,7 +91,7 @@ fn overlapping_strokes_in_collections_and_instances_are_exact() {
 }
 
 /// Every glyph of `chars` at every size within the bound of its outline kind (module doc).
-fn check_font(font: &Font<'_>, file: &str, chars: &str, sizes: &[f64]) {
+fn check_font(font: &Font, file: &str, chars: &str, sizes: &[f64]) {
     let bound = match font.outline_format() {
         OutlineFormat::TrueType => 1.5,
         _ => 2.0,

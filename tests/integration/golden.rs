@@ -79,7 +79,7 @@ fn font_data(name: &str) -> Vec<u8> {
 
 const SAMPLE: &str = "Hamburgefonstiv 0123 ﬁ AV&";
 
-fn text(fonts: &[Font<'_>], s: &str, size: f64, align: Align, width: Option<u32>) -> Pixmap {
+fn text(fonts: &[Font], s: &str, size: f64, align: Align, width: Option<u32>) -> Pixmap {
     let opts = TextOptions {
         size,
         align,

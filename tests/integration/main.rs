@@ -6,6 +6,7 @@ mod curves;
 mod exact;
 mod fixtures;
 mod flatten;
+mod font_stack;
 mod fonts;
 mod glyph_oracle;
 mod glyphs;

@@ -1,0 +1,182 @@
+//! Hinting, opt-in: outlines fitted to the pixel grid at one size by skrifa, as FreeType fits
+//! them, then filled with exact area like any other outline.
+//!
+//! | [`Hinting`] | engine | FreeType's equivalent |
+//! |---|---|---|
+//! | `None` (default) | none: the exact outline | `FT_LOAD_NO_HINTING` |
+//! | `Auto` | skrifa's automatic hinter | `FT_LOAD_FORCE_AUTOHINT` |
+//! | `Full` | the font's TrueType instructions or CFF hints, the automatic hinter for a font that has none | the default load |
+//!
+//! [`HintTarget::Light`] moves points vertically only (FreeType's `FT_LOAD_TARGET_LIGHT`), so
+//! glyphs keep their shapes and advances; [`HintTarget::Normal`] fits both directions
+//! (`FT_LOAD_TARGET_NORMAL`). A hinted glyph is fitted to whole pixels: text drawn with hinting
+//! puts baselines on whole pixels, and with the normal target pen positions too.
+
+use super::outline::{Outline, OutlineCache};
+use super::{Font, FontError, GlyphId};
+use skrifa::{HintOptions, RasterTarget, ScalerFont};
+use std::sync::atomic::{AtomicUsize, Ordering};
+use std::sync::{Arc, Mutex};
+
+/// Which hinter fits outlines to the pixel grid.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash)]
+pub enum Hinting {
+    /// No hinting: the outline as the font draws it (the default).
+    #[default]
+    None,
+    /// The automatic hinter, whatever instructions the font has.
+    Auto,
+    /// The font's own instructions (TrueType bytecode or CFF hints), falling back to the
+    /// automatic hinter for a font that has none.
+    Full,
+}
+
+/// How strongly a hinter fits outlines.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash)]
+pub enum HintTarget {
+    /// Vertical fitting only: stems and heights land on pixel rows, widths and advances are
+    /// kept (FreeType's light target, the default).
+    #[default]
+    Light,
+    /// Both directions, for grayscale anti-aliasing (FreeType's normal target).
+    Normal,
+}
+
+/// Sizes kept hinted per font (each holds its hinter's state and its decoded outlines).
+const KEPT_SIZES: usize = 8;
+
+/// One size's hinter and its outlines.
+pub(crate) struct HintedSize {
+    ppem: f32,
+    scaler: ScalerFont,
+    outlines: OutlineCache,
+}
+
+/// A font's hinting: what was asked for, and the sizes hinted so far (shared by clones).
+#[derive(Clone, Default)]
+pub(crate) struct HintState {
+    options: Option<(Hinting, HintTarget)>,
+    sizes: Arc<Mutex<Vec<Arc<HintedSize>>>>,
+    /// Glyphs drawn unhinted because their hinting failed.
+    failures: Arc<AtomicUsize>,
+}
+
+impl HintState {
+    /// The same hinting with no size hinted yet (after the font's variation changed).
+    pub(crate) fn cleared(&self) -> HintState {
+        HintState {
+            options: self.options,
+            ..HintState::default()
+        }
+    }
+}
+
+impl HintedSize {
+    fn new(font: &Font, ppem: f32, (hinting, target): (Hinting, HintTarget)) -> HintedSize {
+        let options = match hinting {
+            Hinting::Auto => HintOptions::auto(),
+            _ => HintOptions::auto_fallback(),
+        };
+        let target = match target {
+            HintTarget::Light => RasterTarget::Light,
+            HintTarget::Normal => RasterTarget::Normal,
+        };
+        let scaler = ScalerFont::hinted(font.font.clone(), ppem, options.with_target(target));
+        HintedSize {
+            ppem,
+            scaler,
+            outlines: OutlineCache::default(),
+        }
+    }
+
+    /// The hinted outline of `glyph`, in pixels (y-up), or the unhinted one scaled to pixels
+    /// when hinting it fails (counted in `failures`).
+    pub(crate) fn outline(
+        &self,
+        font: &Font,
+        glyph: GlyphId,
+        failures: &AtomicUsize,
+    ) -> Result<Option<&Outline>, FontError> {
+        self.outlines.get_with(font.glyph_count(), glyph, || {
+            let hinted = super::guarded(|| {
+                let o = self.scaler.outline(glyph.into())?;
+                Some(super::outline::draw_scaled(&o, glyph))
+            });
+            match hinted {
+                Some(None) => Ok(None),
+                Some(Some(Ok(o))) => Ok(o),
+                _ => {
+                    failures.fetch_add(1, Ordering::Relaxed);
+                    let s = self.ppem / font.units_per_em().max(1) as f32;
+                    Ok(super::decode_outline(font, glyph)?.map(|mut o| {
+                        o.scale(s);
+                        o
+                    }))
+                }
+            }
+        })
+    }
+}
+
+impl Font {
+    /// Hint glyphs from now on (see the [module table](self)); [`Hinting::None`] switches it
+    /// off. Rasterizing then fits each outline at its size before filling it with exact area.
+    ///
+    /// ```
+    /// use casteljau::font::{Font, HintTarget, Hinting};
+    ///
+    /// let mut font = Font::default_font();
+    /// font.set_hinting(Hinting::Full, HintTarget::Normal);
+    /// let h = font.glyph_id('H').unwrap();
+    /// let bitmap = font.rasterize(h, 12.0)?;
+    /// // Hinted, H's stems fill whole pixel columns: each is 255 from top to bottom.
+    /// let solid_columns = (0..bitmap.width as usize)
+    ///     .filter(|&x| (0..bitmap.height as usize).all(|y| bitmap.data[y * bitmap.width as usize + x] == 255))
+    ///     .count();
+    /// assert!(solid_columns >= 2);
+    /// # Ok::<(), casteljau::font::FontError>(())
+    /// ```
+    pub fn set_hinting(&mut self, hinting: Hinting, target: HintTarget) {
+        let options = (hinting != Hinting::None).then_some((hinting, target));
+        if options != self.hinting.options {
+            self.hinting = HintState {
+                options,
+                ..HintState::default()
+            };
+        }
+    }
+
+    /// The hinting set with [`Font::set_hinting`].
+    pub fn hinting(&self) -> (Hinting, HintTarget) {
+        self.hinting
+            .options
+            .unwrap_or((Hinting::None, HintTarget::default()))
+    }
+
+    /// How many glyphs were drawn unhinted because the font's instructions failed on them (a
+    /// loop past the interpreter's budget, a stack overflow), since hinting was set.
+    pub fn hinting_failures(&self) -> usize {
+        self.hinting.failures.load(Ordering::Relaxed)
+    }
+
+    /// The hinter for `px_per_em`, or `None` without hinting.
+    pub(crate) fn hinted_size(&self, px_per_em: f64) -> Option<(Arc<HintedSize>, &AtomicUsize)> {
+        let options = self.hinting.options?;
+        let ppem = px_per_em as f32;
+        let mut sizes = self.hinting.sizes.lock().unwrap_or_else(|e| e.into_inner());
+        let size = match sizes.iter().position(|s| s.ppem == ppem) {
+            Some(k) => sizes[k].clone(),
+            None => {
+                // Setup programs that fail make every glyph of the size fail, and drawn
+                // unhinted.
+                let s = Arc::new(HintedSize::new(self, ppem, options));
+                if sizes.len() == KEPT_SIZES {
+                    sizes.remove(0);
+                }
+                sizes.push(s.clone());
+                s
+            }
+        };
+        Some((size, &self.hinting.failures))
+    }
+}
