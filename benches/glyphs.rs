@@ -6,7 +6,10 @@
 //!   `Font::rasterize` (outlines decoded and proved once, on first use, and kept in the font);
 //!   ab_glyph's `outline_glyph` + `draw`; zeno and tiny-skia fill pre-built paths.
 //! - cold: casteljau (`decode_outline` + `rasterize_outline`, no cache), ab_glyph (as above: it
-//!   decodes every time) and zeno (outline decoded through ttf-parser every time).
+//!   decodes every time) and zeno (outline decoded through casteljau every time).
+//! - decode: the outlines alone, casteljau's `decode_outline` (skrifa / read-fonts) against
+//!   ttf-parser's `outline_glyph` (the decoder casteljau used before), into the same collector
+//!   of verbs and points.
 
 mod common;
 use casteljau::flatten::DEFAULT_TOLERANCE;
@@ -61,7 +64,59 @@ fn ours_cold(f: &Font, chars: &[char], px: f32, r: &mut Scratch) -> usize {
     n
 }
 
-/// Cold zeno: the outline decoded from the font (through ttf-parser, as ours) for every glyph.
+/// Decoding only: every glyph's outline, no cache.
+fn ours_decode(f: &Font, chars: &[char]) -> usize {
+    chars
+        .iter()
+        .map(|&c| {
+            let o = decode_outline(f, f.glyph_id(c).unwrap()).unwrap().unwrap();
+            std::hint::black_box(o.points).len()
+        })
+        .sum()
+}
+
+/// ttf-parser's outlines into verbs and points, as `decode_outline` collects them.
+#[derive(Default)]
+struct Collect {
+    verbs: Vec<u8>,
+    points: Vec<(f32, f32)>,
+}
+
+impl ttf_parser::OutlineBuilder for Collect {
+    fn move_to(&mut self, x: f32, y: f32) {
+        self.verbs.push(0);
+        self.points.push((x, y));
+    }
+    fn line_to(&mut self, x: f32, y: f32) {
+        self.verbs.push(1);
+        self.points.push((x, y));
+    }
+    fn quad_to(&mut self, x1: f32, y1: f32, x: f32, y: f32) {
+        self.verbs.push(2);
+        self.points.extend([(x1, y1), (x, y)]);
+    }
+    fn curve_to(&mut self, x1: f32, y1: f32, x2: f32, y2: f32, x: f32, y: f32) {
+        self.verbs.push(3);
+        self.points.extend([(x1, y1), (x2, y2), (x, y)]);
+    }
+    fn close(&mut self) {}
+}
+
+fn ttf_parser_decode(f: &ttf_parser::Face<'_>, chars: &[char]) -> usize {
+    chars
+        .iter()
+        .map(|&c| {
+            let mut o = Collect {
+                verbs: Vec::with_capacity(48),
+                points: Vec::with_capacity(96),
+            };
+            f.outline_glyph(f.glyph_index(c).unwrap(), &mut o);
+            std::hint::black_box(o.points).len()
+        })
+        .sum()
+}
+
+/// Cold zeno: the outline decoded from the font (through casteljau) for every glyph.
 fn zeno_cold(f: &Font, chars: &[char], px: f32) -> usize {
     let t = f.pixel_transform(px as f64, 0.0, 0.0);
     let mut n = 0;
@@ -306,6 +361,35 @@ fn summary() {
                 ze.as_secs_f64() / o.as_secs_f64()
             );
         }
+    }
+    println!("\ndecode summary: outline decoding alone, per glyph; ttf-parser's time ÷ ours (>1: ours is faster)");
+    println!(
+        "{:<22} {:>5} | {:>9} {:>10} | {:>8}",
+        "font", "px", "ours", "ttf-parser", "ttf/ours"
+    );
+    for name in FONTS {
+        let p = peers(name);
+        let font = Font::from_bytes(&p.data, 0).unwrap();
+        let face = ttf_parser::Face::parse(&p.data, 0).unwrap();
+        let t = per_glyph_side_by_side(
+            p.chars.len() as u32,
+            20,
+            &mut [
+                &mut || {
+                    std::hint::black_box(ours_decode(&font, &p.chars));
+                },
+                &mut || {
+                    std::hint::black_box(ttf_parser_decode(&face, &p.chars));
+                },
+            ],
+        );
+        println!(
+            "{name:<22} {:>5} | {:>9} {:>10} | {:>8.2}",
+            "-",
+            fmt(t[0]),
+            fmt(t[1]),
+            t[1].as_secs_f64() / t[0].as_secs_f64()
+        );
     }
 }
 

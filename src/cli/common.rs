@@ -1,7 +1,7 @@
 //! What the subcommands share: the font and paint options, errors with exit codes, font
 //! loading, colours, sizes.
 
-use casteljau::font::{Font, FontError, DEFAULT_FONT};
+use casteljau::font::{Font, FontError, HintTarget, Hinting, Subpixel, DEFAULT_FONT};
 use casteljau::image::{BlendSpace, Color, Pixmap};
 use std::fmt::Display;
 
@@ -18,6 +18,79 @@ pub struct FontArgs {
     /// Variations of the (first) font: axis values (wght=700,wdth=90) or a named instance (Bold).
     #[arg(long)]
     pub var: Option<String>,
+    /// Fit outlines to the pixel grid: `auto` is the automatic hinter, `full` the font's own
+    /// instructions (the automatic hinter for a font that has none). Hinted outlines still
+    /// fill with exact area.
+    #[arg(long, value_enum, default_value_t = HintingArg::None)]
+    pub hinting: HintingArg,
+    /// How strongly to hint: `light` moves points vertically only (FreeType's light target),
+    /// `normal` in both directions.
+    #[arg(long, value_enum, default_value_t = HintTargetArg::Light)]
+    pub hint_target: HintTargetArg,
+    /// LCD sub-pixel rendering for a display whose sub-pixels are in this order: coverage at
+    /// three times the resolution across the stripes, through FreeType's default filter.
+    #[arg(long, value_enum)]
+    pub subpixel: Option<SubpixelArg>,
+}
+
+/// `--hinting`.
+#[derive(Clone, Copy, Debug, clap::ValueEnum)]
+pub enum HintingArg {
+    None,
+    Auto,
+    Full,
+}
+
+/// `--hint-target`.
+#[derive(Clone, Copy, Debug, clap::ValueEnum)]
+pub enum HintTargetArg {
+    Light,
+    Normal,
+}
+
+/// `--subpixel`.
+#[derive(Clone, Copy, Debug, clap::ValueEnum)]
+pub enum SubpixelArg {
+    Rgb,
+    Bgr,
+    Vrgb,
+    Vbgr,
+}
+
+impl FontArgs {
+    /// The hinting asked for.
+    pub fn hinting(&self) -> (Hinting, HintTarget) {
+        let h = match self.hinting {
+            HintingArg::None => Hinting::None,
+            HintingArg::Auto => Hinting::Auto,
+            HintingArg::Full => Hinting::Full,
+        };
+        let t = match self.hint_target {
+            HintTargetArg::Light => HintTarget::Light,
+            HintTargetArg::Normal => HintTarget::Normal,
+        };
+        (h, t)
+    }
+
+    /// The sub-pixel order asked for.
+    pub fn subpixel(&self) -> Option<Subpixel> {
+        self.subpixel.map(|s| match s {
+            SubpixelArg::Rgb => Subpixel::Rgb,
+            SubpixelArg::Bgr => Subpixel::Bgr,
+            SubpixelArg::Vrgb => Subpixel::Vrgb,
+            SubpixelArg::Vbgr => Subpixel::Vbgr,
+        })
+    }
+}
+
+/// One warning line for a font whose hinting failed on some glyphs (drawn unhinted).
+pub fn warn_hinting_failures(font: &Font, name: &str) {
+    let n = font.hinting_failures();
+    if n > 0 {
+        eprintln!(
+            "casteljau: warning: {name}: the font's hinting failed on {n} glyph(s); drawn unhinted"
+        );
+    }
 }
 
 /// A font file as read, or the embedded default.
@@ -144,14 +217,10 @@ pub fn read_file(path: &str) -> Result<Vec<u8>, CliError> {
 }
 
 /// Open face `face` of font data, apply `--var` settings (axis values, or a named instance).
-pub fn open_font(
-    data: &std::borrow::Cow<'static, [u8]>,
-    name: &str,
-    face: u32,
-    var: Option<&str>,
-) -> Result<Font, CliError> {
+pub fn open_font(file: &FontFile, face: u32, var: Option<&str>) -> Result<Font, CliError> {
+    let name = &file.name;
     // The embedded font is used where it lies; a file's bytes are copied into the font.
-    let f = match data {
+    let f = match &file.data {
         std::borrow::Cow::Borrowed(d) => Font::from_static(d, face),
         std::borrow::Cow::Owned(d) => Font::from_bytes(d, face),
     };

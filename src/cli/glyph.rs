@@ -1,6 +1,8 @@
 //! `casteljau glyph`: one glyph's coverage bitmap, its metrics as JSON, or an outline view.
 
-use super::common::{canvas, open_font, write_png, CliError, CliResult, FontArgs};
+use super::common::{
+    canvas, open_font, warn_hinting_failures, write_png, CliError, CliResult, FontArgs,
+};
 use casteljau::flatten::{flatten, DEFAULT_TOLERANCE};
 use casteljau::font::glyph_path;
 use casteljau::geom::{Affine, Point};
@@ -31,7 +33,9 @@ pub struct Args {
 
 pub fn run(a: Args) -> CliResult {
     let file = a.font.one_file()?;
-    let font = open_font(&file.data, &file.name, a.font.face, a.font.var.as_deref())?;
+    let mut font = open_font(&file, a.font.face, a.font.var.as_deref())?;
+    let (h, t) = a.font.hinting();
+    font.set_hinting(h, t);
     let mut chars = a.char.chars();
     let (Some(c), None) = (chars.next(), chars.next()) else {
         return Err(CliError::input(format!(
@@ -45,7 +49,24 @@ pub fn run(a: Args) -> CliResult {
             file.name, c as u32
         ))
     })?;
+    if let Some(order) = a.font.subpixel() {
+        if a.outline {
+            return Err(CliError::input(
+                "--outline draws grayscale coverage: drop --subpixel",
+            ));
+        }
+        return lcd_glyph(
+            &font,
+            &file.name,
+            gid,
+            a.font_size,
+            order,
+            a.json,
+            &a.output,
+        );
+    }
     let bm = font.rasterize(gid, a.font_size).map_err(CliError::input)?;
+    warn_hinting_failures(&font, &file.name);
     if a.json {
         out!(
             "{{\"glyph_id\":{},\"left\":{},\"top\":{},\"width\":{},\"height\":{},\"advance\":{}}}",
@@ -70,6 +91,41 @@ pub fn run(a: Args) -> CliResult {
         }
     };
     write_png(mask.encode_png(), &a.output)
+}
+
+/// A glyph's sub-pixel coverage as an opaque RGB image: each channel its coverage.
+fn lcd_glyph(
+    font: &casteljau::font::Font,
+    name: &str,
+    gid: casteljau::font::GlyphId,
+    px: f64,
+    order: casteljau::font::Subpixel,
+    json: bool,
+    output: &str,
+) -> CliResult {
+    let bm = font
+        .rasterize_lcd(gid, px, 0.0, 0.0, order)
+        .map_err(CliError::input)?;
+    warn_hinting_failures(font, name);
+    if json {
+        out!(
+            "{{\"glyph_id\":{},\"left\":{},\"top\":{},\"width\":{},\"height\":{},\"advance\":{}}}",
+            gid.0,
+            bm.left,
+            bm.top,
+            bm.width,
+            bm.height,
+            font.advance_px(gid, px)
+        );
+    }
+    // Opaque, so premultiplied bytes are the straight ones.
+    let (w, h) = (bm.width.max(1), bm.height.max(1));
+    let mut data = [0, 0, 0, 255].repeat(w as usize * h as usize);
+    for (p, c) in data.chunks_exact_mut(4).zip(&bm.data) {
+        p[..3].copy_from_slice(c);
+    }
+    let img = casteljau::image::Pixmap::from_data(w, h, data).map_err(CliError::input)?;
+    write_png(img.encode_png(), output)
 }
 
 /// The enlarged outline view.

@@ -1,7 +1,8 @@
 //! `casteljau text`: text to PNG.
 
 use super::common::{
-    arg_or_stdin, color, open_font, write_png, CliError, CliResult, FontArgs, PaintArgs,
+    arg_or_stdin, color, open_font, warn_hinting_failures, write_png, CliError, CliResult,
+    FontArgs, PaintArgs,
 };
 use casteljau::font::Font;
 use casteljau::text::{parse_features, render, Align, RenderStyle, TextOptions};
@@ -57,7 +58,10 @@ pub fn run(a: Args) -> CliResult {
         } else {
             (0, None)
         };
-        fonts.push(open_font(&f.data, &f.name, face, var)?);
+        let mut font = open_font(f, face, var)?;
+        let (h, t) = a.font.hinting();
+        font.set_hinting(h, t);
+        fonts.push(font);
     }
     let align = match a.align {
         AlignArg::Left => Align::Left,
@@ -77,8 +81,12 @@ pub fn run(a: Args) -> CliResult {
         padding: a.padding,
         width: a.width,
         blend: a.paint.blend.into(),
+        subpixel: a.font.subpixel(),
     };
     let (img, lay) = render(&fonts, &text, &opts, &style).map_err(CliError::input)?;
+    for (font, f) in fonts.iter().zip(&files) {
+        warn_hinting_failures(font, &f.name);
+    }
     for c in &lay.missing {
         eprintln!(
             "casteljau: warning: no font has '{c}' (U+{:04X}); drawing .notdef",

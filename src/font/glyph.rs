@@ -102,16 +102,64 @@ impl Font {
         check_placement(px_per_em, dx, dy)?;
         if let Some((size, failures)) = self.hinted_size(px_per_em) {
             // Hinted outlines are in pixels already.
-            let Some(outline) = size.outline(self, glyph, failures)? else {
+            let Some(outline) = self.hinted_glyph(&size, glyph, failures)? else {
                 return Ok(());
             };
-            return rasterize_outline(outline, 1.0, dx, dy, tolerance, scratch, glyph.0, out);
+            return rasterize_outline(
+                outline,
+                (1.0, 1.0),
+                dx,
+                dy,
+                tolerance,
+                scratch,
+                glyph.0,
+                out,
+            );
         }
         let Some(outline) = self.outlines.get(self, glyph)? else {
             return Ok(());
         };
         let s = px_per_em / self.units_per_em().max(1) as f64;
-        rasterize_outline(outline, s, dx, dy, tolerance, scratch, glyph.0, out)
+        rasterize_outline(outline, (s, s), dx, dy, tolerance, scratch, glyph.0, out)
+    }
+
+    /// The glyph rasterized as [`Font::rasterize_subpixel`] does, with three times the
+    /// resolution in x (`horizontal`) or in y: its pixels are sub-pixels, and its `left` (or
+    /// `top`) is in them.
+    pub(crate) fn rasterize_stretched(
+        &self,
+        glyph: GlyphId,
+        px_per_em: f64,
+        dx: f64,
+        dy: f64,
+        horizontal: bool,
+        scratch: &mut Scratch,
+    ) -> Result<GlyphBitmap, FontError> {
+        check_placement(px_per_em, dx, dy)?;
+        let (kx, ky) = if horizontal { (3.0, 1.0) } else { (1.0, 3.0) };
+        let mut out = GlyphBitmap::default();
+        let tol = DEFAULT_TOLERANCE;
+        if let Some((size, failures)) = self.hinted_size(px_per_em) {
+            if let Some(o) = self.hinted_glyph(&size, glyph, failures)? {
+                rasterize_outline(
+                    o,
+                    (kx, ky),
+                    dx * kx,
+                    dy * ky,
+                    tol,
+                    scratch,
+                    glyph.0,
+                    &mut out,
+                )?;
+            }
+            return Ok(out);
+        }
+        if let Some(o) = self.outlines.get(self, glyph)? {
+            let s = px_per_em / self.units_per_em().max(1) as f64;
+            let scale = (s * kx, s * ky);
+            rasterize_outline(o, scale, dx * kx, dy * ky, tol, scratch, glyph.0, &mut out)?;
+        }
+        Ok(out)
     }
 
     /// Rasterize an outline of this font (from [`super::decode_outline`], font units) as
@@ -130,7 +178,16 @@ impl Font {
         check_placement(px_per_em, dx, dy)?;
         let s = px_per_em / self.units_per_em().max(1) as f64;
         let mut out = GlyphBitmap::default();
-        rasterize_outline(outline, s, dx, dy, tolerance, scratch, glyph.0, &mut out)?;
+        rasterize_outline(
+            outline,
+            (s, s),
+            dx,
+            dy,
+            tolerance,
+            scratch,
+            glyph.0,
+            &mut out,
+        )?;
         Ok(out)
     }
 }
@@ -168,13 +225,13 @@ fn check_placement(px_per_em: f64, dx: f64, dy: f64) -> Result<(), FontError> {
     Ok(())
 }
 
-/// Rasterize an outline (font units, y-up) at scale `s` (pixels per font unit) with the pen
-/// origin at `(dx, dy)` into a tight bitmap, `out`, empty on entry (its buffer is reused; it
+/// Rasterize an outline (font units, y-up) at scale `(sx, sy)` (pixels per font unit) with the
+/// pen origin at `(dx, dy)` into a tight bitmap, `out`, empty on entry (its buffer is reused; it
 /// stays empty after an error).
 #[allow(clippy::too_many_arguments)]
 fn rasterize_outline(
     o: &Outline,
-    s: f64,
+    (sx, sy): (f64, f64),
     dx: f64,
     dy: f64,
     tolerance: f64,
@@ -190,8 +247,8 @@ fn rasterize_outline(
     }
     // Pixel bounds of the control box (the outline lies inside it); y flips.
     let b = o.bounds;
-    let (x0, x1) = (floor(b.0 as f64 * s + dx), -floor(-(b.2 as f64 * s + dx)));
-    let (y0, y1) = (floor(dy - b.3 as f64 * s), -floor(-(dy - b.1 as f64 * s)));
+    let (x0, x1) = (floor(b.0 as f64 * sx + dx), -floor(-(b.2 as f64 * sx + dx)));
+    let (y0, y1) = (floor(dy - b.3 as f64 * sy), -floor(-(dy - b.1 as f64 * sy)));
     if !(x0.is_finite() && y0.is_finite() && x1.is_finite() && y1.is_finite()) {
         return Err(FontError::MalformedGlyph(gid));
     }
@@ -208,7 +265,9 @@ fn rasterize_outline(
     let (w, h) = (w as u32, h as u32);
     // Font units to bitmap pixels.
     let (ox, oy) = (dx - x0, dy - y0);
-    let px = move |p: (f32, f32)| Point::new(p.0 as f64 * s + ox, oy - p.1 as f64 * s);
+    let px = move |p: (f32, f32)| Point::new(p.0 as f64 * sx + ox, oy - p.1 as f64 * sy);
+    // Chord counts at the larger scale bound the flattening error in both directions.
+    let s = sx.max(sy);
     out.data.resize(w as usize * h as usize, 0);
     let data = &mut out.data[..];
     // An outline never proved (decoded without the cache): proving it costs less than the
@@ -255,8 +314,8 @@ impl<F: Fn((f32, f32)) -> Point + Copy> Lines for GlyphLines<'_, F> {
     }
 }
 
-/// Flatten an outline into a sink, mapping its points with `px`, a uniform scale by `s` (with a
-/// flip and a move, which leave chord counts alone).
+/// Flatten an outline into a sink, mapping its points with `px`, a scale by `s` at most in any
+/// direction (with a flip and a move, which leave chord counts alone).
 #[inline(always)]
 fn emit(
     o: &Outline,

@@ -9,7 +9,10 @@
 //!
 //! [`HintTarget::Light`] moves points vertically only (FreeType's `FT_LOAD_TARGET_LIGHT`), so
 //! glyphs keep their shapes and advances; [`HintTarget::Normal`] fits both directions
-//! (`FT_LOAD_TARGET_NORMAL`). A hinted glyph is fitted to whole pixels: text drawn with hinting
+//! (`FT_LOAD_TARGET_NORMAL`). As in FreeType, light hinting of a TrueType font is the automatic
+//! hinter's, whichever [`Hinting`] asks for it (FreeType's interpreter has no light mode, and
+//! its light target runs the automatic hinter on TrueType fonts); a CFF font's own hints run in
+//! light mode. A hinted glyph is fitted to whole pixels: text drawn with hinting
 //! puts baselines on whole pixels, and with the normal target pen positions too.
 
 use super::outline::{Outline, OutlineCache};
@@ -73,9 +76,12 @@ impl HintState {
 
 impl HintedSize {
     fn new(font: &Font, ppem: f32, (hinting, target): (Hinting, HintTarget)) -> HintedSize {
-        let options = match hinting {
-            Hinting::Auto => HintOptions::auto(),
-            _ => HintOptions::auto_fallback(),
+        let truetype = font.format == super::OutlineFormat::TrueType;
+        let auto = hinting == Hinting::Auto || (target == HintTarget::Light && truetype);
+        let options = if auto {
+            HintOptions::auto()
+        } else {
+            HintOptions::auto_fallback()
         };
         let target = match target {
             HintTarget::Light => RasterTarget::Light,
@@ -91,7 +97,7 @@ impl HintedSize {
 
     /// The hinted outline of `glyph`, in pixels (y-up), or the unhinted one scaled to pixels
     /// when hinting it fails (counted in `failures`).
-    pub(crate) fn outline(
+    fn outline(
         &self,
         font: &Font,
         glyph: GlyphId,
@@ -126,14 +132,19 @@ impl Font {
     /// use casteljau::font::{Font, HintTarget, Hinting};
     ///
     /// let mut font = Font::default_font();
-    /// font.set_hinting(Hinting::Full, HintTarget::Normal);
     /// let h = font.glyph_id('H').unwrap();
-    /// let bitmap = font.rasterize(h, 12.0)?;
-    /// // Hinted, H's stems fill whole pixel columns: each is 255 from top to bottom.
-    /// let solid_columns = (0..bitmap.width as usize)
-    ///     .filter(|&x| (0..bitmap.height as usize).all(|y| bitmap.data[y * bitmap.width as usize + x] == 255))
-    ///     .count();
-    /// assert!(solid_columns >= 2);
+    /// // Rows in which H's crossbar is solid between its stems.
+    /// let solid_rows = |b: &casteljau::font::GlyphBitmap| {
+    ///     let w = b.width as usize;
+    ///     (0..b.height as usize)
+    ///         .filter(|&y| b.data[y * w + 2..y * w + w - 2].iter().all(|&v| v == 255))
+    ///         .count()
+    /// };
+    /// // Unhinted at 12 px, the crossbar straddles two rows, neither of them solid.
+    /// assert_eq!(solid_rows(&font.rasterize(h, 12.0)?), 0);
+    /// // Hinted by the font's instructions, it is fitted to one whole row.
+    /// font.set_hinting(Hinting::Full, HintTarget::Normal);
+    /// assert_eq!(solid_rows(&font.rasterize(h, 12.0)?), 1);
     /// # Ok::<(), casteljau::font::FontError>(())
     /// ```
     pub fn set_hinting(&mut self, hinting: Hinting, target: HintTarget) {
@@ -151,6 +162,46 @@ impl Font {
         self.hinting
             .options
             .unwrap_or((Hinting::None, HintTarget::default()))
+    }
+
+    /// The outline of `glyph` as rasterizing draws it at `px_per_em`: hinted with the font's
+    /// hinting, in pixels (y-up, the pen at the origin, 1/64 px steps), or `None` without
+    /// hinting (the outline is then [`super::decode_outline`]'s, in font units) or for a glyph
+    /// with no outline.
+    ///
+    /// ```
+    /// use casteljau::font::{Font, HintTarget, Hinting};
+    ///
+    /// let mut font = Font::default_font();
+    /// font.set_hinting(Hinting::Full, HintTarget::Normal);
+    /// let h = font.glyph_id('H').unwrap();
+    /// let o = font.hinted_outline(h, 12.0)?.expect("H has an outline");
+    /// // Fitted vertically: the top and bottom on whole pixels.
+    /// assert_eq!((o.bounds.1, o.bounds.3), (0.0, 9.0));
+    /// # Ok::<(), casteljau::font::FontError>(())
+    /// ```
+    pub fn hinted_outline(
+        &self,
+        glyph: GlyphId,
+        px_per_em: f64,
+    ) -> Result<Option<Outline>, FontError> {
+        if !(px_per_em.is_finite() && px_per_em > 0.0 && px_per_em <= super::MAX_PX_PER_EM) {
+            return Err(FontError::InvalidSize(px_per_em));
+        }
+        let Some((size, failures)) = self.hinted_size(px_per_em) else {
+            return Ok(None);
+        };
+        Ok(size.outline(self, glyph, failures)?.cloned())
+    }
+
+    /// The hinted outline of `glyph` at the size's, for the rasterizer.
+    pub(crate) fn hinted_glyph<'s>(
+        &self,
+        size: &'s HintedSize,
+        glyph: GlyphId,
+        failures: &AtomicUsize,
+    ) -> Result<Option<&'s Outline>, FontError> {
+        size.outline(self, glyph, failures)
     }
 
     /// How many glyphs were drawn unhinted because the font's instructions failed on them (a

@@ -41,15 +41,17 @@
 
 mod glyph;
 mod hinting;
+mod lcd;
 mod outline;
 
 pub use glyph::GlyphBitmap;
 pub use hinting::{HintTarget, Hinting};
+pub use lcd::{lcd_filter, LcdBitmap, Subpixel, LCD_FILTER};
 pub use outline::{decode_outline, glyph_path, Outline, Verb};
 
 use core::fmt;
 use skrifa::raw::types::NameId;
-use skrifa::{ScalerFont, Tag};
+use skrifa::Tag;
 use std::sync::Arc;
 
 /// A glyph's index in its font.
@@ -190,8 +192,10 @@ pub struct Font {
     format: OutlineFormat,
     /// The user coordinates set so far, in the order they were set.
     variations: Vec<(Tag, f32)>,
-    /// Unhinted, in font units: the outlines' decoder.
-    scaler: Arc<ScalerFont>,
+    /// The TrueType outlines' decoder (for a `glyf` font).
+    glyf: Option<Arc<outline::GlyfDecoder>>,
+    /// The CFF subfonts read so far, at the current variation.
+    subfonts: Arc<outline::SubfontCache>,
     /// Outlines decoded so far at the current variation (shared by clones until one of them
     /// changes its variation).
     outlines: Arc<outline::OutlineCache>,
@@ -268,8 +272,15 @@ impl Font {
             Some(skrifa::OutlineSource::Cff2) => OutlineFormat::Cff2,
             _ => return Err(FontError::NoOutlines),
         };
+        let glyf = match format {
+            OutlineFormat::TrueType => {
+                Some(Arc::new(outline::GlyfDecoder::new(&font, face_index)?))
+            }
+            _ => None,
+        };
         Ok(Font {
-            scaler: Arc::new(ScalerFont::force_unhinted(font.clone(), None)),
+            glyf,
+            subfonts: Default::default(),
             font,
             face_index,
             format,
@@ -424,8 +435,8 @@ impl Font {
     /// The font moved to another instance: the decoded outlines and the hinted sizes belong to
     /// the old one.
     fn set_instance(&mut self, font: skrifa::Font) {
-        self.scaler = Arc::new(ScalerFont::force_unhinted(font.clone(), None));
         self.font = font;
+        self.subfonts = Default::default();
         self.outlines = Default::default();
         self.hinting = self.hinting.cleared();
     }

@@ -394,11 +394,45 @@ fn collector() -> Collector {
 }
 
 /// The collected outline, or the error of a draw that failed or sent a bad point.
-fn collected<E>(c: Collector, drawn: Result<(), E>, glyph: GlyphId) -> Result<Option<Outline>, FontError> {
+fn collected<E>(
+    c: Collector,
+    drawn: Result<(), E>,
+    glyph: GlyphId,
+) -> Result<Option<Outline>, FontError> {
     if drawn.is_err() || c.bad {
         return Err(FontError::MalformedGlyph(glyph.0));
     }
     Ok((!c.o.verbs.is_empty()).then_some(c.o))
+}
+
+/// skrifa's TrueType outlines of a font, made once and kept with the font they borrow from.
+#[derive(yoke::Yokeable)]
+struct GlyfOutlines<'a>(skrifa::outline::OutlineGlyphCollection<'a>);
+
+/// The TrueType decoder of a font: its outline collection, shared by the font's clones (the
+/// variation is given at each draw).
+pub(crate) struct GlyfDecoder(yoke::Yoke<GlyfOutlines<'static>, Box<skrifa::Font>>);
+
+impl GlyfDecoder {
+    pub(crate) fn new(font: &skrifa::Font, face_index: u32) -> Result<GlyfDecoder, FontError> {
+        use skrifa::MetadataProvider;
+        yoke::Yoke::try_attach_to_cart(Box::new(font.clone()), |f: &skrifa::Font| {
+            let bytes = match f.source() {
+                skrifa::font::Source::Blob(b) => b.as_ref(),
+                skrifa::font::Source::TableFunction(_) => &[],
+            };
+            let data = skrifa::FontRef::from_index(bytes, face_index)
+                .map_err(|e| FontError::Parse(e.to_string()))?;
+            Ok(GlyfOutlines(data.outline_glyphs()))
+        })
+        .map(GlyfDecoder)
+    }
+}
+
+impl core::fmt::Debug for GlyfDecoder {
+    fn fmt(&self, f: &mut core::fmt::Formatter<'_>) -> core::fmt::Result {
+        f.write_str("GlyfDecoder")
+    }
 }
 
 /// A TrueType outline, drawn by skrifa in floating point (its HarfBuzz path style: deltas and
@@ -406,11 +440,10 @@ fn collected<E>(c: Collector, drawn: Result<(), E>, glyph: GlyphId) -> Result<Op
 fn decode_glyf(font: &Font, glyph: GlyphId) -> Result<Option<Outline>, FontError> {
     use skrifa::instance::{LocationRef, Size};
     use skrifa::outline::{pen::PathStyle, DrawSettings};
-    use skrifa::MetadataProvider;
-    let data = skrifa::FontRef::from_index(font.bytes(), font.face_index)
-        .map_err(|e| FontError::Parse(e.to_string()))?;
-    let outlines = data.outline_glyphs();
-    let Some(g) = outlines.get(glyph.into()) else {
+    let Some(decoder) = &font.glyf else {
+        return Err(FontError::NoOutlines);
+    };
+    let Some(g) = decoder.0.get().0.get(glyph.into()) else {
         return Ok(None);
     };
     let location = LocationRef::new(font.font.normalized_coords());
@@ -429,6 +462,12 @@ fn decode_glyf(font: &Font, glyph: GlyphId) -> Result<Option<Outline>, FontError
     collected(c, drawn.map(|_| ()), glyph)
 }
 
+/// The CFF subfonts of a font at one variation, read on first use (a private dictionary each).
+#[derive(Debug, Default)]
+pub(crate) struct SubfontCache {
+    slots: OnceLock<Box<[OnceLock<Option<skrifa::raw::ps::cff::Subfont>>]>>,
+}
+
 /// A CFF or CFF2 charstring, evaluated by read-fonts, its 16.16 values taken as they are (with
 /// the font matrix, where there is one, applied in `f64`).
 fn decode_charstring(font: &Font, glyph: GlyphId) -> Result<Option<Outline>, FontError> {
@@ -443,7 +482,18 @@ fn decode_charstring(font: &Font, glyph: GlyphId) -> Result<Option<Outline>, Fon
     let coords = font.font.normalized_coords();
     let bad = || FontError::MalformedGlyph(glyph.0);
     let index = cff.subfont_index(gid).ok_or_else(bad)?;
-    let subfont = cff.subfont(index, coords).map_err(|_| bad())?;
+    let slots = font.subfonts.slots.get_or_init(|| {
+        (0..cff.num_subfonts().max(1))
+            .map(|_| OnceLock::new())
+            .collect()
+    });
+    let subfont = match slots.get(index as usize) {
+        Some(slot) => *slot
+            .get_or_init(|| cff.subfont(index, coords).ok())
+            .as_ref()
+            .ok_or_else(bad)?,
+        None => cff.subfont(index, coords).map_err(|_| bad())?,
+    };
     let t = cff.transform(&subfont, None);
     let fixed = |v: skrifa::raw::types::Fixed| v.to_bits() as f64 / 65536.0;
     let m = t.matrix.elements().map(fixed);
@@ -484,7 +534,8 @@ impl<F: Fn(Fixed, Fixed) -> (f32, f32)> skrifa::raw::ps::charstring::CommandSink
         skrifa::PathSink::line_to(&mut self.c, x, y);
     }
     fn curve_to(&mut self, x1: Fixed, y1: Fixed, x2: Fixed, y2: Fixed, x: Fixed, y: Fixed) {
-        let ((x1, y1), (x2, y2), (x, y)) = ((self.map)(x1, y1), (self.map)(x2, y2), (self.map)(x, y));
+        let ((x1, y1), (x2, y2), (x, y)) =
+            ((self.map)(x1, y1), (self.map)(x2, y2), (self.map)(x, y));
         skrifa::PathSink::curve_to(&mut self.c, x1, y1, x2, y2, x, y);
     }
     fn close(&mut self) {

@@ -490,6 +490,87 @@ impl Pixmap {
         }
     }
 
+    /// Composite `color` through a sub-pixel coverage (three linear coverages per pixel, red,
+    /// green, blue: [`crate::font::LcdBitmap`]'s), each channel through its own, with the
+    /// top-left at `(left, top)`. The alpha takes the largest of the three. In
+    /// [`BlendSpace::Srgb`] the channels mix as encoded, in [`BlendSpace::Linear`] in linear
+    /// light.
+    ///
+    /// ```
+    /// use casteljau::image::{BlendSpace, Color, Pixmap};
+    ///
+    /// let mut p = Pixmap::new(1, 1)?;
+    /// p.fill(Color::WHITE);
+    /// // Black through red fully covered, green half, blue not at all.
+    /// p.draw_lcd_coverage(&[[255, 128, 0]], 1, 1, 0, 0, Color::BLACK, BlendSpace::Srgb);
+    /// assert_eq!(p.pixel(0, 0), Some([0, 127, 255, 255]));
+    /// # Ok::<(), casteljau::raster::RasterError>(())
+    /// ```
+    #[allow(clippy::too_many_arguments)] // the same inputs as draw_coverage's
+    pub fn draw_lcd_coverage(
+        &mut self,
+        data: &[[u8; 3]],
+        mw: u32,
+        mh: u32,
+        left: i64,
+        top: i64,
+        color: Color,
+        blend: BlendSpace,
+    ) {
+        let (w, h) = (self.width as i64, self.height as i64);
+        let x0 = left.max(0);
+        let x1 = (left + mw as i64).min(w);
+        if x1 <= x0 || data.len() < mw as usize * mh as usize {
+            return;
+        }
+        let ca = color.a as f32 / 255.0;
+        let src = [color.r, color.g, color.b];
+        let px = self.bytes_mut();
+        for my in 0..mh as i64 {
+            let y = top + my;
+            if y < 0 || y >= h {
+                continue;
+            }
+            for x in x0..x1 {
+                let c = data[(my * mw as i64 + (x - left)) as usize];
+                if c == [0, 0, 0] {
+                    continue;
+                }
+                let o = ((y * w + x) * 4) as usize;
+                let p = &mut px[o..o + 4];
+                let da = p[3] as f32 / 255.0;
+                let a_max = ca * c.iter().copied().max().unwrap_or(0) as f32 / 255.0;
+                let oa = a_max + da * (1.0 - a_max);
+                let mut out = [0u8; 4];
+                for k in 0..3 {
+                    let a = ca * c[k] as f32 / 255.0;
+                    let v = match blend {
+                        // Premultiplied encoded values.
+                        BlendSpace::Srgb => {
+                            src[k] as f32 / 255.0 * a + p[k] as f32 / 255.0 * (1.0 - a)
+                        }
+                        BlendSpace::Linear => {
+                            let dl = if p[3] == 0 {
+                                0.0
+                            } else {
+                                srgb_to_linear(
+                                    ((p[k] as u32 * 255 + p[3] as u32 / 2) / p[3] as u32).min(255)
+                                        as u8,
+                                )
+                            };
+                            let l = (srgb_to_linear(src[k]) * a + dl * da * (1.0 - a))
+                                / oa.max(f32::MIN_POSITIVE);
+                            linear_to_srgb(l.min(1.0)) as f32 / 255.0 * oa
+                        }
+                    };
+                    out[k] = (v.min(oa) * 255.0 + 0.5) as u8;
+                }
+                out[3] = (oa * 255.0 + 0.5) as u8;
+                p.copy_from_slice(&out);
+            }
+        }
+    }
+
     /// Straight-alpha RGBA bytes (what PNG stores).
     pub fn to_straight_rgba(&self) -> Vec<u8> {
         let mut out = self.bytes().to_vec();

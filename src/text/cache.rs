@@ -1,7 +1,7 @@
 //! The glyph cache.
 
 use super::SUBPIXEL_STEPS;
-use crate::font::{Font, FontError, GlyphBitmap, GlyphId};
+use crate::font::{Font, FontError, GlyphBitmap, GlyphId, LcdBitmap, Subpixel};
 use std::collections::HashMap;
 
 /// Cache of rasterized glyphs keyed by font, glyph, size and sub-pixel phase: a glyph repeated
@@ -9,6 +9,7 @@ use std::collections::HashMap;
 #[derive(Debug, Default)]
 pub struct GlyphCache {
     map: HashMap<(usize, u16, u64, u8, u8), GlyphBitmap>,
+    lcd: HashMap<(usize, u16, u64, u8, u8, Subpixel), LcdBitmap>,
     misses: usize,
     hits: usize,
 }
@@ -48,5 +49,29 @@ impl GlyphCache {
             self.map.insert(key, bm);
         }
         Ok(&self.map[&key])
+    }
+
+    /// [`GlyphCache::get`] for sub-pixel coverage in the display order `order`.
+    #[allow(clippy::too_many_arguments)] // get's inputs and the order
+    pub fn get_lcd(
+        &mut self,
+        font: &Font,
+        font_index: usize,
+        glyph: GlyphId,
+        size: f64,
+        px: u8,
+        py: u8,
+        order: Subpixel,
+    ) -> Result<&LcdBitmap, FontError> {
+        let key = (font_index, glyph.0, size.to_bits(), px, py, order);
+        if self.lcd.contains_key(&key) {
+            self.hits += 1;
+        } else {
+            self.misses += 1;
+            let s = SUBPIXEL_STEPS as f64;
+            let bm = font.rasterize_lcd(glyph, size, px as f64 / s, py as f64 / s, order)?;
+            self.lcd.insert(key, bm);
+        }
+        Ok(&self.lcd[&key])
     }
 }

@@ -36,7 +36,7 @@ pub use cache::GlyphCache;
 /// [`parse_features`].
 pub use harfrust::Feature;
 
-use crate::font::{Font, GlyphId};
+use crate::font::{Font, GlyphId, HintTarget, Hinting, Subpixel};
 use crate::image::{BlendSpace, Color, Pixmap};
 use core::fmt;
 
@@ -345,6 +345,31 @@ fn break_lines(items: Vec<Item>, wrap: Option<f64>, lines: &mut Vec<(Vec<Item>, 
     lines.push((line, w));
 }
 
+/// Where a glyph's pen lands: the whole pixel and the sub-pixel phase (in
+/// `1/SUBPIXEL_STEPS` px) of `(px, py)`. A hinted font's glyphs are fitted to whole pixels, so
+/// they land on whole pixel rows, and with [`HintTarget::Normal`] on whole columns too.
+fn pen_phase(font: &Font, px: f64, py: f64) -> (i64, i64, u8, u8) {
+    let steps = SUBPIXEL_STEPS as f64;
+    let (hinting, target) = font.hinting();
+    let phase = |v: f64, snap: bool| -> (i64, u8) {
+        if snap {
+            return (v.round() as i64, 0);
+        }
+        let i = v.floor();
+        let f = ((v - i) * steps).round();
+        // A phase that rounds up to a whole pixel moves to the next pixel's phase 0.
+        if f >= steps {
+            (i as i64 + 1, 0)
+        } else {
+            (i as i64, f as u8)
+        }
+    };
+    let hinted = hinting != Hinting::None;
+    let (ix, fx) = phase(px, hinted && target == HintTarget::Normal);
+    let (iy, fy) = phase(py, hinted);
+    (ix, iy, fx, fy)
+}
+
 /// Draw a layout into a pixmap with its top-left at `(ox, oy)`, rasterizing glyphs through
 /// `cache`.
 #[allow(clippy::too_many_arguments)] // each is a separate input of the draw; none is optional
@@ -359,22 +384,9 @@ pub fn draw(
     cache: &mut GlyphCache,
 ) -> Result<(), crate::font::FontError> {
     for g in &layout.glyphs {
-        let (px, py) = (ox + g.x, oy + g.y);
-        let steps = SUBPIXEL_STEPS as f64;
-        let (ix, iy) = (px.floor(), py.floor());
-        let (fx, fy) = (((px - ix) * steps).round(), ((py - iy) * steps).round());
-        // A phase that rounds up to a whole pixel moves to the next pixel's phase 0.
-        let (ix, fx) = if fx >= steps {
-            (ix + 1.0, 0.0)
-        } else {
-            (ix, fx)
-        };
-        let (iy, fy) = if fy >= steps {
-            (iy + 1.0, 0.0)
-        } else {
-            (iy, fy)
-        };
-        let bm = cache.get(&fonts[g.font], g.font, g.glyph, size, fx as u8, fy as u8)?;
+        let font = &fonts[g.font];
+        let (ix, iy, fx, fy) = pen_phase(font, ox + g.x, oy + g.y);
+        let bm = cache.get(font, g.font, g.glyph, size, fx, fy)?;
         if bm.width == 0 {
             continue;
         }
@@ -382,8 +394,42 @@ pub fn draw(
             &bm.data,
             bm.width,
             bm.height,
-            ix as i64 + bm.left as i64,
-            iy as i64 + bm.top as i64,
+            ix + bm.left as i64,
+            iy + bm.top as i64,
+            color,
+            blend,
+        );
+    }
+    Ok(())
+}
+
+/// [`draw`] for an LCD display whose sub-pixels are in `order`: each glyph's coverage per
+/// colour channel ([`Font::rasterize_lcd`]), composited channel by channel.
+#[allow(clippy::too_many_arguments)] // draw's inputs and the order
+pub fn draw_lcd(
+    target: &mut Pixmap,
+    fonts: &[Font],
+    layout: &Layout,
+    size: f64,
+    (ox, oy): (f64, f64),
+    color: Color,
+    blend: BlendSpace,
+    order: Subpixel,
+    cache: &mut GlyphCache,
+) -> Result<(), crate::font::FontError> {
+    for g in &layout.glyphs {
+        let font = &fonts[g.font];
+        let (ix, iy, fx, fy) = pen_phase(font, ox + g.x, oy + g.y);
+        let bm = cache.get_lcd(font, g.font, g.glyph, size, fx, fy, order)?;
+        if bm.width == 0 {
+            continue;
+        }
+        target.draw_lcd_coverage(
+            &bm.data,
+            bm.width,
+            bm.height,
+            ix + bm.left as i64,
+            iy + bm.top as i64,
             color,
             blend,
         );
@@ -404,6 +450,9 @@ pub struct RenderStyle {
     pub width: Option<u32>,
     /// Compositing space. Default: the sRGB-encoded values.
     pub blend: BlendSpace,
+    /// Sub-pixel (LCD) rendering for a display with this order of sub-pixels. Default: none
+    /// (grayscale coverage).
+    pub subpixel: Option<Subpixel>,
 }
 
 impl Default for RenderStyle {
@@ -414,6 +463,7 @@ impl Default for RenderStyle {
             padding: 16,
             width: None,
             blend: BlendSpace::Srgb,
+            subpixel: None,
         }
     }
 }
@@ -475,16 +525,15 @@ pub fn render(
     let mut img = Pixmap::new(w as u32, h as u32).map_err(RenderError::Raster)?;
     img.fill(style.background);
     let mut cache = GlyphCache::new();
-    draw(
-        &mut img,
-        fonts,
-        &lay,
-        opts.size,
-        (pad, pad),
-        style.color,
-        style.blend,
-        &mut cache,
-    )
+    let (size, origin, color, blend) = (opts.size, (pad, pad), style.color, style.blend);
+    match style.subpixel {
+        None => draw(
+            &mut img, fonts, &lay, size, origin, color, blend, &mut cache,
+        ),
+        Some(order) => draw_lcd(
+            &mut img, fonts, &lay, size, origin, color, blend, order, &mut cache,
+        ),
+    }
     .map_err(RenderError::Font)?;
     Ok((img, lay))
 }

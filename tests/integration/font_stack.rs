@@ -147,7 +147,10 @@ fn normalized(font: &Font) -> Vec<i16> {
 }
 
 fn normalized_ttf(face: &ttf_parser::Face<'_>) -> Vec<i16> {
-    face.variation_coordinates().iter().map(|c| c.get()).collect()
+    face.variation_coordinates()
+        .iter()
+        .map(|c| c.get())
+        .collect()
 }
 
 /// The instances checked: the default, and every axis near a quarter and near nine tenths of
@@ -168,7 +171,10 @@ fn instances(font: &Font, data: &[u8], face: u32) -> Vec<Vec<(String, f32)>> {
                 .iter()
                 .map(|a| {
                     let span = a.max - a.min;
-                    (a.tag.clone(), (a.min + t * span + step as f32 * span / 8192.0).min(a.max))
+                    (
+                        a.tag.clone(),
+                        (a.min + t * span + step as f32 * span / 8192.0).min(a.max),
+                    )
                 })
                 .collect();
             let mut ours = font.clone();
@@ -194,11 +200,21 @@ fn instances(font: &Font, data: &[u8], face: u32) -> Vec<Vec<(String, f32)>> {
 /// specification says; ttf-parser truncates to 13,762.
 #[test]
 fn normalized_coordinates_are_rounded_to_2_14_as_the_specification_says() {
-    let data = std::fs::read(Path::new(env!("CARGO_MANIFEST_DIR")).join("fonts/Inter-roman.var.ttf"))
-        .unwrap();
+    let data =
+        std::fs::read(Path::new(env!("CARGO_MANIFEST_DIR")).join("fonts/Inter-roman.var.ttf"))
+            .unwrap();
     let mut font = Font::from_bytes(&data, 0).unwrap();
-    for (v, expected) in [(820.0f32, 13_763i16), (300.0, -5_461), (900.0, 16_384), (100.0, -16_384)] {
-        let t = if v >= 400.0 { (v - 400.0) / 500.0 } else { (v - 400.0) / 300.0 };
+    for (v, expected) in [
+        (820.0f32, 13_763i16),
+        (300.0, -5_461),
+        (900.0, 16_384),
+        (100.0, -16_384),
+    ] {
+        let t = if v >= 400.0 {
+            (v - 400.0) / 500.0
+        } else {
+            (v - 400.0) / 300.0
+        };
         assert_eq!((t as f64 * 16384.0).round() as i16, expected, "{v}");
         font.set_variation("wght", v).unwrap();
         assert_eq!(normalized(&font), vec![expected], "{v}");
@@ -265,7 +281,9 @@ fn every_glyph_of_every_committed_font_has_ttf_parsers_points() {
                     }
                     let (ad_ours, ad_theirs) = (
                         ours.advance(GlyphId(g)),
-                        theirs.glyph_hor_advance(ttf_parser::GlyphId(g)).unwrap_or(0) as f32,
+                        theirs
+                            .glyph_hor_advance(ttf_parser::GlyphId(g))
+                            .unwrap_or(0) as f32,
                     );
                     if (ad_ours - ad_theirs).abs() > 0.5 {
                         report.push(format!(
@@ -306,4 +324,3 @@ const VARIED_TOLERANCE: f32 = 1.0 / 512.0;
 /// a charstring's additions (each rounds to 2⁻¹⁶ in one, and to 2⁻¹⁴ at a magnitude of 1,000
 /// in the other).
 const CFF_TOLERANCE: f32 = 1.0 / 512.0;
-

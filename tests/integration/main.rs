@@ -11,6 +11,7 @@ mod fonts;
 mod glyph_oracle;
 mod glyphs;
 mod golden;
+mod hinting_lcd;
 mod strokes;
 mod surfaces;
 mod svg_documents;
