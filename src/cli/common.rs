@@ -31,6 +31,9 @@ pub struct FontArgs {
     /// three times the resolution across the stripes, through FreeType's default filter.
     #[arg(long, value_enum)]
     pub subpixel: Option<SubpixelArg>,
+    /// The CPAL palette colour glyphs (emoji) are drawn with; 0 is the font's first.
+    #[arg(long, default_value_t = 0)]
+    pub palette: u16,
 }
 
 /// `--hinting`.
@@ -83,12 +86,19 @@ impl FontArgs {
     }
 }
 
-/// One warning line for a font whose hinting failed on some glyphs (drawn unhinted).
+/// One warning line for a font whose hinting failed on some glyphs (drawn unhinted), and one
+/// for one whose colour glyphs failed (drawn as outlines).
 pub fn warn_hinting_failures(font: &Font, name: &str) {
     let n = font.hinting_failures();
     if n > 0 {
         eprintln!(
             "casteljau: warning: {name}: the font's hinting failed on {n} glyph(s); drawn unhinted"
+        );
+    }
+    let n = font.color_failures();
+    if n > 0 {
+        eprintln!(
+            "casteljau: warning: {name}: {n} colour glyph(s) are malformed; drawn as outlines"
         );
     }
 }

@@ -26,7 +26,8 @@ pub struct Args {
     #[arg(long)]
     json: bool,
     /// Draw an enlarged view of the outline instead: on-curve points, control points and the
-    /// flattened polyline over the coverage.
+    /// flattened polyline over the coverage. Without it, a colour glyph (emoji) is drawn in
+    /// its colours, as RGBA.
     #[arg(long)]
     outline: bool,
 }
@@ -49,6 +50,33 @@ pub fn run(a: Args) -> CliResult {
             file.name, c as u32
         ))
     })?;
+    if font.color_format(gid).is_some() && !a.outline {
+        let options = casteljau::font::ColorOptions {
+            palette: a.font.palette,
+            ..Default::default()
+        };
+        match font.color_glyph(gid, a.font_size, 0.0, 0.0, &options) {
+            Ok(Some(g)) => {
+                if a.json {
+                    out!(
+                        "{{\"glyph_id\":{},\"left\":{},\"top\":{},\"width\":{},\"height\":{},\"advance\":{},\"color\":true}}",
+                        gid.0,
+                        g.left,
+                        g.top,
+                        g.pixmap.width(),
+                        g.pixmap.height(),
+                        font.advance_px(gid, a.font_size)
+                    );
+                }
+                return write_png(g.pixmap.encode_png(), &a.output);
+            }
+            Ok(None) => {}
+            Err(e) => eprintln!(
+                "casteljau: warning: {}: {e}; drawing its outline",
+                file.name
+            ),
+        }
+    }
     if let Some(order) = a.font.subpixel() {
         if a.outline {
             return Err(CliError::input(

@@ -82,6 +82,7 @@ pub fn run(a: Args) -> CliResult {
         width: a.width,
         blend: a.paint.blend.into(),
         subpixel: a.font.subpixel(),
+        palette: a.font.palette,
     };
     let (img, lay) = render(&fonts, &text, &opts, &style).map_err(CliError::input)?;
     for (font, f) in fonts.iter().zip(&files) {

@@ -39,11 +39,13 @@
 //! # Ok::<(), casteljau::font::FontError>(())
 //! ```
 
+mod color;
 mod glyph;
 mod hinting;
 mod lcd;
 mod outline;
 
+pub use color::{ColorFormat, ColorGlyph, ColorOptions, MAX_PAINT_OPERATIONS};
 pub use glyph::GlyphBitmap;
 pub use hinting::{HintTarget, Hinting};
 pub use lcd::{lcd_filter, LcdBitmap, Subpixel, LCD_FILTER};
@@ -87,7 +89,7 @@ pub enum FontError {
         /// How many faces the file holds.
         count: u32,
     },
-    /// The font has no outlines (no `glyf`, `CFF ` or `CFF2` table): a bitmap-only font.
+    /// The font has no outlines (no `glyf`, `CFF ` or `CFF2` table) and no colour bitmaps.
     NoOutlines,
     /// A variation axis the font does not have.
     UnknownAxis(String),
@@ -114,10 +116,7 @@ impl fmt::Display for FontError {
                 )
             }
             FontError::NoOutlines => {
-                write!(
-                    f,
-                    "the font has no outlines (bitmap-only fonts are not supported)"
-                )
+                write!(f, "the font has no outlines and no colour bitmaps")
             }
             FontError::UnknownAxis(t) => write!(f, "the font has no variation axis '{t}'"),
             FontError::UnknownInstance(n) => write!(f, "the font has no named instance '{n}'"),
@@ -143,6 +142,9 @@ pub enum OutlineFormat {
     Cff,
     /// `CFF2`: cubic, variable.
     Cff2,
+    /// No outlines: every glyph is a colour bitmap (`CBDT` or `sbix`), drawn with
+    /// [`Font::color_glyph`].
+    Bitmap,
 }
 
 impl fmt::Display for OutlineFormat {
@@ -151,6 +153,7 @@ impl fmt::Display for OutlineFormat {
             OutlineFormat::TrueType => "TrueType",
             OutlineFormat::Cff => "CFF",
             OutlineFormat::Cff2 => "CFF2",
+            OutlineFormat::Bitmap => "bitmap",
         })
     }
 }
@@ -201,6 +204,8 @@ pub struct Font {
     outlines: Arc<outline::OutlineCache>,
     /// Hinting, and the hinted outlines per size.
     hinting: hinting::HintState,
+    /// Colour glyphs that failed to draw (drawn as outlines).
+    color_failures: Arc<std::sync::atomic::AtomicUsize>,
 }
 
 impl fmt::Debug for Font {
@@ -270,6 +275,7 @@ impl Font {
             Some(skrifa::OutlineSource::Glyf) => OutlineFormat::TrueType,
             Some(skrifa::OutlineSource::Cff) => OutlineFormat::Cff,
             Some(skrifa::OutlineSource::Cff2) => OutlineFormat::Cff2,
+            _ if !font.bitmap_strikes().is_empty() => OutlineFormat::Bitmap,
             _ => return Err(FontError::NoOutlines),
         };
         let glyf = match format {
@@ -287,6 +293,7 @@ impl Font {
             variations: Vec::new(),
             outlines: Default::default(),
             hinting: Default::default(),
+            color_failures: Default::default(),
         })
     }
 

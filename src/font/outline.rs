@@ -375,6 +375,7 @@ pub fn decode_outline(font: &Font, glyph: GlyphId) -> Result<Option<Outline>, Fo
     let decoded = super::guarded(|| match font.format {
         super::OutlineFormat::TrueType => decode_glyf(font, glyph),
         super::OutlineFormat::Cff | super::OutlineFormat::Cff2 => decode_charstring(font, glyph),
+        super::OutlineFormat::Bitmap => Ok(None),
     });
     decoded.unwrap_or(Err(FontError::MalformedGlyph(glyph.0)))
 }

@@ -36,7 +36,7 @@ pub use blend::BlendMode;
 pub(crate) use shader::encode_f32;
 pub use shader::{
     ColorInterpolation, FilterQuality, Gradient, GradientStop, LinearGradient, Pattern,
-    RadialGradient, Shader, SpreadMode,
+    RadialGradient, Shader, SpreadMode, SweepGradient,
 };
 
 use crate::image::Color;

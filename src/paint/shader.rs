@@ -684,6 +684,8 @@ pub enum Shader<'a> {
     LinearGradient(LinearGradient),
     /// A two-point conical gradient.
     RadialGradient(RadialGradient),
+    /// A sweep (conic) gradient.
+    SweepGradient(SweepGradient),
     /// A pattern of pixels.
     Pattern(Pattern<'a>),
 }
@@ -695,6 +697,7 @@ impl Shader<'_> {
             Shader::Solid(_) => Affine::IDENTITY,
             Shader::LinearGradient(g) => g.transform,
             Shader::RadialGradient(g) => g.transform,
+            Shader::SweepGradient(g) => g.transform,
             Shader::Pattern(p) => p.transform,
         }
     }
@@ -723,6 +726,7 @@ impl Shader<'_> {
                 Some(t) => g.gradient.color_at(t as f32),
                 None => [0.0; 4],
             },
+            Shader::SweepGradient(g) => g.gradient.color_at(g.t_at(q) as f32),
             Shader::Pattern(p) => p.sample(q),
         }
     }
@@ -756,6 +760,12 @@ impl Shader<'_> {
                     };
                 }
             }
+            Shader::SweepGradient(g) => {
+                for (i, o) in out.iter_mut().enumerate() {
+                    let q = Point::new(p0.x + a * i as f64, p0.y + b * i as f64);
+                    *o = g.gradient.color_at(g.t_at(q) as f32);
+                }
+            }
             Shader::Pattern(pat)
                 if pat.quality == FilterQuality::Nearest && a == 1.0 && b == 0.0 =>
             {
@@ -775,6 +785,83 @@ impl Shader<'_> {
     pub(crate) fn device_to_local(&self, to_device: &Affine) -> Option<Affine> {
         let inv = (*to_device * self.transform()).inverse()?;
         inv.is_finite().then_some(inv)
+    }
+}
+
+/// A sweep (conic) gradient around a centre: `t` runs from 0 at `start_angle` to 1 at
+/// `end_angle`, in degrees, measured from the +x axis toward the +y axis of the gradient's own
+/// space (counter-clockwise in a y-up space such as a font's, as `COLR`'s sweep gradients are
+/// given); the spread mode says what lies outside. The colour at the centre itself is the one
+/// at angle 0.
+#[derive(Clone, Debug, PartialEq)]
+pub struct SweepGradient {
+    center: Point,
+    start_angle: f64,
+    end_angle: f64,
+    gradient: Gradient,
+    transform: Affine,
+}
+
+impl SweepGradient {
+    /// A sweep gradient. Equal angles paint as a padded gradient of zero length does: the
+    /// first stop's colour before the angle, the last one's after.
+    ///
+    /// Errors: a centre, angles or a transform that are not finite.
+    ///
+    /// ```
+    /// use casteljau::paint::{Gradient, GradientStop, Shader, SweepGradient};
+    /// use casteljau::{Affine, Color, Point};
+    ///
+    /// let g = Gradient::new(vec![
+    ///     GradientStop::new(0.0, Color::BLACK),
+    ///     GradientStop::new(1.0, Color::WHITE),
+    /// ])
+    /// .unwrap();
+    /// let c = Point::new(0.0, 0.0);
+    /// let shader = SweepGradient::new(c, 0.0, 360.0, g, Affine::IDENTITY).unwrap();
+    /// // A quarter of the way round, on the +y axis: t = ¼.
+    /// assert_eq!(shader.color_at(Point::new(0.0, 10.0)), [0.25, 0.25, 0.25, 1.0]);
+    /// ```
+    #[allow(clippy::new_ret_no_self)]
+    pub fn new(
+        center: Point,
+        start_angle: f64,
+        end_angle: f64,
+        gradient: Gradient,
+        transform: Affine,
+    ) -> Result<Shader<'static>, PaintError> {
+        if !center.is_finite()
+            || !start_angle.is_finite()
+            || !end_angle.is_finite()
+            || !transform.is_finite()
+        {
+            return Err(PaintError::NonFinite("gradient coordinate"));
+        }
+        if gradient.offsets.len() == 1 {
+            return Ok(Shader::Solid(gradient.last_color()));
+        }
+        Ok(Shader::SweepGradient(SweepGradient {
+            center,
+            start_angle,
+            end_angle,
+            gradient,
+            transform,
+        }))
+    }
+
+    /// `t` at a point of the gradient's space (before the spread mode).
+    #[inline(always)]
+    fn t_at(&self, p: Point) -> f64 {
+        let d = p - self.center;
+        let mut a = d.y.atan2(d.x).to_degrees();
+        if a < 0.0 {
+            a += 360.0;
+        }
+        let span = self.end_angle - self.start_angle;
+        if span == 0.0 {
+            return if a < self.start_angle { -1.0 } else { 2.0 };
+        }
+        (a - self.start_angle) / span
     }
 }
 

@@ -119,6 +119,11 @@ pub(super) fn children(
     }
 }
 
+/// Draw one node.
+pub(super) fn node(node: &usvg::Node, transform: Affine, pixmap: &mut Pixmap, ctx: &mut Context) {
+    node_into(node, transform, pixmap, ctx)
+}
+
 fn node_into(node: &usvg::Node, transform: Affine, pixmap: &mut Pixmap, ctx: &mut Context) {
     match node {
         usvg::Node::Group(g) => group_into(g, transform, pixmap, ctx),

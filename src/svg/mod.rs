@@ -492,6 +492,33 @@ pub fn render(tree: &usvg::Tree, transform: &Affine, pixmap: &mut Pixmap) -> Vec
     ctx.finish()
 }
 
+/// Draw one node of a tree (an element found with `usvg::Tree::node_by_id`) as the whole
+/// document would draw it, its ancestors' transforms included, and nothing else.
+pub(crate) fn render_node(
+    node: &usvg::Node,
+    transform: &Affine,
+    pixmap: &mut Pixmap,
+) -> Vec<Warning> {
+    let mut ctx = draw::Context::new();
+    // The node's ancestors' transform: its absolute one less its own (a group's).
+    let own = match node {
+        usvg::Node::Group(g) => g.transform(),
+        _ => usvg::Transform::identity(),
+    };
+    let parents = own
+        .invert()
+        .map(|inv| node.abs_transform().pre_concat(inv))
+        .unwrap_or_default();
+    draw::node(node, *transform * draw::affine(parents), pixmap, &mut ctx);
+    ctx.finish()
+}
+
+/// Decode a raster image (PNG, JPEG, GIF, WebP) into a premultiplied pixmap, under the
+/// limits SVG images have.
+pub(crate) fn decode_raster(data: &[u8]) -> Result<Pixmap, String> {
+    draw::decode_image(data)
+}
+
 /// Every `.svg` and `.svgz` file under a folder (its subfolders too), sorted: what
 /// `casteljau svg DIR` renders.
 ///

@@ -1,7 +1,10 @@
 //! The glyph cache.
 
 use super::SUBPIXEL_STEPS;
-use crate::font::{Font, FontError, GlyphBitmap, GlyphId, LcdBitmap, Subpixel};
+use crate::font::{
+    ColorGlyph, ColorOptions, Font, FontError, GlyphBitmap, GlyphId, LcdBitmap, Subpixel,
+};
+use crate::image::Color;
 use std::collections::HashMap;
 
 /// Cache of rasterized glyphs keyed by font, glyph, size and sub-pixel phase: a glyph repeated
@@ -10,6 +13,12 @@ use std::collections::HashMap;
 pub struct GlyphCache {
     map: HashMap<(usize, u16, u64, u8, u8), GlyphBitmap>,
     lcd: HashMap<(usize, u16, u64, u8, u8, Subpixel), LcdBitmap>,
+    /// Colour glyphs drawn, keyed as `map` with the foreground colour (`None`: the glyph has
+    /// no colour data, or it failed and is drawn as an outline).
+    color: HashMap<(usize, u16, u64, u8, u8, [u8; 4]), Option<ColorGlyph>>,
+    /// Whether a glyph has colour data.
+    colored: HashMap<(usize, u16), bool>,
+    palette: u16,
     misses: usize,
     hits: usize,
 }
@@ -19,6 +28,57 @@ impl GlyphCache {
     pub fn new() -> Self {
         Self::default()
     }
+    /// Draw colour glyphs with `CPAL` palette `palette` (default 0) from now on.
+    pub fn set_palette(&mut self, palette: u16) {
+        if palette != self.palette {
+            self.palette = palette;
+            self.color.clear();
+        }
+    }
+
+    /// The colour image of `glyph` (see [`Font::color_glyph`]) keyed as [`GlyphCache::get`]
+    /// is, with `foreground` for the palette's text-colour entry: `None` for a glyph drawn
+    /// as an outline, including one whose colour data failed (counted in
+    /// [`Font::color_failures`]).
+    #[allow(clippy::too_many_arguments)] // get's inputs and the foreground
+    pub fn get_color(
+        &mut self,
+        font: &Font,
+        font_index: usize,
+        glyph: GlyphId,
+        size: f64,
+        px: u8,
+        py: u8,
+        foreground: Color,
+    ) -> Option<&ColorGlyph> {
+        let colored = *self
+            .colored
+            .entry((font_index, glyph.0))
+            .or_insert_with(|| font.color_format(glyph).is_some());
+        if !colored {
+            return None;
+        }
+        let fg = [foreground.r, foreground.g, foreground.b, foreground.a];
+        let key = (font_index, glyph.0, size.to_bits(), px, py, fg);
+        if !self.color.contains_key(&key) {
+            self.misses += 1;
+            let s = SUBPIXEL_STEPS as f64;
+            let options = ColorOptions {
+                palette: self.palette,
+                foreground,
+            };
+            let drawn = font.color_glyph(glyph, size, px as f64 / s, py as f64 / s, &options);
+            let drawn = drawn.unwrap_or_else(|_| {
+                font.count_color_failure();
+                None
+            });
+            self.color.insert(key, drawn);
+        } else {
+            self.hits += 1;
+        }
+        self.color[&key].as_ref()
+    }
+
     /// How many glyphs were rasterized.
     pub fn misses(&self) -> usize {
         self.misses

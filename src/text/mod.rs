@@ -370,8 +370,38 @@ fn pen_phase(font: &Font, px: f64, py: f64) -> (i64, i64, u8, u8) {
     (ix, iy, fx, fy)
 }
 
+/// Draw `g` in colour, when its font has colour data for it: whether it was drawn so.
+fn draw_color(
+    target: &mut Pixmap,
+    font: &Font,
+    g: &PlacedGlyph,
+    size: f64,
+    (ix, iy, fx, fy): (i64, i64, u8, u8),
+    color: Color,
+    cache: &mut GlyphCache,
+) -> bool {
+    let Some(cg) = cache.get_color(font, g.font, g.glyph, size, fx, fy, color) else {
+        return false;
+    };
+    let (x, y) = (ix + cg.left as i64, iy + cg.top as i64);
+    if let (Ok(x), Ok(y)) = (i32::try_from(x), i32::try_from(y)) {
+        let paint = crate::paint::PixmapPaint::default();
+        // Whole-pixel placement: each pixel is the image's own.
+        let _ = target.draw_pixmap(
+            x,
+            y,
+            &cg.pixmap,
+            &paint,
+            &crate::geom::Affine::IDENTITY,
+            None,
+        );
+    }
+    true
+}
+
 /// Draw a layout into a pixmap with its top-left at `(ox, oy)`, rasterizing glyphs through
-/// `cache`.
+/// `cache`. Glyphs with colour data (emoji) are drawn in their own colours
+/// ([`Font::color_glyph`]), `color` standing for the text colour in their palettes.
 #[allow(clippy::too_many_arguments)] // each is a separate input of the draw; none is optional
 pub fn draw(
     target: &mut Pixmap,
@@ -386,6 +416,9 @@ pub fn draw(
     for g in &layout.glyphs {
         let font = &fonts[g.font];
         let (ix, iy, fx, fy) = pen_phase(font, ox + g.x, oy + g.y);
+        if draw_color(target, font, g, size, (ix, iy, fx, fy), color, cache) {
+            continue;
+        }
         let bm = cache.get(font, g.font, g.glyph, size, fx, fy)?;
         if bm.width == 0 {
             continue;
@@ -420,6 +453,9 @@ pub fn draw_lcd(
     for g in &layout.glyphs {
         let font = &fonts[g.font];
         let (ix, iy, fx, fy) = pen_phase(font, ox + g.x, oy + g.y);
+        if draw_color(target, font, g, size, (ix, iy, fx, fy), color, cache) {
+            continue;
+        }
         let bm = cache.get_lcd(font, g.font, g.glyph, size, fx, fy, order)?;
         if bm.width == 0 {
             continue;
@@ -453,6 +489,8 @@ pub struct RenderStyle {
     /// Sub-pixel (LCD) rendering for a display with this order of sub-pixels. Default: none
     /// (grayscale coverage).
     pub subpixel: Option<Subpixel>,
+    /// The `CPAL` palette colour glyphs are drawn with. Default: 0, the font's first.
+    pub palette: u16,
 }
 
 impl Default for RenderStyle {
@@ -464,6 +502,7 @@ impl Default for RenderStyle {
             width: None,
             blend: BlendSpace::Srgb,
             subpixel: None,
+            palette: 0,
         }
     }
 }
@@ -525,6 +564,7 @@ pub fn render(
     let mut img = Pixmap::new(w as u32, h as u32).map_err(RenderError::Raster)?;
     img.fill(style.background);
     let mut cache = GlyphCache::new();
+    cache.set_palette(style.palette);
     let (size, origin, color, blend) = (opts.size, (pad, pad), style.color, style.blend);
     match style.subpixel {
         None => draw(

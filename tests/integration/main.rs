@@ -1,6 +1,7 @@
 //! Integration tests, built as one binary.
 
 mod cli;
+mod color_glyphs;
 mod curve_values;
 mod curves;
 mod exact;
