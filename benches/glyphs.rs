@@ -157,11 +157,7 @@ fn ab_glyph_run(f: &ab_glyph::FontRef<'_>, chars: &[char], px: f32) -> usize {
 }
 
 /// Our outline in pixels (y-down) as zeno commands and a tiny-skia path.
-fn outlines(
-    f: &Font,
-    chars: &[char],
-    px: f32,
-) -> (Vec<Vec<zeno::Command>>, Vec<tiny_skia::Path>) {
+fn outlines(f: &Font, chars: &[char], px: f32) -> (Vec<Vec<zeno::Command>>, Vec<tiny_skia::Path>) {
     let (mut z, mut t) = (Vec::new(), Vec::new());
     for &c in chars {
         let g = f.glyph_id(c).unwrap();

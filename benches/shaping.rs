@@ -63,9 +63,7 @@ fn bench(c: &mut Criterion) {
         let mut g = c.benchmark_group(format!("shaping/{name}"));
         g.bench_function("harfrust", |b| b.iter(|| harfrust_run(&font, &text)));
         g.bench_function("rustybuzz", |b| b.iter(|| rustybuzz_run(&face, &text)));
-        g.bench_function("casteljau layout", |b| {
-            b.iter(|| layout_run(&font, &text))
-        });
+        g.bench_function("casteljau layout", |b| b.iter(|| layout_run(&font, &text)));
         g.finish();
     }
 }

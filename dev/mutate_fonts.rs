@@ -3,8 +3,10 @@
 //! `cargo run --release --manifest-path dev/Cargo.toml --bin mutate_fonts -- FONT FIRST COUNT [TABLES]` makes mutants
 //! `FIRST .. FIRST + COUNT` of `FONT` (one face; for a collection, its first): each changes one
 //! to eight random bytes of one table (of `TABLES`, comma-separated, or of the outline, metric,
-//! mapping and layout tables), then rasterizes every glyph (up to 400) at 8, 33 and 150 px,
-//! after setting `wght=900` when the font is variable, and renders a line of text. A panic is
+//! mapping, layout, hinting and colour tables), then rasterizes every glyph (up to 400) at 8,
+//! 33 and 150 px, after setting `wght=900` when the font is variable, draws the first 100
+//! hinted (the font's instructions, 12 px) and as LCD coverage, draws every colour glyph at
+//! 33 px, and renders a line of text. A mutant taking over 5 s is reported as `SLOW`. A panic is
 //! reported as `PANIC mutant N at FILE:LINE: MESSAGE`, with `ESCAPED mutant N` when it got past
 //! the library (those caught inside it, which it turns into errors, are reported too, unless
 //! `QUIET` is set). `DUMP=1` prints each mutant's bytes as `patch OFFSET BYTE (was B) in TABLE`.
@@ -12,7 +14,7 @@
 //!
 //! Build it without `--release` (`cargo build --manifest-path dev/Cargo.toml --bin
 //! mutate_fonts`) to find arithmetic overflows too.
-use casteljau::font::{Font, GlyphId};
+use casteljau::font::{ColorOptions, Font, GlyphId, HintTarget, Hinting, Subpixel};
 use casteljau::text::{render, RenderStyle, TextOptions};
 use std::sync::atomic::{AtomicBool, AtomicU64, Ordering};
 
@@ -35,7 +37,8 @@ fn tables(d: &[u8], at: usize) -> Vec<([u8; 4], usize, usize)> {
 
 const TABLES: &[&str] = &[
     "glyf", "loca", "CFF", "CFF2", "gvar", "hmtx", "hhea", "cmap", "GSUB", "GPOS", "GDEF", "maxp",
-    "head", "fvar", "avar", "HVAR",
+    "head", "fvar", "avar", "HVAR", "fpgm", "prep", "cvt", "COLR", "CPAL", "CBDT", "CBLC", "sbix",
+    "SVG",
 ];
 
 fn main() {
@@ -108,6 +111,7 @@ fn main() {
                 }
             }
         }
+        let started = std::time::Instant::now();
         let run = std::panic::catch_unwind(|| {
             let Ok(mut f) = Font::from_bytes(&d, 0) else {
                 return;
@@ -119,6 +123,15 @@ fn main() {
                 for px in [8.0, 33.0, 150.0] {
                     let _ = f.rasterize(GlyphId(g), px);
                 }
+                if f.color_format(GlyphId(g)).is_some() {
+                    let _ = f.color_glyph(GlyphId(g), 33.0, 0.0, 0.0, &ColorOptions::default());
+                }
+            }
+            let mut hinted = f.clone();
+            hinted.set_hinting(Hinting::Full, HintTarget::Normal);
+            for g in 0..f.glyph_count().min(100) {
+                let _ = hinted.rasterize(GlyphId(g), 12.0);
+                let _ = f.rasterize_lcd(GlyphId(g), 12.0, 0.0, 0.0, Subpixel::Rgb);
             }
             let opts = TextOptions {
                 size: 20.0,
@@ -129,6 +142,10 @@ fn main() {
         });
         if run.is_err() {
             println!("ESCAPED mutant {n}");
+        }
+        let took = started.elapsed();
+        if took.as_secs_f64() > 5.0 {
+            println!("SLOW mutant {n}: {took:.1?}");
         }
     }
     if file && HIT.load(Ordering::Relaxed) {

@@ -21,7 +21,12 @@ fn main() {
     let fonts = usvg::FontdbResolver::new(move || db);
     let out = Path::new(FONTS).join("reference");
     std::fs::create_dir_all(&out).unwrap();
-    for (name, c) in [("dog", '🐶'), ("bee", '🐝'), ("moon", '🌓'), ("party", '🥳')] {
+    for (name, c) in [
+        ("dog", '🐶'),
+        ("bee", '🐝'),
+        ("moon", '🌓'),
+        ("party", '🥳'),
+    ] {
         let svg = format!(
             r#"<svg xmlns="http://www.w3.org/2000/svg" width="96" height="112"><text x="16" y="80" font-family="Noto Color Emoji COLR" font-size="64">{c}</text></svg>"#
         );
@@ -29,10 +34,15 @@ fn main() {
             font: &fonts,
             ..usvg::Resolvers::default()
         };
-        let tree = usvg::Tree::from_data(svg.as_bytes(), &usvg::Options::default(), &resolvers)
-            .unwrap();
+        let tree =
+            usvg::Tree::from_data(svg.as_bytes(), &usvg::Options::default(), &resolvers).unwrap();
         let mut px = resvg::tiny_skia::Pixmap::new(96, 112).unwrap();
-        resvg::render(&tree, resvg::tiny_skia::Transform::identity(), &mut px.as_mut());
-        px.save_png(out.join(format!("colr-{name}-64.png"))).unwrap();
+        resvg::render(
+            &tree,
+            resvg::tiny_skia::Transform::identity(),
+            &mut px.as_mut(),
+        );
+        px.save_png(out.join(format!("colr-{name}-64.png")))
+            .unwrap();
     }
 }

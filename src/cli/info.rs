@@ -1,7 +1,7 @@
 //! `casteljau info`: faces, names, outline format, glyph count, axes and instances.
 
 use super::common::{CliError, CliResult, FontFile};
-use casteljau::font::Font;
+use casteljau::font::{ColorFormat, Font, GlyphId};
 
 #[derive(clap::Args)]
 pub struct Args {
@@ -22,6 +22,12 @@ pub fn run(a: Args) -> CliResult {
         out!("  style:        {}", f.style_name().unwrap_or_default());
         out!("  outlines:     {}", f.outline_format());
         out!("  glyphs:       {}", f.glyph_count());
+        let colours = color_formats(&f);
+        match (colours.is_empty(), f.palette_count()) {
+            (true, _) => {}
+            (false, 0) => out!("  colour:       {}", colours.join(", ")),
+            (false, n) => out!("  colour:       {} ({n} palette(s))", colours.join(", ")),
+        }
         out!("  units per em: {}", f.units_per_em());
         out!(
             "  ascender:     {}  descender: {}  line gap: {}",
@@ -59,4 +65,25 @@ pub fn run(a: Args) -> CliResult {
         }
     }
     Ok(())
+}
+
+/// The kinds of colour glyph the font has, in the order the library prefers them.
+fn color_formats(f: &Font) -> Vec<&'static str> {
+    let mut seen = Vec::new();
+    for g in 0..f.glyph_count() {
+        if let Some(k) = f.color_format(GlyphId(g)) {
+            if !seen.contains(&k) {
+                seen.push(k);
+            }
+        }
+    }
+    seen.sort_by_key(|k| *k as u8);
+    seen.iter()
+        .map(|k| match k {
+            ColorFormat::ColrV1 => "COLR v1",
+            ColorFormat::ColrV0 => "COLR v0",
+            ColorFormat::Svg => "OpenType SVG",
+            ColorFormat::Bitmap => "bitmaps (CBDT or sbix)",
+        })
+        .collect()
 }

@@ -7,6 +7,9 @@ use crate::font::{
 use crate::image::Color;
 use std::collections::HashMap;
 
+/// A colour glyph's key: font index, glyph, size bits, sub-pixel phases, foreground RGBA.
+type ColorKey = (usize, u16, u64, u8, u8, [u8; 4]);
+
 /// Cache of rasterized glyphs keyed by font, glyph, size and sub-pixel phase: a glyph repeated
 /// at the same size and phase is rasterized once.
 #[derive(Debug, Default)]
@@ -15,7 +18,7 @@ pub struct GlyphCache {
     lcd: HashMap<(usize, u16, u64, u8, u8, Subpixel), LcdBitmap>,
     /// Colour glyphs drawn, keyed as `map` with the foreground colour (`None`: the glyph has
     /// no colour data, or it failed and is drawn as an outline).
-    color: HashMap<(usize, u16, u64, u8, u8, [u8; 4]), Option<ColorGlyph>>,
+    color: HashMap<ColorKey, Option<ColorGlyph>>,
     /// Whether a glyph has colour data.
     colored: HashMap<(usize, u16), bool>,
     palette: u16,

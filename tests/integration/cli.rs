@@ -861,3 +861,125 @@ fn svg_reads_standard_input_and_writes_standard_output() {
     assert_eq!((img.width(), img.height()), (8, 8));
     assert_eq!(img.pixel(4, 4), Some([255, 0, 0, 255]));
 }
+
+/// `--hinting`, `--hint-target`, `--subpixel` and `--palette` on `text` and `glyph`: hinted
+/// and LCD text render; a hinted glyph is the library's hinted glyph; an LCD glyph is an RGB
+/// image of its three coverages; a colour glyph is written in colour; bad values are one-line
+/// errors with status 2.
+#[test]
+fn hinting_subpixel_and_colour_options() {
+    use casteljau::font::{Font, HintTarget, Hinting, Subpixel};
+    use casteljau::image::Pixmap;
+    let run = |args: &[&str]| {
+        let out = bin().args(args).output().unwrap();
+        assert!(
+            out.status.success(),
+            "{args:?}: {}",
+            String::from_utf8_lossy(&out.stderr)
+        );
+        String::from_utf8_lossy(&out.stdout).to_string()
+    };
+    let png = tmp("options.png");
+    let p = png.to_str().unwrap();
+    run(&[
+        "text",
+        "Hinted",
+        "--font-size",
+        "12",
+        "--hinting",
+        "full",
+        "--hint-target",
+        "normal",
+        "-o",
+        p,
+    ]);
+    run(&[
+        "text",
+        "LCD",
+        "--font-size",
+        "14",
+        "--subpixel",
+        "bgr",
+        "-o",
+        p,
+    ]);
+    // The hinted glyph: the library's, pixel for pixel.
+    run(&[
+        "glyph",
+        "H",
+        "--font-size",
+        "12",
+        "--hinting",
+        "auto",
+        "-o",
+        p,
+    ]);
+    let mut hinted = Font::default_font();
+    hinted.set_hinting(Hinting::Auto, HintTarget::Light);
+    let b = hinted
+        .rasterize(hinted.glyph_id('H').unwrap(), 12.0)
+        .unwrap();
+    let img = Pixmap::load_png(&png).unwrap();
+    assert_eq!((img.width(), img.height()), (b.width, b.height));
+    let gray: Vec<u8> = img.data().chunks(4).map(|px| px[0]).collect();
+    assert_eq!(gray, b.data);
+    // The LCD glyph: its red, green and blue are the library's three coverages.
+    run(&[
+        "glyph",
+        "l",
+        "--font-size",
+        "16",
+        "--subpixel",
+        "rgb",
+        "-o",
+        p,
+    ]);
+    let plain = Font::default_font();
+    let lcd = plain
+        .rasterize_lcd(plain.glyph_id('l').unwrap(), 16.0, 0.0, 0.0, Subpixel::Rgb)
+        .unwrap();
+    let img = Pixmap::load_png(&png).unwrap();
+    let rgb: Vec<[u8; 3]> = img
+        .data()
+        .chunks(4)
+        .map(|px| [px[0], px[1], px[2]])
+        .collect();
+    assert_eq!(rgb, lcd.data);
+    // A colour glyph, in colour, with a palette past the last (the first is used).
+    let emoji = "tests/fixtures/color-fonts/NotoColorEmojiCOLR.subset.ttf";
+    let json = run(&[
+        "glyph",
+        "🐝",
+        "-f",
+        emoji,
+        "--palette",
+        "7",
+        "--json",
+        "-o",
+        p,
+    ]);
+    assert!(json.contains("\"color\":true"), "{json}");
+    let img = Pixmap::load_png(&png).unwrap();
+    assert!(img
+        .data()
+        .chunks(4)
+        .any(|px| px[3] == 255 && px[0].abs_diff(px[2]) > 60));
+    run(&[
+        "text",
+        "Hi 🐝",
+        "-f",
+        &font("DejaVuSans.ttf"),
+        "-f",
+        emoji,
+        "-o",
+        p,
+    ]);
+    // Bad values.
+    fails(&["text", "x", "--hinting", "strong", "-o", p], 2);
+    fails(&["text", "x", "--subpixel", "rgbw", "-o", p], 2);
+    fails(&["glyph", "x", "--palette", "-1", "-o", p], 2);
+    fails(
+        &["glyph", "x", "--subpixel", "rgb", "--outline", "-o", p],
+        2,
+    );
+}
