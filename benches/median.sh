@@ -7,7 +7,7 @@
 #
 # Extra arguments go to cargo (e.g. --features ...). RAW=FILE keeps every run's rows there.
 set -e
-bench=${1:?bench name: paths, glyphs or flatten}
+bench=${1:?bench name: paths, glyphs, shaping, drawing, svg or flatten}
 runs=${2:-5}
 shift 2 || shift $#
 here=$(dirname "$0")

@@ -1,20 +1,5 @@
-//! Colour glyphs: emoji and colour fonts drawn in their own colours, as RGBA images.
-//!
-//! | table | what a glyph is | drawn by |
-//! |---|---|---|
-//! | `COLR` v1 | a paint graph: outlines filled with solid colours and linear, radial and sweep gradients, through clips, transforms and layers composited with 28 modes | skrifa's traversal into casteljau's drawing API: each outline filled with exact area |
-//! | `COLR` v0 | layers of outlines, each one colour | the same |
-//! | `SVG ` | an SVG document | casteljau's SVG renderer (no file is read) |
-//! | `CBDT`/`CBLC`, `sbix` | PNG images at fixed sizes (strikes) | the strike nearest above the size, scaled with Mitchell–Netravali filtering |
-//!
-//! A glyph that has several is drawn from the first of these. Colours come from a `CPAL`
-//! palette ([`ColorOptions::palette`]); entry `0xFFFF` is the text's colour. Images are
-//! premultiplied, sRGB-encoded, positioned as [`super::GlyphBitmap`]s are (y-down, relative to
-//! the pen origin).
-//!
-//! Malformed colour data (a paint graph with a cycle, more than [`MAX_PAINT_OPERATIONS`]
-//! operations, a PNG that does not decode) is an error, which text drawing meets by drawing
-//! the glyph's outline instead, counted in [`Font::color_failures`].
+//! Colour glyphs: emoji and colour fonts drawn in their own colours, as RGBA images (see
+//! [`ColorFormat`] for how each kind is drawn).
 
 use super::{Font, FontError, GlyphId};
 use crate::geom::{Affine, Point, Rect};
@@ -54,7 +39,23 @@ impl Default for ColorOptions {
     }
 }
 
-/// Where a glyph's colours come from.
+/// Where a glyph's colours come from, and how each is drawn.
+///
+/// | table | what a glyph is | drawn by |
+/// |---|---|---|
+/// | `COLR` v1 | a paint graph: outlines filled with solid colours and linear, radial and sweep gradients, through clips, transforms and layers composited with 28 modes | skrifa's traversal into casteljau's drawing API: each outline filled with exact area |
+/// | `COLR` v0 | layers of outlines, each one colour | the same |
+/// | `SVG ` | an SVG document | casteljau's SVG renderer (no file is read) |
+/// | `CBDT`/`CBLC`, `sbix` | PNG images at fixed sizes (strikes) | the strike nearest above the size, scaled with Mitchell–Netravali filtering |
+///
+/// A glyph that has several is drawn from the first of these. Colours come from a `CPAL`
+/// palette ([`ColorOptions::palette`]); entry `0xFFFF` is the text's colour. Images are
+/// premultiplied, sRGB-encoded, positioned as [`super::GlyphBitmap`]s are (y-down, relative to
+/// the pen origin).
+///
+/// Malformed colour data (a paint graph with a cycle, more than [`MAX_PAINT_OPERATIONS`]
+/// operations, a PNG that does not decode) is an error, which text drawing meets by drawing
+/// the glyph's outline instead, counted in [`Font::color_failures`].
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum ColorFormat {
     /// A `COLR` version 1 paint graph.
@@ -119,7 +120,7 @@ impl Font {
 
     /// Draw `glyph` in colour at `px_per_em` with the pen origin moved by `(dx, dy)` (pixels,
     /// y-down): `Ok(None)` for a glyph with no colour data (draw its outline instead), an error
-    /// for colour data that is malformed (see the [module table](self)).
+    /// for colour data that is malformed (see [`ColorFormat`]).
     ///
     /// ```
     /// use casteljau::font::{ColorFormat, ColorOptions, Font};

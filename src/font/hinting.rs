@@ -1,19 +1,5 @@
-//! Hinting, opt-in: outlines fitted to the pixel grid at one size by skrifa, as FreeType fits
-//! them, then filled with exact area like any other outline.
-//!
-//! | [`Hinting`] | engine | FreeType's equivalent |
-//! |---|---|---|
-//! | `None` (default) | none: the exact outline | `FT_LOAD_NO_HINTING` |
-//! | `Auto` | skrifa's automatic hinter | `FT_LOAD_FORCE_AUTOHINT` |
-//! | `Full` | the font's TrueType instructions or CFF hints, the automatic hinter for a font that has none | the default load |
-//!
-//! [`HintTarget::Light`] moves points vertically only (FreeType's `FT_LOAD_TARGET_LIGHT`), so
-//! glyphs keep their shapes and advances; [`HintTarget::Normal`] fits both directions
-//! (`FT_LOAD_TARGET_NORMAL`). As in FreeType, light hinting of a TrueType font is the automatic
-//! hinter's, whichever [`Hinting`] asks for it (FreeType's interpreter has no light mode, and
-//! its light target runs the automatic hinter on TrueType fonts); a CFF font's own hints run in
-//! light mode. A hinted glyph is fitted to whole pixels: text drawn with hinting
-//! puts baselines on whole pixels, and with the normal target pen positions too.
+//! Hinting, opt-in: outlines fitted to the pixel grid at one size by skrifa's hinters (see
+//! [`Hinting`] for which runs when), then filled with exact area like any other outline.
 
 use super::outline::{Outline, OutlineCache};
 use super::{Font, FontError, GlyphId};
@@ -21,7 +7,24 @@ use skrifa::{HintOptions, RasterTarget, ScalerFont};
 use std::sync::atomic::{AtomicUsize, Ordering};
 use std::sync::{Arc, Mutex};
 
-/// Which hinter fits outlines to the pixel grid.
+/// Which hinter fits outlines to the pixel grid, as FreeType fits them.
+///
+/// | `Hinting` | engine | FreeType's equivalent |
+/// |---|---|---|
+/// | `None` (default) | none: the exact outline | `FT_LOAD_NO_HINTING` |
+/// | `Auto` | skrifa's automatic hinter | `FT_LOAD_FORCE_AUTOHINT` |
+/// | `Full` | the font's TrueType instructions or CFF hints, the automatic hinter for a font that has none | the default load |
+///
+/// [`HintTarget::Light`] moves points vertically only (FreeType's `FT_LOAD_TARGET_LIGHT`), so
+/// glyphs keep their shapes and advances; [`HintTarget::Normal`] fits both directions
+/// (`FT_LOAD_TARGET_NORMAL`). As in FreeType, light hinting of a TrueType font is the automatic
+/// hinter's, whichever `Hinting` asks for it (FreeType's interpreter has no light mode, and its
+/// light target runs the automatic hinter on TrueType fonts); a CFF font's own hints run in
+/// light mode. Instructions run pedantic (FreeType's `FT_LOAD_PEDANTIC`): where a glyph's
+/// program fails (a loop past the interpreter's budget, a stack overflow), the glyph is drawn
+/// unhinted and counted in [`Font::hinting_failures`], rather than drawn as far as its program
+/// got, as FreeType draws it by default. A hinted glyph is fitted to whole pixels: text drawn with hinting puts
+/// baselines on whole pixels, and with the normal target pen positions too.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash)]
 pub enum Hinting {
     /// No hinting: the outline as the font draws it (the default).
@@ -87,7 +90,8 @@ impl HintedSize {
             HintTarget::Light => RasterTarget::Light,
             HintTarget::Normal => RasterTarget::Normal,
         };
-        let scaler = ScalerFont::hinted(font.font.clone(), ppem, options.with_target(target));
+        let options = options.with_target(target).with_pedantic(true);
+        let scaler = ScalerFont::hinted(font.font.clone(), ppem, options);
         HintedSize {
             ppem,
             scaler,
@@ -125,7 +129,7 @@ impl HintedSize {
 }
 
 impl Font {
-    /// Hint glyphs from now on (see the [module table](self)); [`Hinting::None`] switches it
+    /// Hint glyphs from now on (see [`Hinting`]); [`Hinting::None`] switches it
     /// off. Rasterizing then fits each outline at its size before filling it with exact area.
     ///
     /// ```

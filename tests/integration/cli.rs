@@ -983,3 +983,33 @@ fn hinting_subpixel_and_colour_options() {
         2,
     );
 }
+
+/// A font whose instructions loop and overflow the stack (`tools/malformed_fonts.py`), hinted:
+/// the text renders, unhinted where the instructions failed, with one warning line.
+#[test]
+fn failing_instructions_are_one_warning_regression() {
+    let f = concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/tests/fixtures/malformed-fonts/hint-loop.ttf"
+    );
+    let png = tmp("hint-loop.png");
+    let out = bin()
+        .args([
+            "text",
+            "AB",
+            "-f",
+            f,
+            "--hinting",
+            "full",
+            "--hint-target",
+            "normal",
+            "-o",
+        ])
+        .arg(&png)
+        .output()
+        .unwrap();
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert!(out.status.success(), "{err}");
+    assert_eq!(err.lines().count(), 1, "{err}");
+    assert!(err.contains("hinting failed on 2 glyph(s)"), "{err}");
+}

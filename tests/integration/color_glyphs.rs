@@ -176,3 +176,72 @@ fn text_draws_emoji_in_colour_beside_plain_text() {
     assert!(h_column.into_iter().all(|p| p[0] == p[1] && p[1] == p[2]));
     let _ = Color::BLACK;
 }
+
+fn malformed(name: &str) -> Font {
+    let p = Path::new(env!("CARGO_MANIFEST_DIR"))
+        .join("tests/fixtures/malformed-fonts")
+        .join(name);
+    Font::from_vec(std::fs::read(p).unwrap(), 0).unwrap()
+}
+
+/// A COLR v1 glyph whose paint is itself (`tools/malformed_fonts.py`): an error, and text
+/// draws the glyph's outline instead, counting one failure.
+#[test]
+fn a_colr_paint_graph_with_a_cycle_is_an_error_regression() {
+    let font = malformed("colr-cycle.ttf");
+    let a = font.glyph_id('A').unwrap();
+    assert_eq!(font.color_format(a), Some(ColorFormat::ColrV1));
+    assert!(font
+        .color_glyph(a, 32.0, 0.0, 0.0, &ColorOptions::default())
+        .is_err());
+    let plain = font.rasterize(a, 32.0).unwrap();
+    let (img, _) = render(
+        std::slice::from_ref(&font),
+        "A",
+        &TextOptions {
+            size: 32.0,
+            ..TextOptions::default()
+        },
+        &RenderStyle::default(),
+    )
+    .unwrap();
+    assert_eq!(font.color_failures(), 1);
+    // The outline, a square, drawn in the text colour: its inside is black.
+    let ink = img.data().chunks(4).filter(|p| p[..3] == [0, 0, 0]).count();
+    assert!(ink > (plain.width * plain.height / 2) as usize, "{ink}");
+}
+
+/// 255 layers of 255 of 255 (16.6 million paints, `tools/malformed_fonts.py`): read-fonts stops
+/// the traversal at its node limit and our painter at [`casteljau::font::MAX_PAINT_OPERATIONS`],
+/// so the call ends (an error), instead of painting for minutes.
+#[test]
+fn a_colr_glyph_of_millions_of_layers_is_refused_regression() {
+    let font = malformed("colr-layers.ttf");
+    let a = font.glyph_id('A').unwrap();
+    assert!(font
+        .color_glyph(a, 32.0, 0.0, 0.0, &ColorOptions::default())
+        .is_err());
+}
+
+/// A CBDT strike whose PNG's image data is overwritten: an error; text draws nothing for the
+/// glyph (the font has no outlines) and counts one failure.
+#[test]
+fn a_corrupt_png_strike_is_an_error_regression() {
+    let font = malformed("cbdt-corrupt.ttf");
+    let g = font.glyph_id('😀').unwrap();
+    assert_eq!(font.color_format(g), Some(ColorFormat::Bitmap));
+    assert!(font
+        .color_glyph(g, 48.0, 0.0, 0.0, &ColorOptions::default())
+        .is_err());
+    let opts = TextOptions {
+        size: 48.0,
+        ..TextOptions::default()
+    };
+    let style = RenderStyle {
+        background: Color::WHITE,
+        ..RenderStyle::default()
+    };
+    let (img, _) = render(std::slice::from_ref(&font), "😀", &opts, &style).unwrap();
+    assert_eq!(font.color_failures(), 1);
+    assert!(img.data().chunks(4).all(|p| p == [255, 255, 255, 255]));
+}

@@ -386,3 +386,34 @@ fn lcd_coverage_is_freetypes_filter_on_exact_coverage() {
 /// How far the same filter on the same coverage may be off: not at all (the issue asked for
 /// 2/255; they agree exactly).
 const LCD_TOLERANCE: u8 = 0;
+
+/// Glyph instructions that loop forever ('A') and that push past the stack ('B',
+/// `tools/malformed_fonts.py`): skrifa's interpreter stops them, and the glyph is drawn
+/// unhinted, counted in `hinting_failures`.
+#[test]
+fn instructions_that_loop_or_overflow_give_the_unhinted_glyph_regression() {
+    let p =
+        Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/fixtures/malformed-fonts/hint-loop.ttf");
+    let plain = Font::from_vec(std::fs::read(p).unwrap(), 0).unwrap();
+    let mut hinted = plain.clone();
+    hinted.set_hinting(Hinting::Full, HintTarget::Normal);
+    for (k, c) in ['A', 'B'].into_iter().enumerate() {
+        let g = plain.glyph_id(c).unwrap();
+        let ours = hinted.rasterize(g, 12.0).unwrap();
+        assert_eq!(hinted.hinting_failures(), k + 1, "{c}");
+        // The unhinted square, to within rounding of the scale.
+        let unhinted = plain.rasterize(g, 12.0).unwrap();
+        assert_eq!(
+            (ours.left, ours.top, ours.width, ours.height),
+            (unhinted.left, unhinted.top, unhinted.width, unhinted.height),
+            "{c}"
+        );
+        let d = ours
+            .data
+            .iter()
+            .zip(&unhinted.data)
+            .map(|(a, b)| a.abs_diff(*b))
+            .max();
+        assert!(d <= Some(1), "{c}: {d:?}");
+    }
+}
