@@ -58,15 +58,8 @@ pub fn run(a: Args) -> CliResult {
         match font.color_glyph(gid, a.font_size, 0.0, 0.0, &options) {
             Ok(Some(g)) => {
                 if a.json {
-                    out!(
-                        "{{\"glyph_id\":{},\"left\":{},\"top\":{},\"width\":{},\"height\":{},\"advance\":{},\"color\":true}}",
-                        gid.0,
-                        g.left,
-                        g.top,
-                        g.pixmap.width(),
-                        g.pixmap.height(),
-                        font.advance_px(gid, a.font_size)
-                    );
+                    let placed = (g.left, g.top, g.pixmap.width(), g.pixmap.height());
+                    print_json(&font, gid, a.font_size, placed, true);
                 }
                 return write_png(g.pixmap.encode_png(), &a.output);
             }
@@ -96,14 +89,12 @@ pub fn run(a: Args) -> CliResult {
     let bm = font.rasterize(gid, a.font_size).map_err(CliError::input)?;
     warn_hinting_failures(&font, &file.name);
     if a.json {
-        out!(
-            "{{\"glyph_id\":{},\"left\":{},\"top\":{},\"width\":{},\"height\":{},\"advance\":{}}}",
-            gid.0,
-            bm.left,
-            bm.top,
-            bm.width,
-            bm.height,
-            font.advance_px(gid, a.font_size)
+        print_json(
+            &font,
+            gid,
+            a.font_size,
+            (bm.left, bm.top, bm.width, bm.height),
+            false,
         );
     }
     if a.outline {
@@ -121,6 +112,22 @@ pub fn run(a: Args) -> CliResult {
     write_png(mask.encode_png(), &a.output)
 }
 
+/// `--json`: the glyph, its image's placement `(left, top, width, height)` and its advance.
+fn print_json(
+    font: &casteljau::font::Font,
+    gid: casteljau::font::GlyphId,
+    px: f64,
+    (left, top, width, height): (i32, i32, u32, u32),
+    color: bool,
+) {
+    let color = if color { ",\"color\":true" } else { "" };
+    out!(
+        "{{\"glyph_id\":{},\"left\":{left},\"top\":{top},\"width\":{width},\"height\":{height},\"advance\":{}{color}}}",
+        gid.0,
+        font.advance_px(gid, px)
+    );
+}
+
 /// A glyph's sub-pixel coverage as an opaque RGB image: each channel its coverage.
 fn lcd_glyph(
     font: &casteljau::font::Font,
@@ -136,15 +143,7 @@ fn lcd_glyph(
         .map_err(CliError::input)?;
     warn_hinting_failures(font, name);
     if json {
-        out!(
-            "{{\"glyph_id\":{},\"left\":{},\"top\":{},\"width\":{},\"height\":{},\"advance\":{}}}",
-            gid.0,
-            bm.left,
-            bm.top,
-            bm.width,
-            bm.height,
-            font.advance_px(gid, px)
-        );
+        print_json(font, gid, px, (bm.left, bm.top, bm.width, bm.height), false);
     }
     // Opaque, so premultiplied bytes are the straight ones.
     let (w, h) = (bm.width.max(1), bm.height.max(1));

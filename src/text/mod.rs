@@ -408,32 +408,28 @@ pub fn draw(
     fonts: &[Font],
     layout: &Layout,
     size: f64,
-    (ox, oy): (f64, f64),
+    origin: (f64, f64),
     color: Color,
     blend: BlendSpace,
     cache: &mut GlyphCache,
 ) -> Result<(), crate::font::FontError> {
-    for g in &layout.glyphs {
-        let font = &fonts[g.font];
-        let (ix, iy, fx, fy) = pen_phase(font, ox + g.x, oy + g.y);
-        if draw_color(target, font, g, size, (ix, iy, fx, fy), color, cache) {
-            continue;
-        }
-        let bm = cache.get(font, g.font, g.glyph, size, fx, fy)?;
-        if bm.width == 0 {
-            continue;
-        }
-        target.draw_coverage(
-            &bm.data,
-            bm.width,
-            bm.height,
-            ix + bm.left as i64,
-            iy + bm.top as i64,
-            color,
-            blend,
-        );
-    }
-    Ok(())
+    draw_glyphs(
+        target,
+        fonts,
+        layout,
+        size,
+        origin,
+        color,
+        cache,
+        |t, font, g, (x, y, fx, fy), c| {
+            let bm = c.get(font, g.font, g.glyph, size, fx, fy)?;
+            if bm.width > 0 {
+                let (left, top) = (x + bm.left as i64, y + bm.top as i64);
+                t.draw_coverage(&bm.data, bm.width, bm.height, left, top, color, blend);
+            }
+            Ok(())
+        },
+    )
 }
 
 /// [`draw`] for an LCD display whose sub-pixels are in `order`: each glyph's coverage per
@@ -444,31 +440,56 @@ pub fn draw_lcd(
     fonts: &[Font],
     layout: &Layout,
     size: f64,
-    (ox, oy): (f64, f64),
+    origin: (f64, f64),
     color: Color,
     blend: BlendSpace,
     order: Subpixel,
     cache: &mut GlyphCache,
 ) -> Result<(), crate::font::FontError> {
+    draw_glyphs(
+        target,
+        fonts,
+        layout,
+        size,
+        origin,
+        color,
+        cache,
+        |t, font, g, (x, y, fx, fy), c| {
+            let bm = c.get_lcd(font, g.font, g.glyph, size, fx, fy, order)?;
+            if bm.width > 0 {
+                let (left, top) = (x + bm.left as i64, y + bm.top as i64);
+                t.draw_lcd_coverage(&bm.data, bm.width, bm.height, left, top, color, blend);
+            }
+            Ok(())
+        },
+    )
+}
+
+/// Every glyph of a layout at its pen position (whole pixel and phase, [`pen_phase`]): in
+/// colour where its font has colour data for it, else through `coverage`.
+#[allow(clippy::too_many_arguments)] // draw's inputs and the coverage drawing
+fn draw_glyphs(
+    target: &mut Pixmap,
+    fonts: &[Font],
+    layout: &Layout,
+    size: f64,
+    (ox, oy): (f64, f64),
+    color: Color,
+    cache: &mut GlyphCache,
+    mut coverage: impl FnMut(
+        &mut Pixmap,
+        &Font,
+        &PlacedGlyph,
+        (i64, i64, u8, u8),
+        &mut GlyphCache,
+    ) -> Result<(), crate::font::FontError>,
+) -> Result<(), crate::font::FontError> {
     for g in &layout.glyphs {
         let font = &fonts[g.font];
-        let (ix, iy, fx, fy) = pen_phase(font, ox + g.x, oy + g.y);
-        if draw_color(target, font, g, size, (ix, iy, fx, fy), color, cache) {
-            continue;
+        let pen = pen_phase(font, ox + g.x, oy + g.y);
+        if !draw_color(target, font, g, size, pen, color, cache) {
+            coverage(target, font, g, pen, cache)?;
         }
-        let bm = cache.get_lcd(font, g.font, g.glyph, size, fx, fy, order)?;
-        if bm.width == 0 {
-            continue;
-        }
-        target.draw_lcd_coverage(
-            &bm.data,
-            bm.width,
-            bm.height,
-            ix + bm.left as i64,
-            iy + bm.top as i64,
-            color,
-            blend,
-        );
     }
     Ok(())
 }
