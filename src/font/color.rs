@@ -461,8 +461,13 @@ impl<'f> Painter<'f> {
                 extend,
             } => {
                 let g = self.gradient(color_stops, extend)?;
+                // skrifa gives the angles clockwise on the design grid (360° less the table's
+                // counter-clockwise ones), and the shader measures from +x toward +y of its
+                // own space: so that space is the design grid flipped in y.
+                let flip = Affine([1.0, 0.0, 0.0, -1.0, 0.0, 0.0]);
+                let c = Point::new(c0.x as f64, -(c0.y as f64));
                 let (a0, a1) = (start_angle as f64, end_angle as f64);
-                SweepGradient::new(p(c0), a0, a1, g, brush_transform).ok()
+                SweepGradient::new(c, a0, a1, g, brush_transform * flip).ok()
             }
         }
     }

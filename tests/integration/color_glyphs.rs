@@ -245,3 +245,34 @@ fn a_corrupt_png_strike_is_an_error_regression() {
     assert_eq!(font.color_failures(), 1);
     assert!(img.data().chunks(4).all(|p| p == [255, 255, 255, 255]));
 }
+
+/// A sweep gradient's direction, from the OpenType specification: `tools/sweep_font.py` fills
+/// a square with a sweep around its centre from red at 0° to blue at 90°, padded, the angles
+/// counter-clockwise on the design grid (y up). On screen (y down), the top-right quarter
+/// runs from red (just above the +x axis) to blue (the +y axis, straight up); everything
+/// else, the bottom-right quarter included, is blue.
+#[test]
+fn a_sweep_gradient_turns_counter_clockwise_on_the_design_grid() {
+    let font = color_font("sweep.ttf");
+    let a = font.glyph_id('A').unwrap();
+    let g = font
+        .color_glyph(a, 100.0, 0.0, 0.0, &ColorOptions::default())
+        .unwrap()
+        .unwrap();
+    assert_eq!(
+        (g.left, g.top, g.pixmap.width(), g.pixmap.height()),
+        (0, -100, 100, 100)
+    );
+    // Pixel (x, y) of the image; the centre is at (50, 50).
+    let at = |x: u32, y: u32| g.pixmap.pixel(x, y).unwrap();
+    // Up and to the right at 45°: half way, purple.
+    let p = at(85, 14);
+    assert!(p[0].abs_diff(p[2]) < 40 && p[0] > 90, "{p:?}");
+    // Just above the +x axis: nearly red.
+    let p = at(95, 48);
+    assert!(p[0] > 230 && p[2] < 25, "{p:?}");
+    // Down and to the right, and to the left: past the end, blue.
+    for (x, y) in [(85, 85), (10, 50), (50, 90)] {
+        assert_eq!(at(x, y), [0, 0, 255, 255], "({x}, {y})");
+    }
+}
