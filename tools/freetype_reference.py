@@ -5,7 +5,7 @@ generated once and committed (tests/fixtures/freetype/), never at test time.
     python3 -m pip install freetype-py      # bundles FreeType (2.13.2 when this was run)
     python3 tools/freetype_reference.py tests/fixtures/freetype
 
-Writes hinting.txt: for DejaVu Sans and Noto Sans, the glyphs of TEXT at 9-16 px in three
+Writes hinting.txt: for DejaVu Sans, Noto Sans (TrueType) and Cantarell (CFF), the glyphs of TEXT at 9-16 px in three
 FreeType modes, one line per bitmap, tab-separated: font, px, character, mode, bitmap_left, bitmap_top
 (y-up), width (bytes per row: three per pixel in LCD mode), the rows as hex, comma-separated,
 and the outline's points as FreeType loaded them (26.6, y-up, space-separated x,y):
@@ -23,6 +23,7 @@ import freetype
 FONTS = {
     "DejaVuSans": "fonts/DejaVuSans.ttf",
     "NotoSans": "tests/fixtures/svg-suite/fonts/NotoSans-Regular.ttf",
+    "Cantarell": "fonts/Cantarell-Regular.otf",
 }
 TEXT = "HIlnmoaesx0E"
 SIZES = range(9, 17)

@@ -100,7 +100,8 @@ impl HintedSize {
     }
 
     /// The hinted outline of `glyph`, in pixels (y-up), or the unhinted one scaled to pixels
-    /// when hinting it fails (counted in `failures`).
+    /// when hinting it fails (counted in `failures`), kept for the rasterizer (with its curves
+    /// split where the exactness proof needed it).
     fn outline(
         &self,
         font: &Font,
@@ -108,23 +109,33 @@ impl HintedSize {
         failures: &AtomicUsize,
     ) -> Result<Option<&Outline>, FontError> {
         self.outlines.get_with(font.glyph_count(), glyph, || {
-            let hinted = super::guarded(|| {
-                let o = self.scaler.outline(glyph.into())?;
-                Some(super::outline::draw_scaled(&o, glyph))
-            });
-            match hinted {
-                Some(None) => Ok(None),
-                Some(Some(Ok(o))) => Ok(o),
-                _ => {
-                    failures.fetch_add(1, Ordering::Relaxed);
-                    let s = self.ppem / font.units_per_em().max(1) as f32;
-                    Ok(super::decode_outline(font, glyph)?.map(|mut o| {
-                        o.scale(s);
-                        o
-                    }))
-                }
-            }
+            self.draw(font, glyph, failures)
         })
+    }
+
+    /// [`HintedSize::outline`] drawn afresh, as the hinter gives it.
+    fn draw(
+        &self,
+        font: &Font,
+        glyph: GlyphId,
+        failures: &AtomicUsize,
+    ) -> Result<Option<Outline>, FontError> {
+        let hinted = super::guarded(|| {
+            let o = self.scaler.outline(glyph.into())?;
+            Some(super::outline::draw_scaled(&o, glyph))
+        });
+        match hinted {
+            Some(None) => Ok(None),
+            Some(Some(Ok(o))) => Ok(o),
+            _ => {
+                failures.fetch_add(1, Ordering::Relaxed);
+                let s = self.ppem / font.units_per_em().max(1) as f32;
+                Ok(super::decode_outline(font, glyph)?.map(|mut o| {
+                    o.scale(s);
+                    o
+                }))
+            }
+        }
     }
 }
 
@@ -195,7 +206,7 @@ impl Font {
         let Some((size, failures)) = self.hinted_size(px_per_em) else {
             return Ok(None);
         };
-        Ok(size.outline(self, glyph, failures)?.cloned())
+        size.draw(self, glyph, failures)
     }
 
     /// The hinted outline of `glyph` at the size's, for the rasterizer.

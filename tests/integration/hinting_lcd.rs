@@ -2,7 +2,7 @@
 //! (FreeType 2.13.2 through freetype-py, `tools/freetype_reference.py`) and committed in
 //! `tests/fixtures/freetype/`.
 //!
-//! - Hinting: DejaVu Sans and Noto Sans, "HIlnmoaesx0E" at 9–16 px, in FreeType's default mode
+//! - Hinting: DejaVu Sans, Noto Sans (TrueType) and Cantarell (CFF), "HIlnmoaesx0E" at 9–16 px, in FreeType's default mode
 //!   (the font's instructions, target normal), its light target, and its automatic hinter
 //!   (light). skrifa's hinters follow FreeType's, so the hinted outlines must be FreeType's,
 //!   point for point; the pixels then differ by FreeType's coverage, which is not exact (it
@@ -80,6 +80,7 @@ fn fonts() -> HashMap<&'static str, Font> {
             "NotoSans",
             open("tests/fixtures/svg-suite/fonts/NotoSans-Regular.ttf"),
         ),
+        ("Cantarell", open("fonts/Cantarell-Regular.otf")),
     ])
 }
 
