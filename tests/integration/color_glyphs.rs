@@ -246,7 +246,7 @@ fn a_corrupt_png_strike_is_an_error_regression() {
     assert!(img.data().chunks(4).all(|p| p == [255, 255, 255, 255]));
 }
 
-/// A sweep gradient's direction, from the OpenType specification: `tools/sweep_font.py` fills
+/// A sweep gradient's direction, from the OpenType specification: `tools/color_test_fonts.py` fills
 /// a square with a sweep around its centre from red at 0° to blue at 90°, padded, the angles
 /// counter-clockwise on the design grid (y up). On screen (y down), the top-right quarter
 /// runs from red (just above the +x axis) to blue (the +y axis, straight up); everything
@@ -274,5 +274,37 @@ fn a_sweep_gradient_turns_counter_clockwise_on_the_design_grid() {
     // Down and to the right, and to the left: past the end, blue.
     for (x, y) in [(85, 85), (10, 50), (50, 90)] {
         assert_eq!(at(x, y), [0, 0, 255, 255], "({x}, {y})");
+    }
+}
+
+/// COLR v0 (`tools/color_test_fonts.py`): 'B' is a red square with a blue one half its size on
+/// top, from palette entries 0 and 1; the font's second palette swaps them.
+#[test]
+fn colr_v0_layers_paint_in_order_with_the_palette_chosen() {
+    let font = color_font("colr0.ttf");
+    let b = font.glyph_id('B').unwrap();
+    assert_eq!(font.color_format(b), Some(ColorFormat::ColrV0));
+    assert_eq!(font.palette_count(), 2);
+    for (palette, outer, inner) in [
+        (0, [255, 0, 0, 255], [0, 0, 255, 255]),
+        (1, [0, 0, 255, 255], [255, 0, 0, 255]),
+    ] {
+        let options = ColorOptions {
+            palette,
+            ..ColorOptions::default()
+        };
+        let g = font
+            .color_glyph(b, 100.0, 0.0, 0.0, &options)
+            .unwrap()
+            .unwrap();
+        assert_eq!(
+            (g.left, g.top, g.pixmap.width(), g.pixmap.height()),
+            (0, -100, 100, 100)
+        );
+        assert_eq!(g.pixmap.pixel(10, 10), Some(outer), "palette {palette}");
+        assert_eq!(g.pixmap.pixel(50, 50), Some(inner), "palette {palette}");
+        // The inner square's edge at 25 px is exact: pixel 24 outer, 25 inner.
+        assert_eq!(g.pixmap.pixel(24, 50), Some(outer));
+        assert_eq!(g.pixmap.pixel(25, 50), Some(inner));
     }
 }
