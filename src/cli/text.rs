@@ -5,7 +5,7 @@ use super::common::{
     FontArgs, PaintArgs,
 };
 use casteljau::font::Font;
-use casteljau::text::{parse_features, render, Align, RenderStyle, TextOptions};
+use casteljau::text::{parse_features, render, Align, Direction, RenderStyle, TextOptions};
 
 #[derive(clap::Args)]
 pub struct Args {
@@ -25,9 +25,15 @@ pub struct Args {
     /// Default: the image fits the text.
     #[arg(long)]
     width: Option<u32>,
-    /// Alignment of the lines.
-    #[arg(long, value_enum, default_value_t = AlignArg::Left)]
+    /// Alignment of the lines: `start` and `end` follow each paragraph's direction.
+    #[arg(long, value_enum, default_value_t = AlignArg::Start)]
     align: AlignArg,
+    /// Each paragraph's base direction: `auto` takes its first strong character's.
+    #[arg(long, value_enum, default_value_t = DirectionArg::Auto)]
+    direction: DirectionArg,
+    /// The text's language (a BCP 47 tag such as `sr`, `tr`), for language-specific forms.
+    #[arg(long)]
+    lang: Option<String>,
     /// Multiplier of the font's line height.
     #[arg(long, default_value_t = 1.0)]
     line_height: f64,
@@ -39,9 +45,19 @@ pub struct Args {
     output: String,
 }
 
+/// `--direction`.
+#[derive(Clone, Copy, Debug, clap::ValueEnum)]
+enum DirectionArg {
+    Auto,
+    Ltr,
+    Rtl,
+}
+
 /// `--align`.
 #[derive(Clone, Copy, Debug, clap::ValueEnum)]
 enum AlignArg {
+    Start,
+    End,
     Left,
     #[value(alias = "centre")]
     Center,
@@ -64,6 +80,8 @@ pub fn run(a: Args) -> CliResult {
         fonts.push(font);
     }
     let align = match a.align {
+        AlignArg::Start => Align::Start,
+        AlignArg::End => Align::End,
         AlignArg::Left => Align::Left,
         AlignArg::Center => Align::Center,
         AlignArg::Right => Align::Right,
@@ -72,6 +90,12 @@ pub fn run(a: Args) -> CliResult {
         size: a.font_size,
         wrap_width: None,
         align,
+        direction: match a.direction {
+            DirectionArg::Auto => Direction::Auto,
+            DirectionArg::Ltr => Direction::Ltr,
+            DirectionArg::Rtl => Direction::Rtl,
+        },
+        language: a.lang.clone(),
         line_height: a.line_height,
         features: parse_features(&a.features).map_err(CliError::input)?,
     };

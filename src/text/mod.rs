@@ -30,6 +30,7 @@
 //! ```
 
 mod cache;
+mod lines;
 
 pub use cache::GlyphCache;
 /// An OpenType feature setting for shaping (harfrust's), e.g. `-kern` or `+liga`; see
@@ -46,8 +47,13 @@ pub const SUBPIXEL_STEPS: u32 = 4;
 /// Horizontal alignment of lines.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
 pub enum Align {
-    /// Flush left.
+    /// Flush with the paragraph's start: left for a left-to-right paragraph, right for a
+    /// right-to-left one (the default).
     #[default]
+    Start,
+    /// Flush with the paragraph's end.
+    End,
+    /// Flush left.
     Left,
     /// Centred.
     Center,
@@ -55,15 +61,33 @@ pub enum Align {
     Right,
 }
 
+/// A paragraph's base direction.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub enum Direction {
+    /// From the paragraph's first strong character, left to right when it has none.
+    #[default]
+    Auto,
+    /// Left to right.
+    Ltr,
+    /// Right to left.
+    Rtl,
+}
+
 /// How text is laid out.
 #[derive(Clone, Debug, PartialEq)]
 pub struct TextOptions {
     /// Pixels per em. Default: 48.
     pub size: f64,
-    /// Wrap lines at this width in pixels, on word boundaries. Default: no wrapping.
+    /// Wrap lines at this width in pixels, at UAX #14 break opportunities ([`line_breaks`]);
+    /// a word wider than the line breaks between grapheme clusters. Default: no wrapping.
     pub wrap_width: Option<f64>,
-    /// Alignment. Default: left.
+    /// Alignment. Default: the paragraph's start.
     pub align: Align,
+    /// Each paragraph's base direction. Default: from its first strong character (UAX #9).
+    pub direction: Direction,
+    /// The text's language, a BCP 47 tag such as `sr` or `tr`, for the shaper's
+    /// language-specific forms. Default: none.
+    pub language: Option<String>,
     /// Multiplier of the first font's line height (ascender − descender + line gap).
     /// Default: 1.0.
     pub line_height: f64,
@@ -77,7 +101,9 @@ impl Default for TextOptions {
         TextOptions {
             size: 48.0,
             wrap_width: None,
-            align: Align::Left,
+            align: Align::Start,
+            direction: Direction::Auto,
+            language: None,
             line_height: 1.0,
             features: Vec::new(),
         }
@@ -143,6 +169,12 @@ pub struct PlacedGlyph {
     pub font: usize,
     /// The glyph.
     pub glyph: GlyphId,
+    /// The byte offset in the text of the first character of the glyph's cluster.
+    pub cluster: usize,
+    /// The glyph's bidi embedding level (even: left to right, odd: right to left).
+    pub level: u8,
+    /// The glyph's advance, pixels.
+    pub advance: f64,
     /// Pen position x, pixels.
     pub x: f64,
     /// Baseline y, pixels (y-down).
@@ -152,7 +184,7 @@ pub struct PlacedGlyph {
 /// The result of laying out text.
 #[derive(Clone, Debug, Default, PartialEq)]
 pub struct Layout {
-    /// Every glyph, in visual order per line.
+    /// Every glyph, line by line, each line's in visual order (left to right).
     pub glyphs: Vec<PlacedGlyph>,
     /// The width lines are aligned in: the wrap width, or the widest line.
     pub width: f64,
@@ -163,21 +195,6 @@ pub struct Layout {
     /// Characters no font has, each once, in order of appearance; drawn as the first font's
     /// `.notdef`.
     pub missing: Vec<char>,
-}
-
-/// A shaped glyph before line breaking.
-struct Item {
-    font: usize,
-    glyph: GlyphId,
-    advance: f64,
-    dx: f64,
-    dy: f64,
-    space: bool,
-}
-
-fn prefers_previous_font(c: char) -> bool {
-    c.is_whitespace()
-        || matches!(c as u32, 0x0300..=0x036F | 0x1AB0..=0x1AFF | 0x1DC0..=0x1DFF | 0x20D0..=0x20FF | 0xFE20..=0xFE2F | 0x200C | 0x200D)
 }
 
 /// Lay out text in the fonts given, first to last for fallback.
@@ -206,30 +223,46 @@ pub fn layout(fonts: &[Font], text: &str, opts: &TextOptions) -> Result<Layout, 
         * opts.line_height;
 
     let mut missing: Vec<char> = Vec::new();
-    let mut lines: Vec<(Vec<Item>, f64)> = Vec::new();
-    for para in text.split('\n') {
-        let para = para.strip_suffix('\r').unwrap_or(para);
-        let items = shape_paragraph(fonts, para, opts, &mut missing, &scale)?;
-        break_lines(items, opts.wrap_width, &mut lines);
+    // Each line with its paragraph's start and direction.
+    let mut lines: Vec<(usize, bool, lines::Line)> = Vec::new();
+    for (start, para) in paragraphs(text) {
+        let level = match opts.direction {
+            Direction::Auto => None,
+            Direction::Ltr => Some(unicode_bidi::Level::ltr()),
+            Direction::Rtl => Some(unicode_bidi::Level::rtl()),
+        };
+        let info = unicode_bidi::ParagraphBidiInfo::new(para, level);
+        let runs = lines::shape(fonts, para, &info, opts, &mut missing)?;
+        let rtl = info.paragraph_level.is_rtl();
+        let widths = lines::prefix_widths(para, &runs);
+        for range in lines::break_lines(para, &runs, &widths, opts.wrap_width) {
+            let line = lines::place_line(para, &info, &runs, &widths, range);
+            lines.push((start, rtl, line));
+        }
     }
-    let widest = lines.iter().map(|l| l.1).fold(0.0, f64::max);
+    let widest = lines.iter().map(|l| l.2.width).fold(0.0, f64::max);
     let width = opts.wrap_width.unwrap_or(widest);
     let mut glyphs = Vec::new();
-    for (k, (items, w)) in lines.iter().enumerate() {
+    for (k, (start, rtl, line)) in lines.iter().enumerate() {
         let baseline = ascent + k as f64 * line_h;
-        let mut x = match opts.align {
-            Align::Left => 0.0,
-            Align::Center => 0.5 * (width - w),
-            Align::Right => width - w,
+        let w = line.width;
+        let x0 = match (opts.align, rtl) {
+            (Align::Left, _) | (Align::Start, false) | (Align::End, true) => 0.0,
+            (Align::Center, _) => 0.5 * (width - w),
+            (Align::Right, _) | (Align::Start, true) | (Align::End, false) => width - w,
         };
-        for it in items {
+        // A right-to-left line's trailing whitespace is at its left, hanging outside.
+        let x0 = if *rtl { x0 - line.hang } else { x0 };
+        for g in &line.glyphs {
             glyphs.push(PlacedGlyph {
-                font: it.font,
-                glyph: it.glyph,
-                x: x + it.dx,
-                y: baseline - it.dy,
+                font: g.font,
+                glyph: g.glyph.glyph,
+                cluster: start + g.glyph.cluster,
+                level: g.level,
+                advance: g.glyph.advance,
+                x: x0 + g.x + g.glyph.dx,
+                y: baseline - g.glyph.dy,
             });
-            x += it.advance;
         }
     }
     let n = lines.len();
@@ -242,107 +275,53 @@ pub fn layout(fonts: &[Font], text: &str, opts: &TextOptions) -> Result<Layout, 
     })
 }
 
-fn shape_paragraph(
-    fonts: &[Font],
-    para: &str,
-    opts: &TextOptions,
-    missing: &mut Vec<char>,
-    scale: &dyn Fn(&Font) -> f64,
-) -> Result<Vec<Item>, TextError> {
-    // Runs of characters drawn from the same font.
-    let mut runs: Vec<(usize, usize, usize)> = Vec::new(); // (font, start, end) byte offsets
-    let mut prev: Option<usize> = None;
-    for (i, c) in para.char_indices() {
-        let has = |f: usize| fonts[f].glyph_id(c).is_some();
-        let f = match prev {
-            Some(p) if prefers_previous_font(c) && has(p) => p,
-            _ => match (0..fonts.len()).find(|&f| has(f)) {
-                Some(f) => f,
-                None => {
-                    if !c.is_control() && !c.is_whitespace() && !missing.contains(&c) {
-                        missing.push(c);
-                    }
-                    prev.unwrap_or(0)
-                }
-            },
-        };
-        let end = i + c.len_utf8();
-        match runs.last_mut() {
-            Some(r) if r.0 == f => r.2 = end,
-            _ => runs.push((f, i, end)),
-        }
-        prev = Some(f);
-    }
-    let mut items = Vec::new();
-    let mut buf = harfrust::Buffer::new();
-    for (f, a, b) in runs {
-        let font = &fonts[f];
-        buf.clear();
-        buf.push_str(&para[a..b]);
-        buf.guess_segment_properties();
-        let shaped = crate::font::guarded(|| {
-            let shaper = harfrust::ShaperFont::new(font.skrifa_font());
-            let options = harfrust::ShapeOptions::new().features(&opts.features);
-            harfrust::shape(&shaper, &mut buf, options)
-        });
-        if !matches!(shaped, Some(Ok(()))) {
-            return Err(TextError::Shaping(
-                font.family_name().unwrap_or_else(|| format!("#{}", f + 1)),
-            ));
-        }
-        let out = &buf;
-        let s = scale(font);
-        let run = &para[a..b];
-        for (info, pos) in out.glyph_infos().iter().zip(out.glyph_positions()) {
-            let space = run[info.cluster as usize..]
-                .chars()
-                .next()
-                .is_some_and(|c| c == ' ' || c == '\u{3000}');
-            items.push(Item {
-                font: f,
-                glyph: GlyphId(info.glyph_id.min(u16::MAX as u32) as u16),
-                advance: pos.x_advance as f64 * s,
-                dx: pos.x_offset as f64 * s,
-                dy: pos.y_offset as f64 * s,
-                space,
-            });
-        }
-    }
-    Ok(items)
+/// Where text may break between lines (UAX #14, unicode-linebreak, Unicode 15.0): the byte
+/// offsets after which a line may end, the end of the text included. [`layout`] breaks at
+/// these where a line is full, except inside a cluster the shaper joined; a mandatory break
+/// (a newline) always breaks. Scripts written without spaces (Thai, Lao, Khmer, Myanmar) get no
+/// opportunity inside their words: there is no dictionary.
+///
+/// ```
+/// use casteljau::text::line_breaks;
+///
+/// // After spaces and hyphens, between ideographs, never before closing punctuation.
+/// assert_eq!(line_breaks("well-known (yes)!"), [5, 11, 17]);
+/// assert_eq!(line_breaks("中文。"), [3, 9]);
+/// ```
+pub fn line_breaks(text: &str) -> Vec<usize> {
+    unicode_linebreak::linebreaks(text)
+        .map(|(i, _)| i)
+        .collect()
 }
 
-/// Greedy line breaking at spaces. A word is its glyphs plus the spaces after it; trailing
-/// spaces do not count toward a line's width, and a word wider than the limit gets a line of
-/// its own.
-fn break_lines(items: Vec<Item>, wrap: Option<f64>, lines: &mut Vec<(Vec<Item>, f64)>) {
-    let width_of = |line: &[Item]| -> f64 {
-        let end = line.iter().rposition(|i| !i.space).map_or(0, |p| p + 1);
-        line[..end].iter().map(|i| i.advance).sum()
-    };
-    let limit = wrap.unwrap_or(f64::INFINITY);
-    let mut line: Vec<Item> = Vec::new();
-    let mut line_w = 0.0;
-    let mut rest = items.into_iter().peekable();
-    while rest.peek().is_some() {
-        let mut word = Vec::new();
-        while let Some(it) = rest.next_if(|i| !i.space) {
-            word.push(it);
+/// The text's paragraphs, split at mandatory breaks (LF, CR, CR LF, U+0085, U+2028, U+2029,
+/// vertical tab, form feed): each with its byte offset, the break left out.
+fn paragraphs(text: &str) -> Vec<(usize, &str)> {
+    let mut out = Vec::new();
+    let mut start = 0;
+    for (i, op) in unicode_linebreak::linebreaks(text) {
+        if op == unicode_linebreak::BreakOpportunity::Mandatory {
+            let p = &text[start..i];
+            let p = p.strip_suffix("\r\n").unwrap_or(p);
+            let p = p
+                .strip_suffix([
+                    '\n', '\r', '\u{85}', '\u{2028}', '\u{2029}', '\u{b}', '\u{c}',
+                ])
+                .unwrap_or(p);
+            out.push((start, p));
+            start = i;
         }
-        while let Some(it) = rest.next_if(|i| i.space) {
-            word.push(it);
-        }
-        let ink: f64 = word.iter().filter(|i| !i.space).map(|i| i.advance).sum();
-        if !line.is_empty() && line_w + ink > limit + 1e-9 {
-            let done = core::mem::take(&mut line);
-            let w = width_of(&done);
-            lines.push((done, w));
-            line_w = 0.0;
-        }
-        line_w += word.iter().map(|i| i.advance).sum::<f64>();
-        line.extend(word);
     }
-    let w = width_of(&line);
-    lines.push((line, w));
+    // A text ending in a break has an empty last paragraph, a line of its own.
+    if start < text.len()
+        || text.is_empty()
+        || text.ends_with([
+            '\n', '\r', '\u{85}', '\u{2028}', '\u{2029}', '\u{b}', '\u{c}',
+        ])
+    {
+        out.push((start, &text[start..]));
+    }
+    out
 }
 
 /// Where a glyph's pen lands: the whole pixel and the sub-pixel phase (in

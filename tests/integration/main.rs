@@ -17,6 +17,7 @@ mod strokes;
 mod surfaces;
 mod svg_documents;
 mod svg_suite;
+mod text_layout;
 mod tiny_skia_check;
 
 /// Proptest's settings for these tests: `cases` cases, with the failures found kept at `path`,

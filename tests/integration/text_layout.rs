@@ -1,0 +1,223 @@
+//! Text layout against ICU 72.1 (Unicode 15.0), an independent implementation: its line-break
+//! opportunities and its bidi visual runs for mixed paragraphs, committed in
+//! `tests/fixtures/text-layout/icu.txt` by `tools/icu_layout_oracle.py`.
+
+use casteljau::font::Font;
+use casteljau::text::{layout, line_breaks, TextOptions};
+use std::path::Path;
+
+struct Paragraph {
+    name: String,
+    text: String,
+    breaks: Vec<usize>,
+    base_level: u8,
+    /// Visual runs: logical byte range and whether right to left.
+    runs: Vec<(usize, usize, bool)>,
+}
+
+fn icu() -> Vec<Paragraph> {
+    let p = Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/fixtures/text-layout/icu.txt");
+    std::fs::read_to_string(p)
+        .unwrap()
+        .lines()
+        .filter(|l| !l.starts_with('#'))
+        .map(|l| {
+            let f: Vec<&str> = l.split('\t').collect();
+            let bytes: Vec<u8> = (0..f[1].len() / 2)
+                .map(|i| u8::from_str_radix(&f[1][2 * i..2 * i + 2], 16).unwrap())
+                .collect();
+            let runs = f[4]
+                .split(' ')
+                .map(|r| {
+                    let (range, dir) = r.split_once(':').unwrap();
+                    let (a, b) = range.split_once('-').unwrap();
+                    (a.parse().unwrap(), b.parse().unwrap(), dir == "R")
+                })
+                .collect();
+            Paragraph {
+                name: f[0].into(),
+                text: String::from_utf8(bytes).unwrap(),
+                breaks: f[2].split(',').map(|b| b.parse().unwrap()).collect(),
+                base_level: f[3].parse().unwrap(),
+                runs,
+            }
+        })
+        .collect()
+}
+
+/// The break opportunities are ICU's, for every paragraph but Thai: ICU breaks Thai words by
+/// dictionary, unicode-linebreak (no dictionary) only at the end of the run.
+#[test]
+fn line_break_opportunities_are_icus() {
+    for p in icu() {
+        let ours = line_breaks(&p.text);
+        if p.name == "thai" {
+            assert_eq!(ours, [p.text.len()], "thai");
+            assert!(p.breaks.len() > 3, "ICU breaks Thai by dictionary");
+            continue;
+        }
+        assert_eq!(ours, p.breaks, "{}: {:?}", p.name, p.text);
+    }
+}
+
+/// Wrapped at a width in pixels, every line starts at one of ICU's opportunities, and is as
+/// full as the opportunities allow: the next segment (to the next opportunity, its trailing
+/// spaces left out) would not have fitted.
+#[test]
+fn wrapped_lines_break_at_icus_opportunities_greedily() {
+    let fonts = [Font::default_font()];
+    let (mut checked, mut pieces) = (0, 0);
+    for width in [60.0, 120.0, 250.0] {
+        for p in icu().iter().filter(|p| p.name != "thai") {
+            let opts = TextOptions {
+                size: 16.0,
+                wrap_width: Some(width),
+                ..TextOptions::default()
+            };
+            let l = layout(&fonts, &p.text, &opts).unwrap();
+            // Glyph advances by cluster, and each line's first and last clusters.
+            let mut lines: Vec<Vec<(usize, f64)>> = Vec::new();
+            let mut last_y = f64::NAN;
+            for g in &l.glyphs {
+                if g.y != last_y {
+                    lines.push(Vec::new());
+                    last_y = g.y;
+                }
+                lines.last_mut().unwrap().push((g.cluster, g.advance));
+            }
+            let advance = |range: std::ops::Range<usize>| -> f64 {
+                l.glyphs
+                    .iter()
+                    .filter(|g| range.contains(&g.cluster))
+                    .map(|g| g.advance)
+                    .sum()
+            };
+            let ink = |a: usize, b: usize| -> f64 {
+                let end = a + p.text[a..b].trim_end().len();
+                advance(a..end)
+            };
+            let starts: Vec<usize> = lines
+                .iter()
+                .map(|line| line.iter().map(|g| g.0).min().unwrap())
+                .collect();
+            for (k, &s) in starts.iter().enumerate().skip(1) {
+                let label = format!("{} at {width} px, line {k}", p.name);
+                // A line that is a piece of a word wider than the line starts between grapheme
+                // clusters, not at an opportunity.
+                let prev = starts[k - 1];
+                let word_too_wide = p
+                    .breaks
+                    .iter()
+                    .find(|&&b| b > prev)
+                    .is_some_and(|&b| ink(prev, b) > width);
+                if word_too_wide {
+                    pieces += 1;
+                    continue;
+                }
+                checked += 1;
+                assert!(p.breaks.contains(&s), "{label}: starts at byte {s}");
+                // Greedy: the next segment would not have fitted on the line before.
+                let next = p.breaks.iter().copied().find(|&b| b > s).unwrap();
+                assert!(
+                    ink(prev, next) > width - 1e-9,
+                    "{label}: the segment to {next} fitted"
+                );
+            }
+        }
+    }
+    println!("{checked} line starts at opportunities checked, {pieces} inside words too wide");
+    assert!(checked > 40 && pieces > 0, "{checked} {pieces}");
+}
+
+/// On one line, the glyphs left to right visit ICU's visual runs in ICU's order, each run's
+/// clusters increasing left to right in a left-to-right run and decreasing in a right-to-left
+/// one; and a right-to-left paragraph is aligned right by default (its start).
+#[test]
+fn visual_order_is_icus() {
+    let fonts = [Font::default_font()];
+    for p in icu().iter().filter(|p| p.name != "thai") {
+        let opts = TextOptions {
+            size: 16.0,
+            ..TextOptions::default()
+        };
+        let l = layout(&fonts, &p.text, &opts).unwrap();
+        let mut last: Option<(usize, usize)> = None;
+        for g in &l.glyphs {
+            let run = p
+                .runs
+                .iter()
+                .position(|&(a, b, _)| (a..b).contains(&g.cluster))
+                .unwrap_or_else(|| panic!("{}: cluster {} in no run", p.name, g.cluster));
+            let rtl = p.runs[run].2;
+            assert_eq!(
+                g.level % 2 == 1,
+                rtl,
+                "{}: cluster {} level {}",
+                p.name,
+                g.cluster,
+                g.level
+            );
+            if let Some((r, c)) = last {
+                assert!(run >= r, "{}: run {run} after run {r}", p.name);
+                if run == r {
+                    let ordered = if rtl { g.cluster <= c } else { g.cluster >= c };
+                    assert!(
+                        ordered,
+                        "{}: cluster {} after {c} in run {run}",
+                        p.name, g.cluster
+                    );
+                }
+            }
+            last = Some((run, g.cluster));
+        }
+        if p.base_level == 1 {
+            let right = l.glyphs.iter().map(|g| g.x + g.advance).fold(0.0, f64::max);
+            assert!(
+                (right - l.width).abs() < 1e-6,
+                "{}: right edge {right} of {}",
+                p.name,
+                l.width
+            );
+        }
+    }
+}
+
+/// The Unicode line-breaking test (LineBreakTest.txt, Unicode 15.0, 7,654 cases): how many
+/// `line_breaks` gives exactly, stated in `docs/text.md`. The cases missed are the test's
+/// regular-expression form of LB25 (a break after a closing bracket or a comma before `%`, `$`
+/// or a digit, outside a number) and LB30's exclusion of East Asian wide brackets (U+2329).
+#[test]
+fn the_unicode_line_breaking_test() {
+    let p =
+        Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/fixtures/text-layout/LineBreakTest.txt");
+    let (mut pass, mut total) = (0, 0);
+    for line in std::fs::read_to_string(p)
+        .unwrap()
+        .lines()
+        .filter(|l| !l.starts_with('#'))
+    {
+        // "× 0023 × 0020 ÷ 0023 ÷": a break opportunity after each ÷.
+        let mut text = String::new();
+        let mut expected = Vec::new();
+        for t in line.split_whitespace() {
+            match t {
+                "×" => {}
+                "÷" => {
+                    if !text.is_empty() {
+                        expected.push(text.len());
+                    }
+                }
+                hex => text.push(char::from_u32(u32::from_str_radix(hex, 16).unwrap()).unwrap()),
+            }
+        }
+        total += 1;
+        pass += (line_breaks(&text) == expected) as usize;
+    }
+    let rate = pass as f64 / total as f64;
+    println!("LineBreakTest: {pass} of {total} ({:.2} %)", rate * 100.0);
+    assert_eq!(total, 7_654);
+    assert!(pass >= LINE_BREAK_TEST_PASSES, "{pass}");
+}
+
+/// The cases passed when this was written: a ratchet, never lowered.
+const LINE_BREAK_TEST_PASSES: usize = 7_595;
