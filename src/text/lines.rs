@@ -27,6 +27,8 @@ pub(super) struct Glyph {
 pub(super) struct Run {
     pub(super) font: usize,
     pub(super) range: Range<usize>,
+    /// Shaped right to left (its glyphs' clusters fall left to right).
+    pub(super) rtl: bool,
     pub(super) glyphs: Vec<Glyph>,
 }
 
@@ -48,10 +50,19 @@ pub(super) struct Line {
     pub(super) hang: f64,
 }
 
+/// A character's script (unicode-script's table lookup, with ASCII answered at once).
+fn script(c: char) -> Script {
+    match c {
+        'a'..='z' | 'A'..='Z' => Script::Latin,
+        _ if c.is_ascii() => Script::Common,
+        _ => c.script(),
+    }
+}
+
 /// Whether a character belongs with the one before it, whatever the fonts have: combining
 /// marks, joiners and variation selectors (all of script Inherited).
-fn joins_previous(c: char) -> bool {
-    c.script() == Script::Inherited
+fn joins_previous(c: char, script: Script) -> bool {
+    !c.is_ascii() && script == Script::Inherited
 }
 
 /// Whether a character's script joins its neighbours' (Common, Inherited, Unknown).
@@ -70,7 +81,7 @@ fn itemize(
 ) -> Vec<(usize, Range<usize>, Level)> {
     // Scripts, weak ones resolved: from the previous strong one, or (at the start) the next.
     let chars: Vec<(usize, char)> = para.char_indices().collect();
-    let mut scripts: Vec<Script> = chars.iter().map(|&(_, c)| c.script()).collect();
+    let mut scripts: Vec<Script> = chars.iter().map(|&(_, c)| script(c)).collect();
     let mut last = None;
     for s in scripts.iter_mut() {
         if weak_script(*s) {
@@ -82,6 +93,8 @@ fn itemize(
         }
     }
     let first_strong = scripts.iter().copied().find(|s| !weak_script(*s));
+    // The characters' own scripts, before the weak ones were resolved.
+    let c_script: Vec<Script> = chars.iter().map(|&(_, c)| script(c)).collect();
     for s in scripts.iter_mut() {
         if weak_script(*s) {
             *s = first_strong.unwrap_or(Script::Common);
@@ -94,7 +107,7 @@ fn itemize(
     for (k, &(i, c)) in chars.iter().enumerate() {
         let has = |f: usize| fonts[f].glyph_id(c).is_some();
         let f = match prev_font {
-            Some(p) if joins_previous(c) || (c.is_whitespace() && has(p)) => p,
+            Some(p) if joins_previous(c, c_script[k]) || (c.is_whitespace() && has(p)) => p,
             _ => match (0..fonts.len()).find(|&f| has(f)) {
                 Some(f) => f,
                 None => {
@@ -114,6 +127,22 @@ fn itemize(
         prev_font = Some(f);
     }
     runs.into_iter().map(|(f, r, l, _)| (f, r, l)).collect()
+}
+
+/// A paragraph's bidi levels: unicode-bidi's, or at once for ASCII text not forced right to
+/// left (every level 0; unicode-bidi's analysis is a third of a Latin paragraph's layout).
+pub(super) fn bidi(para: &str, level: Option<Level>) -> ParagraphBidiInfo<'_> {
+    if para.is_ascii() && !matches!(level, Some(l) if l.is_rtl()) {
+        return ParagraphBidiInfo {
+            text: para,
+            // Not read: a pure left-to-right paragraph is never reordered (`visual_runs`).
+            original_classes: Vec::new(),
+            levels: vec![Level::ltr(); para.len()],
+            paragraph_level: Level::ltr(),
+            is_pure_ltr: true,
+        };
+    }
+    ParagraphBidiInfo::new(para, level)
 }
 
 /// Shape the paragraph's runs.
@@ -168,6 +197,7 @@ pub(super) fn shape(
         out.push(Run {
             font: f,
             range,
+            rtl: level.is_rtl(),
             glyphs,
         });
     }
@@ -196,9 +226,9 @@ fn width_of(widths: &[f64], range: Range<usize>) -> f64 {
 
 /// The glyphs of a run whose clusters start in `range`: a slice, since clusters run one way
 /// through a run's glyphs (up left to right, down right to left).
-fn glyphs_in<'r>(r: &'r Run, range: &Range<usize>, rtl: bool) -> &'r [Glyph] {
+fn glyphs_in<'r>(r: &'r Run, range: &Range<usize>) -> &'r [Glyph] {
     let g = &r.glyphs;
-    let (a, b) = if rtl {
+    let (a, b) = if r.rtl {
         (
             g.partition_point(|x| x.cluster >= range.end),
             g.partition_point(|x| x.cluster >= range.start),
@@ -236,11 +266,11 @@ pub(super) fn break_lines(
         let whole = 0..para.len();
         return vec![whole];
     };
-    let starts: std::collections::BTreeSet<usize> = runs
-        .iter()
-        .flat_map(|r| r.glyphs.iter().map(|g| g.cluster))
-        .collect();
-    let at_cluster = |i: usize| i == para.len() || starts.contains(&i) || !para.is_char_boundary(i);
+    let mut starts = vec![false; para.len() + 1];
+    for g in runs.iter().flat_map(|r| &r.glyphs) {
+        starts[g.cluster.min(para.len())] = true;
+    }
+    let at_cluster = |i: usize| i == para.len() || starts[i];
     let mut opportunities: Vec<usize> = unicode_linebreak::linebreaks(para)
         .map(|(i, _)| i)
         .filter(|&i| i > 0 && at_cluster(i))
@@ -294,6 +324,71 @@ fn split_graphemes(
     start
 }
 
+/// A line's runs of one level in visual order (rules L1 and L2 of UAX #9), as byte ranges,
+/// from the paragraph's levels: unicode-bidi's `visual_runs` copies the whole paragraph's
+/// levels for every line, which makes a long paragraph quadratic.
+fn visual_runs(info: &ParagraphBidiInfo<'_>, line: Range<usize>) -> Vec<(Range<usize>, Level)> {
+    use unicode_bidi::BidiClass::{B, BN, FSI, LRE, LRI, LRO, PDF, PDI, RLE, RLI, RLO, S, WS};
+    if info.is_pure_ltr {
+        return vec![(line, info.paragraph_level)];
+    }
+    let mut levels = info.levels[line.clone()].to_vec();
+    let classes = &info.original_classes[line.clone()];
+    // L1: separators, and whitespace (and isolate and embedding controls) before them and at
+    // the line's end, take the paragraph's level.
+    let para = info.paragraph_level;
+    let mut trailing = true;
+    for i in (0..levels.len()).rev() {
+        match classes[i] {
+            B | S => {
+                levels[i] = para;
+                trailing = true;
+            }
+            WS | FSI | LRI | RLI | PDI | BN | LRE | RLE | LRO | RLO | PDF => {
+                if trailing {
+                    levels[i] = para;
+                }
+            }
+            _ => trailing = false,
+        }
+    }
+    // Runs of one level, in logical order (levels are per byte; a character's bytes share one).
+    let mut runs: Vec<(Range<usize>, Level)> = Vec::new();
+    for (i, &l) in levels.iter().enumerate() {
+        let at = line.start + i;
+        match runs.last_mut() {
+            Some((r, rl)) if *rl == l => r.end = at + 1,
+            _ => runs.push((at..at + 1, l)),
+        }
+    }
+    // L2: from the highest level down to the lowest odd one, reverse every sequence of runs
+    // at that level or above.
+    let max = runs.iter().map(|r| r.1.number()).max().unwrap_or(0);
+    let min_odd = runs
+        .iter()
+        .map(|r| r.1.number())
+        .filter(|l| l % 2 == 1)
+        .min();
+    if let Some(min_odd) = min_odd {
+        for level in (min_odd..=max).rev() {
+            let mut i = 0;
+            while i < runs.len() {
+                if runs[i].1.number() >= level {
+                    let j = i + runs[i..]
+                        .iter()
+                        .take_while(|r| r.1.number() >= level)
+                        .count();
+                    runs[i..j].reverse();
+                    i = j;
+                } else {
+                    i += 1;
+                }
+            }
+        }
+    }
+    runs
+}
+
 /// A line's glyphs in visual order with their pen positions (rule L2 on its runs), its width
 /// without its trailing whitespace, and that whitespace's width.
 pub(super) fn place_line(
@@ -306,9 +401,7 @@ pub(super) fn place_line(
     let mut glyphs = Vec::new();
     let mut x = 0.0;
     if !line.is_empty() {
-        let (_, visual) = info.visual_runs(line.clone());
-        for v in visual {
-            let level = info.levels[v.start];
+        for (v, level) in visual_runs(info, line.clone()) {
             // The runs it overlaps (runs are in logical order), right to left for an odd level.
             let first = runs.partition_point(|r| r.range.end <= v.start);
             let last = runs.partition_point(|r| r.range.start < v.end);
@@ -317,7 +410,7 @@ pub(super) fn place_line(
                 parts.reverse();
             }
             for r in parts {
-                for g in glyphs_in(r, &v, level.is_rtl()) {
+                for g in glyphs_in(r, &v) {
                     glyphs.push(LineGlyph {
                         font: r.font,
                         level: level.number(),
@@ -335,5 +428,43 @@ pub(super) fn place_line(
         glyphs,
         width: x - hang,
         hang,
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// Our per-line L1/L2 give unicode-bidi's visual runs (which copy the whole paragraph's
+    /// levels per line), for every line of mixed paragraphs.
+    #[test]
+    fn visual_runs_are_unicode_bidis() {
+        let texts = [
+            "Hello مرحبا بالعالم — שלום עולם.",
+            "Price (السعر): 123.45 ₪ [שקל] and 67%.  ",
+            "שלום (world) 2024, עולם!\tnext עברית ",
+            "العدد ١٢٣ و 456 في (القائمة).",
+        ];
+        for t in texts {
+            let info = ParagraphBidiInfo::new(t, None);
+            let bounds: Vec<usize> = (0..=t.len()).filter(|&i| t.is_char_boundary(i)).collect();
+            for (k, &a) in bounds.iter().enumerate() {
+                for &b in &bounds[k + 1..] {
+                    let ours: Vec<(Range<usize>, u8)> = visual_runs(&info, a..b)
+                        .into_iter()
+                        .map(|(r, l)| (r, l.number()))
+                        .collect();
+                    let (levels, runs) = info.visual_runs(a..b);
+                    let theirs: Vec<(Range<usize>, u8)> = runs
+                        .into_iter()
+                        .map(|r| {
+                            let l = levels[r.start].number();
+                            (r, l)
+                        })
+                        .collect();
+                    assert_eq!(ours, theirs, "{t:?} {a}..{b}");
+                }
+            }
+        }
     }
 }

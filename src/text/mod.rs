@@ -231,7 +231,7 @@ pub fn layout(fonts: &[Font], text: &str, opts: &TextOptions) -> Result<Layout, 
             Direction::Ltr => Some(unicode_bidi::Level::ltr()),
             Direction::Rtl => Some(unicode_bidi::Level::rtl()),
         };
-        let info = unicode_bidi::ParagraphBidiInfo::new(para, level);
+        let info = lines::bidi(para, level);
         let runs = lines::shape(fonts, para, &info, opts, &mut missing)?;
         let rtl = info.paragraph_level.is_rtl();
         let widths = lines::prefix_widths(para, &runs);

@@ -75,6 +75,27 @@ fn wrapped_lines_break_at_icus_opportunities_greedily() {
                 ..TextOptions::default()
             };
             let l = layout(&fonts, &p.text, &opts).unwrap();
+            // Every glyph of the paragraph once, wrapped or not.
+            let one_line = layout(
+                &fonts,
+                &p.text,
+                &TextOptions {
+                    wrap_width: None,
+                    ..opts.clone()
+                },
+            )
+            .unwrap();
+            let clusters = |l: &casteljau::text::Layout| {
+                let mut c: Vec<usize> = l.glyphs.iter().map(|g| g.cluster).collect();
+                c.sort();
+                c
+            };
+            assert_eq!(
+                clusters(&l),
+                clusters(&one_line),
+                "{} at {width} px",
+                p.name
+            );
             // Glyph advances by cluster, and each line's first and last clusters.
             let mut lines: Vec<Vec<(usize, f64)>> = Vec::new();
             let mut last_y = f64::NAN;
