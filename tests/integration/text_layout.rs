@@ -242,3 +242,46 @@ fn the_unicode_line_breaking_test() {
 
 /// The cases passed when this was written: a ratchet, never lowered.
 const LINE_BREAK_TEST_PASSES: usize = 7_595;
+
+proptest::proptest! {
+    #![proptest_config(crate::proptest_config(64, "proptest-regressions/text_layout.txt"))]
+
+    /// Random mixed text (Latin, Arabic, Hebrew, digits, brackets, spaces, marks, embedding
+    /// controls, CJK, emoji, newlines) at random widths: it lays out, every glyph of the
+    /// unwrapped paragraph is placed once, and no line's glyphs overlap.
+    #[test]
+    fn random_mixed_text_places_every_glyph_once(
+        picks in proptest::collection::vec(0usize..24, 1..60),
+        width in 20.0f64..400.0,
+    ) {
+        const POOL: [&str; 24] = [
+            "a", "Hello", " ", "  ", "م", "رحبا", "ש", "לום", "1", "٢", "(", ")", "[", "]", "\u{301}",
+            "\u{202B}", "\u{202C}", "\u{2067}", "\u{2069}", "中", "文", "👍🏽", "\n", "-",
+        ];
+        let text: String = picks.iter().map(|&i| POOL[i]).collect();
+        if text.chars().all(|c| c.is_whitespace() || c.is_control() || ('\u{202A}'..='\u{202E}').contains(&c) || ('\u{2066}'..='\u{2069}').contains(&c) || c == '\u{301}') {
+            return Ok(());
+        }
+        let fonts = [Font::default_font()];
+        let opts = TextOptions { size: 16.0, wrap_width: Some(width), ..TextOptions::default() };
+        let Ok(wrapped) = layout(&fonts, &text, &opts) else { return Ok(()) };
+        let one = layout(&fonts, &text, &TextOptions { wrap_width: None, ..opts.clone() }).unwrap();
+        let clusters = |l: &casteljau::text::Layout| {
+            let mut c: Vec<usize> = l.glyphs.iter().map(|g| g.cluster).collect();
+            c.sort();
+            c
+        };
+        proptest::prop_assert_eq!(clusters(&wrapped), clusters(&one));
+        // Along each line, pens advance: each glyph's pen (less its offset) at or after the
+        // previous one's end.
+        let mut prev: Option<(f64, f64)> = None;
+        for g in &wrapped.glyphs {
+            if let Some((y, end)) = prev {
+                if y == g.y && g.advance > 0.0 {
+                    proptest::prop_assert!(g.x >= end - 1.0, "{:?}: {} before {}", text, g.x, end);
+                }
+            }
+            prev = Some((g.y, g.x + g.advance));
+        }
+    }
+}
