@@ -40,6 +40,11 @@ pub struct Args {
     /// OpenType features, e.g. "-kern,+liga,+ss01".
     #[arg(long, default_value = "")]
     features: String,
+    /// Also write the layout as JSON to this file: each line's baseline and glyphs (font,
+    /// glyph id, cluster, x, y, advance, bidi level), pixels, y down, the image's padding
+    /// included.
+    #[arg(long, value_name = "FILE")]
+    layout_json: Option<String>,
     /// Output PNG.
     #[arg(short, long)]
     output: String,
@@ -111,6 +116,26 @@ pub fn run(a: Args) -> CliResult {
     let (img, lay) = render(&fonts, &text, &opts, &style).map_err(CliError::input)?;
     for (font, f) in fonts.iter().zip(&files) {
         warn_hinting_failures(font, &f.name);
+    }
+    if let Some(path) = &a.layout_json {
+        let names: Vec<String> = files
+            .iter()
+            .zip(&fonts)
+            .map(|(f, font)| format!("{}#{}", f.name, font.face_index()))
+            .collect();
+        let names: Vec<&str> = names.iter().map(String::as_str).collect();
+        // In the image's pixels: the layout moved by the padding.
+        let mut placed = lay.clone();
+        let pad = a.padding as f64;
+        for g in &mut placed.glyphs {
+            g.x += pad;
+            g.y += pad;
+        }
+        for b in &mut placed.baselines {
+            *b += pad;
+        }
+        std::fs::write(path, placed.to_json(&names) + "\n")
+            .map_err(|e| CliError::input(format!("cannot write '{path}': {e}")))?;
     }
     for c in &lay.missing {
         eprintln!(

@@ -179,6 +179,8 @@ pub struct PlacedGlyph {
     pub x: f64,
     /// Baseline y, pixels (y-down).
     pub y: f64,
+    /// The line it is on, from 0.
+    pub line: usize,
 }
 
 /// The result of laying out text.
@@ -192,6 +194,8 @@ pub struct Layout {
     pub height: f64,
     /// Number of lines.
     pub lines: usize,
+    /// Each line's baseline y, pixels (y-down).
+    pub baselines: Vec<f64>,
     /// Characters no font has, each once, in order of appearance; drawn as the first font's
     /// `.notdef`.
     pub missing: Vec<char>,
@@ -262,6 +266,7 @@ pub fn layout(fonts: &[Font], text: &str, opts: &TextOptions) -> Result<Layout, 
                 advance: g.glyph.advance,
                 x: x0 + g.x + g.glyph.dx,
                 y: baseline - g.glyph.dy,
+                line: k,
             });
         }
     }
@@ -271,8 +276,86 @@ pub fn layout(fonts: &[Font], text: &str, opts: &TextOptions) -> Result<Layout, 
         width,
         height: ascent + (n.saturating_sub(1)) as f64 * line_h + descent,
         lines: n,
+        baselines: (0..n).map(|k| ascent + k as f64 * line_h).collect(),
         missing,
     })
+}
+
+impl Layout {
+    /// The layout as JSON, for a user placing glyphs themselves (a GPU text atlas, a PDF
+    /// writer): `{"width", "height", "lines": [{"baseline", "glyphs": [{"font", "glyph",
+    /// "cluster", "x", "y", "advance", "level"}]}]}`, pixels, y down; `font` indexes `fonts`, the
+    /// names given for the fonts (a file and its face, say), which are written as `"fonts"`.
+    ///
+    /// ```
+    /// use casteljau::font::Font;
+    /// use casteljau::text::{layout, TextOptions};
+    ///
+    /// let l = layout(&[Font::default_font()], "Hi", &TextOptions::default())?;
+    /// let json = l.to_json(&["DejaVuSans.ttf#0"]);
+    /// assert!(json.starts_with(r#"{"fonts":["DejaVuSans.ttf#0"],"width":"#));
+    /// assert!(json.contains(r#""cluster":1"#));
+    /// # Ok::<(), casteljau::text::TextError>(())
+    /// ```
+    pub fn to_json(&self, fonts: &[&str]) -> String {
+        use std::fmt::Write;
+        let esc = |s: &str| -> String {
+            let mut o = String::new();
+            for c in s.chars() {
+                match c {
+                    '"' => o.push_str("\\\""),
+                    '\\' => o.push_str("\\\\"),
+                    c if (c as u32) < 0x20 => {
+                        let _ = write!(o, "\\u{:04x}", c as u32);
+                    }
+                    c => o.push(c),
+                }
+            }
+            o
+        };
+        let num = |v: f64| {
+            if v.is_finite() {
+                format!("{}", (v * 1e4).round() / 1e4)
+            } else {
+                "0".into()
+            }
+        };
+        let mut o = String::from("{\"fonts\":[");
+        o.push_str(
+            &fonts
+                .iter()
+                .map(|f| format!("\"{}\"", esc(f)))
+                .collect::<Vec<_>>()
+                .join(","),
+        );
+        let _ = write!(
+            o,
+            "],\"width\":{},\"height\":{},\"lines\":[",
+            num(self.width),
+            num(self.height)
+        );
+        for line in 0..self.lines {
+            let glyphs: Vec<&PlacedGlyph> = self.glyphs.iter().filter(|g| g.line == line).collect();
+            if line > 0 {
+                o.push(',');
+            }
+            let baseline = self.baselines.get(line).copied().unwrap_or(0.0);
+            let _ = write!(o, "{{\"baseline\":{},\"glyphs\":[", num(baseline));
+            for (k, g) in glyphs.iter().enumerate() {
+                if k > 0 {
+                    o.push(',');
+                }
+                let _ = write!(
+                    o,
+                    "{{\"font\":{},\"glyph\":{},\"cluster\":{},\"x\":{},\"y\":{},\"advance\":{},\"level\":{}}}",
+                    g.font, g.glyph.0, g.cluster, num(g.x), num(g.y), num(g.advance), g.level
+                );
+            }
+            o.push_str("]}");
+        }
+        o.push_str("]}");
+        o
+    }
 }
 
 /// Where text may break between lines (UAX #14, unicode-linebreak, Unicode 15.0): the byte

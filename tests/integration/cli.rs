@@ -1013,3 +1013,60 @@ fn failing_instructions_are_one_warning_regression() {
     assert_eq!(err.lines().count(), 1, "{err}");
     assert!(err.contains("hinting failed on 2 glyph(s)"), "{err}");
 }
+
+/// `--layout-json`: the layout the image was drawn from, in the image's pixels: the same glyphs
+/// as the library's layout, moved by the padding, line by line.
+#[test]
+fn layout_json_is_the_drawn_layout() {
+    use casteljau::text::{layout, TextOptions};
+    let json = tmp("layout.json");
+    let png = tmp("layout.png");
+    let text = "Hello שלום\n(123)";
+    let out = bin()
+        .args([
+            "text",
+            text,
+            "--font-size",
+            "20",
+            "--padding",
+            "5",
+            "--layout-json",
+        ])
+        .arg(&json)
+        .arg("-o")
+        .arg(&png)
+        .output()
+        .unwrap();
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let j = std::fs::read_to_string(&json).unwrap();
+    let l = layout(
+        &[casteljau::font::Font::default_font()],
+        text,
+        &TextOptions {
+            size: 20.0,
+            ..TextOptions::default()
+        },
+    )
+    .unwrap();
+    assert!(
+        j.starts_with(r#"{"fonts":["embedded DejaVu Sans#0"],"#),
+        "{j}"
+    );
+    assert_eq!(j.matches(r#""glyph":"#).count(), l.glyphs.len());
+    assert_eq!(j.matches(r#""baseline":"#).count(), 2);
+    for g in &l.glyphs {
+        let entry = format!(
+            r#""glyph":{},"cluster":{},"x":{},"#,
+            g.glyph.0,
+            g.cluster,
+            ((g.x + 5.0) * 1e4).round() / 1e4
+        );
+        assert!(j.contains(&entry), "{entry} in {j}");
+    }
+    // The Hebrew word is right to left: its glyphs' level is 1.
+    assert!(j.contains(r#""level":1"#));
+}
