@@ -14,8 +14,7 @@ use skrifa::font::glyph::color::{Brush, ColorStop, CompositeMode, Extend, PaintS
 use skrifa::raw::types::{BoundingBox, Matrix};
 
 /// The most operations (fills, clips, layers, transforms) one colour glyph may take: a paint
-/// graph past it is refused rather than painted for minutes (Noto Color Emoji's largest
-/// glyphs take a few hundred).
+/// graph past it is refused rather than painted for minutes.
 pub const MAX_PAINT_OPERATIONS: usize = 1 << 16;
 
 /// The largest colour glyph image, pixels a side.
@@ -99,6 +98,12 @@ impl Font {
             .select_bitmap(glyph.into(), None)?;
         matches!(bitmap.pixels(), skrifa::font::glyph::bitmap::Pixels::Png(_))
             .then_some(ColorFormat::Bitmap)
+    }
+
+    /// Whether any glyph of the font may have colours (it has a `COLR`, `SVG `, `CBDT` or
+    /// `sbix` table): without, [`Font::color_format`] is `None` for every glyph.
+    pub fn has_color_glyphs(&self) -> bool {
+        self.has_color
     }
 
     /// How many `CPAL` palettes the font has.

@@ -100,27 +100,30 @@ impl Font {
         out.clear();
         // A bad size is an error even for a glyph with no outline.
         check_placement(px_per_em, dx, dy)?;
+        self.with_outline(glyph, px_per_em, |o, s| {
+            rasterize_outline(o, (s, s), dx, dy, tolerance, scratch, glyph.0, out)
+        })
+    }
+
+    /// `f` on the outline rasterizing draws `glyph` from at `px_per_em` and its scale to
+    /// pixels: with hinting, the hinted outline (in pixels already, scale 1), else the cached
+    /// one (font units); nothing for a glyph with no outline.
+    fn with_outline(
+        &self,
+        glyph: GlyphId,
+        px_per_em: f64,
+        f: impl FnOnce(&Outline, f64) -> Result<(), FontError>,
+    ) -> Result<(), FontError> {
         if let Some((size, failures)) = self.hinted_size(px_per_em) {
-            // Hinted outlines are in pixels already.
-            let Some(outline) = self.hinted_glyph(&size, glyph, failures)? else {
-                return Ok(());
+            return match size.outline(self, glyph, failures)? {
+                Some(o) => f(o, 1.0),
+                None => Ok(()),
             };
-            return rasterize_outline(
-                outline,
-                (1.0, 1.0),
-                dx,
-                dy,
-                tolerance,
-                scratch,
-                glyph.0,
-                out,
-            );
         }
-        let Some(outline) = self.outlines.get(self, glyph)? else {
-            return Ok(());
-        };
-        let s = px_per_em / self.units_per_em().max(1) as f64;
-        rasterize_outline(outline, (s, s), dx, dy, tolerance, scratch, glyph.0, out)
+        match self.outlines.get(self, glyph)? {
+            Some(o) => f(o, px_per_em / self.units_per_em().max(1) as f64),
+            None => Ok(()),
+        }
     }
 
     /// The glyph rasterized as [`Font::rasterize_subpixel`] does, with three times the
@@ -138,27 +141,19 @@ impl Font {
         check_placement(px_per_em, dx, dy)?;
         let (kx, ky) = if horizontal { (3.0, 1.0) } else { (1.0, 3.0) };
         let mut out = GlyphBitmap::default();
-        let tol = DEFAULT_TOLERANCE;
-        if let Some((size, failures)) = self.hinted_size(px_per_em) {
-            if let Some(o) = self.hinted_glyph(&size, glyph, failures)? {
-                rasterize_outline(
-                    o,
-                    (kx, ky),
-                    dx * kx,
-                    dy * ky,
-                    tol,
-                    scratch,
-                    glyph.0,
-                    &mut out,
-                )?;
-            }
-            return Ok(out);
-        }
-        if let Some(o) = self.outlines.get(self, glyph)? {
-            let s = px_per_em / self.units_per_em().max(1) as f64;
-            let scale = (s * kx, s * ky);
-            rasterize_outline(o, scale, dx * kx, dy * ky, tol, scratch, glyph.0, &mut out)?;
-        }
+        self.with_outline(glyph, px_per_em, |o, s| {
+            let (scale, at) = ((s * kx, s * ky), (dx * kx, dy * ky));
+            rasterize_outline(
+                o,
+                scale,
+                at.0,
+                at.1,
+                DEFAULT_TOLERANCE,
+                scratch,
+                glyph.0,
+                &mut out,
+            )
+        })?;
         Ok(out)
     }
 

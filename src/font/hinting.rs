@@ -102,7 +102,7 @@ impl HintedSize {
     /// The hinted outline of `glyph`, in pixels (y-up), or the unhinted one scaled to pixels
     /// when hinting it fails (counted in `failures`), kept for the rasterizer (with its curves
     /// split where the exactness proof needed it).
-    fn outline(
+    pub(crate) fn outline(
         &self,
         font: &Font,
         glyph: GlyphId,
@@ -207,16 +207,6 @@ impl Font {
             return Ok(None);
         };
         size.draw(self, glyph, failures)
-    }
-
-    /// The hinted outline of `glyph` at the size's, for the rasterizer.
-    pub(crate) fn hinted_glyph<'s>(
-        &self,
-        size: &'s HintedSize,
-        glyph: GlyphId,
-        failures: &AtomicUsize,
-    ) -> Result<Option<&'s Outline>, FontError> {
-        size.outline(self, glyph, failures)
     }
 
     /// How many glyphs were drawn unhinted because the font's instructions failed on them (a

@@ -206,6 +206,8 @@ pub struct Font {
     hinting: hinting::HintState,
     /// Colour glyphs that failed to draw (drawn as outlines).
     color_failures: Arc<std::sync::atomic::AtomicUsize>,
+    /// Whether the font has any colour data (`COLR`, `SVG `, bitmap strikes).
+    has_color: bool,
 }
 
 impl fmt::Debug for Font {
@@ -284,7 +286,14 @@ impl Font {
             }
             _ => None,
         };
+        let has_color = {
+            use skrifa::raw::TableProvider;
+            !font.color_glyphs().is_empty()
+                || !font.bitmap_strikes().is_empty()
+                || font.tables().svg().is_ok()
+        };
         Ok(Font {
+            has_color,
             glyf,
             subfonts: Default::default(),
             font,

@@ -22,8 +22,34 @@ pub struct GlyphCache {
     /// Whether a glyph has colour data.
     colored: HashMap<(usize, u16), bool>,
     palette: u16,
-    misses: usize,
+    counts: Counts,
+}
+
+/// Lookups served from the cache, and glyphs made for it.
+#[derive(Debug, Default)]
+struct Counts {
     hits: usize,
+    misses: usize,
+}
+
+/// The entry for `key`, made by `make` on a miss (an error is not kept), with one lookup.
+fn cached<'m, K: std::hash::Hash + Eq, V>(
+    map: &'m mut HashMap<K, V>,
+    key: K,
+    counts: &mut Counts,
+    make: impl FnOnce() -> Result<V, FontError>,
+) -> Result<&'m V, FontError> {
+    use std::collections::hash_map::Entry;
+    match map.entry(key) {
+        Entry::Occupied(e) => {
+            counts.hits += 1;
+            Ok(e.into_mut())
+        }
+        Entry::Vacant(e) => {
+            counts.misses += 1;
+            Ok(e.insert(make()?))
+        }
+    }
 }
 
 impl GlyphCache {
@@ -54,6 +80,10 @@ impl GlyphCache {
         py: u8,
         foreground: Color,
     ) -> Option<&ColorGlyph> {
+        // Most fonts have no colour data at all: no lookup per glyph for them.
+        if !font.has_color_glyphs() {
+            return None;
+        }
         let colored = *self
             .colored
             .entry((font_index, glyph.0))
@@ -63,32 +93,29 @@ impl GlyphCache {
         }
         let fg = [foreground.r, foreground.g, foreground.b, foreground.a];
         let key = (font_index, glyph.0, size.to_bits(), px, py, fg);
-        if !self.color.contains_key(&key) {
-            self.misses += 1;
+        let palette = self.palette;
+        let drawn = cached(&mut self.color, key, &mut self.counts, || {
             let s = SUBPIXEL_STEPS as f64;
             let options = ColorOptions {
-                palette: self.palette,
+                palette,
                 foreground,
             };
             let drawn = font.color_glyph(glyph, size, px as f64 / s, py as f64 / s, &options);
-            let drawn = drawn.unwrap_or_else(|_| {
+            Ok(drawn.unwrap_or_else(|_| {
                 font.count_color_failure();
                 None
-            });
-            self.color.insert(key, drawn);
-        } else {
-            self.hits += 1;
-        }
-        self.color[&key].as_ref()
+            }))
+        });
+        drawn.ok()?.as_ref()
     }
 
     /// How many glyphs were rasterized.
     pub fn misses(&self) -> usize {
-        self.misses
+        self.counts.misses
     }
     /// How many lookups were served from the cache.
     pub fn hits(&self) -> usize {
-        self.hits
+        self.counts.hits
     }
 
     /// The bitmap of `glyph` of `font` (index `font_index` in the caller's list) at `size`
@@ -103,15 +130,10 @@ impl GlyphCache {
         py: u8,
     ) -> Result<&GlyphBitmap, FontError> {
         let key = (font_index, glyph.0, size.to_bits(), px, py);
-        if self.map.contains_key(&key) {
-            self.hits += 1;
-        } else {
-            self.misses += 1;
-            let s = SUBPIXEL_STEPS as f64;
-            let bm = font.rasterize_subpixel(glyph, size, px as f64 / s, py as f64 / s)?;
-            self.map.insert(key, bm);
-        }
-        Ok(&self.map[&key])
+        let s = SUBPIXEL_STEPS as f64;
+        cached(&mut self.map, key, &mut self.counts, || {
+            font.rasterize_subpixel(glyph, size, px as f64 / s, py as f64 / s)
+        })
     }
 
     /// [`GlyphCache::get`] for sub-pixel coverage in the display order `order`.
@@ -127,14 +149,9 @@ impl GlyphCache {
         order: Subpixel,
     ) -> Result<&LcdBitmap, FontError> {
         let key = (font_index, glyph.0, size.to_bits(), px, py, order);
-        if self.lcd.contains_key(&key) {
-            self.hits += 1;
-        } else {
-            self.misses += 1;
-            let s = SUBPIXEL_STEPS as f64;
-            let bm = font.rasterize_lcd(glyph, size, px as f64 / s, py as f64 / s, order)?;
-            self.lcd.insert(key, bm);
-        }
-        Ok(&self.lcd[&key])
+        let s = SUBPIXEL_STEPS as f64;
+        cached(&mut self.lcd, key, &mut self.counts, || {
+            font.rasterize_lcd(glyph, size, px as f64 / s, py as f64 / s, order)
+        })
     }
 }

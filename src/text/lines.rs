@@ -81,7 +81,9 @@ fn itemize(
 ) -> Vec<(usize, Range<usize>, Level)> {
     // Scripts, weak ones resolved: from the previous strong one, or (at the start) the next.
     let chars: Vec<(usize, char)> = para.char_indices().collect();
-    let mut scripts: Vec<Script> = chars.iter().map(|&(_, c)| script(c)).collect();
+    // The characters' own scripts, and (below) with the weak ones resolved.
+    let c_script: Vec<Script> = chars.iter().map(|&(_, c)| script(c)).collect();
+    let mut scripts = c_script.clone();
     let mut last = None;
     for s in scripts.iter_mut() {
         if weak_script(*s) {
@@ -93,8 +95,6 @@ fn itemize(
         }
     }
     let first_strong = scripts.iter().copied().find(|s| !weak_script(*s));
-    // The characters' own scripts, before the weak ones were resolved.
-    let c_script: Vec<Script> = chars.iter().map(|&(_, c)| script(c)).collect();
     for s in scripts.iter_mut() {
         if weak_script(*s) {
             *s = first_strong.unwrap_or(Script::Common);

@@ -334,8 +334,12 @@ impl Layout {
             num(self.width),
             num(self.height)
         );
+        // Glyphs come line by line: each line's are the next run of them.
+        let mut rest = &self.glyphs[..];
         for line in 0..self.lines {
-            let glyphs: Vec<&PlacedGlyph> = self.glyphs.iter().filter(|g| g.line == line).collect();
+            let n = rest.iter().take_while(|g| g.line == line).count();
+            let (glyphs, after) = rest.split_at(n);
+            rest = after;
             if line > 0 {
                 o.push(',');
             }

@@ -174,7 +174,6 @@ fn text_draws_emoji_in_colour_beside_plain_text() {
         .map(|(x, y)| img.pixel(x, y).unwrap());
     assert!(h_column.clone().any(|p| p[0] < 30));
     assert!(h_column.into_iter().all(|p| p[0] == p[1] && p[1] == p[2]));
-    let _ = Color::BLACK;
 }
 
 fn malformed(name: &str) -> Font {

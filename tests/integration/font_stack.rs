@@ -247,7 +247,7 @@ fn every_glyph_of_every_committed_font_has_ttf_parsers_points() {
                     (OutlineFormat::TrueType, false) => VARIED_TOLERANCE,
                     _ => CFF_TOLERANCE,
                 };
-                let eps = if tolerance > 0.0 { tolerance } else { 0.0 };
+                let eps = tolerance;
                 let label = format!("{name} face {face} {inst:?}");
                 // The same point in design space, or there is nothing to compare (see
                 // `instances`).
