@@ -3,16 +3,34 @@
 
 use casteljau::font::{Font, FontError, HintTarget, Hinting, Subpixel, DEFAULT_FONT};
 use casteljau::image::{BlendSpace, Color, Pixmap};
+use casteljau::text::{uncovered, FontDatabase, FontStyle};
 use std::fmt::Display;
+use std::path::{Path, PathBuf};
 
 /// The font options of `text`, `glyph` and `info`.
 #[derive(clap::Args)]
 pub struct FontArgs {
-    /// Font file (TrueType, OpenType CFF/CFF2, or a collection). `text` takes several: a
-    /// character missing from the first comes from the next. Default: the embedded DejaVu Sans.
+    /// A font file (TrueType, OpenType CFF/CFF2, or a collection) or an installed family
+    /// ("Noto Sans"). `text` takes several: a word missing from the first comes from the next,
+    /// then from the system's fonts. Default: the embedded DejaVu Sans.
     #[arg(short = 'f', long = "font", value_name = "FONT")]
     pub fonts: Vec<String>,
-    /// Face index in the (first) font's collection.
+    /// The weight of the families named: 100 to 900, or thin, extralight, light, normal,
+    /// medium, semibold, bold, extrabold, black. A variable face is set to it.
+    #[arg(long, value_parser = parse_weight, default_value = "normal")]
+    pub weight: u16,
+    /// The slant of the families named.
+    #[arg(long, value_enum, default_value_t = StyleArg::Normal)]
+    pub style: StyleArg,
+    /// Also look for families and fallback fonts in this folder (may be given more than once);
+    /// used with `--no-system-fonts` too.
+    #[arg(long = "font-dir", value_name = "DIR")]
+    pub font_dirs: Vec<PathBuf>,
+    /// Use no installed font: only the fonts given and the embedded default (a hermetic
+    /// render).
+    #[arg(long, visible_alias = "skip-system-fonts")]
+    pub no_system_fonts: bool,
+    /// Face index in the (first) font file's collection.
     #[arg(long, default_value_t = 0)]
     pub face: u32,
     /// Variations of the (first) font: axis values (wght=700,wdth=90) or a named instance (Bold).
@@ -34,6 +52,36 @@ pub struct FontArgs {
     /// The CPAL palette colour glyphs (emoji) are drawn with; 0 is the font's first.
     #[arg(long, default_value_t = 0)]
     pub palette: u16,
+}
+
+/// `--style`.
+#[derive(Clone, Copy, Debug, clap::ValueEnum)]
+pub enum StyleArg {
+    Normal,
+    Italic,
+    Oblique,
+}
+
+/// `--weight`: a number from 1 to 1000 or a CSS name.
+fn parse_weight(s: &str) -> Result<u16, String> {
+    let named = match s.to_ascii_lowercase().replace(['-', ' '], "").as_str() {
+        "thin" | "hairline" => Some(100),
+        "extralight" | "ultralight" => Some(200),
+        "light" => Some(300),
+        "normal" | "regular" | "book" => Some(400),
+        "medium" => Some(500),
+        "semibold" | "demibold" => Some(600),
+        "bold" => Some(700),
+        "extrabold" | "ultrabold" => Some(800),
+        "black" | "heavy" => Some(900),
+        _ => None,
+    };
+    match named.or_else(|| s.parse::<u16>().ok()) {
+        Some(w) if (1..=1000).contains(&w) => Ok(w),
+        _ => Err(format!(
+            "'{s}' is not a weight: 1 to 1000, or a name such as bold"
+        )),
+    }
 }
 
 /// `--hinting`.
@@ -125,21 +173,113 @@ impl FontFile {
     }
 }
 
+/// A font opened for a command, with the name it is reported by: its file, or its family when
+/// it is not from a file.
+pub struct NamedFont {
+    pub font: Font,
+    pub name: String,
+}
+
+/// Whether `-f` names a file rather than a family: an existing file, or a name with a path
+/// separator or a font file's extension.
+fn is_file(f: &str) -> bool {
+    let ext = Path::new(f)
+        .extension()
+        .and_then(|e| e.to_str())
+        .map(str::to_ascii_lowercase);
+    let font_ext = matches!(
+        ext.as_deref(),
+        Some("ttf" | "otf" | "ttc" | "otc" | "woff" | "woff2" | "dfont" | "pfb")
+    );
+    Path::new(f).is_file() || f.contains(['/', '\\']) || font_ext
+}
+
 impl FontArgs {
-    /// The font files named, read, or the embedded default when none is.
-    pub fn files(&self) -> Result<Vec<FontFile>, CliError> {
-        if self.fonts.is_empty() {
-            return Ok(vec![FontFile::open(None)?]);
+    /// The fonts named, opened and hinted as asked (the embedded default when none is), then
+    /// for `text` the fonts that have the characters of `text` none of them has: from
+    /// `--font-dir` folders and (unless `--no-system-fonts`) the system's. The font database is
+    /// read only when a family is named or a character is missing.
+    pub fn open_fonts(&self, text: Option<&str>) -> Result<Vec<NamedFont>, CliError> {
+        let style = match self.style {
+            StyleArg::Normal => FontStyle::Normal,
+            StyleArg::Italic => FontStyle::Italic,
+            StyleArg::Oblique => FontStyle::Oblique,
+        };
+        let db = std::cell::OnceCell::new();
+        let database = || -> &FontDatabase {
+            db.get_or_init(|| {
+                let mut d = FontDatabase::new();
+                if !self.no_system_fonts {
+                    d.load_system_fonts();
+                }
+                for dir in &self.font_dirs {
+                    d.load_fonts_dir(dir);
+                }
+                d
+            })
+        };
+        let mut fonts: Vec<NamedFont> = Vec::new();
+        let names: Vec<Option<&str>> = if self.fonts.is_empty() {
+            vec![None]
+        } else {
+            self.fonts.iter().map(|f| Some(f.as_str())).collect()
+        };
+        for (i, name) in names.into_iter().enumerate() {
+            let var = if i == 0 { self.var.as_deref() } else { None };
+            let named = match name {
+                Some(family) if !is_file(family) => {
+                    let where_ = if self.no_system_fonts {
+                        "only --font-dir folders are searched with --no-system-fonts"
+                    } else {
+                        "`fc-list : family` lists the installed ones; --font-dir adds a folder"
+                    };
+                    let found = database()
+                        .query(family, self.weight, style)
+                        .map_err(|e| CliError::input(format!("{e} ({where_})")))?;
+                    let mut font = found.font;
+                    apply_variations(&mut font, &found.family, var)?;
+                    NamedFont {
+                        name: found.path.map_or(found.family, |p| p.display().to_string()),
+                        font,
+                    }
+                }
+                _ => {
+                    let file = FontFile::open(name)?;
+                    let face = if i == 0 { self.face } else { 0 };
+                    let font = open_font(&file, face, var)?;
+                    NamedFont {
+                        name: file.name,
+                        font,
+                    }
+                }
+            };
+            fonts.push(named);
         }
-        self.fonts.iter().map(|f| FontFile::open(Some(f))).collect()
+        if let Some(text) = text {
+            let given: Vec<Font> = fonts.iter().map(|f| f.font.clone()).collect();
+            let lookup = !self.no_system_fonts || !self.font_dirs.is_empty();
+            if lookup && !uncovered(&given, text).is_empty() {
+                for found in database().fallback(text, &given, self.weight, style) {
+                    fonts.push(NamedFont {
+                        name: found.path.map_or(found.family, |p| p.display().to_string()),
+                        font: found.font,
+                    });
+                }
+            }
+        }
+        let (h, t) = self.hinting();
+        for f in &mut fonts {
+            f.font.set_hinting(h, t);
+        }
+        Ok(fonts)
     }
 
     /// The one font of a command that takes one.
-    pub fn one_file(&self) -> Result<FontFile, CliError> {
+    pub fn one_font(&self) -> Result<NamedFont, CliError> {
         if self.fonts.len() > 1 {
             return Err(CliError::input("this command takes one font (-f FONT)"));
         }
-        Ok(self.files()?.remove(0))
+        Ok(self.open_fonts(None)?.remove(0))
     }
 }
 
@@ -235,6 +375,12 @@ pub fn open_font(file: &FontFile, face: u32, var: Option<&str>) -> Result<Font, 
         std::borrow::Cow::Owned(d) => Font::from_bytes(d, face),
     };
     let mut f = f.map_err(|e| CliError::input(format!("{name}: {e}")))?;
+    apply_variations(&mut f, name, var)?;
+    Ok(f)
+}
+
+/// Apply `--var` settings: axis values, or a named instance.
+fn apply_variations(f: &mut Font, name: &str, var: Option<&str>) -> Result<(), CliError> {
     if let Some(v) = var {
         let r = if v.contains('=') {
             f.set_variations_str(v)
@@ -243,7 +389,7 @@ pub fn open_font(file: &FontFile, face: u32, var: Option<&str>) -> Result<Font, 
         };
         r.map_err(|e: FontError| CliError::input(format!("{name}: {e}")))?;
     }
-    Ok(f)
+    Ok(())
 }
 
 /// Parse a colour option.

@@ -1,8 +1,6 @@
 //! `casteljau glyph`: one glyph's coverage bitmap, its metrics as JSON, or an outline view.
 
-use super::common::{
-    canvas, open_font, warn_hinting_failures, write_png, CliError, CliResult, FontArgs,
-};
+use super::common::{canvas, warn_hinting_failures, write_png, CliError, CliResult, FontArgs};
 use casteljau::flatten::{flatten, DEFAULT_TOLERANCE};
 use casteljau::font::glyph_path;
 use casteljau::geom::{Affine, Point};
@@ -33,10 +31,7 @@ pub struct Args {
 }
 
 pub fn run(a: Args) -> CliResult {
-    let file = a.font.one_file()?;
-    let mut font = open_font(&file, a.font.face, a.font.var.as_deref())?;
-    let (h, t) = a.font.hinting();
-    font.set_hinting(h, t);
+    let super::common::NamedFont { font, name } = a.font.one_font()?;
     let mut chars = a.char.chars();
     let (Some(c), None) = (chars.next(), chars.next()) else {
         return Err(CliError::input(format!(
@@ -47,7 +42,7 @@ pub fn run(a: Args) -> CliResult {
     let gid = font.glyph_id(c).ok_or_else(|| {
         CliError::input(format!(
             "{}: the font has no glyph for '{c}' (U+{:04X})",
-            file.name, c as u32
+            name, c as u32
         ))
     })?;
     if font.color_format(gid).is_some() && !a.outline {
@@ -64,10 +59,7 @@ pub fn run(a: Args) -> CliResult {
                 return write_png(g.pixmap.encode_png(), &a.output);
             }
             Ok(None) => {}
-            Err(e) => eprintln!(
-                "casteljau: warning: {}: {e}; drawing its outline",
-                file.name
-            ),
+            Err(e) => eprintln!("casteljau: warning: {}: {e}; drawing its outline", name),
         }
     }
     if let Some(order) = a.font.subpixel() {
@@ -76,18 +68,10 @@ pub fn run(a: Args) -> CliResult {
                 "--outline draws grayscale coverage: drop --subpixel",
             ));
         }
-        return lcd_glyph(
-            &font,
-            &file.name,
-            gid,
-            a.font_size,
-            order,
-            a.json,
-            &a.output,
-        );
+        return lcd_glyph(&font, &name, gid, a.font_size, order, a.json, &a.output);
     }
     let bm = font.rasterize(gid, a.font_size).map_err(CliError::input)?;
-    warn_hinting_failures(&font, &file.name);
+    warn_hinting_failures(&font, &name);
     if a.json {
         print_json(
             &font,

@@ -1,8 +1,7 @@
 //! `casteljau text`: text to PNG.
 
 use super::common::{
-    arg_or_stdin, color, open_font, warn_hinting_failures, write_png, CliError, CliResult,
-    FontArgs, PaintArgs,
+    arg_or_stdin, color, warn_hinting_failures, write_png, CliError, CliResult, FontArgs, PaintArgs,
 };
 use casteljau::font::Font;
 use casteljau::text::{parse_features, render, Align, Direction, RenderStyle, TextOptions};
@@ -71,19 +70,9 @@ enum AlignArg {
 
 pub fn run(a: Args) -> CliResult {
     let text = arg_or_stdin(&a.text)?;
-    let files = a.font.files()?;
-    let mut fonts: Vec<Font> = Vec::new();
-    for (i, f) in files.iter().enumerate() {
-        let (face, var) = if i == 0 {
-            (a.font.face, a.font.var.as_deref())
-        } else {
-            (0, None)
-        };
-        let mut font = open_font(f, face, var)?;
-        let (h, t) = a.font.hinting();
-        font.set_hinting(h, t);
-        fonts.push(font);
-    }
+    let named = a.font.open_fonts(Some(&text))?;
+    let (fonts, names): (Vec<Font>, Vec<String>) =
+        named.into_iter().map(|f| (f.font, f.name)).unzip();
     let align = match a.align {
         AlignArg::Start => Align::Start,
         AlignArg::End => Align::End,
@@ -114,14 +103,14 @@ pub fn run(a: Args) -> CliResult {
         palette: a.font.palette,
     };
     let (img, lay) = render(&fonts, &text, &opts, &style).map_err(CliError::input)?;
-    for (font, f) in fonts.iter().zip(&files) {
-        warn_hinting_failures(font, &f.name);
+    for (font, name) in fonts.iter().zip(&names) {
+        warn_hinting_failures(font, name);
     }
     if let Some(path) = &a.layout_json {
-        let names: Vec<String> = files
+        let names: Vec<String> = names
             .iter()
             .zip(&fonts)
-            .map(|(f, font)| format!("{}#{}", f.name, font.face_index()))
+            .map(|(n, f)| format!("{n}#{}", f.face_index()))
             .collect();
         let names: Vec<&str> = names.iter().map(String::as_str).collect();
         // In the image's pixels: the layout moved by the padding.

@@ -70,19 +70,30 @@ fn weak_script(s: Script) -> bool {
     matches!(s, Script::Common | Script::Inherited | Script::Unknown)
 }
 
-/// The paragraph's runs: maximal ranges of one font, one script (Common and Inherited
-/// characters taking their neighbours') and one bidi level. A character no font has is drawn
-/// as the first font's `.notdef` and added to `missing`.
-fn itemize(
-    fonts: &[Font],
+/// Whether a character is drawn by no glyph of its own whatever the font (UAX #44's
+/// Default_Ignorable_Code_Point: joiners, variation selectors, bidi controls, soft hyphen), so
+/// that a font lacking it still covers a text that has it.
+fn ignorable(c: char) -> bool {
+    matches!(c as u32,
+        0xAD | 0x34F | 0x61C | 0x115F..=0x1160 | 0x17B4..=0x17B5 | 0x180B..=0x180F
+        | 0x200B..=0x200F | 0x202A..=0x202E | 0x2060..=0x206F | 0x3164 | 0xFE00..=0xFE0F
+        | 0xFEFF | 0xFFA0 | 0xFFF0..=0xFFF8 | 0x1BCA0..=0x1BCA3 | 0x1D173..=0x1D17A
+        | 0xE0000..=0xE0FFF)
+}
+
+/// Whether a character needs a glyph from the font drawing it.
+pub(super) fn needs_glyph(c: char) -> bool {
+    !c.is_control() && !ignorable(c)
+}
+
+/// The paragraph's script runs: maximal ranges of one script, Common and Inherited
+/// characters taking their neighbours' (the previous strong one's, or at the start the next),
+/// and one bidi level; with each character's own script, by character.
+pub(super) fn script_runs(
     para: &str,
     levels: &[Level],
-    missing: &mut Vec<char>,
-) -> Vec<(usize, Range<usize>, Level)> {
-    // Scripts, weak ones resolved: from the previous strong one, or (at the start) the next.
-    let chars: Vec<(usize, char)> = para.char_indices().collect();
-    // The characters' own scripts, and (below) with the weak ones resolved.
-    let c_script: Vec<Script> = chars.iter().map(|&(_, c)| script(c)).collect();
+) -> (Vec<(Range<usize>, Level)>, Vec<Script>) {
+    let c_script: Vec<Script> = para.chars().map(script).collect();
     let mut scripts = c_script.clone();
     let mut last = None;
     for s in scripts.iter_mut() {
@@ -102,31 +113,149 @@ fn itemize(
             break;
         }
     }
-    let mut runs: Vec<(usize, Range<usize>, Level, Script)> = Vec::new();
-    let mut prev_font: Option<usize> = None;
-    for (k, &(i, c)) in chars.iter().enumerate() {
-        let has = |f: usize| fonts[f].glyph_id(c).is_some();
-        let f = match prev_font {
-            Some(p) if joins_previous(c, c_script[k]) || (c.is_whitespace() && has(p)) => p,
-            _ => match (0..fonts.len()).find(|&f| has(f)) {
-                Some(f) => f,
-                None => {
-                    if !c.is_control() && !c.is_whitespace() && !missing.contains(&c) {
-                        missing.push(c);
-                    }
-                    prev_font.unwrap_or(0)
-                }
-            },
-        };
-        let end = i + c.len_utf8();
-        let (level, script) = (levels[i], scripts[k]);
+    let mut runs: Vec<(Range<usize>, Level, Script)> = Vec::new();
+    for ((i, c), &s) in para.char_indices().zip(&scripts) {
+        let (end, level) = (
+            i + c.len_utf8(),
+            levels.get(i).copied().unwrap_or(Level::ltr()),
+        );
         match runs.last_mut() {
-            Some(r) if r.0 == f && r.2 == level && r.3 == script => r.1.end = end,
-            _ => runs.push((f, i..end, level, script)),
+            Some(r) if r.1 == level && r.2 == s => r.0.end = end,
+            _ => runs.push((i..end, level, s)),
         }
-        prev_font = Some(f);
     }
-    runs.into_iter().map(|(f, r, l, _)| (f, r, l)).collect()
+    (runs.into_iter().map(|(r, l, _)| (r, l)).collect(), c_script)
+}
+
+/// The paragraph's runs: maximal ranges of one font, one script (Common and Inherited
+/// characters taking their neighbours') and one bidi level. Fonts are chosen as Pango chooses
+/// them, but a word at a time:
+/// - a word (letters of one script, with their marks) gets the first font that has all of it,
+///   else the one that has most of it, so that it is shaped whole in one font; only letters that
+///   font lacks come from another (the first that has them);
+/// - punctuation, digits and symbols get the first font that has them;
+/// - a space between two characters of one font gets that font, else the first that has it;
+/// - a combining mark, joiner or variation selector gets the font of its base.
+///
+/// A character no font has is drawn as the first font's `.notdef` and added to `missing`.
+fn itemize(
+    fonts: &[Font],
+    para: &str,
+    levels: &[Level],
+    missing: &mut Vec<char>,
+) -> Vec<(usize, Range<usize>, Level)> {
+    let chars: Vec<(usize, char)> = para.char_indices().collect();
+    let (script_runs, c_script) = script_runs(para, levels);
+    let has = |f: usize, c: char| !needs_glyph(c) || fonts[f].glyph_id(c).is_some();
+    let first_with = |c: char| (0..fonts.len()).find(|&f| has(f, c));
+    let letter = |k: usize| !weak_script(c_script[k]);
+    let mut font_of: Vec<Option<usize>> = vec![None; chars.len()];
+    let mut k = 0;
+    while k < chars.len() {
+        let c = chars[k].1;
+        if k > 0 && joins_previous(c, c_script[k]) {
+            font_of[k] = font_of[k - 1];
+            k += 1;
+        } else if letter(k) {
+            // The word: letters of this script, and the marks among them.
+            let end = k + chars[k..]
+                .iter()
+                .enumerate()
+                .take_while(|&(j, &(_, d))| {
+                    c_script[k + j] == c_script[k] || joins_previous(d, c_script[k + j])
+                })
+                .count();
+            let word = &chars[k..end];
+            let count = |f: usize| {
+                word.iter()
+                    .filter(|&&(_, d)| fonts[f].glyph_id(d).is_some())
+                    .count()
+            };
+            // The first font with most of the word (all of it, if one has it all).
+            let mut word_font = 0;
+            let mut best = count(0);
+            for f in 1..fonts.len() {
+                let n = count(f);
+                if n > best {
+                    (word_font, best) = (f, n);
+                }
+            }
+            for j in k..end {
+                let d = chars[j].1;
+                font_of[j] = if j > k && joins_previous(d, c_script[j]) {
+                    font_of[j - 1]
+                } else if has(word_font, d) {
+                    Some(word_font)
+                } else {
+                    first_with(d)
+                };
+            }
+            k = end;
+        } else if c.is_whitespace() {
+            k += 1;
+        } else {
+            font_of[k] = first_with(c);
+            k += 1;
+        }
+    }
+    // Spaces: the next character's font when it is in the same script run (as Pango gives
+    // them), else the previous one's, where that font has them; else the first font that has
+    // them.
+    let mut run_of = Vec::with_capacity(chars.len());
+    let mut r = 0;
+    for &(i, _) in &chars {
+        while script_runs.get(r).is_some_and(|(range, _)| range.end <= i) {
+            r += 1;
+        }
+        run_of.push(r);
+    }
+    let mut prev: Option<usize> = None;
+    for k in 0..chars.len() {
+        let c = chars[k].1;
+        if !c.is_whitespace() || font_of[k].is_some() {
+            prev = font_of[k].or(prev);
+            continue;
+        }
+        let next = (k + 1..chars.len())
+            .find(|&j| !chars[j].1.is_whitespace())
+            .filter(|&j| run_of[j] == run_of[k])
+            .and_then(|j| font_of[j]);
+        font_of[k] = [next, prev]
+            .into_iter()
+            .flatten()
+            .find(|&f| has(f, c))
+            .or_else(|| first_with(c))
+            .or(prev);
+    }
+    // Characters no font has: the first font's `.notdef`, as the surrounding run's.
+    let mut runs: Vec<(usize, Range<usize>, Level)> = Vec::new();
+    let mut script_run = script_runs.iter().peekable();
+    let mut prev_font = 0;
+    let mut seen: std::collections::HashSet<char> = missing.iter().copied().collect();
+    for (k, &(i, c)) in chars.iter().enumerate() {
+        let f = font_of[k].unwrap_or_else(|| {
+            if !c.is_whitespace() && seen.insert(c) {
+                missing.push(c);
+            }
+            prev_font
+        });
+        prev_font = f;
+        while script_run.peek().is_some_and(|(r, _)| r.end <= i) {
+            script_run.next();
+        }
+        let (run_start, level) = script_run
+            .peek()
+            .map_or((0, Level::ltr()), |(r, l)| (r.start, *l));
+        let end = i + c.len_utf8();
+        match runs.last_mut() {
+            // One run: the same font and level, and the same script run.
+            Some(last) if last.0 == f && last.2 == level && last.1.start >= run_start => {
+                last.1.end = end
+            }
+            _ => runs.push((f, i..end, level)),
+        }
+    }
+    runs
 }
 
 /// A paragraph's bidi levels: unicode-bidi's, or at once for ASCII text not forced right to

@@ -30,9 +30,11 @@
 //! ```
 
 mod cache;
+mod font_lookup;
 mod lines;
 
 pub use cache::GlyphCache;
+pub use font_lookup::{uncovered, FontDatabase, FontStyle, FoundFont};
 /// An OpenType feature setting for shaping (harfrust's), e.g. `-kern` or `+liga`; see
 /// [`parse_features`].
 pub use harfrust::Feature;
@@ -88,8 +90,9 @@ pub struct TextOptions {
     /// The text's language, a BCP 47 tag such as `sr` or `tr`, for the shaper's
     /// language-specific forms. Default: none.
     pub language: Option<String>,
-    /// Multiplier of the first font's line height (ascender − descender + line gap).
-    /// Default: 1.0.
+    /// Multiplier of the distance between baselines: a line's largest descent plus the next
+    /// line's largest ascent (of the fonts on each) plus the first font's line gap. With one
+    /// font, its line height (ascender − descender + line gap). Default: 1.0.
     pub line_height: f64,
     /// OpenType features switched on or off, e.g. `-kern`, `+liga`. Default: none (the
     /// shaper's defaults, kerning and standard ligatures on).
@@ -124,6 +127,11 @@ pub enum TextError {
     /// Shaping failed on the font's malformed layout tables (`GSUB`, `GPOS`, `GDEF`); the
     /// family name, when it has one.
     Shaping(String),
+    /// No font of the family asked for is in the [`FontDatabase`] (installed, or in the
+    /// folders given).
+    UnknownFamily(String),
+    /// A font found in a [`FontDatabase`] does not open: its family and why.
+    Font(String, crate::font::FontError),
 }
 
 impl fmt::Display for TextError {
@@ -137,6 +145,8 @@ impl fmt::Display for TextError {
                 f,
                 "shaping failed: the layout tables (GSUB, GPOS, GDEF) of the font {name} are malformed"
             ),
+            TextError::UnknownFamily(name) => write!(f, "no font of the family '{name}' was found"),
+            TextError::Font(name, e) => write!(f, "the font {name}: {e}"),
         }
     }
 }
@@ -219,12 +229,9 @@ pub fn layout(fonts: &[Font], text: &str, opts: &TextOptions) -> Result<Layout, 
         return Err(TextError::NothingToRender);
     }
     let scale = |f: &Font| opts.size / f.units_per_em().max(1) as f64;
-    let s0 = scale(first);
-    let ascent = first.ascender() as f64 * s0;
-    let descent = -(first.descender() as f64) * s0;
-    let line_h = (first.ascender() as f64 - first.descender() as f64 + first.line_gap() as f64)
-        * s0
-        * opts.line_height;
+    let ascent = |f: &Font| f.ascender() as f64 * scale(f);
+    let descent = |f: &Font| -(f.descender() as f64) * scale(f);
+    let gap = first.line_gap() as f64 * scale(first);
 
     let mut missing: Vec<char> = Vec::new();
     // Each line with its paragraph's start and direction.
@@ -246,9 +253,32 @@ pub fn layout(fonts: &[Font], text: &str, opts: &TextOptions) -> Result<Layout, 
     }
     let widest = lines.iter().map(|l| l.2.width).fold(0.0, f64::max);
     let width = opts.wrap_width.unwrap_or(widest);
+    // Each line's ascent and descent: the largest of the fonts on it (the first font's for a
+    // line with no glyphs), as Pango and CSS size line boxes.
+    let extents: Vec<(f64, f64)> = lines
+        .iter()
+        .map(|(_, _, line)| {
+            let mut used: Vec<usize> = line.glyphs.iter().map(|g| g.font).collect();
+            used.sort_unstable();
+            used.dedup();
+            if used.is_empty() {
+                return (ascent(first), descent(first));
+            }
+            used.iter().fold((f64::MIN, f64::MIN), |(a, d), &f| {
+                (a.max(ascent(&fonts[f])), d.max(descent(&fonts[f])))
+            })
+        })
+        .collect();
+    let mut baselines = Vec::with_capacity(lines.len());
+    for (k, &(a, _)) in extents.iter().enumerate() {
+        baselines.push(match k {
+            0 => a,
+            _ => baselines[k - 1] + (extents[k - 1].1 + a + gap) * opts.line_height,
+        });
+    }
     let mut glyphs = Vec::new();
     for (k, (start, rtl, line)) in lines.iter().enumerate() {
-        let baseline = ascent + k as f64 * line_h;
+        let baseline = baselines[k];
         let w = line.width;
         let x0 = match (opts.align, rtl) {
             (Align::Left, _) | (Align::Start, false) | (Align::End, true) => 0.0,
@@ -271,12 +301,16 @@ pub fn layout(fonts: &[Font], text: &str, opts: &TextOptions) -> Result<Layout, 
         }
     }
     let n = lines.len();
+    let height = match (baselines.last(), extents.last()) {
+        (Some(b), Some(e)) => b + e.1,
+        _ => 0.0,
+    };
     Ok(Layout {
         glyphs,
         width,
-        height: ascent + (n.saturating_sub(1)) as f64 * line_h + descent,
+        height,
         lines: n,
-        baselines: (0..n).map(|k| ascent + k as f64 * line_h).collect(),
+        baselines,
         missing,
     })
 }

@@ -3,7 +3,12 @@
 //! `tests/fixtures/text-layout/icu.txt` by `tools/icu_layout_oracle.py`.
 
 use casteljau::font::Font;
-use casteljau::text::{layout, line_breaks, TextOptions};
+use casteljau::image::compare::{suite_score, SuiteRule};
+use casteljau::image::{BlendSpace, Color, Pixmap};
+use casteljau::text::{
+    draw, layout, line_breaks, render, Align, FontDatabase, FontStyle, GlyphCache, PlacedGlyph,
+    RenderStyle, TextOptions,
+};
 use std::path::Path;
 
 struct Paragraph {
@@ -283,5 +288,264 @@ proptest::proptest! {
             }
             prev = Some((g.y, g.x + g.advance));
         }
+    }
+}
+
+type PangoGlyph = (String, Option<u16>, usize, f64, f64, f64);
+
+/// A case of `tests/fixtures/text-layout/pango.txt` (see `tools/pango_layout_oracle.py`).
+struct PangoCase {
+    name: String,
+    px: f64,
+    width: f64,
+    align: String,
+    text: String,
+    /// Each line: its byte range, baseline, and glyphs (family, glyph id, cluster, x, y,
+    /// advance); no glyph id for Pango's empty glyph, the hanging space that ends a wrapped line.
+    lines: Vec<(usize, usize, f64, Vec<PangoGlyph>)>,
+}
+
+fn pango_cases() -> Vec<PangoCase> {
+    let p = Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/fixtures/text-layout/pango.txt");
+    let mut cases: Vec<PangoCase> = Vec::new();
+    for l in std::fs::read_to_string(p).unwrap().lines() {
+        let f: Vec<&str> = l.split(' ').collect();
+        match f[0] {
+            "case" => {
+                let bytes: Vec<u8> = (0..f[5].len() / 2)
+                    .map(|i| u8::from_str_radix(&f[5][2 * i..2 * i + 2], 16).unwrap())
+                    .collect();
+                cases.push(PangoCase {
+                    name: f[1].into(),
+                    px: f[2].parse().unwrap(),
+                    width: f[3].parse().unwrap(),
+                    align: f[4].into(),
+                    text: String::from_utf8(bytes).unwrap(),
+                    lines: Vec::new(),
+                });
+            }
+            "line" => cases.last_mut().unwrap().lines.push((
+                f[1].parse().unwrap(),
+                f[2].parse().unwrap(),
+                f[3].parse().unwrap(),
+                Vec::new(),
+            )),
+            "glyph" => {
+                let line = cases.last_mut().unwrap().lines.last_mut().unwrap();
+                line.3.push((
+                    f[1].replace('_', " "),
+                    f[2].parse().ok(),
+                    f[3].parse().unwrap(),
+                    f[4].parse().unwrap(),
+                    f[5].parse().unwrap(),
+                    f[6].parse().unwrap(),
+                ));
+            }
+            _ => {}
+        }
+    }
+    cases
+}
+
+/// The committed fonts the Pango cases were made with, found as `-f "Noto Sans" --font-dir
+/// … --no-system-fonts` finds them: the family, then fallback for what it lacks.
+fn pango_fonts(text: &str) -> (Vec<Font>, Vec<String>) {
+    let root = Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/fixtures");
+    let mut db = FontDatabase::new();
+    db.load_fonts_dir(root.join("svg-suite/fonts"));
+    db.load_fonts_dir(root.join("text-layout/fonts"));
+    let first = db.query("Noto Sans", 400, FontStyle::Normal).unwrap();
+    let mut fonts = vec![first.font];
+    let mut families = vec![first.family];
+    for f in db.fallback(text, &fonts, 400, FontStyle::Normal) {
+        fonts.push(f.font);
+        families.push(f.family);
+    }
+    (fonts, families)
+}
+
+/// The start of the grapheme cluster the byte `i` is in.
+fn grapheme_start(text: &str, i: usize) -> usize {
+    use unicode_segmentation::UnicodeSegmentation;
+    text.grapheme_indices(true)
+        .map(|(a, _)| a)
+        .take_while(|&a| a <= i)
+        .last()
+        .unwrap_or(0)
+}
+
+fn pango_options(c: &PangoCase) -> TextOptions {
+    TextOptions {
+        size: c.px,
+        wrap_width: Some(c.width),
+        // Pango's left and right are the paragraph's start and end (auto-dir).
+        align: match c.align.as_str() {
+            "left" => Align::Start,
+            "right" => Align::End,
+            _ => Align::Center,
+        },
+        ..TextOptions::default()
+    }
+}
+
+/// Mixed Latin, Arabic, Hebrew, Chinese and Japanese paragraphs, wrapped and aligned, against
+/// Pango 1.50 (HarfBuzz, fontconfig) given the same fonts: the same fallback fonts for the same
+/// runs, the same lines, the same glyphs in the same visual order, at the same places.
+#[test]
+fn layouts_are_pangos() {
+    let mut worst = (0.0f64, 0.0f64);
+    for c in pango_cases() {
+        let (fonts, families) = pango_fonts(&c.text);
+        let l = layout(&fonts, &c.text, &pango_options(&c)).unwrap();
+        assert!(l.missing.is_empty(), "{}: {:?}", c.name, l.missing);
+        assert_eq!(l.lines, c.lines.len(), "{}: lines", c.name);
+        for (k, (start, end, baseline, pango)) in c.lines.iter().enumerate() {
+            let ours: Vec<&PlacedGlyph> = l.glyphs.iter().filter(|g| g.line == k).collect();
+            let id = |g: &PlacedGlyph| (families[g.font].clone(), g.glyph.0, g.cluster);
+            let ours_ids: Vec<_> = ours
+                .iter()
+                .zip(pango)
+                .map(|(g, p)| {
+                    let hung = p.1.is_none() && c.text[g.cluster..].starts_with(' ');
+                    (
+                        families[g.font].clone(),
+                        if hung { None } else { Some(g.glyph.0) },
+                        g.cluster,
+                    )
+                })
+                .collect();
+            // Pango gives a mark its own cluster (HarfBuzz's monotone characters), casteljau
+            // its base's (HarfBuzz's default, monotone graphemes): compared by grapheme.
+            let pango_ids: Vec<_> = pango
+                .iter()
+                .map(|p| (p.0.clone(), p.1, grapheme_start(&c.text, p.2)))
+                .collect();
+            assert_eq!(ours.len(), pango.len(), "{} line {k}", c.name);
+            assert_eq!(ours_ids, pango_ids, "{} line {k}", c.name);
+            assert!(ours.iter().all(|g| (*start..*end).contains(&g.cluster)));
+            let db = (l.baselines[k] - baseline).abs();
+            worst.1 = worst.1.max(db);
+            assert!(
+                db < 0.01,
+                "{} line {k}: baseline {} vs {baseline}",
+                c.name,
+                l.baselines[k]
+            );
+            for (g, p) in ours.iter().zip(pango) {
+                // Pango zeroes the advance of the space a wrapped line ends with (it hangs).
+                let last_space = c.text[g.cluster..].starts_with(' ') && p.5 == 0.0;
+                if last_space {
+                    // Hung, drawn nowhere: Pango puts it at the line's end with no advance,
+                    // casteljau past the end with its advance.
+                    continue;
+                }
+                let dx = (g.x - p.3).abs();
+                worst.0 = worst.0.max(dx);
+                assert!(
+                    dx < 0.1,
+                    "{} line {k}: glyph {:?} at {} vs {}",
+                    c.name,
+                    id(g),
+                    g.x,
+                    p.3
+                );
+                let dy = (g.y - p.4).abs();
+                worst.1 = worst.1.max(dy);
+                assert!(
+                    dy < 0.01,
+                    "{} line {k}: glyph {:?} at y {} vs {}",
+                    c.name,
+                    id(g),
+                    g.y,
+                    p.4
+                );
+                assert!(
+                    (g.advance - p.5).abs() < 0.01,
+                    "{} line {k}: advance",
+                    c.name
+                );
+            }
+        }
+    }
+    eprintln!(
+        "largest difference from Pango: x {:.4} px, y {:.4} px",
+        worst.0, worst.1
+    );
+}
+
+/// The same paragraphs drawn, against Pango's pictures (cairo, FreeType's grey coverage, no
+/// hinting, drawn at 4x and averaged since cairo 1.16 puts glyphs on whole pixels): a mean
+/// difference of at most 0.25/255, and at most 0.01 % of the pixels more than 96/255 apart.
+/// Measured: a mean of 0.035 to 0.079/255 and no pixel over 96/255. The rule fails a picture
+/// with one glyph a pixel out of place, which is checked too.
+#[test]
+fn golden_images_are_pangos() {
+    let dir = Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/fixtures/text-layout/pango");
+    let rule = SuiteRule {
+        max_mean: 0.25,
+        big: 96.0,
+        max_big_fraction: 0.0001,
+    };
+    for c in pango_cases() {
+        let (fonts, _) = pango_fonts(&c.text);
+        let style = RenderStyle {
+            color: Color::BLACK,
+            background: Color::WHITE,
+            padding: 16,
+            width: Some(c.width as u32 + 32),
+            ..RenderStyle::default()
+        };
+        let (ours, lay) = render(&fonts, &c.text, &pango_options(&c), &style).unwrap();
+        let reference = Pixmap::load_png(dir.join(format!("{}.png", c.name))).unwrap();
+        assert_eq!(ours.width(), reference.width(), "{}", c.name);
+        assert!(
+            ours.height().abs_diff(reference.height()) <= 1,
+            "{}",
+            c.name
+        );
+        // The rows both have (cairo rounds the layout's height, casteljau rounds it up).
+        let h = ours.height().min(reference.height()) as usize;
+        let row = 4 * ours.width() as usize;
+        let score = |p: &Pixmap| {
+            let a = &reference.to_straight_rgba()[..h * row];
+            suite_score(a, &p.to_straight_rgba()[..h * row], rule).unwrap()
+        };
+        let s = score(&ours);
+        eprintln!(
+            "{}: mean {:.3}/255, {:.4} % over 96/255",
+            c.name,
+            s.mean,
+            100.0 * s.big_fraction
+        );
+        assert!(
+            s.passes,
+            "{}: mean {:.3}, big {:.5}",
+            c.name, s.mean, s.big_fraction
+        );
+        // One glyph (the first of a letter) a pixel to the right fails.
+        let mut moved = lay.clone();
+        let letter = |g: &PlacedGlyph| c.text[g.cluster..].starts_with(char::is_alphabetic);
+        let k = moved.glyphs.iter().position(letter).unwrap();
+        moved.glyphs[k].x += 1.0;
+        let mut shifted = Pixmap::new(ours.width(), ours.height()).unwrap();
+        shifted.fill(Color::WHITE);
+        let mut cache = GlyphCache::new();
+        let (size, origin) = (c.px, (16.0, 16.0));
+        draw(
+            &mut shifted,
+            &fonts,
+            &moved,
+            size,
+            origin,
+            Color::BLACK,
+            BlendSpace::Srgb,
+            &mut cache,
+        )
+        .unwrap();
+        assert!(
+            !score(&shifted).passes,
+            "{}: a glyph out of place passes",
+            c.name
+        );
     }
 }

@@ -1,0 +1,333 @@
+//! Fonts found by family name and by the characters they cover: fontdb's database of the
+//! system's fonts and of font folders, with CSS font matching for a family, weight and style,
+//! and fallback chosen by coverage of a text's script runs.
+
+use super::lines::{needs_glyph, script_runs};
+use super::TextError;
+use crate::font::Font;
+use std::path::{Path, PathBuf};
+
+/// A face's slant, for [`FontDatabase::query`] and [`FontDatabase::fallback`].
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub enum FontStyle {
+    /// Upright.
+    #[default]
+    Normal,
+    /// Italic (an oblique face where the family has no italic, as CSS matches).
+    Italic,
+    /// Oblique (an italic face where the family has no oblique).
+    Oblique,
+}
+
+impl From<FontStyle> for fontdb::Style {
+    fn from(s: FontStyle) -> fontdb::Style {
+        match s {
+            FontStyle::Normal => fontdb::Style::Normal,
+            FontStyle::Italic => fontdb::Style::Italic,
+            FontStyle::Oblique => fontdb::Style::Oblique,
+        }
+    }
+}
+
+/// A font found in a [`FontDatabase`], opened.
+#[derive(Clone, Debug)]
+pub struct FoundFont {
+    /// The face, with its `wght` axis set to the weight asked for when it is variable.
+    pub font: Font,
+    /// The file it is in (`None` for font data loaded from memory).
+    pub path: Option<PathBuf>,
+    /// Its family name, as the database has it.
+    pub family: String,
+}
+
+impl FoundFont {
+    /// A name for the face: its file and face index (`/usr/share/fonts/x.ttc#1`), or its family
+    /// for font data from memory.
+    pub fn name(&self) -> String {
+        match &self.path {
+            Some(p) => format!("{}#{}", p.display(), self.font.face_index()),
+            None => format!("{}#{}", self.family, self.font.face_index()),
+        }
+    }
+}
+
+/// A database of fonts (fontdb's): the system's, font folders', single files'. Nothing is
+/// loaded until asked for, so a render that needs none stays hermetic.
+///
+/// ```
+/// use casteljau::font::Font;
+/// use casteljau::text::{FontDatabase, FontStyle};
+///
+/// let mut db = FontDatabase::new();
+/// db.load_font_data(Font::default_font().bytes().to_vec());
+/// // CSS matching: the nearest weight the family has, the family name in any case.
+/// let found = db.query("dejavu sans", 700, FontStyle::Normal)?;
+/// assert_eq!(found.family, "DejaVu Sans");
+/// assert!(db.query("No Such Family", 400, FontStyle::Normal).is_err());
+/// # Ok::<(), casteljau::text::TextError>(())
+/// ```
+pub struct FontDatabase {
+    db: fontdb::Database,
+}
+
+impl Default for FontDatabase {
+    fn default() -> Self {
+        FontDatabase::new()
+    }
+}
+
+impl std::fmt::Debug for FontDatabase {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        write!(f, "FontDatabase {{ {} faces }}", self.db.len())
+    }
+}
+
+impl FontDatabase {
+    /// An empty database.
+    pub fn new() -> FontDatabase {
+        FontDatabase {
+            db: fontdb::Database::new(),
+        }
+    }
+
+    /// Add the system's fonts (fontconfig's folders on Linux, the system font folders
+    /// elsewhere).
+    pub fn load_system_fonts(&mut self) {
+        self.db.load_system_fonts();
+    }
+
+    /// Add every font file in a folder and its subfolders.
+    pub fn load_fonts_dir(&mut self, dir: impl AsRef<Path>) {
+        self.db.load_fonts_dir(dir);
+    }
+
+    /// Add one font file (every face of a collection).
+    pub fn load_font_file(&mut self, path: impl AsRef<Path>) -> std::io::Result<()> {
+        self.db.load_font_file(path)
+    }
+
+    /// Add font data (every face of a collection).
+    pub fn load_font_data(&mut self, data: Vec<u8>) {
+        self.db.load_font_data(data);
+    }
+
+    /// The number of faces.
+    pub fn len(&self) -> usize {
+        self.db.len()
+    }
+
+    /// Whether it has no face.
+    pub fn is_empty(&self) -> bool {
+        self.db.is_empty()
+    }
+
+    /// Every family name, sorted, each once.
+    pub fn families(&self) -> Vec<String> {
+        let mut f: Vec<String> = self
+            .db
+            .faces()
+            .flat_map(|face| face.families.iter().map(|(n, _)| n.clone()))
+            .collect();
+        f.sort_unstable();
+        f.dedup();
+        f
+    }
+
+    /// The face of `family` (matched without regard to case) that CSS font matching picks for
+    /// `weight` (100 to 900; 400 is regular, 700 bold) and `style`: the family's nearest weight
+    /// and slant. A variable face gets its `wght` axis set to `weight`, within the axis' range.
+    /// [`TextError::UnknownFamily`] when no face has the family.
+    pub fn query(
+        &self,
+        family: &str,
+        weight: u16,
+        style: FontStyle,
+    ) -> Result<FoundFont, TextError> {
+        let name = self
+            .db
+            .faces()
+            .flat_map(|f| f.families.iter().map(|(n, _)| n.as_str()))
+            .find(|n| n.eq_ignore_ascii_case(family) || n.to_lowercase() == family.to_lowercase())
+            .ok_or_else(|| TextError::UnknownFamily(family.to_string()))?;
+        let query = fontdb::Query {
+            families: &[fontdb::Family::Name(name)],
+            weight: fontdb::Weight(weight),
+            stretch: fontdb::Stretch::Normal,
+            style: style.into(),
+        };
+        let id = self
+            .db
+            .query(&query)
+            .ok_or_else(|| TextError::UnknownFamily(family.to_string()))?;
+        self.open(id, weight)
+    }
+
+    /// Fonts for the characters of `text` that no font of `fonts` has, to be given to
+    /// [`layout`](super::layout) after them. For each script run of the text with such
+    /// characters, the face that has the most of them is chosen, then (on a tie) the one that
+    /// has most of the run's other characters, so that the run can be shaped in one font; then
+    /// the nearest `style` and `weight`, then the family name, so that the choice does not
+    /// depend on the order the folders were read in. A run one face does not cover gets another
+    /// for the rest. Characters no face has are left out (and drawn as `.notdef`).
+    ///
+    /// ```
+    /// use casteljau::font::Font;
+    /// use casteljau::text::{uncovered, FontDatabase, FontStyle};
+    ///
+    /// let latin_only = Font::from_static(include_bytes!("../../fonts/Cantarell-Regular.otf"), 0)?;
+    /// let mut db = FontDatabase::new();
+    /// db.load_font_data(Font::default_font().bytes().to_vec());
+    /// let text = "Hello, שלום";
+    /// assert_eq!(uncovered(std::slice::from_ref(&latin_only), text), ['ש', 'ל', 'ו', 'ם']);
+    /// let found = db.fallback(text, &[latin_only], 400, FontStyle::Normal);
+    /// assert_eq!(found.len(), 1);
+    /// assert_eq!(found[0].family, "DejaVu Sans");
+    /// # Ok::<(), casteljau::font::FontError>(())
+    /// ```
+    pub fn fallback(
+        &self,
+        text: &str,
+        fonts: &[Font],
+        weight: u16,
+        style: FontStyle,
+    ) -> Vec<FoundFont> {
+        let levels = vec![unicode_bidi::Level::ltr(); text.len()];
+        let (runs, _) = script_runs(text, &levels);
+        let mut found: Vec<FoundFont> = Vec::new();
+        // Each run with a character no font has: its characters, each once.
+        let needs: Vec<Vec<char>> = runs
+            .iter()
+            .map(|(r, _)| {
+                let mut cs: Vec<char> = text[r.clone()]
+                    .chars()
+                    .filter(|&c| needs_glyph(c))
+                    .collect();
+                cs.sort_unstable();
+                cs.dedup();
+                cs
+            })
+            .filter(|cs| {
+                cs.iter()
+                    .any(|&c| !fonts.iter().any(|f| f.glyph_id(c).is_some()))
+            })
+            .collect();
+        if needs.is_empty() {
+            return found;
+        }
+        // Which of those characters each face has, read once per face.
+        let mut all: Vec<char> = needs.iter().flatten().copied().collect();
+        all.sort_unstable();
+        all.dedup();
+        let want_style: fontdb::Style = style.into();
+        let faces: Vec<(fontdb::ID, Vec<bool>, (bool, u16, String, String))> = self
+            .db
+            .faces()
+            .filter_map(|face| {
+                let has = self.db.with_face_data(face.id, |data, index| {
+                    let f = skrifa::FontRef::from_index(data, index).ok()?;
+                    let map = skrifa::MetadataProvider::charmap(&f);
+                    Some(
+                        all.iter()
+                            .map(|&c| map.map(c).is_some())
+                            .collect::<Vec<bool>>(),
+                    )
+                })??;
+                let order = (
+                    face.style != want_style,
+                    face.weight.0.abs_diff(weight),
+                    face.families
+                        .first()
+                        .map(|f| f.0.clone())
+                        .unwrap_or_default(),
+                    face.post_script_name.clone(),
+                );
+                Some((face.id, has, order))
+            })
+            .collect();
+        let index = |c: char| all.binary_search(&c).ok();
+        let mut chosen: Vec<usize> = Vec::new();
+        for run in &needs {
+            let mut rest: Vec<char> = run
+                .iter()
+                .copied()
+                .filter(|&c| {
+                    !fonts.iter().any(|f| f.glyph_id(c).is_some())
+                        && !found.iter().any(|f| f.font.glyph_id(c).is_some())
+                })
+                .collect();
+            while !rest.is_empty() {
+                let count = |has: &[bool], cs: &[char]| {
+                    cs.iter()
+                        .filter(|&&c| index(c).is_some_and(|i| has[i]))
+                        .count()
+                };
+                let best = faces
+                    .iter()
+                    .enumerate()
+                    .filter(|(k, _)| !chosen.contains(k))
+                    .map(|(k, (_, has, order))| (count(has, &rest), count(has, run), order, k))
+                    .filter(|c| c.0 > 0)
+                    .max_by(|a, b| (a.0, a.1).cmp(&(b.0, b.1)).then_with(|| b.2.cmp(a.2)));
+                let Some((_, _, _, k)) = best else { break };
+                chosen.push(k);
+                let Ok(f) = self.open(faces[k].0, weight) else {
+                    continue;
+                };
+                rest.retain(|&c| f.font.glyph_id(c).is_none());
+                found.push(f);
+            }
+        }
+        found
+    }
+
+    /// Open a face of the database, its `wght` axis set to `weight` where it has one.
+    fn open(&self, id: fontdb::ID, weight: u16) -> Result<FoundFont, TextError> {
+        let info = self.db.face(id).ok_or(TextError::NoFont)?;
+        let family = info
+            .families
+            .first()
+            .map(|f| f.0.clone())
+            .unwrap_or_default();
+        let path = match &info.source {
+            fontdb::Source::File(p) | fontdb::Source::SharedFile(p, _) => Some(p.clone()),
+            fontdb::Source::Binary(_) => None,
+        };
+        let font = self
+            .db
+            .with_face_data(id, |data, index| Font::from_bytes(data, index))
+            .ok_or_else(|| TextError::UnknownFamily(family.clone()))?;
+        let mut font = font.map_err(|e| TextError::Font(family.clone(), e))?;
+        if let Some(axis) = font.axes().into_iter().find(|a| a.tag == "wght") {
+            let w = (weight as f32).clamp(axis.min, axis.max);
+            if w != axis.default {
+                // The axis exists and the value is within it: this cannot fail.
+                let _ = font.set_variation("wght", w);
+            }
+        }
+        Ok(FoundFont { font, path, family })
+    }
+}
+
+/// The characters of `text` that need a glyph and that no font of `fonts` has, each once, in
+/// order of appearance: what [`FontDatabase::fallback`] looks for.
+///
+/// ```
+/// use casteljau::font::Font;
+/// use casteljau::text::uncovered;
+///
+/// assert_eq!(uncovered(&[Font::default_font()], "Hi 中文!"), ['中', '文']);
+/// ```
+pub fn uncovered(fonts: &[Font], text: &str) -> Vec<char> {
+    let mut seen = std::collections::HashSet::new();
+    let mut out: Vec<char> = Vec::new();
+    for c in text.chars() {
+        if needs_glyph(c)
+            && !c.is_whitespace()
+            && seen.insert(c)
+            && !fonts.iter().any(|f| f.glyph_id(c).is_some())
+        {
+            out.push(c);
+        }
+    }
+    out
+}
