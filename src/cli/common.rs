@@ -3,7 +3,7 @@
 
 use casteljau::font::{Font, FontError, HintTarget, Hinting, Subpixel, DEFAULT_FONT};
 use casteljau::image::{BlendSpace, Color, Pixmap};
-use casteljau::text::{uncovered, FontDatabase, FontStyle};
+use casteljau::text::{uncovered, FontDatabase, FontRequest, FontStyle};
 use std::fmt::Display;
 use std::path::{Path, PathBuf};
 
@@ -199,11 +199,19 @@ impl FontArgs {
     /// for `text` the fonts that have the characters of `text` none of them has: from
     /// `--font-dir` folders and (unless `--no-system-fonts`) the system's. The font database is
     /// read only when a family is named or a character is missing.
-    pub fn open_fonts(&self, text: Option<&str>) -> Result<Vec<NamedFont>, CliError> {
-        let style = match self.style {
-            StyleArg::Normal => FontStyle::Normal,
-            StyleArg::Italic => FontStyle::Italic,
-            StyleArg::Oblique => FontStyle::Oblique,
+    pub fn open_fonts(
+        &self,
+        text: Option<&str>,
+        language: Option<&str>,
+    ) -> Result<Vec<NamedFont>, CliError> {
+        let request = FontRequest {
+            weight: self.weight,
+            style: match self.style {
+                StyleArg::Normal => FontStyle::Normal,
+                StyleArg::Italic => FontStyle::Italic,
+                StyleArg::Oblique => FontStyle::Oblique,
+            },
+            language: language.map(String::from),
         };
         let db = std::cell::OnceCell::new();
         let database = || -> &FontDatabase {
@@ -234,7 +242,7 @@ impl FontArgs {
                         "`fc-list : family` lists the installed ones; --font-dir adds a folder"
                     };
                     let found = database()
-                        .query(family, self.weight, style)
+                        .query(family, &request)
                         .map_err(|e| CliError::input(format!("{e} ({where_})")))?;
                     let mut font = found.font;
                     apply_variations(&mut font, &found.family, var)?;
@@ -259,7 +267,7 @@ impl FontArgs {
             let given: Vec<Font> = fonts.iter().map(|f| f.font.clone()).collect();
             let lookup = !self.no_system_fonts || !self.font_dirs.is_empty();
             if lookup && !uncovered(&given, text).is_empty() {
-                for found in database().fallback(text, &given, self.weight, style) {
+                for found in database().fallback(text, &given, &request) {
                     fonts.push(NamedFont {
                         name: found.path.map_or(found.family, |p| p.display().to_string()),
                         font: found.font,
@@ -279,7 +287,7 @@ impl FontArgs {
         if self.fonts.len() > 1 {
             return Err(CliError::input("this command takes one font (-f FONT)"));
         }
-        Ok(self.open_fonts(None)?.remove(0))
+        Ok(self.open_fonts(None, None)?.remove(0))
     }
 }
 

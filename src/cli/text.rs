@@ -70,7 +70,7 @@ enum AlignArg {
 
 pub fn run(a: Args) -> CliResult {
     let text = arg_or_stdin(&a.text)?;
-    let named = a.font.open_fonts(Some(&text))?;
+    let named = a.font.open_fonts(Some(&text), a.lang.as_deref())?;
     let (fonts, names): (Vec<Font>, Vec<String>) =
         named.into_iter().map(|f| (f.font, f.name)).unzip();
     let align = match a.align {
@@ -125,6 +125,12 @@ pub fn run(a: Args) -> CliResult {
         }
         std::fs::write(path, placed.to_json(&names) + "\n")
             .map_err(|e| CliError::input(format!("cannot write '{path}': {e}")))?;
+    }
+    if lay.ignored_embeddings > 0 {
+        eprintln!(
+            "casteljau: warning: {} bidi embedding(s) nested deeper than 125 levels were ignored (UAX #9)",
+            lay.ignored_embeddings
+        );
     }
     for c in &lay.missing {
         eprintln!(

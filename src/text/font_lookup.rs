@@ -29,6 +29,57 @@ impl From<FontStyle> for fontdb::Style {
     }
 }
 
+/// What [`FontDatabase::query`] and [`FontDatabase::fallback`] look for besides a family or
+/// characters.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct FontRequest {
+    /// The weight, 1 to 1000: 400 regular (the default), 700 bold.
+    pub weight: u16,
+    /// The slant. Default: upright.
+    pub style: FontStyle,
+    /// The text's language (BCP 47), which picks among fonts that differ only in the region
+    /// their Han characters are drawn for (`ja` the JP faces, `ko` KR, `zh-Hant` TC, `zh-HK` HK,
+    /// other `zh` SC). Without one, text with kana is taken as Japanese, with Hangul as Korean,
+    /// other Han as Simplified Chinese. Default: none.
+    pub language: Option<String>,
+}
+
+impl Default for FontRequest {
+    fn default() -> Self {
+        FontRequest {
+            weight: 400,
+            style: FontStyle::Normal,
+            language: None,
+        }
+    }
+}
+
+/// The region suffix of the CJK families (`Noto Sans CJK JP`, `Source Han Sans SC`) for a
+/// language, or guessed from the text's kana and Hangul.
+fn cjk_region(language: Option<&str>, text: &str) -> &'static str {
+    let l = language.unwrap_or("").to_ascii_lowercase();
+    let has = |r: std::ops::RangeInclusive<char>| text.chars().any(|c| r.contains(&c));
+    if l.starts_with("ja") {
+        "JP"
+    } else if l.starts_with("ko") {
+        "KR"
+    } else if l.starts_with("zh") {
+        if l.contains("hant") || l.ends_with("-tw") {
+            "TC"
+        } else if l.ends_with("-hk") || l.ends_with("-mo") {
+            "HK"
+        } else {
+            "SC"
+        }
+    } else if has('\u{3040}'..='\u{30FF}') {
+        "JP"
+    } else if has('\u{AC00}'..='\u{D7AF}') || has('\u{1100}'..='\u{11FF}') {
+        "KR"
+    } else {
+        "SC"
+    }
+}
+
 /// A font found in a [`FontDatabase`], opened.
 #[derive(Clone, Debug)]
 pub struct FoundFont {
@@ -56,14 +107,15 @@ impl FoundFont {
 ///
 /// ```
 /// use casteljau::font::Font;
-/// use casteljau::text::{FontDatabase, FontStyle};
+/// use casteljau::text::{FontDatabase, FontRequest};
 ///
 /// let mut db = FontDatabase::new();
 /// db.load_font_data(Font::default_font().bytes().to_vec());
 /// // CSS matching: the nearest weight the family has, the family name in any case.
-/// let found = db.query("dejavu sans", 700, FontStyle::Normal)?;
+/// let bold = FontRequest { weight: 700, ..FontRequest::default() };
+/// let found = db.query("dejavu sans", &bold)?;
 /// assert_eq!(found.family, "DejaVu Sans");
-/// assert!(db.query("No Such Family", 400, FontStyle::Normal).is_err());
+/// assert!(db.query("No Such Family", &bold).is_err());
 /// # Ok::<(), casteljau::text::TextError>(())
 /// ```
 pub struct FontDatabase {
@@ -134,15 +186,11 @@ impl FontDatabase {
     }
 
     /// The face of `family` (matched without regard to case) that CSS font matching picks for
-    /// `weight` (100 to 900; 400 is regular, 700 bold) and `style`: the family's nearest weight
-    /// and slant. A variable face gets its `wght` axis set to `weight`, within the axis' range.
+    /// the request's weight and style: the family's nearest weight and slant. A variable face
+    /// gets its `wght` axis set to the weight, within the axis' range.
     /// [`TextError::UnknownFamily`] when no face has the family.
-    pub fn query(
-        &self,
-        family: &str,
-        weight: u16,
-        style: FontStyle,
-    ) -> Result<FoundFont, TextError> {
+    pub fn query(&self, family: &str, request: &FontRequest) -> Result<FoundFont, TextError> {
+        let (weight, style) = (request.weight, request.style);
         let name = self
             .db
             .faces()
@@ -164,33 +212,44 @@ impl FontDatabase {
 
     /// Fonts for the characters of `text` that no font of `fonts` has, to be given to
     /// [`layout`](super::layout) after them. For each script run of the text with such
-    /// characters, the face that has the most of them is chosen, then (on a tie) the one that
-    /// has most of the run's other characters, so that the run can be shaped in one font; then
-    /// the nearest `style` and `weight`, then the family name, so that the choice does not
-    /// depend on the order the folders were read in. A run one face does not cover gets another
-    /// for the rest. Characters no face has are left out (and drawn as `.notdef`).
+    /// characters, the face chosen is, in this order:
+    /// 1. the one that has the most of them;
+    /// 2. the one that has most of the run's other characters, so that the run can be shaped
+    ///    in one font;
+    /// 3. for Han, the one drawn for the request's language (see [`FontRequest::language`]);
+    /// 4. the one whose family shares most words with the first font's (`Sans`, `Serif`,
+    ///    `Mono`);
+    /// 5. the nearest style and weight;
+    /// 6. the first family name in alphabetical order, so that the choice does not depend on
+    ///    the order the folders were read in.
+    ///
+    /// A run one face does not cover gets another for the rest. Characters no face has are left
+    /// out (and drawn as `.notdef`).
     ///
     /// ```
     /// use casteljau::font::Font;
-    /// use casteljau::text::{uncovered, FontDatabase, FontStyle};
+    /// use casteljau::text::{uncovered, FontDatabase, FontRequest};
     ///
     /// let latin_only = Font::from_static(include_bytes!("../../fonts/Cantarell-Regular.otf"), 0)?;
     /// let mut db = FontDatabase::new();
     /// db.load_font_data(Font::default_font().bytes().to_vec());
     /// let text = "Hello, שלום";
     /// assert_eq!(uncovered(std::slice::from_ref(&latin_only), text), ['ש', 'ל', 'ו', 'ם']);
-    /// let found = db.fallback(text, &[latin_only], 400, FontStyle::Normal);
+    /// let found = db.fallback(text, &[latin_only], &FontRequest::default());
     /// assert_eq!(found.len(), 1);
     /// assert_eq!(found[0].family, "DejaVu Sans");
     /// # Ok::<(), casteljau::font::FontError>(())
     /// ```
-    pub fn fallback(
-        &self,
-        text: &str,
-        fonts: &[Font],
-        weight: u16,
-        style: FontStyle,
-    ) -> Vec<FoundFont> {
+    pub fn fallback(&self, text: &str, fonts: &[Font], request: &FontRequest) -> Vec<FoundFont> {
+        let (weight, style) = (request.weight, request.style);
+        let region = cjk_region(request.language.as_deref(), text);
+        let words =
+            |f: &str| -> Vec<String> { f.split_whitespace().map(str::to_lowercase).collect() };
+        let first_words = fonts
+            .first()
+            .and_then(|f| f.family_name())
+            .map(|f| words(&f))
+            .unwrap_or_default();
         let levels = vec![unicode_bidi::Level::ltr(); text.len()];
         let (runs, _) = script_runs(text, &levels);
         let mut found: Vec<FoundFont> = Vec::new();
@@ -219,7 +278,8 @@ impl FontDatabase {
         all.sort_unstable();
         all.dedup();
         let want_style: fontdb::Style = style.into();
-        let faces: Vec<(fontdb::ID, Vec<bool>, (bool, u16, String, String))> = self
+        type Order = (bool, std::cmp::Reverse<usize>, bool, u16, String, String);
+        let faces: Vec<(fontdb::ID, Vec<bool>, Order)> = self
             .db
             .faces()
             .filter_map(|face| {
@@ -232,13 +292,24 @@ impl FontDatabase {
                             .collect::<Vec<bool>>(),
                     )
                 })??;
+                let family = face
+                    .families
+                    .first()
+                    .map(|f| f.0.clone())
+                    .unwrap_or_default();
+                let suffix = family.rsplit(' ').next().unwrap_or("");
+                let other_region =
+                    matches!(suffix, "JP" | "KR" | "SC" | "TC" | "HK") && suffix != region;
+                let shared = words(&family)
+                    .iter()
+                    .filter(|w| first_words.contains(w))
+                    .count();
                 let order = (
+                    other_region,
+                    std::cmp::Reverse(shared),
                     face.style != want_style,
                     face.weight.0.abs_diff(weight),
-                    face.families
-                        .first()
-                        .map(|f| f.0.clone())
-                        .unwrap_or_default(),
+                    family,
                     face.post_script_name.clone(),
                 );
                 Some((face.id, has, order))

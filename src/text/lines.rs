@@ -135,7 +135,8 @@ pub(super) fn script_runs(
 ///   font lacks come from another (the first that has them);
 /// - punctuation, digits and symbols get the first font that has them;
 /// - a space between two characters of one font gets that font, else the first that has it;
-/// - a combining mark, joiner or variation selector gets the font of its base.
+/// - a combining mark, joiner or variation selector gets the font of its base (where that font
+///   lacks it, the whole cluster moves to the first font that has all of it).
 ///
 /// A character no font has is drawn as the first font's `.notdef` and added to `missing`.
 fn itemize(
@@ -154,7 +155,7 @@ fn itemize(
     while k < chars.len() {
         let c = chars[k].1;
         if k > 0 && joins_previous(c, c_script[k]) {
-            font_of[k] = font_of[k - 1];
+            // Below, once its base has a font.
             k += 1;
         } else if letter(k) {
             // The word: letters of this script, and the marks among them.
@@ -182,13 +183,13 @@ fn itemize(
             }
             for j in k..end {
                 let d = chars[j].1;
-                font_of[j] = if j > k && joins_previous(d, c_script[j]) {
-                    font_of[j - 1]
-                } else if has(word_font, d) {
-                    Some(word_font)
-                } else {
-                    first_with(d)
-                };
+                if !joins_previous(d, c_script[j]) {
+                    font_of[j] = if has(word_font, d) {
+                        Some(word_font)
+                    } else {
+                        first_with(d)
+                    };
+                }
             }
             k = end;
         } else if c.is_whitespace() {
@@ -226,6 +227,27 @@ fn itemize(
             .find(|&f| has(f, c))
             .or_else(|| first_with(c))
             .or(prev);
+    }
+    // Marks, joiners and variation selectors: their base's font; where it lacks one, the first
+    // font that has the whole cluster (the base too), else the first that has the mark.
+    for k in 1..chars.len() {
+        let c = chars[k].1;
+        if !joins_previous(c, c_script[k]) {
+            continue;
+        }
+        let base_font = font_of[k - 1];
+        if base_font.is_some_and(|f| has(f, c)) {
+            font_of[k] = base_font;
+            continue;
+        }
+        let b = (0..k)
+            .rev()
+            .find(|&j| !joins_previous(chars[j].1, c_script[j]))
+            .unwrap_or(0);
+        match (0..fonts.len()).find(|&f| chars[b..=k].iter().all(|&(_, d)| has(f, d))) {
+            Some(f) => font_of[b..=k].iter_mut().for_each(|x| *x = Some(f)),
+            None => font_of[k] = first_with(c).or(base_font),
+        }
     }
     // Characters no font has: the first font's `.notdef`, as the surrounding run's.
     let mut runs: Vec<(usize, Range<usize>, Level)> = Vec::new();

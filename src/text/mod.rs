@@ -34,7 +34,7 @@ mod font_lookup;
 mod lines;
 
 pub use cache::GlyphCache;
-pub use font_lookup::{uncovered, FontDatabase, FontStyle, FoundFont};
+pub use font_lookup::{uncovered, FontDatabase, FontRequest, FontStyle, FoundFont};
 /// An OpenType feature setting for shaping (harfrust's), e.g. `-kern` or `+liga`; see
 /// [`parse_features`].
 pub use harfrust::Feature;
@@ -209,6 +209,9 @@ pub struct Layout {
     /// Characters no font has, each once, in order of appearance; drawn as the first font's
     /// `.notdef`.
     pub missing: Vec<char>,
+    /// Explicit bidi embeddings, overrides and isolates (U+202A–U+202E, U+2066–U+2069) ignored
+    /// because they would nest deeper than UAX #9's 125 levels.
+    pub ignored_embeddings: usize,
 }
 
 /// Lay out text in the fonts given, first to last for fallback.
@@ -312,6 +315,11 @@ pub fn layout(fonts: &[Font], text: &str, opts: &TextOptions) -> Result<Layout, 
         lines: n,
         baselines,
         missing,
+        ignored_embeddings: text
+            .chars()
+            .any(is_explicit_bidi)
+            .then(|| overflowing_embeddings(text))
+            .unwrap_or(0),
     })
 }
 
@@ -443,6 +451,69 @@ fn paragraphs(text: &str) -> Vec<(usize, &str)> {
         out.push((start, &text[start..]));
     }
     out
+}
+
+/// Whether a character is an explicit bidi formatting character (embedding, override,
+/// isolate, or their terminators).
+fn is_explicit_bidi(c: char) -> bool {
+    matches!(c, '\u{202A}'..='\u{202E}' | '\u{2066}'..='\u{2069}')
+}
+
+/// How many explicit embeddings, overrides and isolates of `text` overflow UAX #9's depth of
+/// 125 (rules X1–X8, per paragraph): the ones the bidi algorithm ignores.
+fn overflowing_embeddings(text: &str) -> usize {
+    const MAX_DEPTH: u8 = 125;
+    let mut ignored = 0;
+    for (_, para) in paragraphs(text) {
+        let base = unicode_bidi::ParagraphBidiInfo::new(para, None)
+            .paragraph_level
+            .number();
+        // The levels pushed (and whether each is an isolate), the overflowing openers still
+        // open, and the overflowing isolates among them.
+        let mut stack: Vec<(u8, bool)> = vec![(base, false)];
+        let (mut over_isolates, mut over_embeddings) = (0usize, 0usize);
+        for c in para.chars() {
+            let top = stack.last().map_or(base, |s| s.0);
+            let (rtl, isolate) = match c {
+                '\u{202B}' | '\u{202E}' => (true, false),
+                '\u{202A}' | '\u{202D}' => (false, false),
+                '\u{2067}' | '\u{2068}' => (true, true),
+                '\u{2066}' => (false, true),
+                '\u{202C}' => {
+                    if over_isolates == 0 {
+                        if over_embeddings > 0 {
+                            over_embeddings -= 1;
+                        } else if stack.len() > 1 && !stack.last().is_some_and(|s| s.1) {
+                            stack.pop();
+                        }
+                    }
+                    continue;
+                }
+                '\u{2069}' => {
+                    if over_isolates > 0 {
+                        over_isolates -= 1;
+                    } else if stack.iter().skip(1).any(|s| s.1) {
+                        over_embeddings = 0;
+                        while stack.pop().is_some_and(|s| !s.1) {}
+                    }
+                    continue;
+                }
+                _ => continue,
+            };
+            let next = if rtl { (top + 1) | 1 } else { (top + 2) & !1 };
+            if next <= MAX_DEPTH && over_isolates == 0 && over_embeddings == 0 {
+                stack.push((next, isolate));
+            } else {
+                ignored += 1;
+                if isolate {
+                    over_isolates += 1;
+                } else if over_isolates == 0 {
+                    over_embeddings += 1;
+                }
+            }
+        }
+    }
+    ignored
 }
 
 /// Where a glyph's pen lands: the whole pixel and the sub-pixel phase (in

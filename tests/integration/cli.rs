@@ -221,7 +221,7 @@ fn bad_input_is_a_one_line_error_with_status_2() {
 #[test]
 fn missing_characters_are_reported_once() {
     let o = bin()
-        .args(["text", "a\u{10FFFD}b\u{10FFFD}", "-o"])
+        .args(["text", "a\u{10FFFD}b\u{10FFFD}", "--no-system-fonts", "-o"])
         .arg(tmp("missing.png"))
         .output()
         .unwrap();
@@ -1069,4 +1069,193 @@ fn layout_json_is_the_drawn_layout() {
     }
     // The Hebrew word is right to left: its glyphs' level is 1.
     assert!(j.contains(r#""level":1"#));
+}
+
+fn fixture_dir(d: &str) -> String {
+    format!("{}/tests/fixtures/{d}", env!("CARGO_MANIFEST_DIR"))
+}
+
+/// The fonts a `--layout-json` file names.
+fn layout_fonts(json: &std::path::Path) -> Vec<String> {
+    let j = std::fs::read_to_string(json).unwrap();
+    let list = j
+        .split_once(r#""fonts":["#)
+        .unwrap()
+        .1
+        .split_once(']')
+        .unwrap()
+        .0;
+    list.split(',')
+        .map(|s| s.trim_matches('"').to_string())
+        .collect()
+}
+
+/// `-f` takes a family, found in `--font-dir` folders (here with no system font, so the test is
+/// hermetic), matched without regard to case, at the weight asked for.
+#[test]
+fn fonts_are_found_by_family_and_weight() {
+    let dir = fixture_dir("svg-suite/fonts");
+    let json = tmp("family.json");
+    for (weight, file) in [
+        ("normal", "NotoSans-Regular.ttf"),
+        ("bold", "NotoSans-Bold.ttf"),
+        ("650", "NotoSans-Bold.ttf"),
+    ] {
+        let o = bin()
+            .args([
+                "text",
+                "Hi",
+                "-f",
+                "noto sans",
+                "--weight",
+                weight,
+                "--no-system-fonts",
+                "--font-dir",
+                &dir,
+            ])
+            .arg("--layout-json")
+            .arg(&json)
+            .arg("-o")
+            .arg(tmp("family.png"))
+            .output()
+            .unwrap();
+        assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+        let fonts = layout_fonts(&json);
+        assert_eq!(fonts.len(), 1);
+        assert!(
+            fonts[0].ends_with(&format!("{file}#0")),
+            "{weight}: {fonts:?}"
+        );
+    }
+    // A variable family is set to the weight: Inter at 700 is wider than at 400.
+    let width = |weight: &str| {
+        let o = bin()
+            .args([
+                "text",
+                "Hamburgefonts",
+                "-f",
+                "Inter",
+                "--weight",
+                weight,
+                "--no-system-fonts",
+            ])
+            .args([
+                "--font-dir",
+                &format!("{}/fonts", env!("CARGO_MANIFEST_DIR")),
+            ])
+            .arg("-o")
+            .arg(tmp("inter.png"))
+            .output()
+            .unwrap();
+        assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+        casteljau::image::Pixmap::load_png(tmp("inter.png"))
+            .unwrap()
+            .width()
+    };
+    assert!(width("700") > width("400") + 10);
+    fails(
+        ["text", "x", "--weight", "heavyish", "-o", "x.png"].as_slice(),
+        2,
+    );
+}
+
+/// A family no font has is an error with exit status 2, and says where it looked.
+#[test]
+fn a_family_no_font_has_is_an_error() {
+    let out = tmp("nofamily.png");
+    let out = out.to_str().unwrap();
+    let e = fails(
+        &[
+            "text",
+            "x",
+            "-f",
+            "No Such Family",
+            "--no-system-fonts",
+            "-o",
+            out,
+        ],
+        2,
+    );
+    assert!(
+        e.contains("'No Such Family'") && e.contains("--font-dir"),
+        "{e}"
+    );
+    let dir = fixture_dir("text-layout/fonts");
+    let e = fails(
+        &[
+            "glyph",
+            "-f",
+            "Nope Sans",
+            "--font-dir",
+            &dir,
+            "--no-system-fonts",
+            "a",
+            "-o",
+            out,
+        ],
+        2,
+    );
+    assert!(e.contains("'Nope Sans'"), "{e}");
+    // A name that looks like a file is read as one.
+    let e = fails(&["text", "x", "-f", "missing.ttf", "-o", out], 2);
+    assert!(e.contains("cannot read 'missing.ttf'"), "{e}");
+}
+
+/// Characters the fonts given lack come from `--font-dir` (and the system's, which this test
+/// leaves out): the font that covers each script run, after the given ones; with
+/// `--no-system-fonts` and no folder, nothing is looked up and they are `.notdef`, warned once.
+#[test]
+fn missing_characters_come_from_fonts_covering_their_run() {
+    let dir = fixture_dir("text-layout/fonts");
+    let json = tmp("fallback.json");
+    let text = "Hello 中文 مرحبا";
+    let o = bin()
+        .args([
+            "text",
+            text,
+            "--no-system-fonts",
+            "--font-dir",
+            &dir,
+            "--layout-json",
+        ])
+        .arg(&json)
+        .arg("-o")
+        .arg(tmp("fallback.png"))
+        .output()
+        .unwrap();
+    assert!(o.status.success());
+    assert!(
+        o.stderr.is_empty(),
+        "{}",
+        String::from_utf8_lossy(&o.stderr)
+    );
+    let fonts = layout_fonts(&json);
+    // DejaVu Sans has the Arabic; only the Han comes from the folder, from M+ 1p.
+    assert_eq!(fonts.len(), 2, "{fonts:?}");
+    assert_eq!(fonts[0], "embedded DejaVu Sans#0");
+    assert!(fonts[1].ends_with("MPLUS1p-Regular.ttf#0"), "{fonts:?}");
+    let o = bin()
+        .args(["text", text, "--no-system-fonts", "-o"])
+        .arg(tmp("fallback.png"))
+        .output()
+        .unwrap();
+    assert!(o.status.success());
+    let err = String::from_utf8_lossy(&o.stderr);
+    assert_eq!(err.lines().count(), 2, "{err}");
+    assert!(err.contains("U+4E2D") && err.contains("U+6587"), "{err}");
+}
+
+/// Nested embeddings past UAX #9's 125 levels render, with one warning saying how many were
+/// ignored.
+#[test]
+fn deep_embeddings_are_warned_about() {
+    let text = format!("{}abc{}", "\u{202B}".repeat(1000), "\u{202C}".repeat(1000));
+    let o = bin()
+        .args(["text", &text, "--no-system-fonts", "-o"])
+        .arg(tmp("deep.png"))
+        .output()
+        .unwrap();
+    assert!(o.status.success());
+    let err = String::from_utf8_lossy(&o.stderr);
+    assert_eq!(err.trim(), "casteljau: warning: 937 bidi embedding(s) nested deeper than 125 levels were ignored (UAX #9)");
 }

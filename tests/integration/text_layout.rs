@@ -6,7 +6,7 @@ use casteljau::font::Font;
 use casteljau::image::compare::{suite_score, SuiteRule};
 use casteljau::image::{BlendSpace, Color, Pixmap};
 use casteljau::text::{
-    draw, layout, line_breaks, render, Align, FontDatabase, FontStyle, GlyphCache, PlacedGlyph,
+    draw, layout, line_breaks, render, Align, FontDatabase, FontRequest, GlyphCache, PlacedGlyph,
     RenderStyle, TextOptions,
 };
 use std::path::Path;
@@ -354,10 +354,11 @@ fn pango_fonts(text: &str) -> (Vec<Font>, Vec<String>) {
     let mut db = FontDatabase::new();
     db.load_fonts_dir(root.join("svg-suite/fonts"));
     db.load_fonts_dir(root.join("text-layout/fonts"));
-    let first = db.query("Noto Sans", 400, FontStyle::Normal).unwrap();
+    let request = FontRequest::default();
+    let first = db.query("Noto Sans", &request).unwrap();
     let mut fonts = vec![first.font];
     let mut families = vec![first.family];
-    for f in db.fallback(text, &fonts, 400, FontStyle::Normal) {
+    for f in db.fallback(text, &fonts, &request) {
         fonts.push(f.font);
         families.push(f.family);
     }
@@ -548,4 +549,90 @@ fn golden_images_are_pangos() {
             c.name
         );
     }
+}
+
+/// Bad input of the layout issue, each a clear result in bounded time (no timing asserted):
+/// lone combining marks drawn, 10⁵ nested embeddings past UAX #9's depth ignored and counted,
+/// 10⁶ characters with no break opportunity broken between grapheme clusters.
+#[test]
+fn lone_marks_deep_embeddings_and_unbreakable_text_lay_out() {
+    let fonts = [Font::default_font()];
+    let opts = TextOptions {
+        size: 12.0,
+        ..TextOptions::default()
+    };
+    // Marks with no base, after a space, and on a base: each drawn, none missing.
+    let l = layout(&fonts, "\u{301}\u{301} \u{301}x\u{301}", &opts).unwrap();
+    assert!(l.missing.is_empty(), "{:?}", l.missing);
+    assert!(l.glyphs.iter().all(|g| g.glyph.0 != 0));
+    assert_eq!(l.ignored_embeddings, 0);
+    // 10⁵ right-to-left embeddings: 63 fit in 125 levels (1, 3, …, 125), the rest are ignored.
+    let deep = format!(
+        "{}abc שלום{}",
+        "\u{202B}".repeat(100_000),
+        "\u{202C}".repeat(100_000)
+    );
+    let l = layout(&fonts, &deep, &opts).unwrap();
+    assert_eq!(l.ignored_embeddings, 100_000 - 63);
+    assert!(l.glyphs.iter().any(|g| g.level == 125));
+    // Isolates overflow the same way, and their terminators are matched.
+    let iso = format!("{}x{}", "\u{2067}".repeat(200), "\u{2069}".repeat(200));
+    assert_eq!(
+        layout(&fonts, &iso, &opts).unwrap().ignored_embeddings,
+        200 - 63
+    );
+    // 10⁶ letters with no break opportunity, wrapped at 500 px: lines of whole graphemes, every
+    // glyph placed once, none past the width.
+    let long = "x".repeat(1_000_000);
+    let l = layout(
+        &fonts,
+        &long,
+        &TextOptions {
+            wrap_width: Some(500.0),
+            ..opts.clone()
+        },
+    )
+    .unwrap();
+    assert_eq!(l.glyphs.len(), 1_000_000);
+    assert!(l.lines > 1000);
+    assert!(l.glyphs.iter().all(|g| g.x + g.advance <= 500.0 + 1e-6));
+}
+
+/// A combining mark stays in its base's font, and a word in one font; where the font lacks
+/// the mark, the cluster moves whole to a font that has both.
+#[test]
+fn marks_stay_with_their_base() {
+    let root = Path::new(env!("CARGO_MANIFEST_DIR"));
+    let cantarell = Font::from_vec(
+        std::fs::read(root.join("fonts/Cantarell-Regular.otf")).unwrap(),
+        0,
+    )
+    .unwrap();
+    let dejavu = Font::default_font();
+    // U+0308 (diaeresis) is in both; U+0305 (overline) in DejaVu Sans only.
+    assert!(cantarell.glyph_id('\u{308}').is_some() && dejavu.glyph_id('\u{308}').is_some());
+    assert!(cantarell.glyph_id('\u{305}').is_none() && dejavu.glyph_id('\u{305}').is_some());
+    let fonts = [cantarell, dejavu];
+    let l = layout(&fonts, "ae\u{308}o a\u{305}o", &TextOptions::default()).unwrap();
+    assert!(l.missing.is_empty());
+    // The fonts of a cluster's glyphs, each once.
+    let font_of = |cluster: usize| {
+        let mut fs: Vec<usize> = l
+            .glyphs
+            .iter()
+            .filter(|g| g.cluster == cluster)
+            .map(|g| g.font)
+            .collect();
+        fs.dedup();
+        fs
+    };
+    assert_eq!(font_of(1), [0], "e and its diaeresis in Cantarell");
+    assert_eq!(font_of(0), [0]);
+    assert_eq!(font_of(4), [0]);
+    // The second word is shaped whole in the first font that has all of it.
+    assert_eq!(font_of(6), [1], "a and its overline in DejaVu Sans");
+    assert_eq!(font_of(9), [1]);
+    // A digit's mark the first font lacks: the cluster moves, not the mark alone.
+    let l = layout(&fonts, "1\u{305}", &TextOptions::default()).unwrap();
+    assert!(l.glyphs.iter().all(|g| g.font == 1));
 }
