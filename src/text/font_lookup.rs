@@ -402,3 +402,148 @@ pub fn uncovered(fonts: &[Font], text: &str) -> Vec<char> {
     }
     out
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    const DIR: &str = concat!(env!("CARGO_MANIFEST_DIR"), "/tests/fixtures/fallback-fonts");
+
+    /// The fallback fonts, loaded in this order or the reverse.
+    fn database(reverse: bool) -> FontDatabase {
+        let mut files: Vec<_> = std::fs::read_dir(DIR)
+            .unwrap()
+            .map(|e| e.unwrap().path())
+            .collect();
+        files.sort();
+        if reverse {
+            files.reverse();
+        }
+        let mut db = FontDatabase::new();
+        for f in files {
+            db.load_font_file(f).unwrap();
+        }
+        db
+    }
+
+    fn fixture(path: &str) -> Font {
+        let p = format!("{}/{path}", env!("CARGO_MANIFEST_DIR"));
+        Font::from_vec(std::fs::read(p).unwrap(), 0).unwrap()
+    }
+
+    /// The family and style name of each font chosen.
+    fn chosen(db: &FontDatabase, text: &str, first: &Font, request: &FontRequest) -> Vec<String> {
+        db.fallback(text, std::slice::from_ref(first), request)
+            .into_iter()
+            .map(|f| format!("{} {}", f.family, f.font.style_name().unwrap_or_default()))
+            .collect()
+    }
+
+    /// The order of `fallback` among faces of equal coverage: language (Han), the first
+    /// font's family words, weight and style, then the name; whatever order the files were
+    /// read in.
+    #[test]
+    fn fallback_prefers_language_family_likeness_weight_and_style() {
+        let dejavu = Font::default_font();
+        let serif = fixture("tests/fixtures/svg-suite/fonts/NotoSerif-Regular.ttf");
+        let ja = |r: FontRequest| FontRequest {
+            language: Some("ja".into()),
+            ..r
+        };
+        for reverse in [false, true] {
+            let db = database(reverse);
+            let any = FontRequest::default();
+            // No language and no kana: Simplified Chinese.
+            assert_eq!(
+                chosen(&db, "中日", &dejavu, &any),
+                ["Fallback Sans CJK SC Regular"]
+            );
+            assert_eq!(
+                chosen(&db, "中日", &dejavu, &ja(any.clone())),
+                ["Fallback Sans CJK JP Regular"]
+            );
+            // Kana (which no face here has) means Japanese.
+            assert_eq!(
+                chosen(&db, "中の", &dejavu, &any),
+                ["Fallback Sans CJK JP Regular"]
+            );
+            assert_eq!(
+                chosen(&db, "中", &serif, &ja(any.clone())),
+                ["Fallback Serif CJK JP Regular"]
+            );
+            let bold = ja(FontRequest {
+                weight: 700,
+                ..any.clone()
+            });
+            assert_eq!(
+                chosen(&db, "中", &dejavu, &bold),
+                ["Fallback Sans CJK JP Bold"]
+            );
+            let italic = ja(FontRequest {
+                style: FontStyle::Italic,
+                ..any.clone()
+            });
+            assert_eq!(
+                chosen(&db, "中", &dejavu, &italic),
+                ["Fallback Sans CJK JP Italic"]
+            );
+        }
+    }
+
+    /// Coverage first: the face with all of a run's missing characters beats faces with some.
+    #[test]
+    fn fallback_takes_the_face_covering_the_run() {
+        let cantarell = fixture("fonts/Cantarell-Regular.otf");
+        for reverse in [false, true] {
+            let db = database(reverse);
+            let any = FontRequest::default();
+            assert_eq!(
+                chosen(&db, "אב", &cantarell, &any),
+                ["Fallback Hebrew Regular"]
+            );
+            // Two runs, two faces; a character no face has is left out.
+            assert_eq!(
+                chosen(&db, "אב 中 ☃", &cantarell, &any),
+                ["Fallback Hebrew Regular", "Fallback Sans CJK SC Regular"]
+            );
+            // Nothing missing, nothing looked up.
+            assert!(chosen(&db, "abc", &cantarell, &any).is_empty());
+        }
+        assert_eq!(uncovered(&[cantarell], "a ☃  \u{200d}☃"), ['☃']);
+    }
+
+    #[test]
+    fn query_matches_family_case_weight_and_style() {
+        let db = database(false);
+        let q = |family: &str, weight: u16, style: FontStyle| {
+            let r = FontRequest {
+                weight,
+                style,
+                language: None,
+            };
+            db.query(family, &r)
+                .map(|f| f.font.style_name().unwrap_or_default())
+        };
+        assert_eq!(
+            q("fallback sans cjk jp", 400, FontStyle::Normal).unwrap(),
+            "Regular"
+        );
+        assert_eq!(
+            q("Fallback Sans CJK JP", 900, FontStyle::Normal).unwrap(),
+            "Bold"
+        );
+        assert_eq!(
+            q("Fallback Sans CJK JP", 400, FontStyle::Oblique).unwrap(),
+            "Italic"
+        );
+        // CSS: no italic face, the upright one.
+        assert_eq!(
+            q("Fallback Hebrew", 400, FontStyle::Italic).unwrap(),
+            "Regular"
+        );
+        assert_eq!(
+            q("Fallback Nothing", 400, FontStyle::Normal),
+            Err(TextError::UnknownFamily("Fallback Nothing".into()))
+        );
+    }
+}
