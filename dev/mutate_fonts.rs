@@ -15,7 +15,7 @@
 //! Build it without `--release` (`cargo build --manifest-path dev/Cargo.toml --bin
 //! mutate_fonts`) to find arithmetic overflows too.
 use casteljau::font::{ColorOptions, Font, GlyphId, HintTarget, Hinting, Subpixel};
-use casteljau::text::{render, RenderStyle, TextOptions};
+use casteljau::text::{render, FontDatabase, FontRequest, RenderStyle, TextOptions};
 use std::sync::atomic::{AtomicBool, AtomicU64, Ordering};
 
 /// The table records of the face at `at` (an offset table): tag, offset, length.
@@ -139,6 +139,28 @@ fn main() {
             };
             let text = "Hello, mutant! ffi i W — 0123 &@ g ÓẬ";
             let _ = render(&[f], text, &opts, &RenderStyle::default());
+            // The mutant as a font database's only face: found by family, and as fallback for
+            // text the embedded font lacks, then laid out after it.
+            let mut db = FontDatabase::new();
+            db.load_font_data(d.clone());
+            for family in db.families() {
+                let _ = db.query(
+                    &family,
+                    &FontRequest {
+                        weight: 700,
+                        ..FontRequest::default()
+                    },
+                );
+            }
+            let first = [Font::default_font()];
+            let mixed = "Hello 中文 ሰላም ᏣᎳᎩ ⓐ 𝔸 ✓";
+            let mut fonts = first.to_vec();
+            fonts.extend(
+                db.fallback(mixed, &first, &FontRequest::default())
+                    .into_iter()
+                    .map(|f| f.font),
+            );
+            let _ = render(&fonts, mixed, &opts, &RenderStyle::default());
         });
         if run.is_err() {
             println!("ESCAPED mutant {n}");

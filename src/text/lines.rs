@@ -149,6 +149,10 @@ fn itemize(
     let (script_runs, c_script) = script_runs(para, levels);
     let has = |f: usize, c: char| !needs_glyph(c) || fonts[f].glyph_id(c).is_some();
     let first_with = |c: char| (0..fonts.len()).find(|&f| has(f, c));
+    // The common case: the first font has every character, and every rule below gives it.
+    if chars.iter().all(|&(_, c)| has(0, c)) {
+        return script_runs.into_iter().map(|(r, l)| (0, r, l)).collect();
+    }
     let letter = |k: usize| !weak_script(c_script[k]);
     let mut font_of: Vec<Option<usize>> = vec![None; chars.len()];
     let mut k = 0;
