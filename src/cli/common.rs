@@ -182,7 +182,7 @@ pub struct NamedFont {
 
 /// Whether `-f` names a file rather than a family: an existing file, or a name with a path
 /// separator or a font file's extension.
-fn is_file(f: &str) -> bool {
+pub fn is_file(f: &str) -> bool {
     let ext = Path::new(f)
         .extension()
         .and_then(|e| e.to_str())

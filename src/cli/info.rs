@@ -1,17 +1,33 @@
 //! `casteljau info`: faces, names, outline format, glyph count, axes and instances.
 
-use super::common::{CliError, CliResult, FontFile};
+use super::common::{is_file, CliError, CliResult, FontFile};
 use casteljau::font::{ColorFormat, Font, GlyphId};
+use casteljau::text::{FontDatabase, FontRequest};
 
 #[derive(clap::Args)]
 pub struct Args {
-    /// Font file. Default: the embedded DejaVu Sans.
+    /// A font file, or an installed family (the file its regular face is in). Default: the
+    /// embedded DejaVu Sans.
     #[arg(short = 'f', long = "font", value_name = "FONT")]
     font: Option<String>,
 }
 
 pub fn run(a: Args) -> CliResult {
-    let FontFile { name, data } = FontFile::open(a.font.as_deref())?;
+    let path = match a.font.as_deref() {
+        Some(family) if !is_file(family) => {
+            let mut db = FontDatabase::new();
+            db.load_system_fonts();
+            let found = db
+                .query(family, &FontRequest::default())
+                .map_err(CliError::input)?;
+            let path = found
+                .path
+                .ok_or_else(|| CliError::input(format!("{family}: not a file")))?;
+            Some(path.display().to_string())
+        }
+        f => f.map(String::from),
+    };
+    let FontFile { name, data } = FontFile::open(path.as_deref())?;
     let count = Font::face_count(&data).map_err(|e| CliError::input(format!("{}: {e}", name)))?;
     out!("{}: {count} face(s)", name);
     for i in 0..count {
