@@ -9,7 +9,9 @@ lines).
 Each font has the same few characters, drawn as squares: '中' and '日' (Han), 'א' (Hebrew) and
 'a'; so that fallback must choose among them by the later keys of its order: the region of
 the Han faces (JP, SC), the words of the family (Sans, Serif), weight and style. One font
-("Fallback Hebrew") has only 'א' and 'ב', for coverage.
+("Fallback Hebrew") has only 'א' and 'ב', for coverage. Two have emoji: "Fallback Emoji
+Partial" one of each sequence, "Fallback Emoji" all of them, for grapheme clusters kept in one
+font.
 """
 import os
 import sys
@@ -25,6 +27,9 @@ FONTS = [
     ("FallbackSansCJKJP-Bold.ttf", "Fallback Sans CJK JP", "Bold", 700, False, "中日אa"),
     ("FallbackSansCJKJP-Italic.ttf", "Fallback Sans CJK JP", "Italic", 400, True, "中日אa"),
     ("FallbackHebrew.ttf", "Fallback Hebrew", "Regular", 400, False, "אב"),
+    # One emoji of the family sequence 👨‍👩‍👧 and one of the flag 🇫🇷, and all of both.
+    ("FallbackEmojiPartial.ttf", "Fallback Emoji Partial", "Regular", 400, False, "\U0001F468\U0001F1EB"),
+    ("FallbackEmoji.ttf", "Fallback Emoji", "Regular", 400, False, "\U0001F468\u200D\U0001F469\U0001F467\U0001F1EB\U0001F1F7"),
 ]
 
 

@@ -136,7 +136,9 @@ pub(super) fn script_runs(
 /// - punctuation, digits and symbols get the first font that has them;
 /// - a space between two characters of one font gets that font, else the first that has it;
 /// - a combining mark, joiner or variation selector gets the font of its base (where that font
-///   lacks it, the whole cluster moves to the first font that has all of it).
+///   lacks it, the whole cluster moves to the first font that has all of it);
+/// - a grapheme cluster split between fonts (an emoji ZWJ sequence, a flag) moves whole to the
+///   first font that has all of it.
 ///
 /// A character no font has is drawn as the first font's `.notdef` and added to `missing`.
 fn itemize(
@@ -251,6 +253,22 @@ fn itemize(
         match (0..fonts.len()).find(|&f| chars[b..=k].iter().all(|&(_, d)| has(f, d))) {
             Some(f) => font_of[b..=k].iter_mut().for_each(|x| *x = Some(f)),
             None => font_of[k] = first_with(c).or(base_font),
+        }
+    }
+    // A grapheme cluster (an emoji ZWJ sequence, a flag, Hangul jamo) split between fonts
+    // moves whole to the first font that has all of it.
+    let mut k = 0;
+    for (_, g) in para.grapheme_indices(true) {
+        let n = g.chars().count();
+        let cluster = k..k + n;
+        k += n;
+        let mut fs = font_of[cluster.clone()].iter().flatten();
+        let first = fs.next();
+        if n < 2 || fs.all(|f| Some(f) == first) {
+            continue;
+        }
+        if let Some(f) = (0..fonts.len()).find(|&f| g.chars().all(|c| has(f, c))) {
+            font_of[cluster].iter_mut().for_each(|x| *x = Some(f));
         }
     }
     // Characters no font has: the first font's `.notdef`, as the surrounding run's.

@@ -636,3 +636,37 @@ fn marks_stay_with_their_base() {
     let l = layout(&fonts, "1\u{305}", &TextOptions::default()).unwrap();
     assert!(l.glyphs.iter().all(|g| g.font == 1));
 }
+
+/// An emoji ZWJ sequence and a flag stay whole: one cluster, in one font, although the first
+/// font with an emoji has only some of each (`tests/fixtures/fallback-fonts`, by
+/// `tools/fallback_test_fonts.py`).
+#[test]
+fn emoji_sequences_stay_one_cluster_in_one_font() {
+    let dir = Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/fixtures/fallback-fonts");
+    let open = |f: &str| Font::from_vec(std::fs::read(dir.join(f)).unwrap(), 0).unwrap();
+    let fonts = [
+        Font::default_font(),
+        open("FallbackEmojiPartial.ttf"),
+        open("FallbackEmoji.ttf"),
+    ];
+    let family = "\u{1F468}\u{200D}\u{1F469}\u{200D}\u{1F467}";
+    let flag = "\u{1F1EB}\u{1F1F7}";
+    let text = format!("a {family} {flag} b");
+    let l = layout(&fonts, &text, &TextOptions::default()).unwrap();
+    assert!(l.missing.is_empty(), "{:?}", l.missing);
+    for (start, len) in [(2, family.len()), (3 + family.len(), flag.len())] {
+        let glyphs: Vec<&PlacedGlyph> = l
+            .glyphs
+            .iter()
+            .filter(|g| (start..start + len).contains(&g.cluster))
+            .collect();
+        assert!(glyphs.len() >= 2);
+        assert!(glyphs.iter().all(|g| g.font == 2), "{glyphs:?}");
+        assert!(glyphs.iter().all(|g| g.cluster == start), "{glyphs:?}");
+    }
+    assert!(l
+        .glyphs
+        .iter()
+        .filter(|g| g.cluster == 0 || g.cluster == text.len() - 1)
+        .all(|g| g.font == 0));
+}
