@@ -106,11 +106,57 @@ fn summary() {
     }
 }
 
+/// The mixed paragraph of the Pango comparison (Latin, Arabic, Hebrew, Han and kana), 20 times,
+/// laid out at 800 px with Noto Sans first and the fonts it lacks after it, as `--font-dir`
+/// fallback gives them: the word-by-word font choice at work, beside the same length of Latin
+/// in one font.
+fn mixed_summary() {
+    let root = concat!(env!("CARGO_MANIFEST_DIR"), "/../tests/fixtures");
+    let open = |p: &str| Font::from_vec(std::fs::read(format!("{root}/{p}")).unwrap(), 0).unwrap();
+    let fonts = [
+        open("svg-suite/fonts/NotoSans-Regular.ttf"),
+        open("text-layout/fonts/Amiri-Regular.ttf"),
+        open("text-layout/fonts/MPLUS1p-Regular.ttf"),
+    ];
+    let mixed =
+        "Hello مرحبا بالعالم — שלום עולם (2024). Price: 123.45 ₪ [שקל], 中文和日本語の文章。 "
+            .repeat(20);
+    let latin: String = paragraph().chars().take(mixed.chars().count()).collect();
+    let opts = TextOptions {
+        size: 16.0,
+        wrap_width: Some(800.0),
+        ..TextOptions::default()
+    };
+    let t = times_side_by_side(
+        &mut [
+            &mut || {
+                std::hint::black_box(layout(&fonts, &mixed, &opts).unwrap());
+            },
+            &mut || {
+                std::hint::black_box(layout(&fonts[..1], &latin, &opts).unwrap());
+            },
+        ],
+        5,
+        15,
+    );
+    println!(
+        "mixed scripts, 3 fonts, {} chars | {:>9} {:>9} | {:>8.2}",
+        mixed.chars().count(),
+        fmt(t[0]),
+        fmt(t[1]),
+        t[0].as_secs_f64() / t[1].as_secs_f64()
+    );
+}
+
 fn bench_all() {
     let mut c = Criterion::default().configure_from_args();
     bench(&mut c);
 }
 
 fn main() {
-    run(bench_all, summary);
+    run(bench_all, || {
+        summary();
+        println!("layout of mixed scripts against as many Latin characters in one font (ratio: mixed ÷ Latin)");
+        mixed_summary();
+    });
 }

@@ -12,6 +12,9 @@ lines and, for the corrupt strike, resvg's CBDT subset of Noto Color Emoji, Apac
 - cbdt-corrupt.ttf: the CBDT subset with its PNG's image data overwritten.
 - hint-loop.ttf: 'A' has instructions that jump back to themselves forever, and 'B' has
   instructions that push 255 values onto a stack of 8 (FreeType and skrifa allow 32 more).
+- fvar-crossed.ttf: a variable font (family "Crossed Axis") whose `wght` axis has its minimum
+  above its maximum (16484 and 900, as a mutant of Inter had): choosing its weight by family
+  panicked.
 """
 import os
 import sys
@@ -100,6 +103,21 @@ def hint_loop(path):
     font.save(path)
 
 
+def fvar_crossed(path):
+    from fontTools.ttLib.tables._f_v_a_r import Axis, table__f_v_a_r
+
+    fb = base_font(["A"])
+    fb.setupNameTable({"familyName": "Crossed Axis", "styleName": "Regular", "psName": "CrossedAxis-Regular"})
+    fvar = table__f_v_a_r()
+    axis = Axis()
+    axis.axisTag, axis.minValue, axis.defaultValue, axis.maxValue = "wght", 16484.0, 400.0, 900.0
+    axis.axisNameID = fb.font["name"].addName("Weight")
+    fvar.axes = [axis]
+    fvar.instances = []
+    fb.font["fvar"] = fvar
+    fb.save(path)
+
+
 def main():
     out = sys.argv[1]
     here = os.path.dirname(__file__)
@@ -108,6 +126,7 @@ def main():
     cbdt_corrupt(os.path.join(here, "../tests/fixtures/color-fonts/NotoColorEmojiCBDT.subset.ttf"),
                  os.path.join(out, "cbdt-corrupt.ttf"))
     hint_loop(os.path.join(out, "hint-loop.ttf"))
+    fvar_crossed(os.path.join(out, "fvar-crossed.ttf"))
 
 
 if __name__ == "__main__":

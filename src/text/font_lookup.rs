@@ -4,7 +4,7 @@
 
 use super::lines::{needs_glyph, script_runs};
 use super::TextError;
-use crate::font::Font;
+use crate::font::{guarded, Font};
 use std::path::{Path, PathBuf};
 
 /// A face's slant, for [`FontDatabase::query`] and [`FontDatabase::fallback`].
@@ -145,22 +145,25 @@ impl FontDatabase {
     /// Add the system's fonts (fontconfig's folders on Linux, the system font folders
     /// elsewhere).
     pub fn load_system_fonts(&mut self) {
-        self.db.load_system_fonts();
+        // fontdb reads each file's names; a malformed one must not end the program (the font
+        // module's notes on untrusted fonts): the faces read before it stay.
+        guarded(|| self.db.load_system_fonts());
     }
 
     /// Add every font file in a folder and its subfolders.
     pub fn load_fonts_dir(&mut self, dir: impl AsRef<Path>) {
-        self.db.load_fonts_dir(dir);
+        guarded(|| self.db.load_fonts_dir(dir));
     }
 
     /// Add one font file (every face of a collection).
     pub fn load_font_file(&mut self, path: impl AsRef<Path>) -> std::io::Result<()> {
-        self.db.load_font_file(path)
+        guarded(|| self.db.load_font_file(path))
+            .unwrap_or_else(|| Err(std::io::Error::other("a malformed font")))
     }
 
     /// Add font data (every face of a collection).
     pub fn load_font_data(&mut self, data: Vec<u8>) {
-        self.db.load_font_data(data);
+        guarded(|| self.db.load_font_data(data));
     }
 
     /// The number of faces.
@@ -283,15 +286,17 @@ impl FontDatabase {
             .db
             .faces()
             .filter_map(|face| {
-                let has = self.db.with_face_data(face.id, |data, index| {
-                    let f = skrifa::FontRef::from_index(data, index).ok()?;
-                    let map = skrifa::MetadataProvider::charmap(&f);
-                    Some(
-                        all.iter()
-                            .map(|&c| map.map(c).is_some())
-                            .collect::<Vec<bool>>(),
-                    )
-                })??;
+                let has = guarded(|| {
+                    self.db.with_face_data(face.id, |data, index| {
+                        let f = skrifa::FontRef::from_index(data, index).ok()?;
+                        let map = skrifa::MetadataProvider::charmap(&f);
+                        Some(
+                            all.iter()
+                                .map(|&c| map.map(c).is_some())
+                                .collect::<Vec<bool>>(),
+                        )
+                    })
+                })???;
                 let family = face
                     .families
                     .first()
@@ -365,10 +370,12 @@ impl FontDatabase {
         };
         let font = self
             .db
-            .with_face_data(id, |data, index| Font::from_bytes(data, index))
+            .with_face_data(id, Font::from_bytes)
             .ok_or_else(|| TextError::UnknownFamily(family.clone()))?;
         let mut font = font.map_err(|e| TextError::Font(family.clone(), e))?;
-        if let Some(axis) = font.axes().into_iter().find(|a| a.tag == "wght") {
+        // A malformed `fvar` can give an axis whose minimum is above its maximum: left alone.
+        let axis = font.axes().into_iter().find(|a| a.tag == "wght");
+        if let Some(axis) = axis.filter(|a| a.min <= a.max) {
             let w = (weight as f32).clamp(axis.min, axis.max);
             if w != axis.default {
                 // The axis exists and the value is within it: this cannot fail.

@@ -315,11 +315,11 @@ pub fn layout(fonts: &[Font], text: &str, opts: &TextOptions) -> Result<Layout, 
         lines: n,
         baselines,
         missing,
-        ignored_embeddings: text
-            .chars()
-            .any(is_explicit_bidi)
-            .then(|| overflowing_embeddings(text))
-            .unwrap_or(0),
+        ignored_embeddings: if text.chars().any(is_explicit_bidi) {
+            overflowing_embeddings(text)
+        } else {
+            0
+        },
     })
 }
 

@@ -670,3 +670,22 @@ fn emoji_sequences_stay_one_cluster_in_one_font() {
         .filter(|g| g.cluster == 0 || g.cluster == text.len() - 1)
         .all(|g| g.font == 0));
 }
+
+/// A variable font whose `wght` axis has its minimum above its maximum (from a mutant of
+/// Inter, rebuilt by `tools/malformed_fonts.py`): found by family at a weight, it opens at its
+/// default instead of panicking in the weight's clamp.
+#[test]
+fn a_crossed_weight_axis_found_by_family_regression() {
+    let path = Path::new(env!("CARGO_MANIFEST_DIR"))
+        .join("tests/fixtures/malformed-fonts/fvar-crossed.ttf");
+    let mut db = FontDatabase::new();
+    db.load_font_file(&path).unwrap();
+    let bold = FontRequest {
+        weight: 700,
+        ..FontRequest::default()
+    };
+    let found = db.query("Crossed Axis", &bold).unwrap();
+    assert!(found.font.variations().is_empty());
+    let fonts = db.fallback("A", &[], &bold);
+    assert_eq!(fonts.len(), 1);
+}
