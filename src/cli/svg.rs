@@ -39,7 +39,7 @@ pub struct Args {
     )]
     font_files: Vec<PathBuf>,
     /// Do not load the system's fonts (a hermetic render).
-    #[arg(long)]
+    #[arg(long, visible_alias = "no-system-fonts")]
     skip_system_fonts: bool,
     /// The family of text that names none.
     #[arg(long, default_value = "Times New Roman")]
