@@ -318,6 +318,10 @@ pub(super) fn bidi(para: &str, level: Option<Level>) -> ParagraphBidiInfo<'_> {
     ParagraphBidiInfo::new(para, level)
 }
 
+/// Shape plans made so far in one layout, by font, direction and script (a plan is a third of
+/// a short run's shaping; a paragraph of mixed scripts has many runs of a few kinds).
+pub(super) type Plans = Vec<(usize, bool, Option<harfrust::Script>, harfrust::ShapePlan)>;
+
 /// Shape the paragraph's runs.
 pub(super) fn shape(
     fonts: &[Font],
@@ -325,6 +329,7 @@ pub(super) fn shape(
     info: &ParagraphBidiInfo<'_>,
     opts: &TextOptions,
     missing: &mut Vec<char>,
+    plans: &mut Plans,
 ) -> Result<Vec<Run>, TextError> {
     let (features, size) = (&opts.features[..], opts.size);
     let language = opts
@@ -344,9 +349,29 @@ pub(super) fn shape(
         });
         buf.set_language(language.clone());
         buf.guess_segment_properties();
+        let (rtl, script) = (level.is_rtl(), buf.script());
         let shaped = crate::font::guarded(|| {
+            let k = match plans
+                .iter()
+                .position(|p| p.0 == f && p.1 == rtl && p.2 == script)
+            {
+                Some(k) => k,
+                None => {
+                    let plan = harfrust::ShapePlan::new(
+                        font.skrifa_font(),
+                        buf.direction(),
+                        script,
+                        language.as_ref(),
+                        features,
+                    );
+                    plans.push((f, rtl, script, plan));
+                    plans.len() - 1
+                }
+            };
             let shaper = harfrust::ShaperFont::new(font.skrifa_font());
-            let options = harfrust::ShapeOptions::new().features(features);
+            let options = harfrust::ShapeOptions::new()
+                .features(features)
+                .plan(Some(&plans[k].3));
             harfrust::shape(&shaper, &mut buf, options)
         });
         if !matches!(shaped, Some(Ok(()))) {
