@@ -75,17 +75,7 @@ fn icu72() -> Vec<(String, String, Vec<usize>)> {
 /// The paragraphs timed: 1,000 Latin words (as the shaping bench), and Chinese, Thai and mixed
 /// text of about the same length.
 fn paragraphs() -> Vec<(&'static str, String)> {
-    let words = "the quick brown fox jumps over lazy dog curves bezier casteljau raster exact \
-                 area glyph outline font shaping kerning ligature spline tangent hull \
-                 subdivision of a and to in is with for on by pixel coverage"
-        .split(' ')
-        .filter(|w| !w.is_empty())
-        .collect::<Vec<_>>();
-    let mut rng = Rng(1);
-    let latin = (0..1000)
-        .map(|_| words[(rng.next() * words.len() as f64) as usize % words.len()])
-        .collect::<Vec<_>>()
-        .join(" ");
+    let latin = paragraph();
     let repeat = |s: &str, n: usize| s.repeat(n);
     vec![
         ("latin", latin),

@@ -12,21 +12,6 @@ use criterion::Criterion;
 
 const FONTS: [&str; 2] = ["DejaVuSans.ttf", "Cantarell-Regular.otf"];
 
-/// The paragraph: 1,000 words drawn from a fixed list by a fixed generator.
-fn paragraph() -> String {
-    let words = "the quick brown fox jumps over lazy dog curves bezier casteljau raster exact \
-                 area glyph outline font shaping kerning ligature spline tangent hull \
-                 subdivision of a and to in is with for on by pixel coverage"
-        .split(' ')
-        .filter(|w| !w.is_empty())
-        .collect::<Vec<_>>();
-    let mut rng = Rng(1);
-    (0..1000)
-        .map(|_| words[(rng.next() * words.len() as f64) as usize % words.len()])
-        .collect::<Vec<_>>()
-        .join(" ")
-}
-
 fn harfrust_run(font: &Font, text: &str) -> usize {
     let shaper = harfrust::ShaperFont::new(font.skrifa_font());
     let mut buf = harfrust::Buffer::new();
