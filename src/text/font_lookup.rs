@@ -7,6 +7,10 @@ use super::TextError;
 use crate::font::{guarded, Font};
 use std::path::{Path, PathBuf};
 
+/// The most fonts [`FontDatabase::fallback`] returns, however many scripts a text has (a text
+/// of every assigned character would otherwise take hundreds, and each makes layout slower).
+pub const MAX_FALLBACK_FONTS: usize = 64;
+
 /// A face's slant, for [`FontDatabase::query`] and [`FontDatabase::fallback`].
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
 pub enum FontStyle {
@@ -226,8 +230,8 @@ impl FontDatabase {
     /// 6. the first family name in alphabetical order, so that the choice does not depend on
     ///    the order the folders were read in.
     ///
-    /// A run one face does not cover gets another for the rest. Characters no face has are left
-    /// out (and drawn as `.notdef`).
+    /// A run one face does not cover gets another for the rest, up to [`MAX_FALLBACK_FONTS`] in
+    /// all. Characters no face has are left out (and drawn as `.notdef`).
     ///
     /// ```
     /// use casteljau::font::Font;
@@ -331,7 +335,7 @@ impl FontDatabase {
                         && !found.iter().any(|f| f.font.glyph_id(c).is_some())
                 })
                 .collect();
-            while !rest.is_empty() {
+            while !rest.is_empty() && found.len() < MAX_FALLBACK_FONTS {
                 let count = |has: &[bool], cs: &[char]| {
                     cs.iter()
                         .filter(|&&c| index(c).is_some_and(|i| has[i]))

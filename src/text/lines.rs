@@ -216,6 +216,16 @@ fn itemize(
         }
         run_of.push(r);
     }
+    // The next character that is not whitespace, for each character (from the right, so that
+    // a million spaces take a million steps).
+    let mut next_ink = vec![None; chars.len()];
+    let mut after = None;
+    for k in (0..chars.len()).rev() {
+        next_ink[k] = after;
+        if !chars[k].1.is_whitespace() {
+            after = Some(k);
+        }
+    }
     let mut prev: Option<usize> = None;
     for k in 0..chars.len() {
         let c = chars[k].1;
@@ -223,8 +233,7 @@ fn itemize(
             prev = font_of[k].or(prev);
             continue;
         }
-        let next = (k + 1..chars.len())
-            .find(|&j| !chars[j].1.is_whitespace())
+        let next = next_ink[k]
             .filter(|&j| run_of[j] == run_of[k])
             .and_then(|j| font_of[j]);
         font_of[k] = [next, prev]
@@ -235,10 +244,15 @@ fn itemize(
             .or(prev);
     }
     // Marks, joiners and variation selectors: their base's font; where it lacks one, the first
-    // font that has the whole cluster (the base too), else the first that has the mark.
+    // font that has the whole cluster (the base too), else the first that has the mark. A
+    // cluster is moved only while it is of a real cluster's length (`MAX_MOVED` characters),
+    // so that a million marks on one base take linear time.
+    const MAX_MOVED: usize = 32;
+    let mut base = 0;
     for k in 1..chars.len() {
         let c = chars[k].1;
         if !joins_previous(c, c_script[k]) {
+            base = k;
             continue;
         }
         let base_font = font_of[k - 1];
@@ -246,13 +260,13 @@ fn itemize(
             font_of[k] = base_font;
             continue;
         }
-        let b = (0..k)
-            .rev()
-            .find(|&j| !joins_previous(chars[j].1, c_script[j]))
-            .unwrap_or(0);
-        match (0..fonts.len()).find(|&f| chars[b..=k].iter().all(|&(_, d)| has(f, d))) {
-            Some(f) => font_of[b..=k].iter_mut().for_each(|x| *x = Some(f)),
-            None => font_of[k] = first_with(c).or(base_font),
+        let whole = (k - base < MAX_MOVED)
+            .then(|| (0..fonts.len()).find(|&f| chars[base..=k].iter().all(|&(_, d)| has(f, d))))
+            .flatten();
+        match whole {
+            Some(f) => font_of[base..=k].iter_mut().for_each(|x| *x = Some(f)),
+            // No font has it: the base's `.notdef` (below), reported missing.
+            None => font_of[k] = first_with(c),
         }
     }
     // A grapheme cluster (an emoji ZWJ sequence, a flag, Hangul jamo) split between fonts
@@ -264,7 +278,7 @@ fn itemize(
         k += n;
         let mut fs = font_of[cluster.clone()].iter().flatten();
         let first = fs.next();
-        if n < 2 || fs.all(|f| Some(f) == first) {
+        if !(2..=MAX_MOVED).contains(&n) || fs.all(|f| Some(f) == first) {
             continue;
         }
         if let Some(f) = (0..fonts.len()).find(|&f| g.chars().all(|c| has(f, c))) {

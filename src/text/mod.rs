@@ -34,7 +34,9 @@ mod font_lookup;
 mod lines;
 
 pub use cache::GlyphCache;
-pub use font_lookup::{uncovered, FontDatabase, FontRequest, FontStyle, FoundFont};
+pub use font_lookup::{
+    uncovered, FontDatabase, FontRequest, FontStyle, FoundFont, MAX_FALLBACK_FONTS,
+};
 /// An OpenType feature setting for shaping (harfrust's), e.g. `-kern` or `+liga`; see
 /// [`parse_features`].
 pub use harfrust::Feature;

@@ -596,6 +596,16 @@ fn lone_marks_deep_embeddings_and_unbreakable_text_lay_out() {
     assert_eq!(l.glyphs.len(), 1_000_000);
     assert!(l.lines > 1000);
     assert!(l.glyphs.iter().all(|g| g.x + g.advance <= 500.0 + 1e-6));
+    // A character no font has makes fonts be chosen one by one; then 10⁶ spaces, and 10⁵
+    // marks no font has on one base, take linear time (each space looked ahead, each mark
+    // back, once made this quadratic).
+    let spaces = format!("\u{10FFFD}{}x", " ".repeat(1_000_000));
+    let l = layout(&fonts, &spaces, &opts).unwrap();
+    assert_eq!(l.missing, ['\u{10FFFD}']);
+    let marks = format!("x{}", "\u{1DFA}".repeat(100_000));
+    assert!(fonts[0].glyph_id('\u{1DFA}').is_none());
+    let l = layout(&fonts, &marks, &opts).unwrap();
+    assert_eq!(l.missing, ['\u{1DFA}']);
 }
 
 /// A combining mark stays in its base's font, and a word in one font; where the font lacks
