@@ -213,6 +213,12 @@ impl FontArgs {
             },
             language: language.map(String::from),
         };
+        if let Some(d) = self.font_dirs.iter().find(|d| !d.is_dir()) {
+            return Err(CliError::input(format!(
+                "--font-dir '{}': not a folder",
+                d.display()
+            )));
+        }
         let db = std::cell::OnceCell::new();
         let database = || -> &FontDatabase {
             db.get_or_init(|| {

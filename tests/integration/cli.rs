@@ -1196,6 +1196,9 @@ fn a_family_no_font_has_is_an_error() {
         2,
     );
     assert!(e.contains("'Nope Sans'"), "{e}");
+    // A folder that is not there.
+    let e = fails(&["text", "x", "--font-dir", "no/such/dir", "-o", out], 2);
+    assert!(e.contains("'no/such/dir': not a folder"), "{e}");
     // A name that looks like a file is read as one.
     let e = fails(&["text", "x", "-f", "missing.ttf", "-o", out], 2);
     assert!(e.contains("cannot read 'missing.ttf'"), "{e}");

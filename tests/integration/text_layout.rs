@@ -248,16 +248,37 @@ fn the_unicode_line_breaking_test() {
 /// The cases passed when this was written: a ratchet, never lowered.
 const LINE_BREAK_TEST_PASSES: usize = 7_595;
 
+/// The property test's font lists: the embedded font alone; Cantarell (Latin only) before it;
+/// Noto Sans, Amiri and M+ 1p.
+fn font_lists() -> &'static [Vec<Font>] {
+    static LISTS: std::sync::OnceLock<Vec<Vec<Font>>> = std::sync::OnceLock::new();
+    LISTS.get_or_init(|| {
+        let root = Path::new(env!("CARGO_MANIFEST_DIR"));
+        let open = |p: &str| Font::from_vec(std::fs::read(root.join(p)).unwrap(), 0).unwrap();
+        vec![
+            vec![Font::default_font()],
+            vec![open("fonts/Cantarell-Regular.otf"), Font::default_font()],
+            vec![
+                open("tests/fixtures/svg-suite/fonts/NotoSans-Regular.ttf"),
+                open("tests/fixtures/text-layout/fonts/Amiri-Regular.ttf"),
+                open("tests/fixtures/text-layout/fonts/MPLUS1p-Regular.ttf"),
+            ],
+        ]
+    })
+}
+
 proptest::proptest! {
     #![proptest_config(crate::proptest_config(64, "proptest-regressions/text_layout.txt"))]
 
     /// Random mixed text (Latin, Arabic, Hebrew, digits, brackets, spaces, marks, embedding
-    /// controls, CJK, emoji, newlines) at random widths: it lays out, every glyph of the
-    /// unwrapped paragraph is placed once, and no line's glyphs overlap.
+    /// controls, CJK, emoji, newlines) at random widths, in one of three font lists (fallback
+    /// at work in two): it lays out, every glyph of the unwrapped paragraph is placed once,
+    /// and no line's glyphs overlap.
     #[test]
     fn random_mixed_text_places_every_glyph_once(
         picks in proptest::collection::vec(0usize..24, 1..60),
         width in 20.0f64..400.0,
+        font_list in 0usize..3,
     ) {
         const POOL: [&str; 24] = [
             "a", "Hello", " ", "  ", "م", "رحبا", "ש", "לום", "1", "٢", "(", ")", "[", "]", "\u{301}",
@@ -267,10 +288,10 @@ proptest::proptest! {
         if text.chars().all(|c| c.is_whitespace() || c.is_control() || ('\u{202A}'..='\u{202E}').contains(&c) || ('\u{2066}'..='\u{2069}').contains(&c) || c == '\u{301}') {
             return Ok(());
         }
-        let fonts = [Font::default_font()];
+        let fonts = &font_lists()[font_list];
         let opts = TextOptions { size: 16.0, wrap_width: Some(width), ..TextOptions::default() };
-        let Ok(wrapped) = layout(&fonts, &text, &opts) else { return Ok(()) };
-        let one = layout(&fonts, &text, &TextOptions { wrap_width: None, ..opts.clone() }).unwrap();
+        let Ok(wrapped) = layout(fonts, &text, &opts) else { return Ok(()) };
+        let one = layout(fonts, &text, &TextOptions { wrap_width: None, ..opts.clone() }).unwrap();
         let clusters = |l: &casteljau::text::Layout| {
             let mut c: Vec<usize> = l.glyphs.iter().map(|g| g.cluster).collect();
             c.sort();
