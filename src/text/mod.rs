@@ -6,6 +6,12 @@
 //! baseline at its ascent. Glyph positions are fractional (not snapped to pixels); when drawn,
 //! each is rasterized at its sub-pixel phase, quantized to [`SUBPIXEL_STEPS`] steps per pixel.
 //!
+//! # Fonts
+//! [`layout`] takes a list of fonts, first to last: a word the first lacks comes from the
+//! next. [`FontDatabase`] (fontdb's) finds a font by family, weight and style, and the fonts a
+//! text needs beyond those given ([`FontDatabase::fallback`]), from the system's fonts or font
+//! folders.
+//!
 //! # Colour
 //! Glyph coverage is linear. [`draw`] composes on the sRGB-encoded values by default
 //! ([`BlendSpace::Srgb`]), as browsers, SVG and every other drawing in casteljau do, which
@@ -217,6 +223,14 @@ pub struct Layout {
 }
 
 /// Lay out text in the fonts given, first to last for fallback.
+///
+/// Fonts are chosen a word at a time: a word (letters of one script and their marks) is drawn
+/// in the first font that has all of it, else the one that has most of it; punctuation, digits
+/// and symbols in the first font that has them; a space in the next character's font within
+/// its script run, else the previous one's; a mark, and a grapheme cluster such as an emoji ZWJ
+/// sequence, in one font. A character no font has is the first font's `.notdef`, listed in
+/// [`Layout::missing`]. [`FontDatabase`] finds fonts by family and by the characters a text
+/// needs. Each line is as tall as the largest ascent and descent of the fonts on it.
 pub fn layout(fonts: &[Font], text: &str, opts: &TextOptions) -> Result<Layout, TextError> {
     let first = fonts.first().ok_or(TextError::NoFont)?;
     if !(opts.size.is_finite() && opts.size > 0.0 && opts.size <= crate::font::MAX_PX_PER_EM) {
