@@ -252,6 +252,28 @@ impl Font {
         Font::from_blob(skrifa::font::Blob::from(data), face_index)
     }
 
+    /// [`Font::from_bytes`] on shared bytes, without a copy: the faces of one collection, or a
+    /// font a font database holds, can share one buffer.
+    ///
+    /// ```
+    /// use casteljau::font::Font;
+    /// use std::sync::Arc;
+    ///
+    /// let path = concat!(env!("CARGO_MANIFEST_DIR"), "/fonts/NotoMono+Cantarell.ttc");
+    /// let data: Arc<Vec<u8>> = Arc::new(std::fs::read(path)?);
+    /// let mono = Font::from_shared(data.clone(), 0)?;
+    /// let cantarell = Font::from_shared(data, 1)?;
+    /// assert_eq!(mono.bytes().as_ptr(), cantarell.bytes().as_ptr());
+    /// # Ok::<(), Box<dyn std::error::Error>>(())
+    /// ```
+    pub fn from_shared(
+        data: std::sync::Arc<dyn AsRef<[u8]> + Send + Sync>,
+        face_index: u32,
+    ) -> Result<Font, FontError> {
+        Font::check_index((*data).as_ref(), face_index)?;
+        Font::from_blob(skrifa::font::Blob::Shared(data), face_index)
+    }
+
     /// [`Font::from_bytes`] on bytes that live for the whole program, without a copy.
     pub fn from_static(data: &'static [u8], face_index: u32) -> Result<Font, FontError> {
         Font::check_index(data, face_index)?;

@@ -4,8 +4,12 @@
 
 use super::lines::{needs_glyph, script_runs};
 use super::TextError;
-use crate::font::{guarded, Font};
+use crate::font::{guarded, Font, FontError};
 use std::path::{Path, PathBuf};
+use std::sync::Arc;
+
+/// Font files read so far, shared by the faces opened from them.
+type SharedFiles = Vec<(PathBuf, Arc<dyn AsRef<[u8]> + Send + Sync>)>;
 
 /// The most fonts [`FontDatabase::fallback`] returns, however many scripts a text has (a text
 /// of every assigned character would otherwise take hundreds, and each makes layout slower).
@@ -214,7 +218,7 @@ impl FontDatabase {
             .db
             .query(&query)
             .ok_or_else(|| TextError::UnknownFamily(family.to_string()))?;
-        self.open(id, weight)
+        self.open(id, weight, &mut SharedFiles::new())
     }
 
     /// Fonts for the characters of `text` that no font of `fonts` has, to be given to
@@ -326,6 +330,7 @@ impl FontDatabase {
             .collect();
         let index = |c: char| all.binary_search(&c).ok();
         let mut chosen: Vec<usize> = Vec::new();
+        let mut files = SharedFiles::new();
         for run in &needs {
             let mut rest: Vec<char> = run
                 .iter()
@@ -350,7 +355,7 @@ impl FontDatabase {
                     .max_by(|a, b| (a.0, a.1).cmp(&(b.0, b.1)).then_with(|| b.2.cmp(a.2)));
                 let Some((_, _, _, k)) = best else { break };
                 chosen.push(k);
-                let Ok(f) = self.open(faces[k].0, weight) else {
+                let Ok(f) = self.open(faces[k].0, weight, &mut files) else {
                     continue;
                 };
                 rest.retain(|&c| f.font.glyph_id(c).is_none());
@@ -360,23 +365,37 @@ impl FontDatabase {
         found
     }
 
-    /// Open a face of the database, its `wght` axis set to `weight` where it has one.
-    fn open(&self, id: fontdb::ID, weight: u16) -> Result<FoundFont, TextError> {
+    /// Open a face of the database, its `wght` axis set to `weight` where it has one. A file is
+    /// read once into `files` and shared by every face opened from it (the faces of a CJK
+    /// collection are some 20 MB each time); font data from memory is shared as it is.
+    fn open(
+        &self,
+        id: fontdb::ID,
+        weight: u16,
+        files: &mut SharedFiles,
+    ) -> Result<FoundFont, TextError> {
         let info = self.db.face(id).ok_or(TextError::NoFont)?;
         let family = info
             .families
             .first()
             .map(|f| f.0.clone())
             .unwrap_or_default();
-        let path = match &info.source {
-            fontdb::Source::File(p) | fontdb::Source::SharedFile(p, _) => Some(p.clone()),
-            fontdb::Source::Binary(_) => None,
+        let bad = |e: FontError| TextError::Font(family.clone(), e);
+        let (data, path) = match &info.source {
+            fontdb::Source::Binary(d) => (d.clone(), None),
+            fontdb::Source::SharedFile(p, d) => (d.clone(), Some(p.clone())),
+            fontdb::Source::File(p) => match files.iter().find(|f| &f.0 == p) {
+                Some(f) => (f.1.clone(), Some(p.clone())),
+                None => {
+                    let bytes =
+                        std::fs::read(p).map_err(|e| bad(FontError::Parse(e.to_string())))?;
+                    let d: Arc<dyn AsRef<[u8]> + Send + Sync> = Arc::new(bytes);
+                    files.push((p.clone(), d.clone()));
+                    (d, Some(p.clone()))
+                }
+            },
         };
-        let font = self
-            .db
-            .with_face_data(id, Font::from_bytes)
-            .ok_or_else(|| TextError::UnknownFamily(family.clone()))?;
-        let mut font = font.map_err(|e| TextError::Font(family.clone(), e))?;
+        let mut font = Font::from_shared(data, info.index).map_err(bad)?;
         // A malformed `fvar` can give an axis whose minimum is above its maximum: left alone.
         let axis = font.axes().into_iter().find(|a| a.tag == "wght");
         if let Some(axis) = axis.filter(|a| a.min <= a.max) {
