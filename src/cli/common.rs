@@ -15,8 +15,9 @@ pub struct FontArgs {
     /// then from the system's fonts. Default: the embedded DejaVu Sans.
     #[arg(short = 'f', long = "font", value_name = "FONT")]
     pub fonts: Vec<String>,
-    /// The weight of the families named: 100 to 900, or thin, extralight, light, normal,
-    /// medium, semibold, bold, extrabold, black. A variable face is set to it.
+    /// The weight of the families named: 1 to 1000 (400 regular, 700 bold), or thin,
+    /// extralight, light, normal, medium, semibold, bold, extrabold, black. A variable face is
+    /// set to it.
     #[arg(long, value_parser = parse_weight, default_value = "normal")]
     pub weight: u16,
     /// The slant of the families named.
@@ -26,8 +27,8 @@ pub struct FontArgs {
     /// used with `--no-system-fonts` too.
     #[arg(long = "font-dir", value_name = "DIR")]
     pub font_dirs: Vec<PathBuf>,
-    /// Use no installed font: only the fonts given and the embedded default (a hermetic
-    /// render).
+    /// Use no installed font: only the fonts given, the `--font-dir` folders and the embedded
+    /// default (a render the same on every machine).
     #[arg(long, visible_alias = "skip-system-fonts")]
     pub no_system_fonts: bool,
     /// Face index in the (first) font file's collection.

@@ -39,6 +39,15 @@ impl From<FontStyle> for fontdb::Style {
 
 /// What [`FontDatabase::query`] and [`FontDatabase::fallback`] look for besides a family or
 /// characters.
+///
+/// ```
+/// use casteljau::text::{FontRequest, FontStyle};
+///
+/// // Bold italic, for Japanese text (Han characters from a Japanese face).
+/// let r = FontRequest { weight: 700, style: FontStyle::Italic, language: Some("ja".into()) };
+/// assert_eq!(FontRequest::default().weight, 400);
+/// # let _ = r;
+/// ```
 #[derive(Clone, Debug, PartialEq, Eq)]
 pub struct FontRequest {
     /// The weight, 1 to 1000: 400 regular (the default), 700 bold.
@@ -102,6 +111,17 @@ pub struct FoundFont {
 impl FoundFont {
     /// A name for the face: its file and face index (`/usr/share/fonts/x.ttc#1`), or its family
     /// for font data from memory.
+    ///
+    /// ```
+    /// use casteljau::font::Font;
+    /// use casteljau::text::{FontDatabase, FontRequest};
+    ///
+    /// let mut db = FontDatabase::new();
+    /// db.load_font_data(Font::default_font().bytes().to_vec());
+    /// let found = db.query("DejaVu Sans", &FontRequest::default())?;
+    /// assert_eq!(found.name(), "DejaVu Sans#0");
+    /// # Ok::<(), casteljau::text::TextError>(())
+    /// ```
     pub fn name(&self) -> String {
         match &self.path {
             Some(p) => format!("{}#{}", p.display(), self.font.face_index()),
