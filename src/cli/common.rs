@@ -248,9 +248,18 @@ impl FontArgs {
                     } else {
                         "`fc-list : family` lists the installed ones; --font-dir adds a folder"
                     };
-                    let found = database()
-                        .query(family, &request)
-                        .map_err(|e| CliError::input(format!("{e} ({where_})")))?;
+                    let found = match database().query(family, &request) {
+                        Ok(found) => found,
+                        // `sans-serif` with none installed: the embedded DejaVu Sans.
+                        Err(_) if family.eq_ignore_ascii_case("sans-serif") => {
+                            casteljau::text::FoundFont {
+                                font: open_font(&FontFile::open(None)?, 0, None)?,
+                                path: None,
+                                family: "embedded DejaVu Sans".into(),
+                            }
+                        }
+                        Err(e) => return Err(CliError::input(format!("{e} ({where_})"))),
+                    };
                     let mut font = found.font;
                     apply_variations(&mut font, &found.family, var)?;
                     NamedFont {

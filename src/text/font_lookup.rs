@@ -11,6 +11,63 @@ use std::sync::Arc;
 /// Font files read so far, shared by the faces opened from them.
 type SharedFiles = Vec<(PathBuf, Arc<dyn AsRef<[u8]> + Send + Sync>)>;
 
+/// The families a CSS generic family stands for in [`FontDatabase::query`], first to last:
+/// the common ones of Linux, then of macOS and Windows.
+pub const GENERIC_FAMILIES: [(&str, &[&str]); 4] = [
+    (
+        "sans-serif",
+        &[
+            "DejaVu Sans",
+            "Noto Sans",
+            "Liberation Sans",
+            "Cantarell",
+            "Helvetica",
+            "Arial",
+        ],
+    ),
+    (
+        "serif",
+        &[
+            "DejaVu Serif",
+            "Noto Serif",
+            "Liberation Serif",
+            "Times",
+            "Times New Roman",
+        ],
+    ),
+    (
+        "monospace",
+        &[
+            "DejaVu Sans Mono",
+            "Noto Sans Mono",
+            "Noto Mono",
+            "Liberation Mono",
+            "Menlo",
+            "Consolas",
+            "Courier New",
+        ],
+    ),
+    (
+        "system-ui",
+        &[
+            "Cantarell",
+            "Noto Sans",
+            "DejaVu Sans",
+            "Helvetica",
+            "Segoe UI",
+            "Arial",
+        ],
+    ),
+];
+
+/// The families of a CSS generic family name.
+fn generic_family(name: &str) -> Option<&'static [&'static str]> {
+    GENERIC_FAMILIES
+        .iter()
+        .find(|(g, _)| g.eq_ignore_ascii_case(name))
+        .map(|(_, f)| *f)
+}
+
 /// The most fonts [`FontDatabase::fallback`] returns, however many scripts a text has (a text
 /// of every assigned character would otherwise take hundreds, and each makes layout slower).
 pub const MAX_FALLBACK_FONTS: usize = 64;
@@ -218,9 +275,17 @@ impl FontDatabase {
 
     /// The face of `family` (matched without regard to case) that CSS font matching picks for
     /// the request's weight and style: the family's nearest weight and slant. A variable face
-    /// gets its `wght` axis set to the weight, within the axis' range.
-    /// [`TextError::UnknownFamily`] when no face has the family.
+    /// gets its `wght` axis set to the weight, within the axis' range. A CSS generic family
+    /// (`serif`, `sans-serif`, `monospace`, `system-ui`) is the first installed of the common
+    /// families of its kind ([`GENERIC_FAMILIES`]). [`TextError::UnknownFamily`] when no face
+    /// has the family.
     pub fn query(&self, family: &str, request: &FontRequest) -> Result<FoundFont, TextError> {
+        if let Some(candidates) = generic_family(family) {
+            return candidates
+                .iter()
+                .find_map(|f| self.query(f, request).ok())
+                .ok_or_else(|| TextError::UnknownFamily(family.to_string()));
+        }
         let (weight, style) = (request.weight, request.style);
         let name = self
             .db

@@ -41,7 +41,8 @@ mod lines;
 
 pub use cache::GlyphCache;
 pub use font_lookup::{
-    uncovered, FontDatabase, FontRequest, FontStyle, FoundFont, MAX_FALLBACK_FONTS,
+    uncovered, FontDatabase, FontRequest, FontStyle, FoundFont, GENERIC_FAMILIES,
+    MAX_FALLBACK_FONTS,
 };
 /// An OpenType feature setting for shaping (harfrust's), e.g. `-kern` or `+liga`; see
 /// [`parse_features`].

@@ -1159,6 +1159,49 @@ fn fonts_are_found_by_family_and_weight() {
     );
 }
 
+/// The CSS generic families: the first installed of the common families of each kind (here in
+/// a folder, hermetically), and `sans-serif` the embedded font when none is.
+#[test]
+fn generic_families_are_common_families() {
+    let dir = fixture_dir("svg-suite/fonts");
+    let json = tmp("generic.json");
+    for (family, dirs, file) in [
+        ("serif", true, "NotoSerif-Regular.ttf#0"),
+        ("Monospace", true, "NotoMono-Regular.ttf#0"),
+        ("sans-serif", true, "NotoSans-Regular.ttf#0"),
+        ("sans-serif", false, "embedded DejaVu Sans#0"),
+    ] {
+        let mut cmd = bin();
+        cmd.args(["text", "Hi", "-f", family, "--no-system-fonts"]);
+        if dirs {
+            cmd.args(["--font-dir", &dir]);
+        }
+        let o = cmd
+            .arg("--layout-json")
+            .arg(&json)
+            .arg("-o")
+            .arg(tmp("generic.png"))
+            .output()
+            .unwrap();
+        assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+        let fonts = layout_fonts(&json);
+        assert!(fonts[0].ends_with(file), "{family}: {fonts:?}");
+    }
+    let out = tmp("generic.png");
+    fails(
+        &[
+            "text",
+            "x",
+            "-f",
+            "serif",
+            "--no-system-fonts",
+            "-o",
+            out.to_str().unwrap(),
+        ],
+        2,
+    );
+}
+
 /// A family no font has is an error with exit status 2, and says where it looked.
 #[test]
 fn a_family_no_font_has_is_an_error() {
