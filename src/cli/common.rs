@@ -181,6 +181,16 @@ pub struct NamedFont {
     pub name: String,
 }
 
+impl From<casteljau::text::FoundFont> for NamedFont {
+    /// A font found in a database, named by its file (its family for data from memory).
+    fn from(f: casteljau::text::FoundFont) -> NamedFont {
+        NamedFont {
+            name: f.path.map_or(f.family, |p| p.display().to_string()),
+            font: f.font,
+        }
+    }
+}
+
 /// Whether `-f` names a file rather than a family: an existing file, or a name with a path
 /// separator or a font file's extension.
 pub fn is_file(f: &str) -> bool {
@@ -260,12 +270,9 @@ impl FontArgs {
                         }
                         Err(e) => return Err(CliError::input(format!("{e} ({where_})"))),
                     };
-                    let mut font = found.font;
-                    apply_variations(&mut font, &found.family, var)?;
-                    NamedFont {
-                        name: found.path.map_or(found.family, |p| p.display().to_string()),
-                        font,
-                    }
+                    let mut named = NamedFont::from(found);
+                    apply_variations(&mut named.font, &named.name, var)?;
+                    named
                 }
                 _ => {
                     let file = FontFile::open(name)?;
@@ -283,12 +290,8 @@ impl FontArgs {
             let given: Vec<Font> = fonts.iter().map(|f| f.font.clone()).collect();
             let lookup = !self.no_system_fonts || !self.font_dirs.is_empty();
             if lookup && !uncovered(&given, text).is_empty() {
-                for found in database().fallback(text, &given, &request) {
-                    fonts.push(NamedFont {
-                        name: found.path.map_or(found.family, |p| p.display().to_string()),
-                        font: found.font,
-                    });
-                }
+                let found = database().fallback(text, &given, &request);
+                fonts.extend(found.into_iter().map(NamedFont::from));
             }
         }
         let (h, t) = self.hinting();
