@@ -81,9 +81,16 @@ fn ignorable(c: char) -> bool {
         | 0xE0000..=0xE0FFF)
 }
 
+/// Whether a character ends a line inside a paragraph (UAX #14's mandatory breaks that UAX #9
+/// keeps in the paragraph: U+2028, vertical tab, form feed). It hangs at its line's end and is
+/// not drawn.
+pub(super) fn line_separator(c: char) -> bool {
+    matches!(c, '\u{2028}' | '\u{b}' | '\u{c}')
+}
+
 /// Whether a character needs a glyph from the font drawing it.
 pub(super) fn needs_glyph(c: char) -> bool {
-    !c.is_control() && !ignorable(c)
+    !c.is_control() && !ignorable(c) && !line_separator(c)
 }
 
 /// The paragraph's script runs: maximal ranges of one script, Common and Inherited
@@ -422,7 +429,8 @@ pub(super) fn shape(
 pub(super) fn prefix_widths(para: &str, runs: &[Run]) -> Vec<f64> {
     let mut w = vec![0.0; para.len() + 1];
     for g in runs.iter().flat_map(|r| &r.glyphs) {
-        if g.cluster < para.len() {
+        // A line separator is not drawn, and takes no width.
+        if g.cluster < para.len() && !para[g.cluster..].starts_with(line_separator) {
             w[g.cluster + 1] += g.advance;
         }
     }
@@ -474,9 +482,25 @@ pub(super) fn break_lines(
     widths: &[f64],
     limit: Option<f64>,
 ) -> Vec<Range<usize>> {
+    // Lines end at the line separators inside the paragraph whatever the width; one at the
+    // paragraph's end is followed by an empty line.
+    let mandatory: Vec<usize> = para
+        .char_indices()
+        .filter(|&(_, c)| line_separator(c))
+        .map(|(i, c)| i + c.len_utf8())
+        .collect();
+    let ends_in_separator = mandatory.last() == Some(&para.len());
     let Some(limit) = limit else {
-        let whole = 0..para.len();
-        return vec![whole];
+        let mut lines = Vec::new();
+        let mut start = 0;
+        for &m in &mandatory {
+            lines.push(start..m);
+            start = m;
+        }
+        if start < para.len() || lines.is_empty() || ends_in_separator {
+            lines.push(start..para.len());
+        }
+        return lines;
     };
     let mut starts = vec![false; para.len() + 1];
     for g in runs.iter().flat_map(|r| &r.glyphs) {
@@ -489,6 +513,13 @@ pub(super) fn break_lines(
         .collect();
     if opportunities.last() != Some(&para.len()) {
         opportunities.push(para.len());
+    }
+    // A line separator is always an opportunity (its character starts no cluster of its own
+    // when the shaper joined it, which it does not).
+    for &m in &mandatory {
+        if let Err(k) = opportunities.binary_search(&m) {
+            opportunities.insert(k, m);
+        }
     }
     let mut lines = Vec::new();
     let (mut start, mut end) = (0usize, 0usize);
@@ -506,8 +537,12 @@ pub(super) fn break_lines(
             start = split_graphemes(para, widths, start..b, limit, &mut lines);
         }
         end = b;
+        if mandatory.binary_search(&b).is_ok() {
+            lines.push(start..b);
+            start = b;
+        }
     }
-    if end > start || lines.is_empty() {
+    if end > start || lines.is_empty() || ends_in_separator {
         lines.push(start..end.max(start));
     }
     lines
@@ -623,6 +658,9 @@ pub(super) fn place_line(
             }
             for r in parts {
                 for g in glyphs_in(r, &v) {
+                    if para[g.cluster..].starts_with(line_separator) {
+                        continue;
+                    }
                     glyphs.push(LineGlyph {
                         font: r.font,
                         level: level.number(),

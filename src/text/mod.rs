@@ -441,31 +441,24 @@ pub fn line_breaks(text: &str) -> Vec<usize> {
         .collect()
 }
 
-/// The text's paragraphs, split at mandatory breaks (LF, CR, CR LF, U+0085, U+2028, U+2029,
-/// vertical tab, form feed): each with its byte offset, the break left out.
+/// The text's paragraphs, split at UAX #9's paragraph separators (LF, CR, CR LF, U+0085,
+/// U+2029): each with its byte offset, the separator left out. The other mandatory breaks
+/// (U+2028, vertical tab, form feed) end lines inside a paragraph, whose bidi they share.
 fn paragraphs(text: &str) -> Vec<(usize, &str)> {
+    const SEPARATORS: [char; 4] = ['\n', '\r', '\u{85}', '\u{2029}'];
     let mut out = Vec::new();
     let mut start = 0;
     for (i, op) in unicode_linebreak::linebreaks(text) {
-        if op == unicode_linebreak::BreakOpportunity::Mandatory {
+        if op == unicode_linebreak::BreakOpportunity::Mandatory && text[..i].ends_with(SEPARATORS) {
             let p = &text[start..i];
             let p = p.strip_suffix("\r\n").unwrap_or(p);
-            let p = p
-                .strip_suffix([
-                    '\n', '\r', '\u{85}', '\u{2028}', '\u{2029}', '\u{b}', '\u{c}',
-                ])
-                .unwrap_or(p);
+            let p = p.strip_suffix(SEPARATORS).unwrap_or(p);
             out.push((start, p));
             start = i;
         }
     }
-    // A text ending in a break has an empty last paragraph, a line of its own.
-    if start < text.len()
-        || text.is_empty()
-        || text.ends_with([
-            '\n', '\r', '\u{85}', '\u{2028}', '\u{2029}', '\u{b}', '\u{c}',
-        ])
-    {
+    // A text ending in a separator has an empty last paragraph, a line of its own.
+    if start < text.len() || text.is_empty() || text.ends_with(SEPARATORS) {
         out.push((start, &text[start..]));
     }
     out

@@ -271,18 +271,18 @@ proptest::proptest! {
     #![proptest_config(crate::proptest_config(64, "proptest-regressions/text_layout.txt"))]
 
     /// Random mixed text (Latin, Arabic, Hebrew, digits, brackets, spaces, marks, embedding
-    /// controls, CJK, emoji, newlines) at random widths, in one of three font lists (fallback
+    /// controls, CJK, emoji, newlines, line separators) at random widths, in one of three font lists (fallback
     /// at work in two): it lays out, every glyph of the unwrapped paragraph is placed once,
     /// and no line's glyphs overlap.
     #[test]
     fn random_mixed_text_places_every_glyph_once(
-        picks in proptest::collection::vec(0usize..24, 1..60),
+        picks in proptest::collection::vec(0usize..25, 1..60),
         width in 20.0f64..400.0,
         font_list in 0usize..3,
     ) {
-        const POOL: [&str; 24] = [
+        const POOL: [&str; 25] = [
             "a", "Hello", " ", "  ", "م", "رحبا", "ש", "לום", "1", "٢", "(", ")", "[", "]", "\u{301}",
-            "\u{202B}", "\u{202C}", "\u{2067}", "\u{2069}", "中", "文", "👍🏽", "\n", "-",
+            "\u{202B}", "\u{202C}", "\u{2067}", "\u{2069}", "中", "文", "👍🏽", "\n", "-", "\u{2028}",
         ];
         let text: String = picks.iter().map(|&i| POOL[i]).collect();
         if text.chars().all(|c| c.is_whitespace() || c.is_control() || ('\u{202A}'..='\u{202E}').contains(&c) || ('\u{2066}'..='\u{2069}').contains(&c) || c == '\u{301}') {
@@ -719,4 +719,44 @@ fn a_crossed_weight_axis_found_by_family_regression() {
     assert!(found.font.variations().is_empty());
     let fonts = db.fallback("A", &[], &bold);
     assert_eq!(fonts.len(), 1);
+}
+
+/// U+2028, vertical tab and form feed end lines inside a paragraph (UAX #14's mandatory
+/// breaks), which keeps one base direction (UAX #9 splits paragraphs only at LF, CR, NEL and
+/// U+2029): after "Hello" the Hebrew line is still a left-to-right paragraph's, so `start` puts
+/// it at the left; after a newline it is a paragraph of its own, right to left, put at the
+/// right. The separator draws nothing and is no missing character.
+#[test]
+fn line_separators_keep_the_paragraph() {
+    let fonts = [Font::default_font()];
+    let opts = TextOptions {
+        size: 20.0,
+        ..TextOptions::default()
+    };
+    for sep in ["\u{2028}", "\u{b}", "\u{c}"] {
+        let l = layout(&fonts, &format!("Hello world{sep}שלום"), &opts).unwrap();
+        assert_eq!(l.lines, 2, "{sep:?}");
+        assert!(l.missing.is_empty(), "{sep:?}: {:?}", l.missing);
+        let second: Vec<&PlacedGlyph> = l.glyphs.iter().filter(|g| g.line == 1).collect();
+        assert_eq!(second.len(), 4, "{sep:?}");
+        assert!(second.iter().all(|g| g.level == 1));
+        let left = second.iter().map(|g| g.x).fold(f64::MAX, f64::min);
+        assert!(left.abs() < 1e-9, "{sep:?}: {left}");
+        // No glyph for the separator itself.
+        assert!(l.glyphs.iter().all(|g| g.cluster != 11));
+    }
+    let l = layout(&fonts, "Hello world\nשלום", &opts).unwrap();
+    let second: Vec<&PlacedGlyph> = l.glyphs.iter().filter(|g| g.line == 1).collect();
+    let right = second
+        .iter()
+        .map(|g| g.x + g.advance)
+        .fold(f64::MIN, f64::max);
+    assert!((right - l.width).abs() < 1e-9);
+    // At the end, a separator is followed by an empty line; wrapped text breaks at it too.
+    assert_eq!(layout(&fonts, "a\u{2028}", &opts).unwrap().lines, 2);
+    let wrapped = TextOptions {
+        wrap_width: Some(1000.0),
+        ..opts.clone()
+    };
+    assert_eq!(layout(&fonts, "a b\u{2028}c d", &wrapped).unwrap().lines, 2);
 }
