@@ -20,6 +20,10 @@ pub(super) struct Glyph {
     pub(super) advance: f64,
     pub(super) dx: f64,
     pub(super) dy: f64,
+    /// The shaper's flag: breaking a line before this glyph's cluster would change the
+    /// glyphs on either side (a ligature, a joined form, a kerned pair), so the pieces are
+    /// shaped again.
+    pub(super) unsafe_to_break: bool,
 }
 
 /// A run of one font, script and bidi level, shaped: its glyphs in visual order (right to
@@ -29,6 +33,8 @@ pub(super) struct Run {
     pub(super) range: Range<usize>,
     /// Shaped right to left (its glyphs' clusters fall left to right).
     pub(super) rtl: bool,
+    /// The script it was shaped as.
+    pub(super) script: Option<harfrust::Script>,
     pub(super) glyphs: Vec<Glyph>,
 }
 
@@ -339,38 +345,81 @@ pub(super) fn bidi(para: &str, level: Option<Level>) -> ParagraphBidiInfo<'_> {
     ParagraphBidiInfo::new(para, level)
 }
 
-/// Shape plans made so far in one layout, by font, direction and script (a plan is a third of
-/// a short run's shaping; a paragraph of mixed scripts has many runs of a few kinds).
-pub(super) type Plans = Vec<(usize, bool, Option<harfrust::Script>, harfrust::ShapePlan)>;
+/// Shapes runs of a layout: harfrust with the layout's features, size and language, and the
+/// shape plans made so far, by font, direction and script (a plan is a third of a short run's
+/// shaping; a paragraph of mixed scripts has many runs of a few kinds).
+pub(super) struct Shaper<'a> {
+    fonts: &'a [Font],
+    opts: &'a TextOptions,
+    language: Option<harfrust::Language>,
+    plans: Vec<(usize, bool, Option<harfrust::Script>, harfrust::ShapePlan)>,
+    buf: Option<harfrust::Buffer>,
+}
 
-/// Shape the paragraph's runs.
-pub(super) fn shape(
-    fonts: &[Font],
-    para: &str,
-    info: &ParagraphBidiInfo<'_>,
-    opts: &TextOptions,
-    missing: &mut Vec<char>,
-    plans: &mut Plans,
-) -> Result<Vec<Run>, TextError> {
-    let (features, size) = (&opts.features[..], opts.size);
-    let language = opts
-        .language
-        .as_deref()
-        .and_then(|l| l.parse::<harfrust::Language>().ok());
-    let mut out = Vec::new();
-    let mut buf = harfrust::Buffer::new();
-    for (f, range, level) in itemize(fonts, para, &info.levels, missing) {
-        let font = &fonts[f];
+impl<'a> Shaper<'a> {
+    pub(super) fn new(fonts: &'a [Font], opts: &'a TextOptions) -> Shaper<'a> {
+        let language = opts
+            .language
+            .as_deref()
+            .and_then(|l| l.parse::<harfrust::Language>().ok());
+        Shaper {
+            fonts,
+            opts,
+            language,
+            plans: Vec::new(),
+            buf: Some(harfrust::Buffer::new()),
+        }
+    }
+
+    /// Shape the paragraph's runs.
+    pub(super) fn shape(
+        &mut self,
+        para: &str,
+        info: &ParagraphBidiInfo<'_>,
+        missing: &mut Vec<char>,
+    ) -> Result<Vec<Run>, TextError> {
+        let mut out = Vec::new();
+        for (f, range, level) in itemize(self.fonts, para, &info.levels, missing) {
+            let rtl = level.is_rtl();
+            let (glyphs, script) = self.shape_text(f, para, range.clone(), rtl, None)?;
+            out.push(Run {
+                font: f,
+                range,
+                rtl,
+                script,
+                glyphs,
+            });
+        }
+        Ok(out)
+    }
+
+    /// The glyphs of `para[range]` in font `f` (clusters as paragraph offsets), in its
+    /// direction, and the script it was shaped as: `script`, or if none guessed from the text.
+    pub(super) fn shape_text(
+        &mut self,
+        f: usize,
+        para: &str,
+        range: Range<usize>,
+        rtl: bool,
+        script: Option<harfrust::Script>,
+    ) -> Result<(Vec<Glyph>, Option<harfrust::Script>), TextError> {
+        let font = &self.fonts[f];
+        let features = &self.opts.features[..];
+        let mut buf = self.buf.take().unwrap_or_default();
         buf.clear();
         buf.push_str(&para[range.clone()]);
-        buf.set_direction(if level.is_rtl() {
+        buf.set_direction(if rtl {
             harfrust::Direction::RightToLeft
         } else {
             harfrust::Direction::LeftToRight
         });
-        buf.set_language(language.clone());
+        buf.set_language(self.language.clone());
         buf.guess_segment_properties();
-        let (rtl, script) = (level.is_rtl(), buf.script());
+        if script.is_some() {
+            buf.set_script(script);
+        }
+        let script = buf.script();
+        let (plans, language) = (&mut self.plans, &self.language);
         let shaped = crate::font::guarded(|| {
             let k = match plans
                 .iter()
@@ -396,11 +445,12 @@ pub(super) fn shape(
             harfrust::shape(&shaper, &mut buf, options)
         });
         if !matches!(shaped, Some(Ok(()))) {
+            // The buffer may be half shaped: a new one next time.
             return Err(TextError::Shaping(
                 font.family_name().unwrap_or_else(|| format!("#{}", f + 1)),
             ));
         }
-        let s = size / font.units_per_em().max(1) as f64;
+        let s = self.opts.size / font.units_per_em().max(1) as f64;
         let glyphs = buf
             .glyph_infos()
             .iter()
@@ -411,16 +461,12 @@ pub(super) fn shape(
                 advance: p.x_advance as f64 * s,
                 dx: p.x_offset as f64 * s,
                 dy: p.y_offset as f64 * s,
+                unsafe_to_break: i.unsafe_to_break(),
             })
             .collect();
-        out.push(Run {
-            font: f,
-            range,
-            rtl: level.is_rtl(),
-            glyphs,
-        });
+        self.buf = Some(buf);
+        Ok((glyphs, script))
     }
-    Ok(out)
 }
 
 /// Advances summed by the byte their cluster starts at: `widths[b] − widths[a]` is the width of
@@ -636,15 +682,101 @@ fn visual_runs(info: &ParagraphBidiInfo<'_>, line: Range<usize>) -> Vec<(Range<u
     runs
 }
 
+/// Whether a line may not start or end at byte `p` of a run without shaping the pieces again:
+/// `p` is inside a cluster, or the shaper flagged the glyph there unsafe to break before.
+fn unsafe_to_break(r: &Run, p: usize) -> bool {
+    let at = glyphs_in(r, &(p..p + 1));
+    at.is_empty() || at.iter().any(|g| g.unsafe_to_break)
+}
+
+/// The first position at or after `p` (and before `end`) where the run may be cut without
+/// shaping again, or `end`.
+fn safe_after(r: &Run, p: usize, end: usize) -> usize {
+    let mut starts: Vec<usize> = glyphs_in(r, &(p..end)).iter().map(|g| g.cluster).collect();
+    starts.sort_unstable();
+    starts.dedup();
+    starts
+        .into_iter()
+        .find(|&c| c > p && !unsafe_to_break(r, c))
+        .unwrap_or(end)
+}
+
+/// The last position at or before `p` (and after `start`) where the run may be cut without
+/// shaping again, or `start`.
+fn safe_before(r: &Run, start: usize, p: usize) -> usize {
+    let mut starts: Vec<usize> = glyphs_in(r, &(start..p))
+        .iter()
+        .map(|g| g.cluster)
+        .collect();
+    starts.sort_unstable();
+    starts.dedup();
+    starts
+        .into_iter()
+        .rev()
+        .find(|&c| c > start && !unsafe_to_break(r, c))
+        .unwrap_or(start)
+}
+
+/// The glyphs of the part `piece` of run `r`, in visual order. Where the piece cuts the run at
+/// a position the shaper flagged unsafe to break, the stretch from the cut to the nearest safe
+/// position is shaped again on its own (a word, usually), as HarfBuzz's flags are meant to be
+/// used; the rest keeps the run's glyphs.
+fn piece_glyphs(
+    r: &Run,
+    para: &str,
+    piece: Range<usize>,
+    shaper: &mut Shaper<'_>,
+) -> Result<Vec<Glyph>, TextError> {
+    let cut_start = piece.start > r.range.start && unsafe_to_break(r, piece.start);
+    let cut_end = piece.end < r.range.end && unsafe_to_break(r, piece.end);
+    if !cut_start && !cut_end {
+        return Ok(glyphs_in(r, &piece).to_vec());
+    }
+    // Logical order: [piece.start, a) shaped again, [a, b) as shaped, [b, piece.end) again.
+    let a = if cut_start {
+        safe_after(r, piece.start, piece.end)
+    } else {
+        piece.start
+    };
+    let b = if cut_end {
+        safe_before(r, a, piece.end)
+    } else {
+        piece.end
+    };
+    let mut shape = |range: Range<usize>| -> Result<Vec<Glyph>, TextError> {
+        if range.is_empty() {
+            return Ok(Vec::new());
+        }
+        Ok(shaper.shape_text(r.font, para, range, r.rtl, r.script)?.0)
+    };
+    let (first, last) = if b > a {
+        (shape(piece.start..a)?, shape(b..piece.end)?)
+    } else {
+        // No safe position between the cuts: the whole piece.
+        return shape(piece);
+    };
+    let middle = glyphs_in(r, &(a..b));
+    // Visual order: left to right, so a right-to-left run's last part comes first.
+    let parts = if r.rtl {
+        [&last[..], middle, &first[..]]
+    } else {
+        [&first[..], middle, &last[..]]
+    };
+    Ok(parts.concat())
+}
+
 /// A line's glyphs in visual order with their pen positions (rule L2 on its runs), its width
-/// without its trailing whitespace, and that whitespace's width.
+/// without its trailing whitespace, and that whitespace's width. A run the line cuts where
+/// the shaper said it is unsafe to (inside a ligature, between joined letters) has the piece
+/// on the line shaped again, as Pango and browsers do.
 pub(super) fn place_line(
     para: &str,
     info: &ParagraphBidiInfo<'_>,
     runs: &[Run],
     widths: &[f64],
     line: Range<usize>,
-) -> Line {
+    shaper: &mut Shaper<'_>,
+) -> Result<Line, TextError> {
     let mut glyphs = Vec::new();
     let mut x = 0.0;
     if !line.is_empty() {
@@ -657,7 +789,9 @@ pub(super) fn place_line(
                 parts.reverse();
             }
             for r in parts {
-                for g in glyphs_in(r, &v) {
+                let piece = r.range.start.max(v.start)..r.range.end.min(v.end);
+                let piece_glyphs = piece_glyphs(r, para, piece, shaper)?;
+                for g in &piece_glyphs {
                     if para[g.cluster..].starts_with(line_separator) {
                         continue;
                     }
@@ -674,11 +808,11 @@ pub(super) fn place_line(
     }
     let space = trailing_space(&para[line.clone()]);
     let hang = width_of(widths, line.end - space..line.end);
-    Line {
+    Ok(Line {
         glyphs,
         width: x - hang,
         hang,
-    }
+    })
 }
 
 #[cfg(test)]

@@ -254,7 +254,7 @@ pub fn layout(fonts: &[Font], text: &str, opts: &TextOptions) -> Result<Layout, 
     let gap = first.line_gap() as f64 * scale(first);
 
     let mut missing: Vec<char> = Vec::new();
-    let mut plans = lines::Plans::new();
+    let mut shaper = lines::Shaper::new(fonts, opts);
     // Each line with its paragraph's start and direction.
     let mut lines: Vec<(usize, bool, lines::Line)> = Vec::new();
     for (start, para) in paragraphs(text) {
@@ -264,11 +264,11 @@ pub fn layout(fonts: &[Font], text: &str, opts: &TextOptions) -> Result<Layout, 
             Direction::Rtl => Some(unicode_bidi::Level::rtl()),
         };
         let info = lines::bidi(para, level);
-        let runs = lines::shape(fonts, para, &info, opts, &mut missing, &mut plans)?;
+        let runs = shaper.shape(para, &info, &mut missing)?;
         let rtl = info.paragraph_level.is_rtl();
         let widths = lines::prefix_widths(para, &runs);
         for range in lines::break_lines(para, &runs, &widths, opts.wrap_width) {
-            let line = lines::place_line(para, &info, &runs, &widths, range);
+            let line = lines::place_line(para, &info, &runs, &widths, range, &mut shaper)?;
             lines.push((start, rtl, line));
         }
     }

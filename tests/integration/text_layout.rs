@@ -760,3 +760,86 @@ fn line_separators_keep_the_paragraph() {
     };
     assert_eq!(layout(&fonts, "a b\u{2028}c d", &wrapped).unwrap().lines, 2);
 }
+
+/// A word wider than the line, broken between letters that join: each piece is shaped again,
+/// so each line has the glyphs HarfBuzz (harfrust) gives that line's text on its own (the
+/// letters at the break in their final and initial forms), as Pango and browsers draw it.
+#[test]
+fn a_word_broken_across_lines_is_shaped_again() {
+    let amiri = Path::new(env!("CARGO_MANIFEST_DIR"))
+        .join("tests/fixtures/text-layout/fonts/Amiri-Regular.ttf");
+    let fonts = [Font::from_vec(std::fs::read(amiri).unwrap(), 0).unwrap()];
+    // A long word of letters that all join (no alef), broken inside; then the same with words
+    // after it, whose line keeps the paragraph's glyphs past the first safe position.
+    for (text, width) in [
+        ("مستشفيمستشفيمستشفي", 80.0),
+        ("مستشفيمستشفيمستشفي سمك كبير", 120.0),
+    ] {
+        let changed = broken_word_lines_are_shaped_alone(&fonts, text, width);
+        assert!(
+            changed >= 2,
+            "{text}: {changed} lines differ from the unbroken text"
+        );
+    }
+}
+
+/// Lay `word` out at `width`, check that each line has the glyphs of its text shaped alone,
+/// and say how many lines have glyphs other than the unbroken text's.
+fn broken_word_lines_are_shaped_alone(fonts: &[Font], word: &str, width: f64) -> usize {
+    let opts = TextOptions {
+        size: 24.0,
+        wrap_width: Some(width),
+        ..TextOptions::default()
+    };
+    let l = layout(fonts, word, &opts).unwrap();
+    assert!(l.lines >= 2, "{}", l.lines);
+    // Each line's text: from its first character to the next line's.
+    let starts: Vec<usize> = (0..l.lines)
+        .map(|k| {
+            l.glyphs
+                .iter()
+                .filter(|g| g.line == k)
+                .map(|g| g.cluster)
+                .min()
+                .unwrap()
+        })
+        .collect();
+    let shaper = harfrust::ShaperFont::new(fonts[0].skrifa_font());
+    let mut changed = 0;
+    for k in 0..l.lines {
+        let end = starts.get(k + 1).copied().unwrap_or(word.len());
+        // The line's text, less the space it ends with (which hangs).
+        let text = word[starts[k]..end].trim_end();
+        let mut buf = harfrust::Buffer::new();
+        buf.push_str(text);
+        buf.set_direction(harfrust::Direction::RightToLeft);
+        buf.guess_segment_properties();
+        harfrust::shape(&shaper, &mut buf, harfrust::ShapeOptions::new()).unwrap();
+        let alone: Vec<u32> = buf.glyph_infos().iter().map(|i| i.glyph_id).collect();
+        let ours: Vec<u32> = l
+            .glyphs
+            .iter()
+            .filter(|g| g.line == k && g.cluster < starts[k] + text.len())
+            .map(|g| g.glyph.0 as u32)
+            .collect();
+        assert_eq!(ours, alone, "line {k}");
+        // Whether the glyphs differ from the unbroken text's.
+        let whole = layout(
+            fonts,
+            word,
+            &TextOptions {
+                wrap_width: None,
+                ..opts.clone()
+            },
+        )
+        .unwrap();
+        let in_whole: Vec<u32> = whole
+            .glyphs
+            .iter()
+            .filter(|g| (starts[k]..starts[k] + text.len()).contains(&g.cluster))
+            .map(|g| g.glyph.0 as u32)
+            .collect();
+        changed += (in_whole != ours) as usize;
+    }
+    changed
+}
