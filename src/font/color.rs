@@ -395,6 +395,19 @@ impl<'f> Painter<'f> {
         !self.failed
     }
 
+    /// Draw on the top layer through the current clip; a failure marks the glyph failed.
+    fn paint_layer<E>(&mut self, draw: impl FnOnce(&mut Pixmap, Option<&Mask>) -> Result<(), E>) {
+        let clip = self.clips.last().and_then(Option::as_ref);
+        let layer = &mut self
+            .layers
+            .last_mut()
+            .expect("the canvas is never popped")
+            .0;
+        if draw(layer, clip).is_err() {
+            self.failed = true;
+        }
+    }
+
     fn transform(&self) -> Affine {
         *self
             .transforms
@@ -618,19 +631,10 @@ impl PaintSink for Painter<'_> {
             return;
         };
         let (w, h) = (self.canvas.width as f64, self.canvas.height as f64);
-        let clip = self.clips.last().and_then(Option::as_ref);
-        let layer = &mut self
-            .layers
-            .last_mut()
-            .expect("the canvas is never popped")
-            .0;
         let r = Rect::new(0.0, 0.0, w, h);
-        if layer
-            .fill_rect(r, &Paint::shader(shader), &Affine::IDENTITY, clip)
-            .is_err()
-        {
-            self.failed = true;
-        }
+        self.paint_layer(|layer, clip| {
+            layer.fill_rect(r, &Paint::shader(shader), &Affine::IDENTITY, clip)
+        });
     }
 
     fn fill_glyph(
@@ -654,18 +658,9 @@ impl PaintSink for Painter<'_> {
             return;
         };
         let t = self.transform();
-        let clip = self.clips.last().and_then(Option::as_ref);
-        let layer = &mut self
-            .layers
-            .last_mut()
-            .expect("the canvas is never popped")
-            .0;
-        if layer
-            .fill_path(&path, &Paint::shader(shader), FillRule::NonZero, &t, clip)
-            .is_err()
-        {
-            self.failed = true;
-        }
+        self.paint_layer(|layer, clip| {
+            layer.fill_path(&path, &Paint::shader(shader), FillRule::NonZero, &t, clip)
+        });
     }
 
     fn push_layer(&mut self, mode: CompositeMode) {

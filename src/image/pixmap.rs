@@ -471,6 +471,22 @@ impl Pixmap {
         color: Color,
         blend: BlendSpace,
     ) {
+        self.clipped_rows(data, mw, mh, left, top, |px, cov| {
+            composite_span(px, cov, color, blend)
+        });
+    }
+
+    /// `f` on each row of `mw × mh` values (row-major) placed with their top-left at `(left,
+    /// top)`, clipped to the pixmap: the row's pixels' bytes and the values over them.
+    fn clipped_rows<T>(
+        &mut self,
+        data: &[T],
+        mw: u32,
+        mh: u32,
+        left: i64,
+        top: i64,
+        mut f: impl FnMut(&mut [u8], &[T]),
+    ) {
         let (w, h) = (self.width as i64, self.height as i64);
         let x0 = left.max(0);
         let x1 = (left + mw as i64).min(w);
@@ -484,9 +500,9 @@ impl Pixmap {
                 continue;
             }
             let m0 = (my * mw as i64 + (x0 - left)) as usize;
-            let cov = &data[m0..m0 + (x1 - x0) as usize];
+            let values = &data[m0..m0 + (x1 - x0) as usize];
             let o = ((y * w + x0) * 4) as usize;
-            composite_span(&mut px[o..o + cov.len() * 4], cov, color, blend);
+            f(&mut px[o..o + values.len() * 4], values);
         }
     }
 
@@ -517,27 +533,13 @@ impl Pixmap {
         color: Color,
         blend: BlendSpace,
     ) {
-        let (w, h) = (self.width as i64, self.height as i64);
-        let x0 = left.max(0);
-        let x1 = (left + mw as i64).min(w);
-        if x1 <= x0 || data.len() < mw as usize * mh as usize {
-            return;
-        }
         let ca = color.a as f32 / 255.0;
         let src = [color.r, color.g, color.b];
-        let px = self.bytes_mut();
-        for my in 0..mh as i64 {
-            let y = top + my;
-            if y < 0 || y >= h {
-                continue;
-            }
-            for x in x0..x1 {
-                let c = data[(my * mw as i64 + (x - left)) as usize];
+        self.clipped_rows(data, mw, mh, left, top, |row, cov| {
+            for (p, &c) in row.chunks_exact_mut(4).zip(cov) {
                 if c == [0, 0, 0] {
                     continue;
                 }
-                let o = ((y * w + x) * 4) as usize;
-                let p = &mut px[o..o + 4];
                 let da = p[3] as f32 / 255.0;
                 let a_max = ca * c.iter().copied().max().unwrap_or(0) as f32 / 255.0;
                 let oa = a_max + da * (1.0 - a_max);
@@ -550,14 +552,7 @@ impl Pixmap {
                             src[k] as f32 / 255.0 * a + p[k] as f32 / 255.0 * (1.0 - a)
                         }
                         BlendSpace::Linear => {
-                            let dl = if p[3] == 0 {
-                                0.0
-                            } else {
-                                srgb_to_linear(
-                                    ((p[k] as u32 * 255 + p[3] as u32 / 2) / p[3] as u32).min(255)
-                                        as u8,
-                                )
-                            };
+                            let dl = straight_linear(p, k);
                             let l = (srgb_to_linear(src[k]) * a + dl * da * (1.0 - a))
                                 / oa.max(f32::MIN_POSITIVE);
                             linear_to_srgb(l.min(1.0)) as f32 / 255.0 * oa
@@ -568,7 +563,7 @@ impl Pixmap {
                 out[3] = (oa * 255.0 + 0.5) as u8;
                 p.copy_from_slice(&out);
             }
-        }
+        });
     }
 
     /// Straight-alpha RGBA bytes (what PNG stores).
@@ -939,6 +934,15 @@ fn composite_blocks<const ZERO: bool, const OPAQUE: bool>(px: &mut [u8], cov: &[
     }
 }
 
+/// Channel `k` of a premultiplied pixel, straight (un-premultiplied) and in linear light.
+fn straight_linear(p: &[u8], k: usize) -> f32 {
+    if p[3] == 0 {
+        0.0
+    } else {
+        srgb_to_linear(((p[k] as u32 * 255 + p[3] as u32 / 2) / p[3] as u32).min(255) as u8)
+    }
+}
+
 /// Source-over of a solid colour through coverage onto premultiplied pixels.
 fn composite_span(px: &mut [u8], cov: &[u8], color: Color, blend: BlendSpace) {
     match blend {
@@ -962,14 +966,7 @@ fn composite_span(px: &mut [u8], cov: &[u8], color: Color, blend: BlendSpace) {
                 }
                 let mut out = [0u8; 4];
                 for k in 0..3 {
-                    // Straight destination colour in linear light.
-                    let dl = if p[3] == 0 {
-                        0.0
-                    } else {
-                        srgb_to_linear(
-                            ((p[k] as u32 * 255 + p[3] as u32 / 2) / p[3] as u32).min(255) as u8,
-                        )
-                    };
+                    let dl = straight_linear(p, k);
                     let l = (sl[k] * a + dl * da * (1.0 - a)) / oa;
                     let enc = linear_to_srgb(l) as u32;
                     out[k] = div255(enc * (oa * 255.0 + 0.5) as u32);

@@ -287,11 +287,12 @@ impl FontDatabase {
                 .ok_or_else(|| TextError::UnknownFamily(family.to_string()));
         }
         let (weight, style) = (request.weight, request.style);
+        let wanted = family.to_lowercase();
         let name = self
             .db
             .faces()
             .flat_map(|f| f.families.iter().map(|(n, _)| n.as_str()))
-            .find(|n| n.eq_ignore_ascii_case(family) || n.to_lowercase() == family.to_lowercase())
+            .find(|n| n.to_lowercase() == wanted)
             .ok_or_else(|| TextError::UnknownFamily(family.to_string()))?;
         let query = fontdb::Query {
             families: &[fontdb::Family::Name(name)],

@@ -7,6 +7,7 @@
 use super::{TextError, TextOptions};
 use crate::font::{Font, GlyphId};
 use core::ops::Range;
+use std::borrow::Cow;
 use unicode_bidi::{Level, ParagraphBidiInfo};
 use unicode_script::{Script, UnicodeScript};
 use unicode_segmentation::UnicodeSegmentation;
@@ -721,16 +722,16 @@ fn safe_before(r: &Run, start: usize, p: usize) -> usize {
 /// a position the shaper flagged unsafe to break, the stretch from the cut to the nearest safe
 /// position is shaped again on its own (a word, usually), as HarfBuzz's flags are meant to be
 /// used; the rest keeps the run's glyphs.
-fn piece_glyphs(
-    r: &Run,
+fn piece_glyphs<'r>(
+    r: &'r Run,
     para: &str,
     piece: Range<usize>,
     shaper: &mut Shaper<'_>,
-) -> Result<Vec<Glyph>, TextError> {
+) -> Result<Cow<'r, [Glyph]>, TextError> {
     let cut_start = piece.start > r.range.start && unsafe_to_break(r, piece.start);
     let cut_end = piece.end < r.range.end && unsafe_to_break(r, piece.end);
     if !cut_start && !cut_end {
-        return Ok(glyphs_in(r, &piece).to_vec());
+        return Ok(Cow::Borrowed(glyphs_in(r, &piece)));
     }
     // Logical order: [piece.start, a) shaped again, [a, b) as shaped, [b, piece.end) again.
     let a = if cut_start {
@@ -753,7 +754,7 @@ fn piece_glyphs(
         (shape(piece.start..a)?, shape(b..piece.end)?)
     } else {
         // No safe position between the cuts: the whole piece.
-        return shape(piece);
+        return shape(piece).map(Cow::Owned);
     };
     let middle = glyphs_in(r, &(a..b));
     // Visual order: left to right, so a right-to-left run's last part comes first.
@@ -762,7 +763,7 @@ fn piece_glyphs(
     } else {
         [&first[..], middle, &last[..]]
     };
-    Ok(parts.concat())
+    Ok(Cow::Owned(parts.concat()))
 }
 
 /// A line's glyphs in visual order with their pen positions (rule L2 on its runs), its width
@@ -791,7 +792,7 @@ pub(super) fn place_line(
             for r in parts {
                 let piece = r.range.start.max(v.start)..r.range.end.min(v.end);
                 let piece_glyphs = piece_glyphs(r, para, piece, shaper)?;
-                for g in &piece_glyphs {
+                for g in piece_glyphs.iter() {
                     if para[g.cluster..].starts_with(line_separator) {
                         continue;
                     }
