@@ -155,6 +155,8 @@ struct Outline<'a> {
     /// The start cap of the subpath, until its first quadrilateral takes it: the end point
     /// and the direction out of the path there.
     pending_cap: Option<(Point, Vec2)>,
+    /// The run of quadrilaterals with crossing normals being built.
+    tight: Tight,
     /// Scratch for orientations.
     pts: Vec<Point>,
     /// The largest turn of a piece whose offsets stay within `tol` of its quadrilateral's
@@ -179,6 +181,7 @@ pub(super) fn outline(
         pieces: 0,
         image,
         ribbon: Ribbon::default(),
+        tight: Tight::default(),
         pending_cap: None,
         pts: Vec::new(),
         turn_limit: {
@@ -350,8 +353,10 @@ impl Outline<'_> {
         Ok(())
     }
 
-    /// End the ribbon being built: emit it (two rings when it closed on itself).
+    /// End the ribbon being built: emit it (two rings when it closed on itself); and the run
+    /// of quadrilaterals with crossing normals, if one is being built instead.
     fn flush_ribbon(&mut self) -> Result<(), StrokeError> {
+        self.flush_tight()?;
         let r = core::mem::take(&mut self.ribbon);
         let Some((a1, b1)) = r.ends() else {
             return Ok(());
@@ -385,11 +390,11 @@ impl Outline<'_> {
         let (n0, n1) = (normal(d0) * self.h, normal(d1) * self.h);
         let (a0, b0, a1, b1) = (p0 + n0, p0 - n0, p1 + n1, p1 - n1);
         if let Some(x) = crossing(a0, b0, a1, b1) {
-            // The normals cross: the sweep is two triangles meeting at the crossing.
-            self.flush()?;
-            self.polygon(&[a0, a1, x])?;
-            return self.polygon(&[x, b1, b0]);
+            // The normals cross: the sweep is two triangles meeting at the crossing, added to
+            // the run of such triangles.
+            return self.tight_quad(a0, b0, a1, b1, x);
         }
+        self.flush_tight()?;
         if let Some(y) = crossing(a0, a1, b0, b1) {
             self.flush()?;
             self.polygon(&[a0, y, b0])?;
@@ -425,6 +430,78 @@ impl Outline<'_> {
         self.ribbon.right.push(El::Line(b1));
         // Counted as they come, not at the end: a ribbon may be long.
         self.count(2)
+    }
+
+    /// A quadrilateral whose normal segments `a0 b0` and `a1 b1` cross at `x`: its outer
+    /// triangle `a0 a1 x` and inner one `x b1 b0` added to the run being built, when they go
+    /// on from its end and wind as its triangles do; else the run is emitted and a new one
+    /// begun.
+    fn tight_quad(
+        &mut self,
+        a0: Point,
+        b0: Point,
+        a1: Point,
+        b1: Point,
+        x: Point,
+    ) -> Result<(), StrokeError> {
+        let outer = self.sign_of(a0, &[El::Line(a1), El::Line(x)]);
+        let inner = self.sign_of(x, &[El::Line(b1), El::Line(b0)]);
+        if outer == 0.0 || inner == 0.0 {
+            // A sliver: on its own (a triangle of no area is left out).
+            self.flush()?;
+            self.polygon(&[a0, a1, x])?;
+            return self.polygon(&[x, b1, b0]);
+        }
+        let t = &self.tight;
+        let goes_on = t.outer.last() == Some(&a0)
+            && t.inner.last() == Some(&b0)
+            && (t.outer_sign, t.inner_sign) == (outer, inner);
+        if !goes_on {
+            self.flush()?;
+            self.tight = Tight {
+                outer: vec![a0],
+                inner: vec![b0],
+                evolute: Vec::new(),
+                outer_sign: outer,
+                inner_sign: inner,
+            };
+        }
+        self.tight.outer.push(a1);
+        self.tight.inner.push(b1);
+        self.tight.evolute.push(x);
+        self.count(3)
+    }
+
+    /// Emit the run of quadrilaterals with crossing normals being built, as two polygons.
+    ///
+    /// The run's outer triangles `aᵢ aᵢ₊₁ xᵢ` (`xᵢ` where normals `i` and `i + 1` cross) all
+    /// wind one way, and consecutive ones meet along normal `i + 1`, on which `xᵢ` and `xᵢ₊₁`
+    /// both lie: as 1-chains, their edges `aᵢ₊₁ → xᵢ` and `xᵢ₊₁ → aᵢ₊₁` add up to `xᵢ₊₁ → xᵢ`.
+    /// So the sum of their boundaries is the one polygon `a₀ … aₙ xₙ₋₁ … x₀`, whose winding
+    /// number is the sum of theirs at every point, and whose non-zero fill is their union;
+    /// likewise the inner triangles `xᵢ bᵢ₊₁ bᵢ` sum to `x₀ … xₙ₋₁ bₙ … b₀`. The chain of
+    /// crossings (the evolute of the offset, a point for a circular arc) is then simplified
+    /// within a tenth of the tolerance, which moves the region by no more: instead of
+    /// hundreds of triangles meeting in one pixel, a tight arc is two polygons with a few
+    /// edges there.
+    fn flush_tight(&mut self) -> Result<(), StrokeError> {
+        let t = core::mem::take(&mut self.tight);
+        let Some(&x_last) = t.evolute.last() else {
+            return Ok(());
+        };
+        let mut evolute = Vec::with_capacity(t.evolute.len());
+        simplify(&t.evolute, 0.1 * self.tol, &mut evolute);
+        // The outer polygon: the outer chain forward, the crossings backward.
+        let mut els: Vec<El> = t.outer[1..].iter().map(|&p| El::Line(p)).collect();
+        els.extend(evolute.iter().rev().map(|&p| El::Line(p)));
+        self.emit(t.outer[0], &els, t.outer_sign);
+        // The inner polygon: the crossings forward, the inner chain backward.
+        els.clear();
+        els.extend(evolute[1..].iter().map(|&p| El::Line(p)));
+        debug_assert_eq!(evolute.last(), Some(&x_last));
+        els.extend(t.inner.iter().rev().map(|&p| El::Line(p)));
+        self.emit(evolute[0], &els, t.inner_sign);
+        Ok(())
     }
 
     /// A cap's steps at end point `p` facing `e` (a unit vector out of the path): from
@@ -745,6 +822,74 @@ impl Outline<'_> {
         }
         turn <= self.turn_limit || self.beyond_image(c)
     }
+}
+
+/// A run of quadrilaterals whose normal segments cross, as [`Outline::flush_tight`] sums
+/// them.
+#[derive(Default)]
+struct Tight {
+    /// The outer ends of the normal segments, `a₀ … aₙ`.
+    outer: Vec<Point>,
+    /// The inner ends, `b₀ … bₙ`.
+    inner: Vec<Point>,
+    /// Where consecutive normal segments cross, `x₀ … xₙ₋₁`.
+    evolute: Vec<Point>,
+    /// The orientation of every outer triangle `aᵢ aᵢ₊₁ xᵢ`.
+    outer_sign: f64,
+    /// The orientation of every inner triangle `xᵢ bᵢ₊₁ bᵢ`.
+    inner_sign: f64,
+}
+
+/// `pts` simplified within `tol` (Douglas and Peucker): its first and last points and those
+/// that lie farther than `tol` from the chord of the stretch they stand in, into `out`. Every
+/// point left out lies within `tol` of the simplified polyline, and so the polyline within
+/// `tol` of the points.
+fn simplify(pts: &[Point], tol: f64, out: &mut Vec<Point>) {
+    out.clear();
+    let n = pts.len();
+    out.push(pts[0]);
+    if n == 1 {
+        return;
+    }
+    let mut keep = vec![false; n];
+    keep[0] = true;
+    keep[n - 1] = true;
+    let mut stack = vec![(0usize, n - 1)];
+    while let Some((i, j)) = stack.pop() {
+        if j <= i + 1 {
+            continue;
+        }
+        let (a, b) = (pts[i], pts[j]);
+        let d = b - a;
+        let len2 = d.length_squared();
+        // The distance from the chord (the segment, not its line).
+        let far = |p: Point| {
+            let t = if len2 > 0.0 {
+                ((p - a).dot(d) / len2).clamp(0.0, 1.0)
+            } else {
+                0.0
+            };
+            p.distance(a + d * t)
+        };
+        let (mut worst, mut at) = (0.0, i);
+        for (k, &p) in pts.iter().enumerate().take(j).skip(i + 1) {
+            let e = far(p);
+            if e > worst {
+                (worst, at) = (e, k);
+            }
+        }
+        if worst > tol {
+            keep[at] = true;
+            stack.extend([(i, at), (at, j)]);
+        }
+    }
+    out.extend(
+        pts[1..]
+            .iter()
+            .zip(&keep[1..])
+            .filter(|(_, &k)| k)
+            .map(|(&p, _)| p),
+    );
 }
 
 /// A segment's end points.

@@ -566,6 +566,131 @@ fn circles_stroke_to_annuli_and_tight_ones_to_discs() {
     }
 }
 
+/// A rounded rectangle `x0 y0 x1 y1` with corners of radius `r` (each a quarter circle as 4
+/// cubic arcs, off the circle by under 10⁻⁸ of `r`), going clockwise on screen (y down), and
+/// its SVG stroke region at half-width `h ≥ r`, as the union of its normal segments: a rectangle
+/// across each side, and at each corner of centre `c` the sector of radius `r + h` on the
+/// corner's side of `c` with, where `r < h`, the opposite sector of radius `h − r` (the
+/// normals pass through `c` and on).
+fn rounded_rect(x0: f64, y0: f64, x1: f64, y1: f64, r: f64, h: f64) -> (Path, Region) {
+    let p = Point::new;
+    // Corners: centre, and the quarter turn's start direction (clockwise on screen).
+    let corners = [
+        (p(x1 - r, y0 + r), -std::f64::consts::FRAC_PI_2),
+        (p(x1 - r, y1 - r), 0.0),
+        (p(x0 + r, y1 - r), std::f64::consts::FRAC_PI_2),
+        (p(x0 + r, y0 + r), std::f64::consts::PI),
+    ];
+    let n = 4;
+    let step = std::f64::consts::FRAC_PI_2 / n as f64;
+    let k = 4.0 / 3.0 * (step / 4.0).tan() * r;
+    let dir = |a: f64| Vec2::new(a.cos(), a.sin());
+    let mut b = PathBuilder::new();
+    b.move_to(x0 + r, y0);
+    let mut region = Region::default();
+    for (i, &(c, a0)) in corners.iter().enumerate() {
+        let start = c + dir(a0) * r;
+        b.line_to(start.x, start.y);
+        for j in 0..n {
+            let (a, e) = (a0 + step * j as f64, a0 + step * (j + 1) as f64);
+            let (q0, q1) = (c + dir(a) * r, c + dir(e) * r);
+            let (c1, c2) = (
+                q0 + dir(a + std::f64::consts::FRAC_PI_2) * k,
+                q1 - dir(e + std::f64::consts::FRAC_PI_2) * k,
+            );
+            b.cubic_to(c1.x, c1.y, c2.x, c2.y, q1.x, q1.y);
+        }
+        // The side from this corner's end to the next corner's start.
+        let end = c + dir(a0 + std::f64::consts::FRAC_PI_2) * r;
+        let (nc, na) = corners[(i + 1) % 4];
+        let next = nc + dir(na) * r;
+        let u = dir(a0 + std::f64::consts::FRAC_PI_2) * h;
+        region
+            .pieces
+            .push(polygon(&[end + u, next + u, next - u, end - u]));
+        // The corner's sectors: between the directions a0 and a0 + π/2 from c.
+        let (u0, u1) = (dir(a0), dir(a0 + std::f64::consts::FRAC_PI_2));
+        let wedge = |s: f64| {
+            vec![
+                hp(Vec2::new(-u0.y, u0.x) * -s, c),
+                hp(Vec2::new(u1.y, -u1.x) * -s, c),
+            ]
+        };
+        region.pieces.push(Piece {
+            planes: wedge(1.0),
+            disc: Some((c, r + h)),
+        });
+        if r < h {
+            region.pieces.push(Piece {
+                planes: wedge(-1.0),
+                disc: Some((c, h - r)),
+            });
+        }
+    }
+    b.close();
+    (b.finish().unwrap(), region)
+}
+
+#[test]
+fn rounded_rectangles_with_corners_tighter_than_the_pen_match_the_exact_region() {
+    // The icon case (a corner radius under half the width: every corner's normals cross at its
+    // centre and go on past it), at radii from a tenth of the pen to 10⁻⁹ either side of half
+    // the width, under the identity and a turned, stretched transform.
+    let turned = Affine([1.1, 0.4, -0.3, 0.9, 8.0, -6.0]);
+    for (r, width) in [
+        (3.56, 18.75),
+        (1.0, 20.0),
+        (5.0, 10.0 - 2e-9),
+        (5.0, 10.0 + 2e-9),
+        (5.0, 10.0),
+    ] {
+        for t in [Affine::IDENTITY, turned] {
+            let s = Stroke {
+                width,
+                ..Stroke::default()
+            };
+            let (path, region) = rounded_rect(20.3, 21.1, 52.7, 47.4, r, width / 2.0);
+            let got = ours(&path, &s, &t, W, W);
+            let exact = region.coverage(&t, W as usize, W as usize);
+            let (d, x, y) = worst(&got, &exact, W as usize);
+            eprintln!("rounded rectangle r {r} width {width}: worst {d:.3}/255");
+            assert!(
+                d <= 3.0,
+                "r {r}, width {width}, {t:?}: {d:.2}/255 off at ({x}, {y})"
+            );
+        }
+    }
+}
+
+#[test]
+fn circles_whose_radius_is_within_a_billionth_of_half_the_width_are_exact() {
+    // Normals that cross just inside, just beyond or at the inner offset: a disc, or an annulus
+    // whose hole is 10⁻⁹ wide.
+    for (r, width) in [
+        (7.0, 14.0 - 2e-9),
+        (7.0, 14.0 + 2e-9),
+        (7.0, 14.0),
+        (12.5, 25.0 + 1e-9),
+    ] {
+        let c = Point::new(36.2, 35.7);
+        let s = Stroke {
+            width,
+            ..Stroke::default()
+        };
+        let got = ours(&circle(c, r), &s, &Affine::IDENTITY, W, W);
+        let region = Region {
+            pieces: vec![],
+            annuli: vec![(c, (r - width / 2.0).max(0.0), r + width / 2.0)],
+        };
+        let exact = region.coverage(&Affine::IDENTITY, W as usize, W as usize);
+        let (d, x, y) = worst(&got, &exact, W as usize);
+        assert!(
+            d <= 3.0,
+            "r {r}, width {width}: {d:.2}/255 off at ({x}, {y})"
+        );
+    }
+}
+
 #[test]
 fn a_dashed_line_covers_exactly_its_dashes() {
     // Dashes 5, gaps 3 (an odd array repeats: 5 3 2 5 3 2 …) with an offset of −1.5, along a
