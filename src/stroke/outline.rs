@@ -157,6 +157,8 @@ struct Outline<'a> {
     pending_cap: Option<(Point, Vec2)>,
     /// The run of quadrilaterals with crossing normals being built.
     tight: Tight,
+    /// The sweep round a point being built, if any.
+    pivot: Option<Pivot>,
     /// Scratch for orientations.
     pts: Vec<Point>,
     /// The largest turn of a piece whose offsets stay within `tol` of its quadrilateral's
@@ -182,6 +184,7 @@ pub(super) fn outline(
         image,
         ribbon: Ribbon::default(),
         tight: Tight::default(),
+        pivot: None,
         pending_cap: None,
         pts: Vec::new(),
         turn_limit: {
@@ -357,6 +360,7 @@ impl Outline<'_> {
     /// of quadrilaterals with crossing normals, if one is being built instead.
     fn flush_ribbon(&mut self) -> Result<(), StrokeError> {
         self.flush_tight()?;
+        self.flush_pivot()?;
         let r = core::mem::take(&mut self.ribbon);
         let Some((a1, b1)) = r.ends() else {
             return Ok(());
@@ -387,6 +391,9 @@ impl Outline<'_> {
     /// (direction `d1`): merged into the ribbon when it goes on from its end and turns its
     /// way; its two triangles on their own when the normals cross.
     fn quad(&mut self, p0: Point, d0: Vec2, p1: Point, d1: Vec2) -> Result<(), StrokeError> {
+        if self.pivot_takes(p0, p1, d0, d1) {
+            return Ok(());
+        }
         let (n0, n1) = (normal(d0) * self.h, normal(d1) * self.h);
         let (a0, b0, a1, b1) = (p0 + n0, p0 - n0, p1 + n1, p1 - n1);
         if let Some(x) = crossing(a0, b0, a1, b1) {
@@ -395,6 +402,7 @@ impl Outline<'_> {
             return self.tight_quad(a0, b0, a1, b1, x);
         }
         self.flush_tight()?;
+        self.flush_pivot()?;
         if let Some(y) = crossing(a0, a1, b0, b1) {
             self.flush()?;
             self.polygon(&[a0, y, b0])?;
@@ -585,12 +593,53 @@ impl Outline<'_> {
         if cross.abs() * self.h <= self.eps && dot > 0.0 {
             return Ok(false);
         }
-        self.flush()?;
-        let turn = cross.atan2(dot);
-        let n0 = normal(d0);
-        self.sector(p, n0, turn)?;
-        self.sector(p, -n0, turn)?;
+        if !self.pivot_takes(p, p, d0, d1) {
+            self.flush()?;
+            let mut pivot = Pivot {
+                p,
+                n0: normal(d0),
+                dir: d0,
+                turned: 0.0,
+                lo: 0.0,
+                hi: 0.0,
+            };
+            pivot.turn(d1);
+            self.pivot = Some(pivot);
+        }
         Ok(true)
+    }
+
+    /// Whether the sweep round a point being built takes the piece from `p0` (direction `d0`)
+    /// to `p1` (direction `d1`): when both ends lie within a tenth of the tolerance of its
+    /// point. Near a cusp the direction turns round within a tiny stretch of the curve, in
+    /// many sweeps and pieces; their normal segments lie within that distance of those at
+    /// the one point with the same directions, which the sweep's sectors hold.
+    fn pivot_takes(&mut self, p0: Point, p1: Point, d0: Vec2, d1: Vec2) -> bool {
+        let near = 0.1 * self.tol;
+        match &mut self.pivot {
+            Some(pv) if pv.p.distance(p0) <= near && pv.p.distance(p1) <= near => {
+                pv.turn(d0);
+                pv.turn(d1);
+                true
+            }
+            _ => false,
+        }
+    }
+
+    /// Emit the sweep round a point being built: the sectors of radius `h` on both sides of
+    /// the point through the angles its normals reached, a disc when those span half a turn.
+    fn flush_pivot(&mut self) -> Result<(), StrokeError> {
+        let Some(pv) = self.pivot.take() else {
+            return Ok(());
+        };
+        let range = pv.hi - pv.lo;
+        let (s, c) = pv.lo.sin_cos();
+        let u = Vec2::new(pv.n0.x * c - pv.n0.y * s, pv.n0.x * s + pv.n0.y * c);
+        if range >= core::f64::consts::PI {
+            return self.sector(pv.p, u, core::f64::consts::TAU);
+        }
+        self.sector(pv.p, u, range)?;
+        self.sector(pv.p, -u, range)
     }
 
     /// The end cap at `p`, facing `e` (a unit vector out of the path): merged into the
@@ -745,11 +794,20 @@ impl Outline<'_> {
         let l1 = |v: Vec2| v.x.abs() + v.y.abs();
         let size = l1(c.p1 - c.p0) + l1(c.p2 - c.p1) + l1(c.p3 - c.p2);
         let pts = [c.p0, c.p1, c.p2, c.p3];
-        if size <= self.eps {
-            // Too small to cut: the direction jumps here.
-            if let Some(d1) = self.end_dir(&pts) {
-                self.sweep(c.p0, *cur, d1)?;
-                *cur = d1;
+        let legs = [c.p1 - c.p0, c.p2 - c.p1, c.p3 - c.p2];
+        let eps2 = self.eps * self.eps;
+        if size <= self.eps || legs.iter().all(|v| v.length_squared() <= eps2) {
+            // Too small to cut or to measure the turn of (under 3 `eps` long): a point where
+            // the direction turns as its control polygon's legs do, the ribbon carried across
+            // it. Leg by leg, each the short way, the sweep follows a loop of any turn.
+            if size > self.eps {
+                self.quad(c.p0, *cur, c.p3, *cur)?;
+            }
+            for v in legs {
+                if let Some(d) = (v.length_squared() > 0.0).then(|| v.normalize()).flatten() {
+                    self.sweep(c.p3, *cur, d)?;
+                    *cur = d;
+                }
             }
             return Ok(());
         }
@@ -805,7 +863,8 @@ impl Outline<'_> {
         let mut turn = 0.0;
         let mut prev: Option<Vec2> = None;
         for v in legs {
-            if v.length_squared() <= eps2 {
+            // A leg of no length has no direction; a short one has, and may turn a loop.
+            if v.length_squared() == 0.0 {
                 continue;
             }
             if let Some(p) = prev {
@@ -821,6 +880,31 @@ impl Outline<'_> {
             return false;
         }
         turn <= self.turn_limit || self.beyond_image(c)
+    }
+}
+
+/// The normals sweeping round a point, as [`Outline::flush_pivot`] emits them.
+struct Pivot {
+    /// The point.
+    p: Point,
+    /// The normal at the start of the sweep.
+    n0: Vec2,
+    /// The direction reached.
+    dir: Vec2,
+    /// The angle turned from the start (radians, either sign), and the least and greatest it
+    /// has been: the normals have had every direction between.
+    turned: f64,
+    lo: f64,
+    hi: f64,
+}
+
+impl Pivot {
+    /// Turn from the direction reached to `d` (a unit vector), the short way.
+    fn turn(&mut self, d: Vec2) {
+        self.turned += self.dir.cross(d).atan2(self.dir.dot(d));
+        self.lo = self.lo.min(self.turned);
+        self.hi = self.hi.max(self.turned);
+        self.dir = d;
     }
 }
 

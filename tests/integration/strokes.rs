@@ -805,6 +805,50 @@ fn a_cusp_sweeps_a_disc() {
 }
 
 #[test]
+fn a_tiny_loop_sweeps_a_disc() {
+    // A line ending in a loop of size `e` at (36, 36), where the direction turns three
+    // quarters round within a tiny stretch (the Inkscape offset paths of icon themes have
+    // such wiggles): with a round join into it the normals there take every direction, so
+    // the stroke is the rectangle along the line with the disc of radius 6 about the loop,
+    // whose right half nothing else covers, to within `e` (under 0.3/255 a pixel).
+    for e in [1e-5, 1e-4, 1e-3] {
+        let path = Path::from_svg(&format!(
+            "M 10 36 L 36 36 C {} {} {} {} 36 36",
+            36.0 + e,
+            36.0 - e,
+            36.0 - e,
+            36.0 - e
+        ))
+        .unwrap();
+        let s = Stroke {
+            width: 12.0,
+            line_join: LineJoin::Round,
+            ..Stroke::default()
+        };
+        let region = Region {
+            pieces: vec![
+                polygon(&[
+                    Point::new(10.0, 30.0),
+                    Point::new(36.0, 30.0),
+                    Point::new(36.0, 42.0),
+                    Point::new(10.0, 42.0),
+                ]),
+                Piece {
+                    planes: vec![],
+                    disc: Some((Point::new(36.0, 36.0), 6.0)),
+                },
+            ],
+            annuli: vec![],
+        };
+        let exact = region.coverage(&Affine::IDENTITY, W as usize, W as usize);
+        let got = ours(&path, &s, &Affine::IDENTITY, W, W);
+        let (d, x, y) = worst(&got, &exact, W as usize);
+        eprintln!("loop of size {e}: worst {d:.3}/255");
+        assert!(d <= 3.0, "loop of size {e}: {d:.2}/255 off at ({x}, {y})");
+    }
+}
+
+#[test]
 fn a_hairline_is_one_device_pixel_wide() {
     // Width 0 under a 10× scale: still 1 px wide, centred on the line y = 20.5 (row 20 full).
     let path = Path::from_svg("M 1 2.05 H 6").unwrap();
