@@ -1,5 +1,7 @@
 //! The drawing API against tiny-skia 0.12 in the same run, at 1024 × 1024: a random
-//! 1,000-segment polyline stroked 3 wide with round joins, a dashed circle of radius 400, the
+//! 1,000-segment polyline stroked 3 wide with round joins, 0.5 px wide, and dashed with round
+//! caps, a dashed circle of radius 400, 64 rounded rectangles whose corner radius is under
+//! half the stroke width, the
 //! Ghostscript tiger's 240 paths as fills and strokes, and full-image linear and two-point
 //! conical gradients.
 
@@ -8,6 +10,7 @@ mod drawing_inputs;
 use casteljau::geom::{Affine, Point, Rect};
 use casteljau::image::{Color, Pixmap};
 use casteljau::paint::{LinearGradient, Paint, RadialGradient, Shader};
+use casteljau::path::Path;
 use casteljau::raster::FillRule;
 use casteljau::stroke::{LineCap, LineJoin, Stroke, StrokeDash};
 use common::*;
@@ -26,76 +29,111 @@ fn ts_paint(c: Color) -> tiny_skia::Paint<'static> {
     p
 }
 
-fn rows() -> Vec<Row> {
-    let mut v: Vec<Row> = Vec::new();
-    let blue = Color::rgba(20, 60, 200, 255);
-    // The polyline.
-    let p = drawing_inputs::polyline(SIZE);
-    let sp = skia_path(&p).unwrap();
-    let stroke = Stroke {
-        width: 3.0,
-        line_join: LineJoin::Round,
-        ..Stroke::default()
-    };
+/// A row stroking `path` in pixels (identity transform) by both libraries, the same stroke
+/// in each.
+fn stroke_row(name: &str, path: Path, stroke: Stroke, color: Color) -> Row {
+    let sp = skia_path(&path).unwrap();
     let ts_stroke = tiny_skia::Stroke {
-        width: 3.0,
-        line_join: tiny_skia::LineJoin::Round,
-        ..tiny_skia::Stroke::default()
+        width: stroke.width as f32,
+        miter_limit: stroke.miter_limit as f32,
+        line_cap: match stroke.line_cap {
+            LineCap::Butt => tiny_skia::LineCap::Butt,
+            LineCap::Round => tiny_skia::LineCap::Round,
+            LineCap::Square => tiny_skia::LineCap::Square,
+        },
+        line_join: match stroke.line_join {
+            LineJoin::Miter => tiny_skia::LineJoin::Miter,
+            LineJoin::MiterClip => tiny_skia::LineJoin::MiterClip,
+            LineJoin::Round => tiny_skia::LineJoin::Round,
+            LineJoin::Bevel => tiny_skia::LineJoin::Bevel,
+        },
+        dash: stroke.dash.as_ref().and_then(|d| {
+            let a = d.array().iter().map(|&v| v as f32).collect();
+            tiny_skia::StrokeDash::new(a, d.offset() as f32)
+        }),
     };
-    v.push((
-        "polyline, round joins".into(),
+    (
+        name.into(),
         Box::new(move || {
             let mut px = Pixmap::new(SIZE, SIZE).unwrap();
-            px.stroke_path(&p, &Paint::solid(blue), &stroke, &Affine::IDENTITY, None)
-                .unwrap();
+            px.stroke_path(
+                &path,
+                &Paint::solid(color),
+                &stroke,
+                &Affine::IDENTITY,
+                None,
+            )
+            .unwrap();
             std::hint::black_box(px);
         }),
         Box::new(move || {
             let mut px = tiny_skia::Pixmap::new(SIZE, SIZE).unwrap();
             px.stroke_path(
                 &sp,
-                &ts_paint(blue),
+                &ts_paint(color),
                 &ts_stroke,
                 tiny_skia::Transform::identity(),
                 None,
             );
             std::hint::black_box(px);
         }),
+    )
+}
+
+fn rows() -> Vec<Row> {
+    let mut v: Vec<Row> = Vec::new();
+    let blue = Color::rgba(20, 60, 200, 255);
+    let polyline = drawing_inputs::polyline(SIZE);
+    v.push(stroke_row(
+        "polyline, round joins",
+        polyline.clone(),
+        Stroke {
+            width: 3.0,
+            line_join: LineJoin::Round,
+            ..Stroke::default()
+        },
+        blue,
     ));
-    // The dashed circle.
-    let c = drawing_inputs::circle();
-    let sc = skia_path(&c).unwrap();
-    let stroke = Stroke {
-        width: 4.0,
-        line_cap: LineCap::Round,
-        dash: StrokeDash::new(&[20.0, 10.0], 0.0).unwrap(),
-        ..Stroke::default()
-    };
-    let ts_stroke = tiny_skia::Stroke {
-        width: 4.0,
-        line_cap: tiny_skia::LineCap::Round,
-        dash: tiny_skia::StrokeDash::new(vec![20.0, 10.0], 0.0),
-        ..tiny_skia::Stroke::default()
-    };
-    v.push((
-        "dashed circle r 400".into(),
-        Box::new(move || {
-            let mut px = Pixmap::new(SIZE, SIZE).unwrap();
-            px.stroke_path(&c, &Paint::solid(blue), &stroke, &Affine::IDENTITY, None)
-                .unwrap();
-            std::hint::black_box(px);
-        }),
-        Box::new(move || {
-            let mut px = tiny_skia::Pixmap::new(SIZE, SIZE).unwrap();
-            px.stroke_path(
-                &sc,
-                &ts_paint(blue),
-                &ts_stroke,
-                tiny_skia::Transform::identity(),
-                None,
-            );
-            std::hint::black_box(px);
-        }),
+    v.push(stroke_row(
+        "polyline, 0.5 px wide",
+        polyline.clone(),
+        Stroke {
+            width: 0.5,
+            ..Stroke::default()
+        },
+        blue,
+    ));
+    v.push(stroke_row(
+        "polyline dashed 6 on 4, round caps",
+        polyline,
+        Stroke {
+            width: 2.0,
+            line_cap: LineCap::Round,
+            dash: StrokeDash::new(&[6.0, 4.0], 0.0).unwrap(),
+            ..Stroke::default()
+        },
+        blue,
+    ));
+    v.push(stroke_row(
+        "dashed circle r 400",
+        drawing_inputs::circle(),
+        Stroke {
+            width: 4.0,
+            line_cap: LineCap::Round,
+            dash: StrokeDash::new(&[20.0, 10.0], 0.0).unwrap(),
+            ..Stroke::default()
+        },
+        blue,
+    ));
+    v.push(stroke_row(
+        "64 rounded rects, corners under half the width",
+        drawing_inputs::rounded_rects(SIZE),
+        Stroke {
+            width: SIZE as f64 / 51.2,
+            line_join: LineJoin::Round,
+            ..Stroke::default()
+        },
+        blue,
     ));
     // The tiger.
     let (t, paths) = drawing_inputs::tiger(SIZE);

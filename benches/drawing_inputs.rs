@@ -24,6 +24,33 @@ pub fn polyline(size: u32) -> Path {
     b.finish().unwrap()
 }
 
+/// An 8 × 8 grid of rounded rectangles across a `size` × `size` image, each 5 × 3 units with
+/// corners of radius 0.19 (quarter circles as cubics) at `size / 51.2` px a unit: the icon
+/// whose corner radius is under half its stroke width when stroked 1 unit wide.
+pub fn rounded_rects(size: u32) -> Path {
+    let u = size as f64 / 51.2;
+    let (w, h, r) = (5.0 * u, 3.0 * u, 0.19 * u);
+    let k = 0.552_284_749_830_793_4 * r;
+    let mut b = PathBuilder::new();
+    for i in 0..8 {
+        for j in 0..8 {
+            let (x0, y0) = (u + 6.4 * u * i as f64, 2.0 * u + 6.4 * u * j as f64);
+            let (x1, y1) = (x0 + w, y0 + h);
+            b.move_to(x0 + r, y0);
+            b.line_to(x1 - r, y0);
+            b.cubic_to(x1 - r + k, y0, x1, y0 + r - k, x1, y0 + r);
+            b.line_to(x1, y1 - r);
+            b.cubic_to(x1, y1 - r + k, x1 - r + k, y1, x1 - r, y1);
+            b.line_to(x0 + r, y1);
+            b.cubic_to(x0 + r - k, y1, x0, y1 - r + k, x0, y1 - r);
+            b.line_to(x0, y0 + r);
+            b.cubic_to(x0, y0 + r - k, x0 + r - k, y0, x0 + r, y0);
+            b.close();
+        }
+    }
+    b.finish().unwrap()
+}
+
 /// The circle of radius 400 about (512, 512).
 pub fn circle() -> Path {
     casteljau::image::draw::circle_path(Point::new(512.0, 512.0), 400.0).unwrap()

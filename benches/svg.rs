@@ -1,6 +1,9 @@
 //! SVG documents against resvg 0.51 in the same run, each rendering the same parsed usvg tree
-//! (parsing is not timed): the Ghostscript tiger at 300, 1024, 2048 and 8192 px wide, and the
-//! resvg suite's four chapters at 300 px wide, as one total.
+//! (parsing is not timed): the Ghostscript tiger at 300, 1024, 2048 and 8192 px wide, the
+//! resvg suite's four chapters at 300 px wide as one total, 96 real documents (icon themes,
+//! clip art, Inkscape's markers tutorial: `data/documents`) at 300 and 1200 px as one total,
+//! the markers tutorial alone, and one icon-sized rounded rectangle whose corner radius is under
+//! half its stroke width.
 
 mod common;
 use casteljau::geom::Affine;
@@ -45,6 +48,46 @@ fn suite() -> Vec<(usvg::Tree, (u32, u32))> {
         .collect()
 }
 
+/// Documents parsed from files (their own folders for resources), each with its size at `width`.
+fn documents(files: &[PathBuf], width: u32) -> Vec<(usvg::Tree, (u32, u32))> {
+    files
+        .iter()
+        .filter_map(|f| {
+            let opts = Options {
+                resources_dir: f.parent().map(Path::to_path_buf),
+                ..Options::default()
+            };
+            let doc = svg::parse(&std::fs::read(f).unwrap(), &opts).ok()?;
+            let size = svg::output_size(&doc.tree, Fit::Width(width)).ok()?;
+            Some((doc.tree, size))
+        })
+        .collect()
+}
+
+/// A row rendering every document of `docs`, by both renderers.
+fn documents_row(name: String, docs: Vec<(usvg::Tree, (u32, u32))>) -> Row {
+    let a = Arc::new(docs);
+    let b = a.clone();
+    (
+        name,
+        Box::new(move || {
+            for (t, s) in a.iter() {
+                std::hint::black_box(ours(t, *s));
+            }
+        }),
+        Box::new(move || {
+            for (t, s) in b.iter() {
+                std::hint::black_box(resvg_render(t, *s));
+            }
+        }),
+    )
+}
+
+const DOCUMENTS: &str = concat!(env!("CARGO_MANIFEST_DIR"), "/data/documents");
+
+/// The icon case: a rounded rectangle whose corner radius is under half its stroke width.
+const TIGHT_CORNERS: &str = r#"<svg xmlns="http://www.w3.org/2000/svg" width="16" height="16"><rect x="5.5" y="5.5" width="5" height="3" rx="0.19" ry="0.17" fill="none" stroke="black" stroke-width="1" stroke-linejoin="round"/></svg>"#;
+
 fn scale(tree: &usvg::Tree, (w, h): (u32, u32)) -> (f64, f64) {
     (
         w as f64 / tree.size().width() as f64,
@@ -88,20 +131,31 @@ fn rows() -> Vec<Row> {
             }),
         ));
     }
-    let suite = Arc::new(suite());
-    let (a, b) = (suite.clone(), suite.clone());
-    v.push((
+    let suite = suite();
+    v.push(documents_row(
         format!("suite, {} files at 300 px", suite.len()),
-        Box::new(move || {
-            for (t, s) in a.iter() {
-                std::hint::black_box(ours(t, *s));
-            }
-        }),
-        Box::new(move || {
-            for (t, s) in b.iter() {
-                std::hint::black_box(resvg_render(t, *s));
-            }
-        }),
+        suite,
+    ));
+    let files = svg::find_documents(Path::new(DOCUMENTS)).unwrap();
+    for w in [300, 1200] {
+        let docs = documents(&files, w);
+        v.push(documents_row(
+            format!("real documents, {} files at {w} px", docs.len()),
+            docs,
+        ));
+    }
+    let markers = [Path::new(DOCUMENTS).join("inkscape/making_markers.svg")];
+    v.push(documents_row(
+        "markers tutorial at 1024 px".into(),
+        documents(&markers, 1024),
+    ));
+    let tree = svg::parse(TIGHT_CORNERS.as_bytes(), &Options::default())
+        .unwrap()
+        .tree;
+    let size = svg::output_size(&tree, Fit::Width(300)).unwrap();
+    v.push(documents_row(
+        "rounded rectangle, corner under half the stroke, 300 px".into(),
+        vec![(tree, size)],
     ));
     v
 }

@@ -65,11 +65,21 @@ fn main() {
         });
         all_ours += ours;
         all_theirs += theirs;
-        rows.push((theirs.as_secs_f64() / ours.as_secs_f64(), ours, theirs, f.clone()));
+        rows.push((
+            theirs.as_secs_f64() / ours.as_secs_f64(),
+            ours,
+            theirs,
+            f.clone(),
+        ));
     }
     rows.sort_by(|a, b| a.0.total_cmp(&b.0));
     for (r, o, t, f) in &rows {
-        println!("{r:7.3}  ours {:>10.3?}  resvg {:>10.3?}  {}", o, t, f.display());
+        println!(
+            "{r:7.3}  ours {:>10.3?}  resvg {:>10.3?}  {}",
+            o,
+            t,
+            f.display()
+        );
     }
     println!(
         "{} documents at {width} px: ours {:.3?}, resvg {:.3?}, resvg ÷ ours {:.3}",

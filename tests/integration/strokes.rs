@@ -1091,3 +1091,36 @@ fn a_dash_pattern_finer_than_a_sixteenth_of_a_pixel_is_an_error_regression() {
     .unwrap();
     assert!(px.pixel(50, 10).unwrap()[3].abs_diff(128) <= 5);
 }
+
+/// Found by `dev/random_strokes` (case 3413): a pen 10⁹ wide along curves reaching 10³⁰, under a
+/// transform that flattens y, took 131 s in release. Its outline's pieces lie mostly left of
+/// the image, and the per-pixel proof gave each chain wholly left of a pixel as a vertical
+/// piece on the pixel's left edge: 81,893 in one pixel, whose pairs the exact cell tested for
+/// crossings. Pieces on a cell's edge now change the winding entering it instead (0.8 s for
+/// the whole case in release). Through the empty clip of the case, nothing is drawn.
+#[test]
+fn a_wide_pen_along_huge_curves_is_drawn_in_bounded_time_regression() {
+    let path = Path::from_svg(
+        "M 10 10 A 137.999862 228 75.213 1 0 1225059.5999999999 181 \
+         l 168.42857142857144 31.14285714285714 v 1e-300 \
+         c 14.5 1e30 -3 146.85714285714286 65.14285714285714 1e30 \
+         q 3.4e38 -46 147.5 263.126 S 1e30 1e-300 92.5 1e30 m 1e30 921296.7999999999",
+    )
+    .unwrap();
+    let stroke = Stroke {
+        width: 1e9,
+        line_cap: LineCap::Square,
+        line_join: LineJoin::MiterClip,
+        miter_limit: 1.0,
+        dash: None,
+    };
+    let t = Affine([3.0, 0.0, 0.0, -0.2, 0.0, 100.0]);
+    let paint = Paint::solid(Color::rgba(10, 20, 30, 200));
+    let mut px = Pixmap::new(105, 185).unwrap();
+    let empty = casteljau::raster::Mask::new(105, 185).unwrap();
+    px.stroke_path(&path, &paint, &stroke, &t, Some(&empty))
+        .unwrap();
+    assert!(px.data().iter().all(|&b| b == 0));
+    let mut px = Pixmap::new(105, 185).unwrap();
+    px.stroke_path(&path, &paint, &stroke, &t, None).unwrap();
+}

@@ -482,6 +482,22 @@ pub(in crate::raster) fn cell_area(
     depth: u32,
 ) -> f64 {
     let (x0, x1, y0, y1) = cell;
+    let on_edge = |l: &CellLine| l.xa == l.xb && (l.xa == x0 || l.xa == x1);
+    if lines.iter().any(on_edge) {
+        // Vertical pieces on the cell's edges (chains wholly left of a pixel are given as such,
+        // 81,893 of them in one pixel of `dev/random_strokes` case 3413, whose pairs took
+        // 131 s): on its left edge a piece changes the winding entering the cell over its span,
+        // exactly; on its right edge it covers none of the cell.
+        let mut entering = entering.to_vec();
+        let mut added: Vec<(f64, i32)> = lines
+            .iter()
+            .filter(|l| on_edge(l) && l.xa == x0)
+            .flat_map(|l| [(l.ya, l.w), (l.yb, -l.w)])
+            .collect();
+        merge_breaks(&mut entering, &mut added);
+        let inner: Vec<CellLine> = lines.iter().filter(|l| !on_edge(l)).copied().collect();
+        return cell_area(&inner, &entering, rule, cell, depth);
+    }
     let mut ys: Vec<f64> = vec![y0, y1];
     for l in lines {
         ys.extend([l.ya, l.yb]);
@@ -600,6 +616,49 @@ mod tests {
                 );
                 assert!(cells > 0.05 && cells < 0.999, "{n} {rule:?}: {cells}");
             }
+        }
+    }
+
+    #[test]
+    fn pieces_on_a_cells_edges_count_as_pieces_just_inside_them() {
+        // Many vertical pieces on the left and right edges of a pixel with random ones across
+        // it: folded into the entering winding (left) or left out (right), the area is the one
+        // the strips give with each edge piece moved 10⁻¹² inside the pixel.
+        let mut x = 0x9e37_79b9_7f4a_7c15u64;
+        let mut rnd = move || {
+            x ^= x << 13;
+            x ^= x >> 7;
+            x ^= x << 17;
+            (x >> 11) as f64 / (1u64 << 53) as f64
+        };
+        for rule in [FillRule::NonZero, FillRule::EvenOdd] {
+            let (mut on, mut inside) = (Vec::new(), Vec::new());
+            for i in 0..300 {
+                let (ya, yb) = (rnd() * 0.5, 0.5 + rnd() * 0.5);
+                let w = if rnd() < 0.5 { 1 } else { -1 };
+                if i % 10 == 0 {
+                    let l = CellLine::new(rnd(), ya, rnd(), yb, w);
+                    on.push(l);
+                    inside.push(l);
+                } else {
+                    let (x, moved) = if i % 2 == 0 {
+                        (0.0, 1e-12)
+                    } else {
+                        (1.0, 1.0 - 1e-12)
+                    };
+                    on.push(CellLine::new(x, ya, x, yb, w));
+                    inside.push(CellLine::new(moved, ya, moved, yb, w));
+                }
+            }
+            let entering = [(f64::NEG_INFINITY, 1)];
+            let cell = (0.0, 1.0, 0.0, 1.0);
+            let folded = cell_area(&on, &entering, rule, cell, 0);
+            let strips = cell_area(&inside, &entering, rule, cell, CELL_DEPTH);
+            assert!(
+                (folded - strips).abs() < 1e-9,
+                "{rule:?}: {folded} {strips}"
+            );
+            assert!(folded > 0.01 && folded < 0.99, "{rule:?}: {folded}");
         }
     }
 
