@@ -765,6 +765,25 @@ fn zero_length_subpaths_are_dots_and_squares() {
     }
 }
 
+/// The band `x0 ..= x1` × `y ± h` with the discs of radius `h` about `(x, y)` for each `x` of
+/// `discs`: a horizontal line's stroke with round ends or sweeps there.
+fn band_with_discs(x0: f64, x1: f64, y: f64, h: f64, discs: &[f64]) -> Region {
+    let mut pieces = vec![polygon(&[
+        Point::new(x0, y - h),
+        Point::new(x1, y - h),
+        Point::new(x1, y + h),
+        Point::new(x0, y + h),
+    ])];
+    pieces.extend(discs.iter().map(|&x| Piece {
+        planes: vec![],
+        disc: Some((Point::new(x, y), h)),
+    }));
+    Region {
+        pieces,
+        annuli: vec![],
+    }
+}
+
 #[test]
 fn a_cusp_sweeps_a_disc() {
     // The cubic (10, 36) (62, 36) (10, 36) (62, 36)... has a cusp where its direction turns
@@ -779,25 +798,7 @@ fn a_cusp_sweeps_a_disc() {
     };
     // The curve's x runs 16 → 36.9… → 35.1… → 56 (two cusps of the direction along one
     // line); its stroke is the stadium about the x it reaches: [16, 56] here.
-    let region = Region {
-        pieces: vec![
-            polygon(&[
-                Point::new(16.0, 30.0),
-                Point::new(56.0, 30.0),
-                Point::new(56.0, 42.0),
-                Point::new(16.0, 42.0),
-            ]),
-            Piece {
-                planes: vec![],
-                disc: Some((Point::new(16.0, 36.0), 6.0)),
-            },
-            Piece {
-                planes: vec![],
-                disc: Some((Point::new(56.0, 36.0), 6.0)),
-            },
-        ],
-        annuli: vec![],
-    };
+    let region = band_with_discs(16.0, 56.0, 36.0, 6.0, &[16.0, 56.0]);
     let exact = region.coverage(&Affine::IDENTITY, W as usize, W as usize);
     let got = ours(&path, &s, &Affine::IDENTITY, W, W);
     let (d, x, y) = worst(&got, &exact, W as usize);
@@ -825,21 +826,7 @@ fn a_tiny_loop_sweeps_a_disc() {
             line_join: LineJoin::Round,
             ..Stroke::default()
         };
-        let region = Region {
-            pieces: vec![
-                polygon(&[
-                    Point::new(10.0, 30.0),
-                    Point::new(36.0, 30.0),
-                    Point::new(36.0, 42.0),
-                    Point::new(10.0, 42.0),
-                ]),
-                Piece {
-                    planes: vec![],
-                    disc: Some((Point::new(36.0, 36.0), 6.0)),
-                },
-            ],
-            annuli: vec![],
-        };
+        let region = band_with_discs(10.0, 36.0, 36.0, 6.0, &[36.0]);
         let exact = region.coverage(&Affine::IDENTITY, W as usize, W as usize);
         let got = ours(&path, &s, &Affine::IDENTITY, W, W);
         let (d, x, y) = worst(&got, &exact, W as usize);

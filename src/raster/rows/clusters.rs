@@ -586,18 +586,22 @@ pub(in crate::raster) fn cell_area(
 mod tests {
     use super::*;
 
+    /// Uniform numbers in `[0, 1)` from a seed (xorshift).
+    fn xorshift(mut x: u64) -> impl FnMut() -> f64 {
+        move || {
+            x ^= x << 13;
+            x ^= x >> 7;
+            x ^= x << 17;
+            (x >> 11) as f64 / (1u64 << 53) as f64
+        }
+    }
+
     #[test]
     fn cells_give_the_area_strips_give() {
         // Random pieces across one pixel (many crossing each other), with windings entering
         // from the left: cut into cells (as many pieces make it) or by strips alone (a cell
         // at the last depth is not cut), the same area to rounding.
-        let mut x = 0x2545_f491_4f6c_dd1du64;
-        let mut rnd = move || {
-            x ^= x << 13;
-            x ^= x >> 7;
-            x ^= x << 17;
-            (x >> 11) as f64 / (1u64 << 53) as f64
-        };
+        let mut rnd = xorshift(0x2545_f491_4f6c_dd1d);
         for n in [40, 120, 400] {
             for rule in [FillRule::NonZero, FillRule::EvenOdd] {
                 let lines: Vec<CellLine> = (0..n)
@@ -624,13 +628,7 @@ mod tests {
         // Many vertical pieces on the left and right edges of a pixel with random ones across
         // it: folded into the entering winding (left) or left out (right), the area is the one
         // the strips give with each edge piece moved 10⁻¹² inside the pixel.
-        let mut x = 0x9e37_79b9_7f4a_7c15u64;
-        let mut rnd = move || {
-            x ^= x << 13;
-            x ^= x >> 7;
-            x ^= x << 17;
-            (x >> 11) as f64 / (1u64 << 53) as f64
-        };
+        let mut rnd = xorshift(0x9e37_79b9_7f4a_7c15);
         for rule in [FillRule::NonZero, FillRule::EvenOdd] {
             let (mut on, mut inside) = (Vec::new(), Vec::new());
             for i in 0..300 {
