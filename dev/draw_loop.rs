@@ -1,5 +1,5 @@
 //! One row of the drawing bench in a loop, to profile: `draw_loop ROW [ITERS]`, ROW one of
-//! `polyline`, `dashed`, `tiger`, `linear`, `radial`; prints the time per drawing and a hash of
+//! `polyline`, `dashed`, `rounded`, `tiger`, `linear`, `radial`; prints the time per drawing and a hash of
 //! the pixels (to check that a change moved none).
 //!
 //! `cargo build --release --manifest-path dev/Cargo.toml && perf record -g
@@ -42,6 +42,15 @@ fn main() {
                 ..Stroke::default()
             };
             Box::new(move |px| px.stroke_path(&c, &blue, &s, &id, None).unwrap())
+        }
+        "rounded" => {
+            let r = drawing_inputs::rounded_rects(1024);
+            let s = Stroke {
+                width: 1024.0 / 51.2,
+                line_join: LineJoin::Round,
+                ..Stroke::default()
+            };
+            Box::new(move |px| px.stroke_path(&r, &blue, &s, &id, None).unwrap())
         }
         "tiger" => {
             let (t, paths) = drawing_inputs::tiger(1024);

@@ -541,28 +541,34 @@ fn circle(c: Point, r: f64) -> Path {
     b.finish().unwrap()
 }
 
+/// Stroke a circle of radius `r` `width` wide and check it against its annulus (a disc where
+/// `r` is under half the width), within 3/255.
+fn check_circle_stroke(r: f64, width: f64) {
+    let c = Point::new(36.2, 35.7);
+    let s = Stroke {
+        width,
+        ..Stroke::default()
+    };
+    let got = ours(&circle(c, r), &s, &Affine::IDENTITY, W, W);
+    let region = Region {
+        pieces: vec![],
+        annuli: vec![(c, (r - width / 2.0).max(0.0), r + width / 2.0)],
+    };
+    let exact = region.coverage(&Affine::IDENTITY, W as usize, W as usize);
+    let (d, x, y) = worst(&got, &exact, W as usize);
+    eprintln!("circle r {r} width {width}: worst {d:.3}/255");
+    assert!(
+        d <= 3.0,
+        "r {r}, width {width}: {d:.2}/255 off at ({x}, {y})"
+    );
+}
+
 #[test]
 fn circles_stroke_to_annuli_and_tight_ones_to_discs() {
     // Radius 30 at widths 2 and 12; radius 4 at width 20, where the radius of curvature is
     // under half the width and the stroke is a disc of radius 14.
     for (r, width) in [(30.0, 2.0), (30.0, 12.0), (4.0, 20.0), (11.3, 23.0)] {
-        let c = Point::new(36.2, 35.7);
-        let s = Stroke {
-            width,
-            ..Stroke::default()
-        };
-        let got = ours(&circle(c, r), &s, &Affine::IDENTITY, W, W);
-        let region = Region {
-            pieces: vec![],
-            annuli: vec![(c, (r - width / 2.0).max(0.0), r + width / 2.0)],
-        };
-        let exact = region.coverage(&Affine::IDENTITY, W as usize, W as usize);
-        let (d, x, y) = worst(&got, &exact, W as usize);
-        eprintln!("circle r {r} width {width}: worst {d:.3}/255");
-        assert!(
-            d <= 3.0,
-            "r {r}, width {width}: {d:.2}/255 off at ({x}, {y})"
-        );
+        check_circle_stroke(r, width);
     }
 }
 
@@ -672,22 +678,7 @@ fn circles_whose_radius_is_within_a_billionth_of_half_the_width_are_exact() {
         (7.0, 14.0),
         (12.5, 25.0 + 1e-9),
     ] {
-        let c = Point::new(36.2, 35.7);
-        let s = Stroke {
-            width,
-            ..Stroke::default()
-        };
-        let got = ours(&circle(c, r), &s, &Affine::IDENTITY, W, W);
-        let region = Region {
-            pieces: vec![],
-            annuli: vec![(c, (r - width / 2.0).max(0.0), r + width / 2.0)],
-        };
-        let exact = region.coverage(&Affine::IDENTITY, W as usize, W as usize);
-        let (d, x, y) = worst(&got, &exact, W as usize);
-        assert!(
-            d <= 3.0,
-            "r {r}, width {width}: {d:.2}/255 off at ({x}, {y})"
-        );
+        check_circle_stroke(r, width);
     }
 }
 
