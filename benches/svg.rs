@@ -32,30 +32,23 @@ fn suite() -> Vec<(usvg::Tree, (u32, u32))> {
         serif: Some("Noto Serif".into()),
         ..FontSources::default()
     });
-    files
-        .iter()
-        .filter_map(|f| {
-            let opts = Options {
-                resources_dir: f.parent().map(Path::to_path_buf),
-                allow_external_files: true,
-                fonts: fonts.clone(),
-                ..Options::default()
-            };
-            let doc = svg::parse(&std::fs::read(f).unwrap(), &opts).ok()?;
-            let size = svg::output_size(&doc.tree, Fit::Width(300)).ok()?;
-            Some((doc.tree, size))
-        })
-        .collect()
+    let opts = Options {
+        allow_external_files: true,
+        fonts,
+        ..Options::default()
+    };
+    documents(&files, 300, &opts)
 }
 
-/// Documents parsed from files (their own folders for resources), each with its size at `width`.
-fn documents(files: &[PathBuf], width: u32) -> Vec<(usvg::Tree, (u32, u32))> {
+/// Documents parsed from files with `opts` (each file's own folder for resources), each with
+/// its size at `width`; those that do not parse are left out.
+fn documents(files: &[PathBuf], width: u32, opts: &Options) -> Vec<(usvg::Tree, (u32, u32))> {
     files
         .iter()
         .filter_map(|f| {
             let opts = Options {
                 resources_dir: f.parent().map(Path::to_path_buf),
-                ..Options::default()
+                ..opts.clone()
             };
             let doc = svg::parse(&std::fs::read(f).unwrap(), &opts).ok()?;
             let size = svg::output_size(&doc.tree, Fit::Width(width)).ok()?;
@@ -138,7 +131,7 @@ fn rows() -> Vec<Row> {
     ));
     let files = svg::find_documents(Path::new(DOCUMENTS)).unwrap();
     for w in [300, 1200] {
-        let docs = documents(&files, w);
+        let docs = documents(&files, w, &Options::default());
         v.push(documents_row(
             format!("real documents, {} files at {w} px", docs.len()),
             docs,
@@ -147,7 +140,7 @@ fn rows() -> Vec<Row> {
     let markers = [Path::new(DOCUMENTS).join("inkscape/making_markers.svg")];
     v.push(documents_row(
         "markers tutorial at 1024 px".into(),
-        documents(&markers, 1024),
+        documents(&markers, 1024, &Options::default()),
     ));
     let tree = svg::parse(TIGHT_CORNERS.as_bytes(), &Options::default())
         .unwrap()

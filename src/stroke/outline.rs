@@ -357,7 +357,8 @@ impl Outline<'_> {
     }
 
     /// End the ribbon being built: emit it (two rings when it closed on itself); and the run
-    /// of quadrilaterals with crossing normals, if one is being built instead.
+    /// of quadrilaterals with crossing normals or the sweep round a point, if one is being
+    /// built instead.
     fn flush_ribbon(&mut self) -> Result<(), StrokeError> {
         self.flush_tight()?;
         self.flush_pivot()?;
@@ -401,8 +402,6 @@ impl Outline<'_> {
             // the run of such triangles.
             return self.tight_quad(a0, b0, a1, b1, x);
         }
-        self.flush_tight()?;
-        self.flush_pivot()?;
         if let Some(y) = crossing(a0, a1, b0, b1) {
             self.flush()?;
             self.polygon(&[a0, y, b0])?;
@@ -494,9 +493,9 @@ impl Outline<'_> {
     /// edges there.
     fn flush_tight(&mut self) -> Result<(), StrokeError> {
         let t = core::mem::take(&mut self.tight);
-        let Some(&x_last) = t.evolute.last() else {
+        if t.evolute.is_empty() {
             return Ok(());
-        };
+        }
         let mut evolute = Vec::with_capacity(t.evolute.len());
         simplify(&t.evolute, 0.1 * self.tol, &mut evolute);
         // The outer polygon: the outer chain forward, the crossings backward.
@@ -506,7 +505,6 @@ impl Outline<'_> {
         // The inner polygon: the crossings forward, the inner chain backward.
         els.clear();
         els.extend(evolute[1..].iter().map(|&p| El::Line(p)));
-        debug_assert_eq!(evolute.last(), Some(&x_last));
         els.extend(t.inner.iter().rev().map(|&p| El::Line(p)));
         self.emit(evolute[0], &els, t.inner_sign);
         Ok(())
@@ -633,8 +631,7 @@ impl Outline<'_> {
             return Ok(());
         };
         let range = pv.hi - pv.lo;
-        let (s, c) = pv.lo.sin_cos();
-        let u = Vec2::new(pv.n0.x * c - pv.n0.y * s, pv.n0.x * s + pv.n0.y * c);
+        let u = crate::geom::Affine::rotate(pv.lo).apply_vec(pv.n0);
         if range >= core::f64::consts::PI {
             return self.sector(pv.p, u, core::f64::consts::TAU);
         }
@@ -804,7 +801,7 @@ impl Outline<'_> {
                 self.quad(c.p0, *cur, c.p3, *cur)?;
             }
             for v in legs {
-                if let Some(d) = (v.length_squared() > 0.0).then(|| v.normalize()).flatten() {
+                if let Some(d) = v.normalize() {
                     self.sweep(c.p3, *cur, d)?;
                     *cur = d;
                 }
