@@ -3,7 +3,8 @@
 //! resvg suite's four chapters at 300 px wide as one total, 96 real documents (icon themes,
 //! clip art, Inkscape's markers tutorial: `data/documents`) at 300 and 1200 px as one total,
 //! the markers tutorial alone, and one icon-sized rounded rectangle whose corner radius is under
-//! half its stroke width.
+//! half its stroke width. Ours runs in a pool of one thread, as resvg runs; a second table sets
+//! ours on 2 threads against ours on 1 (the tiger and the real documents at 2048 px).
 
 mod common;
 use casteljau::geom::Affine;
@@ -88,10 +89,28 @@ fn scale(tree: &usvg::Tree, (w, h): (u32, u32)) -> (f64, f64) {
     )
 }
 
+/// A pool of `n` threads, made once for each `n` (1 or 2).
+fn pool(n: usize) -> &'static rayon::ThreadPool {
+    static POOLS: [std::sync::OnceLock<rayon::ThreadPool>; 2] =
+        [std::sync::OnceLock::new(), std::sync::OnceLock::new()];
+    POOLS[n - 1].get_or_init(|| {
+        rayon::ThreadPoolBuilder::new()
+            .num_threads(n)
+            .build()
+            .unwrap()
+    })
+}
+
+/// Our render on one thread, as resvg's is.
 fn ours(tree: &usvg::Tree, size: (u32, u32)) -> Pixmap {
+    ours_on(1, tree, size)
+}
+
+/// Our render in a pool of `threads` threads.
+fn ours_on(threads: usize, tree: &usvg::Tree, size: (u32, u32)) -> Pixmap {
     let (sx, sy) = scale(tree, size);
     let mut px = Pixmap::new(size.0, size.1).unwrap();
-    let _ = svg::render(tree, &Affine::scale(sx, sy), &mut px);
+    pool(threads).install(|| svg::render(tree, &Affine::scale(sx, sy), &mut px));
     px
 }
 
@@ -153,16 +172,51 @@ fn rows() -> Vec<Row> {
     v
 }
 
+/// Ours on 2 threads against ours on 1, in the same run: the tiger and the real documents at
+/// 2048 px.
+fn thread_rows() -> Vec<Row> {
+    let on = |threads: usize, docs: Arc<Vec<(usvg::Tree, (u32, u32))>>| -> Box<dyn FnMut()> {
+        Box::new(move || {
+            for (t, s) in docs.iter() {
+                std::hint::black_box(ours_on(threads, t, *s));
+            }
+        })
+    };
+    let tiger = tiger();
+    let size = svg::output_size(&tiger, Fit::Width(2048)).unwrap();
+    let tiger = Arc::new(vec![(tiger, size)]);
+    let files = svg::find_documents(Path::new(DOCUMENTS)).unwrap();
+    let docs = Arc::new(documents(&files, 2048, &Options::default()));
+    vec![
+        (
+            "tiger at 2048 px".into(),
+            on(2, tiger.clone()),
+            on(1, tiger),
+        ),
+        (
+            format!("real documents, {} files at 2048 px", docs.len()),
+            on(2, docs.clone()),
+            on(1, docs),
+        ),
+    ]
+}
+
 fn bench(c: &mut Criterion) {
     let mut g = c.benchmark_group("svg");
     g.sample_size(10);
     bench_rows(&mut g, "resvg", rows());
     g.finish();
+    let mut g = c.benchmark_group("svg threads");
+    g.sample_size(10);
+    bench_rows(&mut g, "1 thread", thread_rows());
+    g.finish();
 }
 
 fn summary() {
-    println!("\nsvg summary: time per render of a parsed tree (including the image allocation), ratios > 1: ours faster");
+    println!("\nsvg summary: time per render of a parsed tree (including the image allocation), ours on one thread, ratios > 1: ours faster");
     summary_rows("resvg", "resvg/ours", rows(), 1, 7);
+    println!("\nsvg threads: ours on 2 threads (\"ours\") against ours on 1, the speed-up");
+    summary_rows("1 thread", "speed-up", thread_rows(), 1, 7);
 }
 
 criterion_group!(benches, bench);

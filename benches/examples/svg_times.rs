@@ -23,6 +23,11 @@ fn median_time(f: &mut dyn FnMut()) -> Duration {
 }
 
 fn main() {
+    // Ours on one thread, as resvg runs.
+    rayon::ThreadPoolBuilder::new()
+        .num_threads(1)
+        .build_global()
+        .unwrap();
     let mut args = std::env::args().skip(1);
     let width: u32 = args.next().and_then(|w| w.parse().ok()).expect("WIDTH");
     let mut files: Vec<PathBuf> = Vec::new();

@@ -65,6 +65,10 @@ pub struct Args {
     /// Read images outside the SVG's own folder too (never from the network).
     #[arg(long)]
     allow_external_files: bool,
+    /// Draw with this many threads (default: one per core). The picture is the same, to the
+    /// byte, at any number.
+    #[arg(long, value_name = "N")]
+    threads: Option<usize>,
 }
 
 pub fn run(a: Args) -> CliResult {
@@ -113,10 +117,19 @@ pub fn run(a: Args) -> CliResult {
         fit,
         background,
     };
-    if a.input.is_dir() {
-        return batch(&a.input, &a.output, &options);
+    if a.threads == Some(0) {
+        return Err(CliError::input("--threads must be at least 1"));
     }
-    let warnings = one(&a.input, &a.output, &options)?;
+    // Deeply nested documents recurse deeply: threads with room for it.
+    let pool = rayon::ThreadPoolBuilder::new()
+        .num_threads(a.threads.unwrap_or(0))
+        .stack_size(64 << 20)
+        .build()
+        .map_err(|e| CliError::output(format!("cannot start threads: {e}")))?;
+    if a.input.is_dir() {
+        return pool.install(|| batch(&a.input, &a.output, &options));
+    }
+    let warnings = pool.install(|| one(&a.input, &a.output, &options))?;
     let name = match a.input.to_str() {
         Some("-") => "<stdin>".to_string(),
         _ => a.input.display().to_string(),
@@ -198,8 +211,8 @@ fn one(input: &Path, output: &Path, options: &Options) -> Result<Vec<svg::Warnin
     Ok(rendered.warnings)
 }
 
-/// Render a folder in parallel: a progress bar on a terminal, one line per failure, a
-/// summary; status 1 when any file failed.
+/// Render a folder in parallel (in the current pool): a progress bar on a terminal, one line
+/// per failure, a summary; status 1 when any file failed.
 fn batch(dir: &Path, out: &Path, options: &Options) -> CliResult {
     use rayon::prelude::*;
     let files = svg::find_documents(dir)
@@ -210,40 +223,31 @@ fn batch(dir: &Path, out: &Path, options: &Options) -> CliResult {
     } else {
         indicatif::ProgressBar::hidden()
     };
-    // Deeply nested documents recurse deeply: threads with room for it.
-    let pool = rayon::ThreadPoolBuilder::new()
-        .stack_size(64 << 20)
-        .build()
-        .map_err(|e| CliError::output(format!("cannot start threads: {e}")))?;
-    let failed: usize = pool.install(|| {
-        files
-            .par_iter()
-            .map(|f| {
-                let rel = f.strip_prefix(dir).unwrap_or(f);
-                let target = out.join(rel).with_extension("png");
-                let r = target
-                    .parent()
-                    .map_or(Ok(()), std::fs::create_dir_all)
-                    .map_err(|e| {
-                        CliError::output(format!("cannot create '{}': {e}", target.display()))
-                    })
-                    .and_then(|_| one(f, &target, options));
-                bar.inc(1);
-                match r {
-                    Ok(warnings) => {
-                        for w in warnings {
-                            bar.suspend(|| eprintln!("casteljau: warning: {}: {w}", f.display()));
-                        }
-                        0
+    let failed: usize = files
+        .par_iter()
+        .map(|f| {
+            let rel = f.strip_prefix(dir).unwrap_or(f);
+            let target = out.join(rel).with_extension("png");
+            let r = target
+                .parent()
+                .map_or(Ok(()), std::fs::create_dir_all)
+                .map_err(|e| CliError::output(format!("cannot create '{}': {e}", target.display())))
+                .and_then(|_| one(f, &target, options));
+            bar.inc(1);
+            match r {
+                Ok(warnings) => {
+                    for w in warnings {
+                        bar.suspend(|| eprintln!("casteljau: warning: {}: {w}", f.display()));
                     }
-                    Err(e) => {
-                        bar.suspend(|| eprintln!("casteljau: error: {}", e.message));
-                        1
-                    }
+                    0
                 }
-            })
-            .sum()
-    });
+                Err(e) => {
+                    bar.suspend(|| eprintln!("casteljau: error: {}", e.message));
+                    1
+                }
+            }
+        })
+        .sum();
     bar.finish_and_clear();
     eprintln!(
         "casteljau: {} files, {} rendered, {} failed, in {:.2} s",

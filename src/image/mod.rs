@@ -35,5 +35,5 @@ mod pixmap;
 pub use crate::paint::Paint;
 pub(crate) use color::div255;
 pub use color::{linear_to_srgb, srgb_to_linear, Color, ColorError};
-pub(crate) use pixmap::premultiply;
+pub(crate) use pixmap::{premultiply, shared, RecordedFill};
 pub use pixmap::{BlendSpace, ImageError, Pixmap};

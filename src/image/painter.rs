@@ -9,8 +9,9 @@ use crate::raster::{Mask, RowSink};
 
 /// Coverage composited onto premultiplied sRGB pixels: `d + c · (B(s, d) − d)`.
 pub(crate) struct Painter<'a, 'p> {
-    /// The whole pixmap's bytes.
+    /// The pixmap's bytes from row `top` on.
     pub px: &'a mut [u8],
+    pub top: u32,
     pub width: usize,
     pub shader: &'a Shader<'p>,
     /// Device pixels to the shader's space.
@@ -85,6 +86,31 @@ fn store(p: &mut [u8], c: [f32; 4], space: BlendSpace) {
     p[3] = a;
 }
 
+impl<'a, 'p> Painter<'a, 'p> {
+    /// A painter of `paint` onto `px`, the bytes of a pixmap `width` pixels wide from row `top`
+    /// on, whose device pixels map to the shader's space by `inv`.
+    pub(crate) fn new(
+        px: &'a mut [u8],
+        top: u32,
+        width: usize,
+        paint: &'a crate::paint::Paint<'p>,
+        inv: Affine,
+        clip: Option<&'a Mask>,
+    ) -> Self {
+        Painter {
+            px,
+            top,
+            width,
+            shader: &paint.shader,
+            inv,
+            mode: paint.blend_mode,
+            space: paint.blend,
+            clip,
+            src: Vec::new(),
+        }
+    }
+}
+
 impl Painter<'_, '_> {
     /// Composite pixels `x0 .. x0 + n` of row `y`, pixel `i` with coverage `cov(i)`.
     #[inline]
@@ -96,11 +122,12 @@ impl Painter<'_, '_> {
                 *s = to_linear(*s);
             }
         }
-        let row = y as usize * self.width;
+        let row = (y - self.top) as usize * self.width;
+        let clip_row = y as usize * self.width;
         let clip = self.clip;
         // Pixel `i`'s coverage times the clip's value there, in `[0, 1]`; `None` for 0.
         let cover = |i: usize| {
-            let m = clip.map_or(255, |m| m.data[row + x0 as usize + i]) as u32;
+            let m = clip.map_or(255, |m| m.data[clip_row + x0 as usize + i]) as u32;
             let c = cov(i) as u32 * m;
             (c != 0).then(|| c as f32 * (1.0 / 65025.0))
         };

@@ -6,7 +6,9 @@ use crate::geom::{Affine, Rect};
 use crate::paint::{Paint, PixmapPaint};
 use crate::path::Path;
 use crate::raster::memory::LazyBytes;
-use crate::raster::{check_size, fill_path_into, FillRule, Mask, RasterError, RowSink};
+use crate::raster::{
+    check_size, fill_path_painted, FillRule, Mask, RasterError, Recorded, RowSink,
+};
 use crate::stroke::{Stroke, StrokeError};
 use core::fmt;
 
@@ -209,44 +211,137 @@ impl Pixmap {
         shader_to_device: &Affine,
         clip: Option<&Mask>,
     ) -> Result<(), RasterError> {
+        let source = Coverage {
+            path,
+            rule,
+            transform,
+        };
+        self.composite(source, paint, shader_to_device, clip)
+    }
+
+    /// Composite a fill's coverage with a paint, through an optional clip: the fast
+    /// compositor for one colour source-over, the painter for the rest.
+    fn composite(
+        &mut self,
+        source: Coverage<'_>,
+        paint: &Paint,
+        shader_to_device: &Affine,
+        clip: Option<&Mask>,
+    ) -> Result<(), RasterError> {
         let (w, h) = (self.width, self.height);
-        if let Some(m) = clip {
-            m.check_size(w, h)?;
-        }
-        if !shader_to_device.is_finite() {
-            return Err(RasterError::NonFinite);
-        }
-        match paint.solid_over() {
-            Some(color) if clip.is_none() => {
-                self.fill_solid(path, color, paint.blend, rule, paint.tolerance, transform)
+        let Some(plan) = Plan::of(paint, shader_to_device, clip, (w, h))? else {
+            return Ok(());
+        };
+        match plan {
+            Plan::Solid(color) => self.fill_solid(source, color, paint, (w, h)),
+            Plan::Painted(_) if source.shared_pays((w, h)) => {
+                // Shading costs far more than rasterizing: rasterized here, painted on
+                // every core.
+                let mut coverage = Recorded::new();
+                source.give(paint, (w, h), &mut coverage)?;
+                self.composite_rows(&[(&coverage, &plan, paint)], clip);
+                Ok(())
             }
-            _ => {
-                let Some(inv) = paint.shader.device_to_local(shader_to_device) else {
-                    // A shader squashed flat paints nothing.
-                    return Ok(());
-                };
-                let mut painter = Painter {
-                    px: self.data.get_mut(),
-                    width: w as usize,
-                    shader: &paint.shader,
-                    inv,
-                    mode: paint.blend_mode,
-                    space: paint.blend,
-                    clip,
-                    src: Vec::new(),
-                };
-                crate::raster::fill_path_painted(
-                    path,
-                    transform,
-                    rule,
-                    paint.tolerance,
-                    paint.anti_alias,
-                    w,
-                    h,
-                    &mut painter,
-                )
+            Plan::Painted(inv) => {
+                let px = self.data.get_mut();
+                let mut painter = Painter::new(px, 0, w as usize, paint, inv, clip);
+                source.give(paint, (w, h), &mut painter)
             }
         }
+    }
+
+    /// The coverage a [`Pixmap::fill_path`] onto a `width × height` pixmap would composite,
+    /// rasterized without the pixmap (on another thread, say), with its paint, for
+    /// [`Pixmap::composite_recorded`] to composite later: the same pixels as the fill.
+    /// `None` when the paint paints nothing.
+    pub(crate) fn record_fill<'p>(
+        size: (u32, u32),
+        path: &Path,
+        paint: Paint<'p>,
+        rule: FillRule,
+        transform: &Affine,
+    ) -> Result<Option<RecordedFill<'p>>, RasterError> {
+        RecordedFill::new(size, path, paint, rule, transform, transform)
+    }
+
+    /// The coverage a [`Pixmap::stroke_path`] would composite, as [`Pixmap::record_fill`]
+    /// gives a fill's.
+    pub(crate) fn record_stroke<'p>(
+        size: (u32, u32),
+        path: &Path,
+        paint: Paint<'p>,
+        stroke: &Stroke,
+        transform: &Affine,
+    ) -> Result<Option<RecordedFill<'p>>, StrokeError> {
+        let Some((outline, to_device)) = stroke_outline(size, path, stroke, transform)? else {
+            return Ok(None);
+        };
+        let r = RecordedFill::new(
+            size,
+            &outline,
+            paint,
+            FillRule::NonZero,
+            &to_device,
+            transform,
+        );
+        Ok(r?)
+    }
+
+    /// Composite fills recorded for a pixmap of this size, in order: the same pixels as
+    /// compositing each in turn, the rows shared among the threads of the current rayon pool
+    /// (each pixel's value depends on its own fills only, in their order).
+    pub(crate) fn composite_recorded(&mut self, fills: &[&RecordedFill<'_>]) {
+        let fills: Vec<_> = fills
+            .iter()
+            .map(|f| (&f.coverage, &f.plan, &f.paint))
+            .collect();
+        self.composite_rows(&fills, None);
+    }
+
+    /// Composite recorded coverage in order, each with its plan and paint, through an
+    /// optional clip, the rows shared among the threads of the current rayon pool.
+    fn composite_rows(&mut self, fills: &[(&Recorded, &Plan, &Paint)], clip: Option<&Mask>) {
+        use rayon::prelude::*;
+        let (w, h) = (self.width as usize, self.height as usize);
+        if fills.is_empty() {
+            return;
+        }
+        // The rows the fills cover, in bands enough for each thread to take several (how
+        // they are cut changes no pixel).
+        let Some((y0, y1)) = fills
+            .iter()
+            .filter_map(|f| f.0.rows())
+            .reduce(|a, b| (a.0.min(b.0), a.1.max(b.1)))
+        else {
+            return;
+        };
+        let (y0, y1) = (y0 as usize, (y1 as usize).min(h));
+        let rows = (y1 - y0).div_ceil(8 * rayon::current_num_threads()).max(4);
+        let px = &mut self.data.get_mut()[y0 * w * 4..y1 * w * 4];
+        px.par_chunks_mut(rows * w * 4)
+            .enumerate()
+            .for_each(|(band, px)| {
+                let top = (y0 + band * rows) as u32;
+                let bottom = top + (px.len() / (w * 4)) as u32;
+                for &(coverage, plan, paint) in fills {
+                    match *plan {
+                        Plan::Solid(color) => {
+                            let mut sink = OntoRows {
+                                px: &mut *px,
+                                top,
+                                width: w,
+                                color,
+                                blend: paint.blend,
+                            };
+                            coverage.replay_rows(top..bottom, &mut sink);
+                        }
+                        Plan::Painted(inv) => {
+                            let mut painter = Painter::new(px, top, w, paint, inv, clip);
+                            coverage.replay_rows(top..bottom, &mut painter);
+                        }
+                    }
+                }
+            });
     }
 
     /// Stroke a path: fill its stroke outline ([`Path::stroke`], made in path units, so a
@@ -275,38 +370,11 @@ impl Pixmap {
         transform: &Affine,
         clip: Option<&Mask>,
     ) -> Result<(), StrokeError> {
-        stroke.check()?;
-        if !transform.is_finite() {
-            return Err(StrokeError::Raster(RasterError::NonFinite));
-        }
-        let (w, h) = (self.width as f64, self.height as f64);
-        let corners = Rect::new(0.0, 0.0, w, h).corners();
-        let outline;
-        let to_device;
-        if stroke.width == 0.0 {
-            // A hairline: the (dashed) path moved to pixels, stroked 1 px wide there.
-            let dashed = match &stroke.dash {
-                Some(_) => path.stroke_dashes(stroke, transform.max_scale())?,
-                None => path.clone(),
-            };
-            let hair = Stroke {
-                width: 1.0,
-                dash: None,
-                ..stroke.clone()
-            };
-            outline = dashed
-                .transform(transform)?
-                .stroke_within(&hair, 1.0, Some(corners))?;
-            to_device = Affine::IDENTITY;
-        } else {
-            let scale = transform.max_scale();
-            if scale == 0.0 {
-                return Ok(());
-            }
-            let image = transform.inverse().map(|inv| corners.map(|p| inv * p));
-            outline = path.stroke_within(stroke, scale, image)?;
-            to_device = *transform;
-        }
+        let Some((outline, to_device)) =
+            stroke_outline((self.width, self.height), path, stroke, transform)?
+        else {
+            return Ok(());
+        };
         Ok(self.fill_shaded(
             &outline,
             paint,
@@ -420,34 +488,32 @@ impl Pixmap {
         Ok(())
     }
 
-    /// Fill a path in one colour, source-over, anti-aliased: the fast compositor.
+    /// Composite coverage in one colour, source-over, anti-aliased: the fast compositor.
     fn fill_solid(
         &mut self,
-        path: &Path,
+        source: Coverage<'_>,
         color: Color,
-        blend: BlendSpace,
-        rule: FillRule,
-        tolerance: f64,
-        transform: &Affine,
+        paint: &Paint,
+        (w, h): (u32, u32),
     ) -> Result<(), RasterError> {
-        let (w, h) = (self.width, self.height);
         let len = w as usize * h as usize * 4;
         // Nothing written yet: the rows are zeroed as the fill reaches them (the compositor
         // grows the buffer to each row it is given), the rest after it.
         let (mut data, zero) = self.data.take();
         // Huge pages for the rows of a large shape (see `raster::memory`): the same bytes.
-        crate::raster::memory::advise_for_fill(&mut data, (w, h, 4), path, transform);
+        let bounds = crate::raster::memory::control_box(source.path, source.transform);
+        crate::raster::memory::advise_for_fill(&mut data, (w, h, 4), bounds);
         let mut sink = Compositor {
             zero,
             data: &mut data,
             width: w as usize,
             color,
-            blend,
+            blend: paint.blend,
             pattern: Vec::new(),
             append: len >= crate::raster::memory::APPEND_FROM,
             len,
         };
-        let done = fill_path_into(path, transform, rule, tolerance, w, h, &mut sink);
+        let done = source.give(paint, (w, h), &mut sink);
         self.data.put(data);
         done
     }
@@ -663,6 +729,225 @@ impl Mask {
     }
 }
 
+/// One fill's coverage, rasterized ahead for a pixmap of a given size, with the paint it is
+/// to be composited with ([`Pixmap::record_fill`], [`Pixmap::record_stroke`]).
+pub(crate) struct RecordedFill<'p> {
+    coverage: Recorded,
+    plan: Plan,
+    paint: Paint<'p>,
+}
+
+impl<'p> RecordedFill<'p> {
+    fn new(
+        size: (u32, u32),
+        path: &Path,
+        paint: Paint<'p>,
+        rule: FillRule,
+        transform: &Affine,
+        shader_to_device: &Affine,
+    ) -> Result<Option<RecordedFill<'p>>, RasterError> {
+        let Some(plan) = Plan::of(&paint, shader_to_device, None, size)? else {
+            return Ok(None);
+        };
+        let mut coverage = Recorded::new();
+        let source = Coverage {
+            path,
+            rule,
+            transform,
+        };
+        source.give(&paint, size, &mut coverage)?;
+        Ok(Some(RecordedFill {
+            coverage,
+            plan,
+            paint,
+        }))
+    }
+}
+
+/// Coverage in one colour, source-over, onto rows `top ..` of a pixmap whose pixels are all
+/// there (the part of [`Compositor`] that writes over pixels written before: the same
+/// bytes).
+struct OntoRows<'a> {
+    px: &'a mut [u8],
+    top: u32,
+    width: usize,
+    color: Color,
+    blend: BlendSpace,
+}
+
+impl OntoRows<'_> {
+    fn pixels(&mut self, y: u32, x0: u32, len: usize) -> &mut [u8] {
+        let o = ((y - self.top) as usize * self.width + x0 as usize) * 4;
+        &mut self.px[o..o + len * 4]
+    }
+}
+
+impl RowSink for OntoRows<'_> {
+    fn span(&mut self, y: u32, x0: u32, cov: &[u8]) {
+        let (color, blend) = (self.color, self.blend);
+        composite_span(self.pixels(y, x0, cov.len()), cov, color, blend);
+    }
+
+    fn run(&mut self, y: u32, x0: u32, len: u32, cov: u8) {
+        let (color, blend) = (self.color, self.blend);
+        composite_run(self.pixels(y, x0, len as usize), cov, color, blend);
+    }
+}
+
+/// One coverage value composited onto pixels written before, in one colour.
+fn composite_run(px: &mut [u8], cov: u8, color: Color, blend: BlendSpace) {
+    if cov == 255 && blend == BlendSpace::Srgb && color.a == 255 {
+        // Opaque over everything: the colour itself.
+        fill_pixels(px, color.premultiplied());
+        return;
+    }
+    let c = [cov; 64];
+    for p in px.chunks_mut(256) {
+        composite_span(p, &c, color, blend);
+    }
+}
+
+/// A path to rasterize: the coverage a fill composites.
+#[derive(Clone, Copy)]
+struct Coverage<'a> {
+    path: &'a Path,
+    rule: FillRule,
+    transform: &'a Affine,
+}
+
+thread_local! {
+    /// Whether fills made on this thread may share their painting among the threads of the
+    /// current rayon pool (see [`shared`]).
+    static SHARED: core::cell::Cell<bool> = const { core::cell::Cell::new(false) };
+}
+
+/// Run `f` with the fills it makes on this thread sharing the painting of large shaded
+/// fills among the threads of the current rayon pool (the same pixels: each thread paints
+/// its own rows). What `svg::render` draws with; the drawing API on its own keeps to the
+/// calling thread.
+pub(crate) fn shared<R>(f: impl FnOnce() -> R) -> R {
+    /// Puts the flag back as it was, however `f` ends.
+    struct Restore(bool);
+    impl Drop for Restore {
+        fn drop(&mut self) {
+            SHARED.set(self.0);
+        }
+    }
+    let _restore = Restore(SHARED.replace(true));
+    f()
+}
+
+/// The pixels of a fill's box from which a fill through a shader is painted on every core:
+/// below them, the handing out costs more than it saves.
+const SHARED_FROM: f64 = 16384.0;
+
+impl Coverage<'_> {
+    /// Whether this fill's painting is shared among the threads of the current pool: inside
+    /// [`shared`], more than one thread, and a box (clipped to the `w × h` image) of
+    /// [`SHARED_FROM`] pixels or more.
+    fn shared_pays(self, (w, h): (u32, u32)) -> bool {
+        SHARED.get()
+            && rayon::current_num_threads() > 1
+            && crate::raster::memory::control_box(self.path, self.transform).is_some_and(|b| {
+                let x = b.x1.min(w as f64) - b.x0.max(0.0);
+                let y = b.y1.min(h as f64) - b.y0.max(0.0);
+                x > 0.0 && y > 0.0 && x * y >= SHARED_FROM
+            })
+    }
+
+    /// Give the coverage to `sink`, as `paint` has it rasterized (its tolerance, and
+    /// anti-aliased or not) in a `w × h` image.
+    fn give(
+        self,
+        paint: &Paint,
+        (w, h): (u32, u32),
+        sink: &mut impl RowSink,
+    ) -> Result<(), RasterError> {
+        fill_path_painted(
+            self.path,
+            self.transform,
+            self.rule,
+            paint.tolerance,
+            paint.anti_alias,
+            w,
+            h,
+            sink,
+        )
+    }
+}
+
+/// How a paint composites: in one colour by the fast compositor, or through a shader seen
+/// from device pixels.
+enum Plan {
+    Solid(Color),
+    Painted(Affine),
+}
+
+impl Plan {
+    /// The plan for `paint`, whose shader is mapped to pixels by `shader_to_device`, through
+    /// `clip` onto a `w × h` pixmap: `None` when it paints nothing (a shader squashed flat).
+    ///
+    /// Errors: a clip of another size, a transform that is not finite.
+    fn of(
+        paint: &Paint,
+        shader_to_device: &Affine,
+        clip: Option<&Mask>,
+        (w, h): (u32, u32),
+    ) -> Result<Option<Plan>, RasterError> {
+        if let Some(m) = clip {
+            m.check_size(w, h)?;
+        }
+        if !shader_to_device.is_finite() {
+            return Err(RasterError::NonFinite);
+        }
+        Ok(match paint.solid_over() {
+            Some(color) if clip.is_none() => Some(Plan::Solid(color)),
+            _ => paint
+                .shader
+                .device_to_local(shader_to_device)
+                .map(Plan::Painted),
+        })
+    }
+}
+
+/// A stroke's outline onto a `w × h` pixmap (cut to what can show there) and the transform
+/// that maps it to pixels; `None` when the transform squashes the pen to nothing.
+fn stroke_outline(
+    (w, h): (u32, u32),
+    path: &Path,
+    stroke: &Stroke,
+    transform: &Affine,
+) -> Result<Option<(Path, Affine)>, StrokeError> {
+    stroke.check()?;
+    if !transform.is_finite() {
+        return Err(StrokeError::Raster(RasterError::NonFinite));
+    }
+    let corners = Rect::new(0.0, 0.0, w as f64, h as f64).corners();
+    if stroke.width == 0.0 {
+        // A hairline: the (dashed) path moved to pixels, stroked 1 px wide there.
+        let dashed = match &stroke.dash {
+            Some(_) => path.stroke_dashes(stroke, transform.max_scale())?,
+            None => path.clone(),
+        };
+        let hair = Stroke {
+            width: 1.0,
+            dash: None,
+            ..stroke.clone()
+        };
+        let outline = dashed
+            .transform(transform)?
+            .stroke_within(&hair, 1.0, Some(corners))?;
+        return Ok(Some((outline, Affine::IDENTITY)));
+    }
+    let scale = transform.max_scale();
+    if scale == 0.0 {
+        return Ok(None);
+    }
+    let image = transform.inverse().map(|inv| corners.map(|p| inv * p));
+    let outline = path.stroke_within(stroke, scale, image)?;
+    Ok(Some((outline, *transform)))
+}
+
 /// Coverage composited onto a pixmap's pixels as it comes.
 struct Compositor<'a> {
     /// The pixels, as far as written: a pixel given beyond them grows them (with zeros) to it.
@@ -756,10 +1041,7 @@ impl RowSink for Compositor<'_> {
             fill_pixels(&mut self.data[r], v);
             return;
         }
-        let c = [cov; 64];
-        for p in self.data[r].chunks_mut(256) {
-            composite_span(p, &c, self.color, self.blend);
-        }
+        composite_run(&mut self.data[r], cov, self.color, self.blend);
     }
 }
 

@@ -98,18 +98,9 @@ pub(crate) fn zeroed(len: usize) -> Result<Vec<u8>, TryReserveError> {
     Ok(vec![0u8; len])
 }
 
-/// Before filling `path` (mapped by `t`) into `buf`, a `width × height` image of `bpp` bytes a
-/// pixel: when the box of its control points, clipped to the image, holds [`ADVISE_FROM`] bytes
-/// or more, advise the rows it spans as wanting huge pages (see the module's documentation).
-pub(crate) fn advise_for_fill(
-    buf: &mut [u8],
-    (width, height, bpp): (u32, u32, usize),
-    path: &Path,
-    t: &Affine,
-) {
-    if buf.len() < ADVISE_FROM {
-        return;
-    }
+/// The box of a path's control points mapped by `t` (a box holding every pixel its fill can
+/// cover), `None` for a path without points.
+pub(crate) fn control_box(path: &Path, t: &Affine) -> Option<Rect> {
     let mut b: Option<Rect> = None;
     for el in path.elements() {
         let pts: &[Point] = match el {
@@ -122,6 +113,20 @@ pub(crate) fn advise_for_fill(
             let q = *t * p;
             b = Some(b.map_or(Rect::from_point(q), |b| b.union_point(q)));
         }
+    }
+    b
+}
+
+/// Before a fill whose pixels lie in the box `b` goes into `buf`, a `width × height` image
+/// of `bpp` bytes a pixel: when the box, clipped to the image, holds [`ADVISE_FROM`] bytes or
+/// more, advise the rows it spans as wanting huge pages (see the module's documentation).
+pub(crate) fn advise_for_fill(
+    buf: &mut [u8],
+    (width, height, bpp): (u32, u32, usize),
+    b: Option<Rect>,
+) {
+    if buf.len() < ADVISE_FROM {
+        return;
     }
     let Some(b) = b else { return };
     let clip = |v: f64, hi: u32| v.clamp(0.0, hi as f64);
@@ -401,7 +406,7 @@ mod tests {
             let fallbacks = vmstat("thp_fault_fallback");
             let mut v = zeroed(w as usize * h as usize).unwrap();
             let p = Path::from_svg(d).unwrap();
-            advise_for_fill(&mut v, (w, h, 1), &p, &Affine::IDENTITY);
+            advise_for_fill(&mut v, (w, h, 1), control_box(&p, &Affine::IDENTITY));
             for i in (0..v.len()).step_by(4096) {
                 v[i] = 1;
             }

@@ -57,6 +57,7 @@ mod clip;
 mod dense;
 pub(crate) mod memory;
 mod proof;
+mod recorded;
 mod road;
 mod rows;
 #[cfg(test)]
@@ -78,11 +79,14 @@ pub(crate) use proof::refine_until_proved;
 #[cfg(test)]
 pub(crate) use proof::split_half;
 pub use proof::{winding_is_zero_or_one, BezierPiece};
+pub(crate) use recorded::Recorded;
 #[cfg(test)]
 pub(crate) use road::fill_contours;
+#[cfg(test)]
+pub(crate) use road::fill_path_into;
 pub use road::Scratch;
 pub(crate) use road::{fill_outline, proof_pays, with_scratch, Lines, OutlineProof};
-pub(crate) use road::{fill_path_into, fill_path_painted, fill_path_rows};
+pub(crate) use road::{fill_path_painted, fill_path_rows};
 pub(crate) use rows::Rasterizer;
 pub(crate) use rows::SpanSink;
 
@@ -408,7 +412,11 @@ pub fn fill_mask_with_tolerance(
     // Zeroed ahead (and advised for huge pages) when large, else grown row by row or span by
     // span as the fill reaches them.
     let mut data = memory::for_fill(len, (width, height))?;
-    memory::advise_for_fill(&mut data, (width, height, 1), path, transform);
+    memory::advise_for_fill(
+        &mut data,
+        (width, height, 1),
+        memory::control_box(path, transform),
+    );
     let append = len >= memory::APPEND_FROM;
     fill_path_rows(
         path,

@@ -68,10 +68,49 @@ impl Context {
     pub(super) fn warn(&mut self, message: String) {
         self.warnings.push(Warning { message });
     }
+
+    /// Count a group's filters (left out).
+    pub(super) fn filters_met(&mut self, group: &usvg::Group) {
+        for f in group.filters() {
+            if !self.filters_seen.contains(f.id()) {
+                self.filters_seen.insert(f.id().to_string());
+                self.filter_ids.push(f.id().to_string());
+            }
+            self.filtered += 1;
+        }
+    }
+
+    /// A context for drawing a layer ahead, on another thread, `layers` deep in layers:
+    /// nothing collected yet.
+    pub(super) fn ahead(layers: usize) -> Context {
+        Context {
+            layers,
+            ..Context::new()
+        }
+    }
+
+    /// How many layers deep the drawing is.
+    pub(super) fn layers(&self) -> usize {
+        self.layers
+    }
+
+    /// Take in what a context made by [`Context::ahead`] collected, as if it had been
+    /// collected here: its warnings in order, its filters. (Layers are drawn ahead only where
+    /// the layer limit cannot be reached: see `svg::ahead`.)
+    pub(super) fn absorb(&mut self, other: Context) {
+        debug_assert!(!other.layers_warned);
+        self.warnings.extend(other.warnings);
+        for id in other.filter_ids {
+            if self.filters_seen.insert(id.clone()) {
+                self.filter_ids.push(id);
+            }
+        }
+        self.filtered += other.filtered;
+    }
 }
 
 /// usvg's rectangle as ours.
-fn rect_of(r: usvg::Rect) -> Rect {
+pub(super) fn rect_of(r: usvg::Rect) -> Rect {
     Rect::new(
         r.left().into(),
         r.top().into(),
@@ -114,6 +153,9 @@ pub(super) fn children(
     pixmap: &mut Pixmap,
     ctx: &mut Context,
 ) {
+    if super::ahead::children(group, transform, pixmap, ctx) {
+        return;
+    }
     for node in group.children() {
         node_into(node, transform, pixmap, ctx);
     }
@@ -135,7 +177,12 @@ fn node_into(node: &usvg::Node, transform: Affine, pixmap: &mut Pixmap, ctx: &mu
 
 /// The device pixels a rectangle (in the space `transform` maps from) touches, grown by 2 px
 /// for anti-aliased edges and cut to the pixmap: `(x, y, w, h)`, or `None` when empty.
-fn device_box(r: Rect, transform: Affine, w: u32, h: u32) -> Option<(i32, i32, u32, u32)> {
+pub(super) fn device_box(
+    r: Rect,
+    transform: Affine,
+    w: u32,
+    h: u32,
+) -> Option<(i32, i32, u32, u32)> {
     let Rect { x0, y0, x1, y1 } = Rect::from_points(r.corners().map(|p| transform * p))?;
     if !(x0.is_finite() && x1.is_finite() && y0.is_finite() && y1.is_finite()) {
         return None;
@@ -149,13 +196,7 @@ fn device_box(r: Rect, transform: Affine, w: u32, h: u32) -> Option<(i32, i32, u
 
 fn group_into(group: &usvg::Group, transform: Affine, pixmap: &mut Pixmap, ctx: &mut Context) {
     let transform = transform * affine(group.transform());
-    for f in group.filters() {
-        if !ctx.filters_seen.contains(f.id()) {
-            ctx.filters_seen.insert(f.id().to_string());
-            ctx.filter_ids.push(f.id().to_string());
-        }
-        ctx.filtered += 1;
-    }
+    ctx.filters_met(group);
     if !group.should_isolate() {
         children(group, transform, pixmap, ctx);
         return;
@@ -171,30 +212,41 @@ fn group_into(group: &usvg::Group, transform: Affine, pixmap: &mut Pixmap, ctx: 
         children(group, transform, pixmap, ctx);
         return;
     }
-    // A layer of its own: the group's pixels within the pixmap (nothing outside can show:
-    // there are no filters to move pixels in).
-    let (w, h) = (pixmap.width(), pixmap.height());
+    let size = (pixmap.width(), pixmap.height());
+    if let Some(layer) = layer_of(group, transform, size, ctx) {
+        layer.draw(group, pixmap, ctx);
+    }
+}
+
+/// A group drawn on a layer of its own: its pixels (cut to the pixmap's), where they go, and
+/// how they are drawn there.
+pub(super) struct Layer {
+    pixels: Pixmap,
+    x: i32,
+    y: i32,
+    paint: PixmapPaint,
+}
+
+/// Draw a group that needs a layer (`transform` with its own in it) onto one, for a pixmap of
+/// `(w, h)`: `None` when nothing of it shows there.
+pub(super) fn layer_of(
+    group: &usvg::Group,
+    transform: Affine,
+    (w, h): (u32, u32),
+    ctx: &mut Context,
+) -> Option<Layer> {
+    // The group's pixels within the pixmap (nothing outside can show: there are no filters
+    // to move pixels in).
     let bounds = if group.filters().is_empty() {
-        match group.layer_bounding_box() {
-            Some(b) => b.to_rect(),
-            None => return,
-        }
+        group.layer_bounding_box()?.to_rect()
     } else {
         // Drawn without its filter: the filter region does not bound the children.
-        match group
+        group
             .stroke_bounding_box()
-            .or_else(|| Some(group.layer_bounding_box()?.to_rect()))
-        {
-            Some(b) => b,
-            None => return,
-        }
+            .or_else(|| Some(group.layer_bounding_box()?.to_rect()))?
     };
-    let Some((x, y, lw, lh)) = device_box(rect_of(bounds), transform, w, h) else {
-        return;
-    };
-    let Ok(mut layer) = Pixmap::new(lw, lh) else {
-        return;
-    };
+    let (x, y, lw, lh) = device_box(rect_of(bounds), transform, w, h)?;
+    let mut layer = Pixmap::new(lw, lh).ok()?;
     let shift = Affine::translate(-(x as f64), -(y as f64)) * transform;
     ctx.layers += 1;
     children(group, shift, &mut layer, ctx);
@@ -213,8 +265,22 @@ fn group_into(group: &usvg::Group, transform: Affine, pixmap: &mut Pixmap, ctx: 
         quality: FilterQuality::Nearest,
         ..PixmapPaint::default()
     };
-    if let Err(e) = pixmap.draw_pixmap(x, y, &layer, &paint, &Affine::IDENTITY, None) {
-        ctx.warn(format!("group '{}' not drawn: {e}", group.id()));
+    Some(Layer {
+        pixels: layer,
+        x,
+        y,
+        paint,
+    })
+}
+
+impl Layer {
+    /// Draw the layer of `group` onto the pixmap it was made for.
+    pub(super) fn draw(&self, group: &usvg::Group, pixmap: &mut Pixmap, ctx: &mut Context) {
+        let (x, y) = (self.x, self.y);
+        if let Err(e) = pixmap.draw_pixmap(x, y, &self.pixels, &self.paint, &Affine::IDENTITY, None)
+        {
+            ctx.warn(format!("group '{}' not drawn: {e}", group.id()));
+        }
     }
 }
 
@@ -345,69 +411,98 @@ pub(super) fn blend_mode(m: usvg::BlendMode) -> BlendMode {
 }
 
 fn path_into(p: &usvg::Path, transform: Affine, pixmap: &mut Pixmap, ctx: &mut Context) {
+    let Some((path, aa)) = drawable(p) else {
+        return;
+    };
+    for part in parts(p) {
+        if let Shape::Stroke(Err(e)) = &part.shape {
+            ctx.warn(part.failed(p, e));
+            continue;
+        }
+        let Some(painted) = shader_of(part.paint, part.opacity, transform, ctx) else {
+            continue;
+        };
+        let done = painted.paint(aa, |paint| match &part.shape {
+            Shape::Fill(rule) => pixmap
+                .fill_path(&path, paint, *rule, &transform, None)
+                .map_err(|e| e.to_string()),
+            Shape::Stroke(stroke) => stroke.as_ref().map_or(Ok(()), |stroke| {
+                pixmap
+                    .stroke_path(&path, paint, stroke, &transform, None)
+                    .map_err(|e| e.to_string())
+            }),
+        });
+        if let Some(Err(e)) = done {
+            ctx.warn(part.failed(p, e));
+        }
+    }
+}
+
+/// A path's outline as ours and whether it is anti-aliased; `None` when it is hidden or has
+/// no outline.
+pub(super) fn drawable(p: &usvg::Path) -> Option<(Path, bool)> {
     if !p.is_visible() {
-        return;
+        return None;
     }
-    let Some(path) = path_of(p.data()) else {
-        return;
-    };
-    let aa = p.rendering_mode().use_shape_antialiasing();
-    let fill_first = p.paint_order() == usvg::PaintOrder::FillAndStroke;
-    if fill_first {
-        fill_into(p, &path, aa, transform, pixmap, ctx);
-    }
-    if let Some(s) = p.stroke() {
-        stroke_into(p, s, &path, aa, transform, pixmap, ctx);
-    }
-    if !fill_first {
-        fill_into(p, &path, aa, transform, pixmap, ctx);
+    Some((
+        path_of(p.data())?,
+        p.rendering_mode().use_shape_antialiasing(),
+    ))
+}
+
+/// What one part of a path draws: its fill, or its stroke (or why the stroke cannot be).
+pub(super) enum Shape {
+    Fill(FillRule),
+    Stroke(Result<Stroke, String>),
+}
+
+/// A path's fill or stroke, with its paint.
+pub(super) struct Part<'a> {
+    pub shape: Shape,
+    pub paint: &'a usvg::Paint,
+    pub opacity: f32,
+}
+
+impl Part<'_> {
+    /// The warning for this part of `p` not drawn, for `e`.
+    pub(super) fn failed(&self, p: &usvg::Path, e: impl std::fmt::Display) -> String {
+        let verb = match self.shape {
+            Shape::Fill(_) => "filled",
+            Shape::Stroke(_) => "stroked",
+        };
+        format!("path '{}' not {verb}: {e}", p.id())
     }
 }
 
-fn fill_into(
-    p: &usvg::Path,
-    path: &Path,
-    aa: bool,
-    transform: Affine,
-    pixmap: &mut Pixmap,
-    ctx: &mut Context,
-) {
-    let Some(fill) = p.fill() else { return };
-    let Some(painted) = shader_of(fill.paint(), fill.opacity().get(), transform, ctx) else {
-        return;
-    };
-    let rule = fill_rule(fill.rule());
-    let done = painted.paint(aa, |paint| {
-        pixmap.fill_path(path, paint, rule, &transform, None)
+/// A path's fill and stroke, in its paint order.
+pub(super) fn parts(p: &usvg::Path) -> Vec<Part<'_>> {
+    let fill = p.fill().map(|f| Part {
+        shape: Shape::Fill(fill_rule(f.rule())),
+        paint: f.paint(),
+        opacity: f.opacity().get(),
     });
-    if let Some(Err(e)) = done {
-        ctx.warn(format!("path '{}' not filled: {e}", p.id()));
+    let stroke = p.stroke().map(|s| Part {
+        shape: Shape::Stroke(stroke_of(s)),
+        paint: s.paint(),
+        opacity: s.opacity().get(),
+    });
+    if p.paint_order() == usvg::PaintOrder::FillAndStroke {
+        fill.into_iter().chain(stroke).collect()
+    } else {
+        stroke.into_iter().chain(fill).collect()
     }
 }
 
-fn stroke_into(
-    p: &usvg::Path,
-    s: &usvg::Stroke,
-    path: &Path,
-    aa: bool,
-    transform: Affine,
-    pixmap: &mut Pixmap,
-    ctx: &mut Context,
-) {
+/// usvg's stroke as ours, or why it cannot be one.
+fn stroke_of(s: &usvg::Stroke) -> Result<Stroke, String> {
     let dash = match s.dasharray() {
         Some(a) => {
             let a: Vec<f64> = a.iter().map(|&v| v.into()).collect();
-            match StrokeDash::new(&a, s.dashoffset().into()) {
-                Ok(d) => d,
-                Err(e) => {
-                    ctx.warn(format!("path '{}' not stroked: {e}", p.id()));
-                    return;
-                }
-            }
+            StrokeDash::new(&a, s.dashoffset().into()).map_err(|e| e.to_string())?
         }
         None => None,
     };
-    let stroke = Stroke {
+    Ok(Stroke {
         width: s.width().get().into(),
         line_cap: match s.linecap() {
             usvg::LineCap::Butt => LineCap::Butt,
@@ -422,16 +517,7 @@ fn stroke_into(
         },
         miter_limit: f64::from(s.miterlimit().get()).max(1.0),
         dash,
-    };
-    let Some(painted) = shader_of(s.paint(), s.opacity().get(), transform, ctx) else {
-        return;
-    };
-    let done = painted.paint(aa, |paint| {
-        pixmap.stroke_path(path, paint, &stroke, &transform, None)
-    });
-    if let Some(Err(e)) = done {
-        ctx.warn(format!("path '{}' not stroked: {e}", p.id()));
-    }
+    })
 }
 
 /// A paint server made ready: a shader, or a pattern's tile with its transform (in user
@@ -496,35 +582,44 @@ fn shader_of(
     transform: Affine,
     ctx: &mut Context,
 ) -> Option<Painted> {
+    match paint {
+        usvg::Paint::Pattern(pattern) => {
+            let (tile, t, quality) = pattern_tile(pattern, transform, ctx)?;
+            Some(Painted::Tile(tile, t, opacity, quality))
+        }
+        _ => plain_shader(paint, opacity).map(Painted::Shader),
+    }
+}
+
+/// The shader of a colour or a gradient (`None` for a pattern, or a gradient that paints
+/// nothing): paints made without drawing anything.
+pub(super) fn plain_shader(paint: &usvg::Paint, opacity: f32) -> Option<Shader<'static>> {
     let pt = |x: f32, y: f32| Point::new(x.into(), y.into());
     match paint {
-        usvg::Paint::Color(c) => Some(Painted::Shader(Shader::Solid(color_of(*c, opacity)))),
+        usvg::Paint::Color(c) => Some(Shader::Solid(color_of(*c, opacity))),
         usvg::Paint::LinearGradient(lg) => {
             let g = gradient_of(lg, opacity)?;
-            let s = LinearGradient::new(
+            LinearGradient::new(
                 pt(lg.x1(), lg.y1()),
                 pt(lg.x2(), lg.y2()),
                 g,
                 affine(lg.transform()),
-            );
-            s.ok().map(Painted::Shader)
+            )
+            .ok()
         }
         usvg::Paint::RadialGradient(rg) => {
             let g = gradient_of(rg, opacity)?;
-            let s = RadialGradient::new(
+            RadialGradient::new(
                 pt(rg.fx(), rg.fy()),
                 rg.fr().get().into(),
                 pt(rg.cx(), rg.cy()),
                 rg.r().get().into(),
                 g,
                 affine(rg.transform()),
-            );
-            s.ok().map(Painted::Shader)
+            )
+            .ok()
         }
-        usvg::Paint::Pattern(pattern) => {
-            let (tile, t, quality) = pattern_tile(pattern, transform, ctx)?;
-            Some(Painted::Tile(tile, t, opacity, quality))
-        }
+        usvg::Paint::Pattern(_) => None,
     }
 }
 

@@ -46,6 +46,7 @@
 //! assert!(out.warnings.is_empty());
 //! ```
 
+mod ahead;
 mod draw;
 pub mod resources;
 
@@ -469,6 +470,12 @@ pub fn output_size(tree: &usvg::Tree, fit: Fit) -> Result<(u32, u32), SvgError> 
 /// (for a document of its own size, [`Affine::IDENTITY`]). Returns what was not drawn as
 /// asked: filters, and shapes the drawing API refused (each named).
 ///
+/// The drawing runs on the threads of the current rayon pool: the global one (a thread per
+/// core) unless it is called inside [`rayon::ThreadPool::install`]. The paths of a group are
+/// rasterized ahead, in parallel, and composited in document order, each thread compositing
+/// its own rows, so the pixels are the same to the byte at any number of threads. A pool of
+/// one thread draws one path after the other.
+///
 /// ```
 /// use casteljau::svg::{parse, render, Options};
 /// use casteljau::{Affine, Pixmap};
@@ -481,6 +488,12 @@ pub fn output_size(tree: &usvg::Tree, fit: Fit) -> Result<(u32, u32), SvgError> 
 /// assert!(warnings.is_empty());
 /// // The centre, at half opacity: red 255 × ½ premultiplied.
 /// assert_eq!(pixmap.pixel(4, 4), Some([128, 0, 0, 128]));
+///
+/// // On one thread: the same bytes.
+/// let one = rayon::ThreadPoolBuilder::new().num_threads(1).build().unwrap();
+/// let mut alone = Pixmap::new(8, 8).unwrap();
+/// one.install(|| render(&doc.tree, &Affine::scale(2.0, 2.0), &mut alone));
+/// assert!(alone == pixmap);
 /// ```
 pub fn render(tree: &usvg::Tree, transform: &Affine, pixmap: &mut Pixmap) -> Vec<Warning> {
     let mut ctx = draw::Context::new();
@@ -488,7 +501,7 @@ pub fn render(tree: &usvg::Tree, transform: &Affine, pixmap: &mut Pixmap) -> Vec
         ctx.warn("the transform is not finite: nothing drawn".into());
         return ctx.warnings;
     }
-    draw::children(tree.root(), *transform, pixmap, &mut ctx);
+    crate::image::shared(|| draw::children(tree.root(), *transform, pixmap, &mut ctx));
     ctx.finish()
 }
 
@@ -509,7 +522,8 @@ pub(crate) fn render_node(
         .invert()
         .map(|inv| node.abs_transform().pre_concat(inv))
         .unwrap_or_default();
-    draw::node(node, *transform * draw::affine(parents), pixmap, &mut ctx);
+    let transform = *transform * draw::affine(parents);
+    crate::image::shared(|| draw::node(node, transform, pixmap, &mut ctx));
     ctx.finish()
 }
 

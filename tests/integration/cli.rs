@@ -1305,3 +1305,32 @@ fn deep_embeddings_are_warned_about() {
     let err = String::from_utf8_lossy(&o.stderr);
     assert_eq!(err.trim(), "casteljau: warning: 937 bidi embedding(s) nested deeper than 125 levels were ignored (UAX #9)");
 }
+
+#[test]
+fn svg_writes_the_same_bytes_at_any_number_of_threads() {
+    let tiger = concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/benches/data/Ghostscript_Tiger.svg"
+    );
+    let png = |threads: &str| {
+        let out = tmp(&format!("tiger-{threads}.png"));
+        let o = out.to_str().unwrap();
+        let args = [
+            "svg",
+            tiger,
+            "-o",
+            o,
+            "--width",
+            "1024",
+            "--threads",
+            threads,
+        ];
+        let status = bin().args(args).status().unwrap();
+        assert!(status.success(), "{threads} threads");
+        std::fs::read(out).unwrap()
+    };
+    let one = png("1");
+    assert!(png("2") == one && png("5") == one);
+    let e = fails(&["svg", tiger, "-o", "x.png", "--threads", "0"], 2);
+    assert!(e.contains("--threads"), "{e}");
+}

@@ -428,3 +428,100 @@ fn svg_fuzz_29616_a_pattern_in_use_mutant_is_an_error_not_a_panic() {
 fn svg_fuzz_41061_an_invalid_pattern_units_mutant_is_an_error_not_a_panic() {
     usvg_panic_is_an_error(41061);
 }
+
+/// Real documents (the tiger at 2048 px, and the benches' 96 documents from Debian's icon
+/// themes, clip art and Inkscape tutorials at 1024 px) draw the same bytes on 1 and 2 threads:
+/// the paths rasterized ahead and composited a band of rows per thread give what drawing one
+/// path after the other gives.
+#[test]
+fn real_documents_are_the_same_bytes_on_one_and_two_threads() {
+    let data = concat!(env!("CARGO_MANIFEST_DIR"), "/benches/data");
+    let mut files = svg::find_documents(&Path::new(data).join("documents")).unwrap();
+    files.push(Path::new(data).join("Ghostscript_Tiger.svg"));
+    let pools = [1, 2].map(|n| {
+        rayon::ThreadPoolBuilder::new()
+            .num_threads(n)
+            .build()
+            .unwrap()
+    });
+    for f in &files {
+        let width = if f.ends_with("Ghostscript_Tiger.svg") {
+            2048
+        } else {
+            1024
+        };
+        let options = svg::Options {
+            fit: svg::Fit::Width(width),
+            ..svg::Options::default()
+        };
+        let doc = std::fs::read(f).unwrap();
+        let [one, two] = &pools.each_ref().map(|p| {
+            p.install(|| svg::render_data(&doc, &options))
+                .unwrap()
+                .pixmap
+        });
+        assert!(one == two, "{}", f.display());
+    }
+    assert_eq!(files.len(), 97);
+}
+
+/// Layers drawn ahead on other threads report what they left out as the document's order
+/// has it: each filter once with the count of elements, the layers nested too deep once.
+#[test]
+fn layers_drawn_ahead_warn_as_one_thread_does() {
+    let deep = |n: usize| {
+        let open = r#"<g opacity="0.9">"#.repeat(n);
+        format!(
+            r#"{open}<rect width="10" height="10" fill="blue"/>{}"#,
+            "</g>".repeat(n)
+        )
+    };
+    let filtered = |f: &str| {
+        format!(
+            r#"<g opacity="0.5"><g filter="url(#{f})"><circle cx="20" cy="20" r="9" fill="red"/></g><rect x="30" width="9" height="9" fill="green"/></g>"#
+        )
+    };
+    let body = [
+        filtered("a"),
+        deep(70),
+        filtered("b"),
+        filtered("a"),
+        deep(80),
+        r#"<rect y="40" width="40" height="4" fill="black"/>"#.to_string(),
+    ]
+    .concat();
+    let doc = format!(
+        r#"<svg xmlns="http://www.w3.org/2000/svg" width="64" height="64"><filter id="a"><feGaussianBlur stdDeviation="2"/></filter><filter id="b"><feOffset dx="1"/></filter>{body}</svg>"#
+    );
+    let options = Options {
+        fit: Fit::Width(512),
+        ..Options::default()
+    };
+    let renders = [1, 2, 3].map(|n| {
+        let pool = rayon::ThreadPoolBuilder::new()
+            .num_threads(n)
+            .stack_size(64 << 20)
+            .build()
+            .unwrap();
+        let r = pool
+            .install(|| svg::render_data(doc.as_bytes(), &options))
+            .unwrap();
+        let warnings: Vec<String> = r.warnings.iter().map(|w| w.to_string()).collect();
+        (r.pixmap, warnings)
+    });
+    let warnings = &renders[0].1;
+    let deep_ones = warnings
+        .iter()
+        .filter(|w| w.contains("nested more than"))
+        .count();
+    assert_eq!(deep_ones, 1, "{warnings:?}");
+    let last = warnings.last().unwrap();
+    assert!(
+        last.contains("3 elements") && last.contains("'a', 'b'"),
+        "{warnings:?}"
+    );
+    for r in &renders[1..] {
+        assert!(r.0 == renders[0].0);
+        assert_eq!(r.1, *warnings);
+    }
+}

@@ -154,3 +154,57 @@ fn resvg_suite_chapters_pass_as_before() {
         regressions.join("\n")
     );
 }
+
+/// One document on every core draws the same bytes, and warns the same in the same order, as
+/// one path after the other: each file of
+/// the chapters at 300 px (and the masking chapter at 900 px, where more fills are large
+/// enough for their painting to be shared), in pools of 1, 2 and 3 threads. One thread is the
+/// oracle: it draws each path in turn and records nothing.
+#[test]
+fn suite_documents_are_the_same_bytes_on_one_two_and_three_threads() {
+    let fonts = fonts();
+    let pools: Vec<rayon::ThreadPool> = [1, 2, 3]
+        .map(|n| {
+            rayon::ThreadPoolBuilder::new()
+                .num_threads(n)
+                .stack_size(64 << 20)
+                .build()
+                .unwrap()
+        })
+        .into();
+    let mut checked = 0;
+    for name in names() {
+        let svg_path = Path::new(SUITE).join(format!("{name}.svg"));
+        let widths: &[u32] = if name.starts_with("tests/masking") {
+            &[300, 900]
+        } else {
+            &[300]
+        };
+        let data = std::fs::read(&svg_path).unwrap();
+        for &width in widths {
+            let options = Options {
+                resources_dir: svg_path.parent().map(Path::to_path_buf),
+                allow_external_files: true,
+                fonts: fonts.clone(),
+                fit: Fit::Width(width),
+                ..Options::default()
+            };
+            // The pixels, and the warnings in their order.
+            let renders: Vec<Option<(Vec<u8>, Vec<String>)>> = pools
+                .iter()
+                .map(|p| p.install(|| svg::render_data(&data, &options).ok()))
+                .map(|r| {
+                    r.map(|r| {
+                        let warnings = r.warnings.iter().map(|w| w.to_string()).collect();
+                        (r.pixmap.data().to_vec(), warnings)
+                    })
+                })
+                .collect();
+            for (n, r) in renders.iter().enumerate().skip(1) {
+                assert!(*r == renders[0], "{name} at {width} px: {} threads", n + 1);
+            }
+            checked += renders[0].is_some() as usize;
+        }
+    }
+    assert!(checked > 700, "{checked} renders compared");
+}
