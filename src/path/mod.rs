@@ -23,6 +23,7 @@ mod builder;
 mod svg;
 
 pub use builder::PathBuilder;
+pub(crate) use svg::svg_arc;
 pub use svg::SvgError;
 
 use crate::curve::{CubicBez, Line, QuadBez};

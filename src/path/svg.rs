@@ -195,14 +195,16 @@ fn reflect(c: Point, p: Point) -> Point {
 /// An SVG elliptical arc from `from` to `to` as cubics (kurbo's centre parametrization, radii
 /// scaled up when too small as SVG says), ending exactly at `to`; a line when it has no
 /// ellipse (a radius of zero, or the same end points), as svgtypes draws it.
-fn arc(
-    b: &mut PathBuilder,
+/// The ellipse arc of SVG path data from `from` to `to` (radii too small to reach `to` grown
+/// until they do, as SVG says), or `None` where SVG draws a line or nothing: radii of zero,
+/// ends that coincide.
+pub(crate) fn svg_arc(
     from: Point,
     to: Point,
     (rx, ry): (f64, f64),
     x_axis_rotation: f64,
     (large_arc, sweep): (bool, bool),
-) {
+) -> Option<kurbo::Arc> {
     let svg = kurbo::SvgArc {
         from: kurbo::Point::new(from.x, from.y),
         to: kurbo::Point::new(to.x, to.y),
@@ -213,8 +215,20 @@ fn arc(
     };
     // Where the ends coincide kurbo would divide by zero (a debug assertion where those are
     // checked).
-    let ellipse = (!ends_coincide(&svg)).then(|| kurbo::Arc::from_svg_arc(&svg));
-    let Some(a) = ellipse.flatten() else {
+    (!ends_coincide(&svg))
+        .then(|| kurbo::Arc::from_svg_arc(&svg))
+        .flatten()
+}
+
+fn arc(
+    b: &mut PathBuilder,
+    from: Point,
+    to: Point,
+    (rx, ry): (f64, f64),
+    x_axis_rotation: f64,
+    (large_arc, sweep): (bool, bool),
+) {
+    let Some(a) = svg_arc(from, to, (rx, ry), x_axis_rotation, (large_arc, sweep)) else {
         b.line_to(to.x, to.y);
         return;
     };

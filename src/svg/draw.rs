@@ -96,7 +96,7 @@ impl Context {
 
     /// Take in what a context made by [`Context::ahead`] collected, as if it had been
     /// collected here: its warnings in order, its filters. (Layers are drawn ahead only where
-    /// the layer limit cannot be reached: see `svg::ahead`.)
+    /// the layer limit cannot be reached: see `svg::threads`.)
     pub(super) fn absorb(&mut self, other: Context) {
         debug_assert!(!other.layers_warned);
         self.warnings.extend(other.warnings);
@@ -153,7 +153,7 @@ pub(super) fn children(
     pixmap: &mut Pixmap,
     ctx: &mut Context,
 ) {
-    if super::ahead::children(group, transform, pixmap, ctx) {
+    if super::threads::children(group, transform, pixmap, ctx) {
         return;
     }
     for node in group.children() {

@@ -46,13 +46,13 @@
 //! assert!(out.warnings.is_empty());
 //! ```
 
-mod ahead;
 mod draw;
 pub mod resources;
+mod threads;
 
 pub use usvg;
 
-use crate::geom::Affine;
+use crate::geom::{Affine, Point};
 use crate::image::{Color, Pixmap};
 use crate::raster::{RasterError, MAX_PIXELS};
 use core::fmt;
@@ -65,6 +65,12 @@ pub const MAX_SIDE: u32 = 1 << 15;
 pub const MAX_SVG_BYTES: usize = 64 << 20;
 /// The most XML nodes (elements, text, comments) a document may have.
 pub const MAX_XML_NODES: u32 = 1 << 22;
+/// The largest radius of an arc, in user units: of a circle, an ellipse, a rectangle's
+/// rounded corner, or an arc of path data (whose radius grows to reach its end points, so
+/// those are bounded too). usvg makes each arc into cubics within 0.1 user units, about 1,800
+/// a turn at this radius but 3·10⁶ at 10³⁸, each of which may carry a marker. A document with
+/// a larger arc is refused before usvg converts it.
+pub const MAX_ARC_RADIUS: f64 = 1e20;
 /// The deepest nesting of layers (groups with opacity, blend modes, clips or masks, each
 /// inside the last); a group deeper than this is drawn without its layer, with a warning.
 pub const MAX_LAYER_DEPTH: usize = 64;
@@ -335,6 +341,7 @@ pub fn parse(data: &[u8], options: &Options) -> Result<Document, SvgError> {
     let xml = usvg::roxmltree::Document::parse_with_options(text, xml_options)
         .map_err(|e| xml_error(e, text))?;
     check_root(&xml)?;
+    check_arcs(&xml)?;
     let opts = usvg::Options {
         resources_dir: options.resources_dir.clone(),
         dpi: options.dpi,
@@ -431,6 +438,88 @@ fn check_root(xml: &usvg::roxmltree::Document) -> Result<(), SvgError> {
     Ok(())
 }
 
+/// Every arc of the document within [`MAX_ARC_RADIUS`].
+fn check_arcs(xml: &usvg::roxmltree::Document) -> Result<(), SvgError> {
+    // A length's number (its unit at most multiplies it by 96); 0 when it does not parse.
+    let number = |node: usvg::roxmltree::Node, a: &str| {
+        node.attribute(a)
+            .and_then(|v| v.parse::<svgtypes::Length>().ok())
+            .map_or(0.0, |l| l.number.abs())
+    };
+    let refuse = |node: usvg::roxmltree::Node, r: f64| {
+        let (line, column) = {
+            let p = xml.text_pos_at(node.range().start);
+            (p.row, p.col)
+        };
+        Err(SvgError::Limit(format!(
+            "an arc of radius {r:e} user units (<{}> at {line}:{column}): at most {MAX_ARC_RADIUS:e}",
+            node.tag_name().name()
+        )))
+    };
+    for node in xml.descendants().filter(|n| n.is_element()) {
+        let r = match node.tag_name().name() {
+            "circle" => number(node, "r"),
+            "ellipse" => number(node, "rx").max(number(node, "ry")),
+            // usvg cuts a corner's radii to half the rectangle's sides.
+            "rect" => (number(node, "rx").min(number(node, "width") / 2.0))
+                .max(number(node, "ry").min(number(node, "height") / 2.0)),
+            "path" => arcs_radius(node.attribute("d").unwrap_or("")),
+            _ => 0.0,
+        };
+        if r > MAX_ARC_RADIUS {
+            return refuse(node, r);
+        }
+    }
+    Ok(())
+}
+
+/// The largest radius of the arcs of path data, as usvg draws them: each arc's radii grown,
+/// where they are too small, until it reaches its end point (kurbo's `Arc::from_svg_arc`, as
+/// usvg calls it). The data up to its first error, as usvg reads it.
+fn arcs_radius(d: &str) -> f64 {
+    use svgtypes::PathSegment as S;
+    let (mut r, mut at, mut start) = (0.0f64, (0.0, 0.0), (0.0, 0.0));
+    for seg in svgtypes::PathParser::from(d) {
+        let Ok(seg) = seg else { break };
+        let to = |abs: bool, x: f64, y: f64| if abs { (x, y) } else { (at.0 + x, at.1 + y) };
+        let end = match seg {
+            S::MoveTo { abs, x, y } => {
+                start = to(abs, x, y);
+                start
+            }
+            S::LineTo { abs, x, y }
+            | S::CurveTo { abs, x, y, .. }
+            | S::SmoothCurveTo { abs, x, y, .. }
+            | S::Quadratic { abs, x, y, .. }
+            | S::SmoothQuadratic { abs, x, y } => to(abs, x, y),
+            S::HorizontalLineTo { abs, x } => (if abs { x } else { at.0 + x }, at.1),
+            S::VerticalLineTo { abs, y } => (at.0, if abs { y } else { at.1 + y }),
+            S::EllipticalArc {
+                abs,
+                rx,
+                ry,
+                x_axis_rotation,
+                large_arc,
+                sweep,
+                x,
+                y,
+            } => {
+                let end = to(abs, x, y);
+                let (from, to) = (Point::new(at.0, at.1), Point::new(end.0, end.1));
+                let radii = (rx.abs(), ry.abs());
+                let flags = (large_arc, sweep);
+                if let Some(a) = crate::path::svg_arc(from, to, radii, x_axis_rotation, flags) {
+                    r = r.max(a.radii.x.abs()).max(a.radii.y.abs());
+                }
+                end
+            }
+            S::ClosePath { .. } => start,
+        };
+        at = end;
+    }
+    r
+}
+
 /// The output size for a document: `(width, height)` in pixels.
 ///
 /// Errors: a zoom or size that is not positive, or an image over [`MAX_SIDE`] a side or
@@ -501,8 +590,20 @@ pub fn render(tree: &usvg::Tree, transform: &Affine, pixmap: &mut Pixmap) -> Vec
         ctx.warn("the transform is not finite: nothing drawn".into());
         return ctx.warnings;
     }
-    crate::image::shared(|| draw::children(tree.root(), *transform, pixmap, &mut ctx));
+    on_the_pool(|| draw::children(tree.root(), *transform, pixmap, &mut ctx));
     ctx.finish()
+}
+
+/// Run a drawing on a thread of the current rayon pool (the global one when the caller is on
+/// none: its threads then all draw, and the caller waits), with large shaded fills painted by
+/// all of them.
+fn on_the_pool(draw: impl FnOnce() + Send) {
+    let draw = || crate::image::shared(draw);
+    if rayon::current_thread_index().is_none() && rayon::current_num_threads() > 1 {
+        rayon::scope(|_| draw());
+    } else {
+        draw();
+    }
 }
 
 /// Draw one node of a tree (an element found with `usvg::Tree::node_by_id`) as the whole
@@ -523,7 +624,7 @@ pub(crate) fn render_node(
         .map(|inv| node.abs_transform().pre_concat(inv))
         .unwrap_or_default();
     let transform = *transform * draw::affine(parents);
-    crate::image::shared(|| draw::node(node, transform, pixmap, &mut ctx));
+    on_the_pool(|| draw::node(node, transform, pixmap, &mut ctx));
     ctx.finish()
 }
 

@@ -525,3 +525,75 @@ fn layers_drawn_ahead_warn_as_one_thread_does() {
         assert_eq!(r.1, *warnings);
     }
 }
+
+/// A mutant with an arc too large for usvg to convert in bounded time: refused quickly, with
+/// the element and its place named.
+fn huge_arc_is_refused(mutant: u32, element: &str) {
+    let path = format!(
+        "{}/tests/fixtures/svg-fuzz/mutant-{mutant}.svg",
+        env!("CARGO_MANIFEST_DIR")
+    );
+    let options = Options {
+        fit: Fit::Width(300),
+        ..Options::default()
+    };
+    let e = svg::render_data(&std::fs::read(path).unwrap(), &options).unwrap_err();
+    let m = e.to_string();
+    assert!(matches!(e, SvgError::Limit(_)), "{mutant}: {m}");
+    assert!(
+        m.contains("radius 1e38") && m.contains(element),
+        "{mutant}: {m}"
+    );
+}
+
+#[test]
+fn svg_fuzz_133498_an_ellipse_of_radius_1e38_is_refused_regression() {
+    // usvg made it millions of cubics: 38 s at 300 px.
+    huge_arc_is_refused(133498, "<ellipse>");
+}
+
+#[test]
+fn svg_fuzz_136225_a_circle_of_radius_1e38_with_markers_is_refused_regression() {
+    // A marker on each of the millions of cubics: 18 s and 4.2 GB inside usvg.
+    huge_arc_is_refused(136225, "<circle>");
+}
+
+/// The arc bound, by the radius usvg draws: a path arc's radii grown to reach its end point
+/// count, a rectangle's corners cut to half its sides do not, and arcs just inside the bound
+/// are drawn (an ellipse 10²⁰ wide is a band across the image).
+#[test]
+fn arcs_are_bounded_by_the_radius_usvg_draws() {
+    let doc = |body: &str| {
+        format!(r#"<svg xmlns="http://www.w3.org/2000/svg" width="100" height="100">{body}</svg>"#)
+    };
+    let refused = [
+        r#"<circle cx="50" cy="50" r="2e20"/>"#,
+        r#"<ellipse cx="50" cy="50" rx="20" ry="-3e20"/>"#,
+        r#"<rect width="1e30" height="10" rx="1e21"/>"#,
+        // Radii 10⁻³ and 10¹⁸ grown 5,000 times to reach a point 10 units away: 5·10²¹.
+        r#"<path d="M 10 10 a 0.001 1e18 0 0 1 10 0"/>"#,
+        r#"<path d="M 0 0 L 1e21 0 A 1 1 0 0 1 -1e21 0"/>"#,
+    ];
+    for body in refused {
+        match svg::render_data(doc(body).as_bytes(), &Options::default()) {
+            Err(e) => assert!(matches!(e, SvgError::Limit(_)), "{body}: {e}"),
+            Ok(_) => panic!("{body}: drawn"),
+        }
+    }
+    let drawn = [
+        r#"<rect width="50" height="10" rx="1e38"/>"#,
+        r#"<path d="M 10 10 A 1e19 1e19 0 0 1 20 10"/>"#,
+        r#"<path d="M 10 10 a 0.001 1e16 0 0 1 10 0"/>"#,
+        r#"<ellipse cx="50" cy="50" rx="1e20" ry="20"/>"#,
+        // Ends that coincide: an arc SVG leaves out (where kurbo would divide by zero).
+        r#"<path d="M 10 10 A 5 5 0 0 1 10 10 Z"/>"#,
+    ];
+    for body in drawn {
+        let r = svg::render_data(doc(body).as_bytes(), &Options::default());
+        assert!(r.is_ok(), "{body}: {:?}", r.err());
+    }
+    let band = svg::render_data(doc(drawn[3]).as_bytes(), &Options::default()).unwrap();
+    assert_eq!(band.pixmap.pixel(0, 50).map(|p| p[3]), Some(255));
+    assert_eq!(band.pixmap.pixel(99, 50).map(|p| p[3]), Some(255));
+    assert_eq!(band.pixmap.pixel(50, 20).map(|p| p[3]), Some(0));
+}

@@ -1,5 +1,5 @@
-//! One document on every core: the paths of a group rasterized ahead, in parallel, and
-//! composited in document order.
+//! One document on every core, the module that shares the drawing among threads: the paths
+//! of a group rasterized ahead, in parallel, and composited in document order.
 //!
 //! Compositing is an order (each path blends onto what the paths before it left), but a
 //! path's coverage depends on nothing drawn before it: only on its outline, its transform and
