@@ -228,7 +228,7 @@ impl Gradient {
     }
 
     /// `t` after the spread, in `[0, 1]`.
-    #[inline]
+    #[inline(always)]
     fn spread_t(&self, t: f32) -> f32 {
         match self.spread {
             SpreadMode::Pad => t.clamp(0.0, 1.0),
@@ -253,14 +253,14 @@ impl Gradient {
 
     /// The colour at `t` (any value; the spread maps it into `[0, 1]`), premultiplied and
     /// sRGB-encoded, in `[0, 1]`.
-    #[inline]
+    #[inline(always)]
     pub fn color_at(&self, t: f32) -> [f32; 4] {
         self.output(self.interpolated(self.spread_t(t)))
     }
 
     /// An interpolated colour as [`Gradient::color_at`] gives it: premultiplied,
     /// sRGB-encoded.
-    #[inline]
+    #[inline(always)]
     fn output(&self, c: [f32; 4]) -> [f32; 4] {
         if self.straight {
             let a = c[3];
@@ -286,7 +286,7 @@ impl Gradient {
     }
 
     /// The premultiplied colour at `t` in `[0, 1]`, in the interpolation space.
-    #[inline]
+    #[inline(always)]
     fn interpolated(&self, t: f32) -> [f32; 4] {
         let o = &self.offsets;
         let n = o.len();
