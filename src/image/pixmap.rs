@@ -837,8 +837,8 @@ pub(crate) fn shared<R>(f: impl FnOnce() -> R) -> R {
     f()
 }
 
-/// The pixels of a fill's box from which a fill through a shader is painted on every core:
-/// below them, the handing out costs more than it saves.
+/// The pixels of a fill's box from which a fill through a shader is painted on every core
+/// (a 128 × 128 box; chosen, not tuned: smaller fills are left to the thread that made them).
 const SHARED_FROM: f64 = 16384.0;
 
 impl Coverage<'_> {

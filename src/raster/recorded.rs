@@ -31,8 +31,8 @@ impl Call {
 pub(crate) struct Recorded {
     calls: Vec<Call>,
     bytes: Vec<u8>,
-    /// The box of the pixels given, `(x0, y0, x1, y1)` exclusive at the far end.
-    bounds: Option<(u32, u32, u32, u32)>,
+    /// The rows given coverage, `y0 .. y1`.
+    rows: Option<(u32, u32)>,
     /// Whether the calls came in order of their rows.
     ordered: bool,
 }
@@ -43,7 +43,7 @@ impl Recorded {
         Recorded {
             calls: Vec::new(),
             bytes: Vec::new(),
-            bounds: None,
+            rows: None,
             ordered: true,
         }
     }
@@ -51,7 +51,7 @@ impl Recorded {
     /// Give the calls for rows `rows` to `sink`, in order: for rows shared among threads
     /// (the calls of one row keep their order, and rows do not touch each other's pixels).
     pub(crate) fn replay_rows(&self, rows: core::ops::Range<u32>, sink: &mut impl RowSink) {
-        let Some((_, y0, _, y1)) = self.bounds else {
+        let Some((y0, y1)) = self.rows else {
             return;
         };
         if rows.end <= y0 || rows.start >= y1 {
@@ -74,7 +74,7 @@ impl Recorded {
 
     /// The rows given coverage, `y0 .. y1` (`None` when there are none).
     pub(crate) fn rows(&self) -> Option<(u32, u32)> {
-        self.bounds.map(|(_, y0, _, y1)| (y0, y1))
+        self.rows
     }
 
     #[inline]
@@ -87,29 +87,29 @@ impl Recorded {
         }
     }
 
-    fn grow(&mut self, y: u32, x0: u32, len: u32) {
+    /// Note a call for row `y`, before it is pushed.
+    fn grow(&mut self, y: u32) {
         if self.calls.last().is_some_and(|c| c.y() > y) {
             self.ordered = false;
         }
-        let (x1, y1) = (x0 + len, y + 1);
-        self.bounds = Some(match self.bounds {
-            None => (x0, y, x1, y1),
-            Some((a, b, c, d)) => (a.min(x0), b.min(y), c.max(x1), d.max(y1)),
-        });
+        self.rows = Some(
+            self.rows
+                .map_or((y, y + 1), |(a, b)| (a.min(y), b.max(y + 1))),
+        );
     }
 }
 
 impl RowSink for Recorded {
     fn span(&mut self, y: u32, x0: u32, cov: &[u8]) {
         let len = cov.len() as u32;
-        self.grow(y, x0, len);
+        self.grow(y);
         let at = self.bytes.len() as u32;
         self.bytes.extend_from_slice(cov);
         self.calls.push(Call::Span { y, x0, at, len });
     }
 
     fn run(&mut self, y: u32, x0: u32, len: u32, cov: u8) {
-        self.grow(y, x0, len);
+        self.grow(y);
         self.calls.push(Call::Run { y, x0, len, cov });
     }
 

@@ -67,8 +67,9 @@ pub const MAX_SVG_BYTES: usize = 64 << 20;
 pub const MAX_XML_NODES: u32 = 1 << 22;
 /// The largest radius of an arc, in user units: of a circle, an ellipse, a rectangle's
 /// rounded corner, or an arc of path data (whose radius grows to reach its end points, so
-/// those are bounded too). usvg makes each arc into cubics within 0.1 user units, about 1,800
-/// a turn at this radius but 3·10⁶ at 10³⁸, each of which may carry a marker. A document with
+/// those are bounded too). usvg makes each arc into cubics within 0.1 user units (kurbo:
+/// `(1.1163 · r / 0.1)^⅙` a turn), about 3,200 a turn at this radius but 3·10⁶ at 10³⁸, each
+/// of which may carry a marker. A document with
 /// a larger arc is refused before usvg converts it.
 pub const MAX_ARC_RADIUS: f64 = 1e20;
 /// The deepest nesting of layers (groups with opacity, blend modes, clips or masks, each
